@@ -1,0 +1,72 @@
+"""The one ``sarbot`` command line; each subsystem contributes its subcommands.
+
+A subsystem module exposes ``add_commands(subparsers)`` that adds one top-level
+subcommand (with its own sub-subcommands) and sets ``func`` on each parser to a
+callable ``func(args) -> int``. Add the module's dotted name to ``COMMAND_MODULES``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from typing import Any
+
+from sarbot import __version__
+from sarbot.config import ConfigError, dump_config, load_config
+
+COMMAND_MODULES = [
+    "sarbot.perception.commands",
+    "sarbot.bench",
+]
+
+
+def print_json(obj: Any) -> None:
+    """Print one JSON object on stdout (the ``--json`` contract: machine-readable, one line)."""
+    print(json.dumps(obj, sort_keys=False, allow_nan=False))
+
+
+def _config_cmd(args: argparse.Namespace) -> int:
+    cfg = load_config(args.config)
+    if args.config_action == "show":
+        sys.stdout.write(dump_config(cfg))
+    else:
+        print(f"config {args.config or '(defaults)'} is valid")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="sarbot", description="Search-and-rescue robot stack.")
+    parser.add_argument("--version", action="version", version=f"sarbot {__version__}")
+    parser.add_argument("--config", metavar="FILE", help="sarbot YAML config (default: built-in defaults)")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    cfg = sub.add_parser("config", help="show or check the configuration")
+    cfg_sub = cfg.add_subparsers(dest="config_action", required=True)
+    cfg_sub.add_parser("show", help="print the effective config as YAML (every key)").set_defaults(func=_config_cmd)
+    cfg_sub.add_parser("check", help="validate the config file").set_defaults(func=_config_cmd)
+
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).add_commands(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ConfigError as err:
+        print(f"sarbot: {err}", file=sys.stderr)
+        return 2
+    except (ValueError, FileNotFoundError) as err:
+        print(f"sarbot: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("sarbot: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

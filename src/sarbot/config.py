@@ -1,0 +1,372 @@
+"""sarbot's one configuration file: typed defaults, loaded from YAML, validated at start.
+
+Every section is a pydantic model with ``extra="forbid"``, so a misspelt key is an
+error that names the key and the section, not a silently ignored setting.
+Units are SI and radians unless the key name says otherwise (``_px``, ``_deg``).
+
+Subsystems add their section here as a field of :class:`Config`; the section's
+model lives beside the code that uses it when it is only used there.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+
+class Section(BaseModel):
+    """Base of every config section: unknown keys are errors, values are frozen."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class CameraConfig(Section):
+    """Default stereo rig (the simulator's, SPEC §6) when no calibration file is given.
+
+    Intrinsics of the rectified left camera in pixels, image origin top-left;
+    ``baseline_m`` is the distance between the optical centres (right camera at -x
+    of the left one in the camera frame). ``height_m`` and ``pitch_rad`` (positive
+    = looking down) are the nominal mounting, used only as priors and for metric
+    roughness when no ground line gives them.
+    """
+
+    width: int = Field(640, gt=0)
+    height: int = Field(480, gt=0)
+    fx: float = Field(492.8, gt=0)  # 66° horizontal FOV at 640 px
+    fy: float = Field(492.8, gt=0)
+    cx: float = 319.5
+    cy: float = 239.5
+    baseline_m: float = Field(0.12, gt=0)
+    height_m: float = Field(1.0, gt=0)
+    pitch_rad: float = Field(0.26, ge=-1.57, le=1.57)
+
+
+class StereoConfig(Section):
+    """OpenCV semi-global matcher (``cv2.StereoSGBM``) parameters.
+
+    ``num_disparities`` must be a positive multiple of 16, or ``"auto"``: enough for
+    the nearest depth of interest, ceil16(fx·B / ``min_depth_m``), at most
+    ``max_auto_disparities`` (64 for the default rig, 128 for KITTI). ``block_size``
+    odd. P1/P2 are the factors of ``block_size**2`` (OpenCV's recommended scaling).
+    """
+
+    min_disparity: int = 0
+    num_disparities: int | Literal["auto"] = "auto"
+    min_depth_m: float = Field(1.0, gt=0.0)
+    max_auto_disparities: int = Field(128, ge=16)
+    block_size: int = Field(5, ge=1, le=11)
+    p1_factor: int = Field(8, ge=0)
+    p2_factor: int = Field(32, ge=0)
+    uniqueness_ratio: int = Field(10, ge=0, le=100)
+    speckle_window_size: int = Field(100, ge=0)
+    speckle_range: int = Field(2, ge=0)
+    disp12_max_diff: int = 1
+    pre_filter_cap: int = Field(63, ge=1, le=63)
+    mode: Literal["sgbm", "3way", "hh", "hh4"] = "3way"
+    # Match every n-th row only (the pair is first averaged down vertically), then
+    # repeat rows back to full size. Epipolar lines are rows, so this keeps the
+    # horizontal — disparity — resolution while the matcher does 1/n of the work.
+    row_step: int = Field(2, ge=1, le=4)
+
+    @model_validator(mode="after")
+    def _check(self) -> "StereoConfig":
+        if self.num_disparities != "auto" and (self.num_disparities <= 0 or self.num_disparities % 16):
+            raise ValueError(f"num_disparities must be 'auto' or a positive multiple of 16, got {self.num_disparities}")
+        if self.block_size % 2 == 0:
+            raise ValueError(f"block_size must be odd, got {self.block_size}")
+        if self.p2_factor < self.p1_factor:
+            raise ValueError(f"p2_factor ({self.p2_factor}) must be >= p1_factor ({self.p1_factor})")
+        return self
+
+
+class GroundLineConfig(Section):
+    """Hough search for the ground line in the v-disparity image (SPEC §1).
+
+    A cell of I_V votes if it holds at least ``min_cell_votes`` pixels and at least
+    ``row_fraction`` of its row's largest cell. Segments are kept only if they are
+    consistent with a ground plane: disparity grows downwards with a slope that
+    implies a camera height in ``[min_camera_height_m, max_camera_height_m]``.
+    """
+
+    min_cell_votes: int = Field(3, ge=1)
+    row_fraction: float = Field(0.15, ge=0.0, le=1.0)
+    hough_threshold: int = Field(30, ge=1)
+    min_length_px: int = Field(40, ge=2)
+    max_gap_px: int = Field(12, ge=0)
+    theta_step_deg: float = Field(0.5, gt=0.0, le=5.0)
+    min_camera_height_m: float = Field(0.2, gt=0.0)
+    max_camera_height_m: float = Field(5.0, gt=0.0)
+    refine_tolerance_px: float = Field(3.0, gt=0.0)
+    min_rows: int = Field(20, ge=2)
+    # Temporal smoothing between frames (beyond the chapter), off by default.
+    smoothing: float = Field(0.0, ge=0.0, lt=1.0)
+    max_jump_px: float = Field(8.0, gt=0.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> "GroundLineConfig":
+        if self.max_camera_height_m <= self.min_camera_height_m:
+            raise ValueError("max_camera_height_m must be larger than min_camera_height_m")
+        return self
+
+
+class TraversabilityConfig(Section):
+    """Classification around the ground line and the per-column obstacle function.
+
+    Roughness (the chapter's single robot parameter) is either ``roughness_px``, a
+    fixed half-width of the ground band in v-disparity space (disparity pixels), or,
+    when ``roughness_m`` is set, the largest step in metres the robot drives over,
+    converted per row: a point at disparity d on a row with ground disparity d_g
+    stands h = H·(1 − d_g/d) above the ground plane (H the camera height from the
+    line). ``min_band_px`` keeps the metric band from shrinking below the matcher's
+    noise at long range.
+    """
+
+    roughness_px: float = Field(4.0, gt=0.0)
+    roughness_m: float | None = Field(None, gt=0.0)
+    min_band_px: float = Field(1.5, ge=0.0)
+    # Obstacle function f(α): nearest obstacle per column, mapped to [0, 1].
+    stop_distance_m: float = Field(0.8, gt=0.0)
+    free_distance_m: float = Field(6.0, gt=0.0)
+    min_obstacle_pixels: int = Field(8, ge=1)
+    inflate_m: float = Field(0.45, ge=0.0)
+    ground: GroundLineConfig = GroundLineConfig()
+
+    @model_validator(mode="after")
+    def _check(self) -> "TraversabilityConfig":
+        if self.free_distance_m <= self.stop_distance_m:
+            raise ValueError("free_distance_m must be larger than stop_distance_m")
+        return self
+
+
+BEHAVIOUR_NAMES = ("obey_joystick", "avoid_obstacles", "go_to_goal")
+
+
+class GridConfig(Section):
+    """The decision grid of the behaviours: v ∈ [0, v_max_mps] × α ∈ [−alpha_max_rad, alpha_max_rad].
+
+    α is the steering direction relative to the robot's heading (rad, positive =
+    left, REP 103); ``n_v`` × ``n_alpha`` samples including both ends.
+    """
+
+    v_max_mps: float = Field(1.0, gt=0.0)
+    alpha_max_rad: float = Field(1.05, gt=0.0, le=3.1416)
+    n_v: int = Field(41, ge=2)
+    n_alpha: int = Field(61, ge=3)
+
+
+class JoystickConfig(Section):
+    """Obey joystick (eq. 4.5): a Gaussian around the stick's (v, α), max 1."""
+
+    sigma_v_mps: float = Field(0.15, gt=0.0)
+    sigma_alpha_rad: float = Field(0.15, gt=0.0)
+    timeout_s: float = Field(0.5, gt=0.0)
+
+
+class AvoidConfig(Section):
+    """Stereo obstacle avoidance (eq. 4.6): o = f(α) / (1 + |v·f(α)/c|).
+
+    ``c_mps`` is the printed c (a speed: larger = weaker speed penalty);
+    ``prior_outside_fov`` is f for directions the camera does not see.
+    """
+
+    c_mps: float = Field(2.0, gt=0.0)
+    prior_outside_fov: float = Field(0.3, ge=0.0, le=1.0)
+    timeout_s: float = Field(0.5, gt=0.0)
+
+
+class GoalConfig(Section):
+    """Go to goal (eqs. 4.7–4.9): o = 1/(1 + ((α−θ)/β)²) · o^v(v)."""
+
+    beta_rad: float = Field(0.35, gt=0.0)
+    slow_distance_m: float = Field(1.0, ge=0.0)
+    timeout_s: float = Field(1.0, gt=0.0)
+
+
+class WeightIntervalConfig(Section):
+    """An operator's interval [low, high] for one behaviour's weight (Steuer)."""
+
+    low: float = Field(0.0, ge=0.0, le=1.0)
+    high: float = Field(1.0, ge=0.0, le=1.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> "WeightIntervalConfig":
+        if self.high < self.low:
+            raise ValueError(f"high ({self.high}) must be >= low ({self.low})")
+        return self
+
+
+def _default_weights() -> dict[str, float]:
+    return {"obey_joystick": 0.4, "avoid_obstacles": 0.35, "go_to_goal": 0.25}
+
+
+def _default_intervals() -> dict[str, WeightIntervalConfig]:
+    return {
+        "obey_joystick": WeightIntervalConfig(low=0.2, high=0.6),
+        "avoid_obstacles": WeightIntervalConfig(low=0.2, high=0.6),
+        "go_to_goal": WeightIntervalConfig(low=0.1, high=0.5),
+    }
+
+
+class FusionConfig(Section):
+    """Behaviour fusion (chapter §4.5.3, SPEC §3); ``strategy`` is chosen by name.
+
+    ``weights`` are the operator's weights (renormalised onto the simplex over the
+    active behaviours); ``intervals`` the operator's weight intervals (interval
+    weights and the combined method); ``p`` the goal-programming exponent
+    (``inf`` allowed; the combined method needs 1 < p < ∞); ``ideal`` the ideal
+    point o*; ``lambda_`` (YAML key ``lambda``) the combined method's λ ∈ [0, 1];
+    ``history`` the reliability window h in ticks, ``reliability_gain`` the step
+    of the iterative activity update, activities start at ``initial_activity``.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+    strategy: Literal["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"] = "combined"
+    weights: dict[str, float] = Field(default_factory=_default_weights)
+    intervals: dict[str, WeightIntervalConfig] = Field(default_factory=_default_intervals)
+    p: float = Field(2.0, ge=1.0)
+    ideal: dict[str, float] = Field(default_factory=dict)
+    lambda_: float = Field(0.5, ge=0.0, le=1.0, alias="lambda")
+    history: int = Field(10, ge=2)
+    reliability_gain: float = Field(0.2, gt=0.0, le=1.0)
+    initial_activity: float = Field(0.5, ge=0.0, le=1.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> "FusionConfig":
+        for what, mapping in (("weights", self.weights), ("intervals", self.intervals), ("ideal", self.ideal)):
+            unknown = sorted(set(mapping) - set(BEHAVIOUR_NAMES))
+            if unknown:
+                raise ValueError(f"{what}: unknown behaviour(s) {unknown}; expected names from {list(BEHAVIOUR_NAMES)}")
+        if any(w < 0 for w in self.weights.values()):
+            raise ValueError(f"weights must be >= 0, got {self.weights}")
+        if any(not 0.0 <= o <= 1.0 for o in self.ideal.values()):
+            raise ValueError(f"ideal values must lie in [0, 1], got {self.ideal}")
+        lows = sum(self.intervals[n].low for n in BEHAVIOUR_NAMES if n in self.intervals)
+        highs = sum(self.intervals[n].high if n in self.intervals else 1.0 for n in BEHAVIOUR_NAMES)
+        if lows > 1.0 + 1e-9 or highs < 1.0 - 1e-9:
+            raise ValueError(f"intervals admit no weights on the simplex (sum of lows {lows:.3g} must be <= 1 <= sum of highs {highs:.3g})")
+        return self
+
+
+class SafetyConfig(Section):
+    """Safety layer beyond the chapter (SPEC §3).
+
+    Speed cap v ≤ sqrt(2·decel_mps2·(d − stop_distance_m)) with d the nearest
+    obstacle (m, from the robot centre) among the columns within ``window_rad`` of
+    the chosen α; ``v_unknown_mps`` caps directions the camera does not see or
+    when the obstacle data are older than ``obstacle_timeout_s``; a command older
+    than ``command_timeout_s`` gives zero speed.
+    """
+
+    decel_mps2: float = Field(0.6, gt=0.0)
+    stop_distance_m: float = Field(0.7, ge=0.0)
+    window_rad: float = Field(0.12, ge=0.0)
+    v_unknown_mps: float = Field(0.3, ge=0.0)
+    command_timeout_s: float = Field(0.3, gt=0.0)
+    obstacle_timeout_s: float = Field(0.5, gt=0.0)
+
+
+class ControlConfig(Section):
+    """Behaviour-based control (SPEC §3): grid, the three behaviours, fusion, safety."""
+
+    grid: GridConfig = GridConfig()
+    joystick: JoystickConfig = JoystickConfig()
+    avoid: AvoidConfig = AvoidConfig()
+    goal: GoalConfig = GoalConfig()
+    fusion: FusionConfig = FusionConfig()
+    safety: SafetyConfig = SafetyConfig()
+    turn_time_constant_s: float = Field(0.6, gt=0.0)  # base turns towards α with ω = α / τ
+    max_turn_rate_radps: float = Field(1.2, gt=0.0)
+
+
+class PlannerConfig(Section):
+    """A* on the ENU occupancy grid of obstacles already seen (SPEC §4).
+
+    Cells closer than ``inflate_m`` to an obstacle are blocked; within
+    ``inflate_m + margin_m`` they cost up to ``margin_cost`` extra per metre.
+    The go-to-goal target is the first path point at least ``lookahead_m`` ahead.
+    """
+
+    resolution_m: float = Field(0.25, gt=0.0)
+    inflate_m: float = Field(0.55, ge=0.0)
+    margin_m: float = Field(0.6, ge=0.0)
+    margin_cost: float = Field(4.0, ge=0.0)
+    lookahead_m: float = Field(1.5, gt=0.0)
+    replan_period_s: float = Field(1.0, gt=0.0)
+    size_m: float = Field(80.0, gt=0.0)
+
+
+class NavigationConfig(Section):
+    """GPS and waypoints (SPEC §4): the ENU datum, waypoint checks, the planner.
+
+    The map frame is ENU at the datum (x east, y north, z up; REP 105).
+    """
+
+    datum_lat_deg: float = Field(50.8440, ge=-90.0, le=90.0)
+    datum_lon_deg: float = Field(4.3960, ge=-180.0, le=180.0)
+    datum_alt_m: float = 0.0
+    max_radius_m: float = Field(2000.0, gt=0.0)
+    reach_radius_m: float = Field(1.5, gt=0.0)
+    min_separation_m: float = Field(0.5, ge=0.0)
+    planner: PlannerConfig = PlannerConfig()
+
+
+class Config(Section):
+    """The whole sarbot configuration (one YAML file)."""
+
+    camera: CameraConfig = CameraConfig()
+    stereo: StereoConfig = StereoConfig()
+    traversability: TraversabilityConfig = TraversabilityConfig()
+    control: ControlConfig = ControlConfig()
+    navigation: NavigationConfig = NavigationConfig()
+
+
+class ConfigError(ValueError):
+    """A config file that cannot be read or does not validate; the message names the key."""
+
+
+def _format_errors(err: ValidationError, source: str) -> str:
+    lines = [f"invalid config {source}:"]
+    for e in err.errors():
+        key = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        if e["type"] == "extra_forbidden":
+            lines.append(f"  {key}: unknown key")
+        else:
+            lines.append(f"  {key}: {e['msg']} (got {e.get('input')!r})")
+    return "\n".join(lines)
+
+
+def config_from_dict(data: dict[str, Any] | None, source: str = "<dict>") -> Config:
+    """Validate a mapping (as read from YAML) into a :class:`Config`."""
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"invalid config {source}: expected a mapping at top level, got {type(data).__name__}")
+    try:
+        return Config.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(_format_errors(err, source)) from None
+
+
+def load_config(path: str | Path | None = None) -> Config:
+    """Load and validate the YAML config at ``path``; ``None`` gives the defaults."""
+    if path is None:
+        return Config()
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ConfigError(f"cannot read config {path}: {err.strerror}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        raise ConfigError(f"config {path} is not valid YAML: {err}") from None
+    return config_from_dict(data, str(path))
+
+
+def dump_config(config: Config) -> str:
+    """The config as YAML, every key with its value (a template for users)."""
+    return yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)

@@ -1,0 +1,240 @@
+"""Terrain traversability from stereo (chapter §4.4): ground band, masks, obstacle function.
+
+Labels per pixel of the left image (origin top-left): ``UNKNOWN`` (no disparity,
+or no ground line in the frame), ``TRAVERSABLE`` (within the roughness band around
+the ground line) and ``OBSTACLE`` (outside it: standing up from the ground, or a
+hole below it).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from sarbot.config import StereoConfig, TraversabilityConfig
+from sarbot.perception.camera import StereoCamera
+from sarbot.perception.disparity import DisparityMatcher, check_disparity
+from sarbot.perception.vdisparity import GroundLine, GroundLineSmoother, disparity_bins, fit_ground_line, v_disparity
+
+UNKNOWN, TRAVERSABLE, OBSTACLE = 0, 1, 2
+
+
+def ground_band(line: GroundLine, camera: StereoCamera, params: TraversabilityConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Ground disparity and band half-widths per image row.
+
+    Returns ``(d_ground, below, above)``, each (rows,) float64 px: a pixel of row v is
+    ground when d_ground[v] − below[v] ≤ d ≤ d_ground[v] + above[v].
+
+    With ``roughness_px`` the band is that many disparity px on both sides. With
+    ``roughness_m`` = h it is exact for the plane: a point h above the ground has
+    d = d_g·H/(H − h) and one h below has d = d_g·H/(H + h), H the camera height
+    implied by the line; ``min_band_px`` bounds the band from below (matcher noise).
+    """
+    rows = np.arange(camera.height, dtype=np.float64)
+    d_ground = line.disparity_at(rows)
+    if params.roughness_m is None:
+        half = np.full(camera.height, params.roughness_px)
+        return d_ground, half, half.copy()
+    height = line.camera_height_m(camera)
+    h = min(params.roughness_m, 0.95 * height)
+    dg = np.maximum(d_ground, 0.0)
+    above = np.maximum(dg * h / (height - h), params.min_band_px)
+    below = np.maximum(dg * h / (height + h), params.min_band_px)
+    return d_ground, below, above
+
+
+def classify(disparity: np.ndarray, d_ground: np.ndarray, below: np.ndarray, above: np.ndarray) -> np.ndarray:
+    """Label each pixel UNKNOWN / TRAVERSABLE / OBSTACLE from its disparity and its row's band.
+
+    ``disparity`` (rows, cols) px with NaN invalid; the band arrays are (rows,) px as
+    returned by :func:`ground_band`. Returns (rows, cols) uint8 labels.
+    """
+    disp = check_disparity(disparity)
+    rows = disp.shape[0]
+    for name, arr in (("d_ground", d_ground), ("below", below), ("above", above)):
+        if np.shape(arr) != (rows,):
+            raise ValueError(f"{name} must have one value per image row ({rows},), got shape {np.shape(arr)}")
+    lo = (d_ground - below).astype(np.float32)[:, None]
+    hi = (d_ground + above).astype(np.float32)[:, None]
+    labels = np.full(disp.shape, OBSTACLE, np.uint8)
+    with np.errstate(invalid="ignore"):
+        labels[(disp >= lo) & (disp <= hi)] = TRAVERSABLE
+    labels[np.isnan(disp)] = UNKNOWN
+    return labels
+
+
+@dataclass(frozen=True)
+class ColumnObstacles:
+    """The per-column obstacle function used by the avoidance behaviour (SPEC §3, eq. 4.6).
+
+    All arrays have shape (cols,): ``alpha`` the column's steering angle (rad,
+    positive = left), ``f`` ∈ [0, 1] (1 = free, 0 = blocked within the stop
+    distance), ``nearest_m`` the depth of the nearest obstacle seen in that column
+    (inf if none), ``valid_fraction`` the share of the column's below-horizon pixels
+    that have a disparity.
+    """
+
+    alpha: np.ndarray
+    f: np.ndarray
+    nearest_m: np.ndarray
+    valid_fraction: np.ndarray
+
+
+def obstacle_function(
+    disparity: np.ndarray,
+    labels: np.ndarray,
+    camera: StereoCamera,
+    params: TraversabilityConfig,
+    horizon_row: float | None = None,
+    bins: np.ndarray | None = None,
+) -> ColumnObstacles:
+    """f(α) per image column from the obstacle pixels' disparities.
+
+    In each column the nearest obstacle is the ``min_obstacle_pixels``-th largest
+    obstacle disparity (isolated speckles do not count), at depth z = fx·B/d. Its
+    nearness is inverted and normalised: f = clip((z − stop) / (free − stop), 0, 1).
+    Each obstacle then blocks the columns whose rays pass within ``inflate_m`` of it
+    laterally (the robot's half-width), |u − u'| ≤ inflate·fx/z. A column where less
+    than 20 % of the ground region has a disparity is not known to be free and gets
+    at most 0.5. ``horizon_row=None`` (no ground line) means the view is unknown:
+    f = 0 everywhere. ``bins`` optionally passes the map's :func:`disparity_bins`.
+    """
+    disp = check_disparity(disparity)
+    if labels.shape != disp.shape:
+        raise ValueError(f"labels shape {labels.shape} differs from disparity shape {disp.shape}")
+    camera.check_image(disp, "disparity")
+    rows, cols = disp.shape
+    alpha = camera.column_angles()
+    if horizon_row is None:
+        zeros = np.zeros(cols)
+        return ColumnObstacles(alpha, zeros, np.full(cols, np.inf), zeros.copy())
+
+    # u-disparity of the obstacle pixels: counts per (column, disparity bin).
+    k = disparity_bins(disp, int(np.ceil(np.nanmax(disp, initial=1.0))) + 2) if bins is None else bins
+    nbins = int(k.max()) + 1
+    k = np.where(labels == OBSTACLE, k, 0)
+    offsets = (np.arange(cols, dtype=np.int32) * nbins)[None, :]
+    udisp = np.bincount((k + offsets).ravel(), minlength=cols * nbins).reshape(cols, nbins)
+    udisp[:, 0] = 0
+    # From the largest disparity down: the first bin where k obstacle pixels are reached.
+    reached = np.cumsum(udisp[:, ::-1], axis=1) >= params.min_obstacle_pixels
+    has = reached.any(axis=1)
+    nearest_bin = np.where(has, nbins - 1 - np.argmax(reached, axis=1), 0)
+    with np.errstate(divide="ignore"):
+        nearest_m = np.where(has, camera.fx * camera.baseline_m / np.maximum(nearest_bin, 1), np.inf)
+    span = params.free_distance_m - params.stop_distance_m
+    f0 = np.clip((nearest_m - params.stop_distance_m) / span, 0.0, 1.0)
+
+    # Inflate by the robot's half-width: an obstacle at disparity d blocks ±inflate·d/B
+    # columns (= inflate·fx/z). One 1-D min filter per distinct disparity bin.
+    f = f0.copy()
+    if params.inflate_m > 0:
+        for b in np.unique(nearest_bin[f0 < 1.0]):
+            half = int(round(params.inflate_m * b / camera.baseline_m))
+            if half < 1:
+                continue
+            row = np.where(nearest_bin == b, f0, 1.0).astype(np.float32)[None, :]
+            kernel = np.ones((1, 2 * half + 1), np.uint8)
+            eroded = cv2.erode(row, kernel, borderType=cv2.BORDER_CONSTANT, borderValue=1.0)
+            f = np.minimum(f, eroded[0])
+
+    top = int(np.clip(np.ceil(horizon_row), 0, rows - 1))
+    valid_fraction = np.isfinite(disp[top:]).mean(axis=0)
+    f = np.where(valid_fraction < 0.2, np.minimum(f, 0.5), f)
+    return ColumnObstacles(alpha, f, nearest_m, valid_fraction)
+
+
+@dataclass
+class TraversabilityResult:
+    """Everything one frame of the traversability pipeline produced.
+
+    ``labels`` (rows, cols) uint8; ``vdisparity`` (rows, bins) int32; ``band`` the
+    (d_ground, below, above) per-row arrays or ``None`` without a ground line;
+    ``status`` is ``"ok"`` or the reason no ground line was found; ``timings_ms``
+    per stage.
+    """
+
+    disparity: np.ndarray
+    vdisparity: np.ndarray
+    line: GroundLine | None
+    status: str
+    labels: np.ndarray
+    band: tuple[np.ndarray, np.ndarray, np.ndarray] | None
+    obstacles: ColumnObstacles
+    segments: np.ndarray
+    timings_ms: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def ground_line_found(self) -> bool:
+        return self.line is not None
+
+    def masks(self) -> dict[str, np.ndarray]:
+        """Boolean (rows, cols) masks ``obstacle``, ``traversable``, ``unknown``."""
+        return {
+            "obstacle": self.labels == OBSTACLE,
+            "traversable": self.labels == TRAVERSABLE,
+            "unknown": self.labels == UNKNOWN,
+        }
+
+
+class TraversabilityEstimator:
+    """The stereo → obstacle-image pipeline for one camera, with its per-frame state.
+
+    State is the SGBM matcher (reused buffers) and the optional ground-line smoother.
+    :meth:`process` takes a rectified pair; :meth:`process_disparity` a disparity
+    map (e.g. ground truth, or another matcher's).
+    """
+
+    def __init__(
+        self,
+        camera: StereoCamera,
+        params: TraversabilityConfig | None = None,
+        stereo: StereoConfig | None = None,
+    ) -> None:
+        self.camera = camera
+        self.params = params or TraversabilityConfig()
+        self.matcher = DisparityMatcher(stereo, camera.fx * camera.baseline_m)
+        self.smoother = GroundLineSmoother(camera.height, self.params.ground.smoothing, self.params.ground.max_jump_px)
+
+    def process(self, left: np.ndarray, right: np.ndarray) -> TraversabilityResult:
+        """Run the whole pipeline on a rectified pair (uint8 grey or BGR, camera size)."""
+        self.camera.check_image(left, "left image")
+        self.camera.check_image(right, "right image")
+        t, disp = time.perf_counter(), self.matcher.compute(left, right)
+        _, disparity_ms = _lap(t)
+        result = self.process_disparity(disp)
+        result.timings_ms = {"disparity": disparity_ms, **result.timings_ms}
+        return result
+
+    def process_disparity(self, disparity: np.ndarray) -> TraversabilityResult:
+        """Run everything after the matcher on a disparity map (float px, NaN invalid)."""
+        disp = check_disparity(disparity)
+        self.camera.check_image(disp, "disparity")
+        timings: dict[str, float] = {}
+        t = time.perf_counter()
+        nbins = max(self.matcher.max_disparity, int(np.ceil(np.nanmax(disp, initial=0.0)))) + 2
+        bins = disparity_bins(disp, nbins)
+        vdisp = v_disparity(disp, nbins, bins)
+        t, timings["v_disparity"] = _lap(t)
+        fit = fit_ground_line(vdisp, self.camera, self.params.ground)
+        line = self.smoother.update(fit.line)
+        status = "ok" if line is not None else fit.reason
+        t, timings["hough"] = _lap(t)
+        if line is None:
+            labels = np.zeros(disp.shape, np.uint8)
+            band = None
+            obstacles = obstacle_function(disp, labels, self.camera, self.params, None)
+        else:
+            band = ground_band(line, self.camera, self.params)
+            labels = classify(disp, *band)
+            obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
+        t, timings["masks"] = _lap(t)
+        return TraversabilityResult(disp, vdisp, line, status, labels, band, obstacles, fit.segments, timings)
+
+
+def _lap(t: float) -> tuple[float, float]:
+    now = time.perf_counter()
+    return now, (now - t) * 1e3

@@ -1,0 +1,285 @@
+"""v-disparity image and the ground line found in it by a Hough transform (chapter §4.4).
+
+The v-disparity image I_V has one row per image row v (origin top-left) and one
+column per integer disparity bin: I_V[v, k] counts the pixels of row v whose
+disparity rounds to k px. A planar ground seen by a rectified camera projects to
+the straight line d_g(v) = slope·(v − v0) in I_V, v0 the horizon row.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from sarbot.config import GroundLineConfig
+from sarbot.perception.camera import StereoCamera
+from sarbot.perception.disparity import check_disparity
+
+
+def disparity_bins(disparity: np.ndarray, bins: int) -> np.ndarray:
+    """Integer disparity bin round(d) of every pixel, int32, 0 where d is invalid or ≥ bins − 0.5.
+
+    Bin 0 doubles as "no usable disparity": it holds only d < 0.5 px (far
+    background), which no ground or obstacle test uses.
+    """
+    disp = check_disparity(disparity)
+    if not isinstance(bins, (int, np.integer)) or bins < 2:
+        raise ValueError(f"number of disparity bins must be an integer >= 2, got {bins!r}")
+    # cv2 is several times faster than NumPy here (no temporary NaN masks).
+    shifted = cv2.patchNaNs(cv2.add(disp, 0.5), -1.0)
+    k = shifted.astype(np.int32)
+    k[(k >= bins) | (k < 0)] = 0
+    return k
+
+
+def v_disparity(disparity: np.ndarray, max_disparity: int, bins: np.ndarray | None = None) -> np.ndarray:
+    """v-disparity histogram of a disparity map.
+
+    Parameters
+    ----------
+    disparity : (rows, cols) float array, px, NaN = invalid.
+    max_disparity : number of disparity bins; disparities ≥ ``max_disparity − 0.5``
+        fall out of the histogram.
+    bins : optional precomputed :func:`disparity_bins` of the same map.
+
+    Returns
+    -------
+    (rows, max_disparity) int32: I_V[v, k] = number of pixels in row v with
+    round(d) == k, for k ≥ 1; column 0 is always 0.
+    """
+    k = disparity_bins(disparity, max_disparity) if bins is None else bins
+    rows = k.shape[0]
+    offsets = (np.arange(rows, dtype=np.int32) * max_disparity)[:, None]
+    flat = np.bincount((k + offsets).ravel(), minlength=rows * max_disparity)
+    vdisp = flat.reshape(rows, max_disparity).astype(np.int32)
+    vdisp[:, 0] = 0
+    return vdisp
+
+
+@dataclass(frozen=True)
+class GroundLine:
+    """The ground plane's line in v-disparity space: d_g(v) = slope·(v − horizon_row).
+
+    ``slope`` is in disparity px per image row (> 0: disparity grows downwards);
+    ``horizon_row`` is the row where the ground's disparity reaches 0 (may lie
+    outside the image); ``v_top``..``v_bottom`` the rows the Hough segment spanned;
+    ``support`` the number of pixels within the refinement band.
+    """
+
+    slope: float
+    horizon_row: float
+    v_top: int
+    v_bottom: int
+    support: int
+
+    def disparity_at(self, rows: np.ndarray | float) -> np.ndarray:
+        """Ground disparity (px) at image rows ``rows``; ≤ 0 above the horizon."""
+        return self.slope * (np.asarray(rows, dtype=np.float64) - self.horizon_row)
+
+    def pitch_rad(self, camera: StereoCamera) -> float:
+        """Camera pitch (rad, positive = looking down) implied by the horizon row."""
+        return math.atan2(camera.cy - self.horizon_row, camera.fy)
+
+    def camera_height_m(self, camera: StereoCamera) -> float:
+        """Height (m) of the camera above the ground plane implied by the line.
+
+        From d_g(v) = (B·fx/H)·((v − cy)·cos θ / fy + sin θ): slope = B·fx·cos θ / (fy·H).
+        """
+        return camera.baseline_m * camera.fx * math.cos(self.pitch_rad(camera)) / (camera.fy * self.slope)
+
+
+@dataclass(frozen=True)
+class GroundLineFit:
+    """Outcome of :func:`fit_ground_line`: the line, or ``None`` with the reason."""
+
+    line: GroundLine | None
+    reason: str
+    segments: np.ndarray  # (n, 4) Hough segments (x1=d1, y1=v1, x2=d2, y2=v2) in I_V pixels
+
+    @property
+    def found(self) -> bool:
+        return self.line is not None
+
+
+def slope_bounds(camera: StereoCamera, params: GroundLineConfig) -> tuple[float, float]:
+    """Range of ground-line slopes (disparity px per row) for the configured camera heights.
+
+    Pitch is bounded to ±60° here; cos θ ≥ 0.5 widens the lower bound accordingly.
+    """
+    k = camera.baseline_m * camera.fx / camera.fy
+    return 0.5 * k / params.max_camera_height_m, k / params.min_camera_height_m
+
+
+def vote_mask(vdisp: np.ndarray, params: GroundLineConfig) -> np.ndarray:
+    """Binary (uint8, 0/255) image of the I_V cells that vote in the Hough transform."""
+    row_max = vdisp.max(axis=1, keepdims=True)
+    keep = (vdisp >= params.min_cell_votes) & (vdisp >= params.row_fraction * row_max)
+    # Only a row's local maxima along the disparity axis vote: the ground is one peak
+    # per row, and fewer points keep the Hough transform fast.
+    padded = np.pad(vdisp, ((0, 0), (1, 1)))
+    keep &= (vdisp >= padded[:, :-2]) & (vdisp > padded[:, 2:])
+    keep[:, 0] = False  # bin 0 holds sub-pixel disparities: far background, not ground
+    return keep.astype(np.uint8) * 255
+
+
+def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineConfig | None = None) -> GroundLineFit:
+    """Ground line in a v-disparity image: the longest Hough segment consistent with a ground plane.
+
+    Candidate segments from ``cv2.HoughLinesP`` are kept only if their slope
+    (disparity px per row) lies within :func:`slope_bounds`; the longest one is then
+    refined by a count-weighted least-squares fit of the I_V cells within
+    ``refine_tolerance_px`` of it, on every row from its top to the image bottom.
+
+    Never raises on a scene without ground (a wall, a black frame): returns a
+    :class:`GroundLineFit` with ``line=None`` and the reason.
+    """
+    params = params or GroundLineConfig()
+    if not isinstance(vdisp, np.ndarray) or vdisp.ndim != 2 or vdisp.size == 0:
+        raise ValueError(f"v-disparity must be a non-empty 2-D array (rows, bins), got {getattr(vdisp, 'shape', None)}")
+    if vdisp.shape[0] != camera.height:
+        raise ValueError(f"v-disparity has {vdisp.shape[0]} rows, the camera model {camera.height}")
+    no_segments = np.zeros((0, 4), np.int32)
+    if int(vdisp.sum()) == 0:
+        return GroundLineFit(None, "no valid disparity in the frame", no_segments)
+    mask = vote_mask(vdisp, params)
+    raw = cv2.HoughLinesP(
+        mask,
+        rho=1.0,
+        theta=math.radians(params.theta_step_deg),
+        threshold=params.hough_threshold,
+        minLineLength=params.min_length_px,
+        maxLineGap=params.max_gap_px,
+    )
+    if raw is None:
+        return GroundLineFit(None, "no line segment in the v-disparity image", no_segments)
+    segments = raw.reshape(-1, 4)
+    lo, hi = slope_bounds(camera, params)
+    best, best_len = None, -1.0
+    for x1, y1, x2, y2 in segments.astype(np.float64):
+        if y2 < y1:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+        if y2 - y1 < params.min_rows:
+            continue
+        slope = (x2 - x1) / (y2 - y1)
+        if not lo <= slope <= hi:
+            continue
+        length = math.hypot(x2 - x1, y2 - y1)
+        if length > best_len:
+            best, best_len = (x1, y1, x2, y2, slope), length
+    if best is None:
+        return GroundLineFit(None, "no segment consistent with a ground plane (slope or length)", segments)
+    x1, y1, x2, y2, slope = best
+    horizon = y1 - x1 / slope
+    line = _refine(vdisp, slope, horizon, int(y1), int(y2), params)
+    if line is None or not lo <= line.slope <= hi:
+        return GroundLineFit(None, "ground line refinement left too little support", segments)
+    return GroundLineFit(line, "ok", segments)
+
+
+def _refine(
+    vdisp: np.ndarray, slope: float, horizon: float, v_top: int, v_bottom: int, params: GroundLineConfig
+) -> GroundLine | None:
+    """Robust refit of the Hough line: one ground disparity per row, then a line through them.
+
+    Per row, the cells of I_V within ``refine_tolerance_px`` of the current line give
+    the row's ground disparity as the count-weighted mean of the three bins around
+    their weighted median (robust to an obstacle's column grazing the band). The
+    line is then fitted to those rows by iteratively reweighted least squares
+    (weights √support × Huber with a 1 px scale); three passes.
+    """
+    rows, bins = vdisp.shape
+    tol = int(math.ceil(params.refine_tolerance_px))
+    offsets = np.arange(-tol, tol + 1)
+    v_all = np.arange(rows, dtype=np.float64)
+    top = max(v_top, 0)
+    support = 0
+    for _ in range(3):
+        pred = slope * (v_all - horizon)
+        use = (v_all >= top) & (pred > 0.5) & (pred < bins - 0.5)
+        v = v_all[use]
+        centre = np.rint(pred[use]).astype(np.int64)
+        idx = centre[:, None] + offsets[None, :]
+        inside = (idx >= 1) & (idx < bins)
+        counts = np.where(inside, vdisp[v.astype(np.int64)[:, None], np.clip(idx, 0, bins - 1)], 0).astype(np.float64)
+        row_support = counts.sum(axis=1)
+        ok = row_support > 0
+        if np.count_nonzero(ok) < params.min_rows:
+            return None
+        v, idx, counts, row_support = v[ok], idx[ok], counts[ok], row_support[ok]
+        cum = np.cumsum(counts, axis=1)
+        med = np.argmax(cum >= 0.5 * row_support[:, None], axis=1)
+        near = np.abs(np.arange(counts.shape[1])[None, :] - med[:, None]) <= 1
+        wc = np.where(near, counts, 0.0)
+        d_row = (wc * idx).sum(axis=1) / wc.sum(axis=1)
+        support = int(row_support.sum())
+        weights = np.sqrt(row_support)
+        for _ in range(3):
+            a, b = np.polyfit(v, d_row, 1, w=np.sqrt(weights))
+            resid = np.abs(d_row - (a * v + b))
+            huber = np.minimum(1.0, 1.0 / np.maximum(resid, 1e-9))
+            weights = np.sqrt(row_support) * huber
+        if a <= 0:
+            return None
+        slope, horizon = float(a), float(-b / a)
+    return GroundLine(slope, horizon, int(v_top), int(v_bottom), support)
+
+
+class GroundLineSmoother:
+    """Temporal smoothing of the ground line between frames (beyond the chapter; off when 0).
+
+    The line is tracked as its ground disparity at the bottom and middle image rows,
+    which are well conditioned (slope and horizon alone are strongly correlated).
+    ``smoothing`` s: state ← s·state + (1 − s)·measurement. A measurement that moves
+    the bottom-row disparity by more than ``max_jump_px`` is rejected for up to
+    three frames in a row (a bump, a passing obstacle), then accepted as the new
+    state (the terrain really changed). Frames without a line keep the last one for
+    up to three frames.
+    """
+
+    MAX_HOLD = 3
+
+    def __init__(self, rows: int, smoothing: float = 0.0, max_jump_px: float = 8.0) -> None:
+        if not 0.0 <= smoothing < 1.0:
+            raise ValueError(f"smoothing must be in [0, 1), got {smoothing}")
+        self.rows = rows
+        self.smoothing = smoothing
+        self.max_jump_px = max_jump_px
+        self._state: np.ndarray | None = None  # ground disparity at (bottom, middle) rows
+        self._line: GroundLine | None = None
+        self._held = 0
+
+    def reset(self) -> None:
+        self._state, self._line, self._held = None, None, 0
+
+    def _rows(self) -> np.ndarray:
+        return np.array([self.rows - 1.0, self.rows / 2.0])
+
+    def update(self, line: GroundLine | None) -> GroundLine | None:
+        """Feed this frame's line (or ``None``); returns the line to use for this frame."""
+        if self.smoothing == 0.0:
+            return line
+        if line is None:
+            self._held += 1
+            return self._line if self._held <= self.MAX_HOLD else None
+        meas = line.disparity_at(self._rows())
+        if self._state is None:
+            self._state, self._line, self._held = meas, line, 0
+            return line
+        if abs(meas[0] - self._state[0]) > self.max_jump_px and self._held < self.MAX_HOLD:
+            self._held += 1
+            return self._line
+        if abs(meas[0] - self._state[0]) > self.max_jump_px:
+            self._state = meas  # persistent change: accept it outright
+        else:
+            self._state = self.smoothing * self._state + (1.0 - self.smoothing) * meas
+        self._held = 0
+        (vb, vm), (db, dm) = self._rows(), self._state
+        slope = (db - dm) / (vb - vm)
+        if slope <= 0:
+            self._state, self._line = meas, line
+            return line
+        self._line = GroundLine(float(slope), float(vb - db / slope), line.v_top, line.v_bottom, line.support)
+        return self._line

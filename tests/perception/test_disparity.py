@@ -1,0 +1,67 @@
+import numpy as np
+import pytest
+
+from sarbot.config import StereoConfig
+from sarbot.perception.disparity import (
+    DisparityMatcher,
+    compute_disparity,
+    num_disparities,
+    read_kitti_disparity,
+    write_kitti_disparity,
+)
+from sarbot.perception.synthetic import shifted_pair
+
+
+@pytest.mark.parametrize("row_step", [1, 2])
+@pytest.mark.parametrize("shift", [7, 23])
+def test_shifted_image_gives_its_shift(shift, row_step):
+    left, right = shifted_pair((120, 200), shift, seed=shift)
+    disp = compute_disparity(left, right, StereoConfig(num_disparities=48, row_step=row_step))
+    inner = disp[10:-10, 60:-10]  # away from the left border, where no match exists
+    assert np.isfinite(inner).mean() > 0.95
+    assert np.nanmedian(inner) == pytest.approx(shift, abs=0.1)
+    assert np.nanmean(np.abs(inner - shift) <= 0.5) > 0.95
+
+
+def test_unmatched_left_border_is_marked_not_guessed():
+    left, right = shifted_pair((80, 160), 10, seed=1)
+    disp = compute_disparity(left, right, StereoConfig(num_disparities=32))
+    assert disp.dtype == np.float32 and disp.shape == left.shape
+    assert np.isnan(disp[:, :30]).all()
+
+
+def test_auto_range_from_camera():
+    assert num_disparities(StereoConfig(), fx_baseline=59.1) == 64
+    assert num_disparities(StereoConfig(), fx_baseline=384.0) == 128  # capped
+    assert num_disparities(StereoConfig(num_disparities=32), fx_baseline=384.0) == 32
+    with pytest.raises(ValueError, match="needs the camera"):
+        DisparityMatcher(StereoConfig())
+
+
+def test_bad_pairs_are_rejected():
+    m = DisparityMatcher(StereoConfig(num_disparities=16))
+    good = np.zeros((40, 80), np.uint8)
+    with pytest.raises(ValueError, match="not rectified to the same size: left is 80x40, right is 81x40"):
+        m.compute(good, np.zeros((40, 81), np.uint8))
+    with pytest.raises(ValueError, match="must be uint8"):
+        m.compute(good.astype(np.float32), good)
+    with pytest.raises(ValueError, match="empty"):
+        m.compute(np.zeros((0, 80), np.uint8), good)
+    with pytest.raises(ValueError, match=r"\(rows, cols, 3\)"):
+        m.compute(np.zeros((40, 80, 4), np.uint8), good)
+    with pytest.raises(ValueError, match="needs more than"):
+        m.compute(np.zeros((40, 20), np.uint8), np.zeros((40, 20), np.uint8))
+
+
+def test_kitti_disparity_png_round_trip(tmp_path):
+    disp = np.array([[np.nan, 1.5, 100.25], [0.0, 3.0, np.nan]], np.float32)
+    write_kitti_disparity(tmp_path / "d.png", disp)
+    back = read_kitti_disparity(tmp_path / "d.png")
+    assert np.array_equal(np.isnan(back), [[True, False, False], [True, False, True]])
+    assert back[0, 1] == 1.5 and back[0, 2] == 100.25 and back[1, 1] == 3.0
+
+
+def test_corrupt_disparity_file(tmp_path):
+    (tmp_path / "d.png").write_bytes(b"not a png")
+    with pytest.raises(ValueError, match="cannot read disparity image"):
+        read_kitti_disparity(tmp_path / "d.png")

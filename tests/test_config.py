@@ -1,0 +1,39 @@
+import pytest
+
+from sarbot.config import Config, ConfigError, config_from_dict, dump_config, load_config
+
+
+def test_defaults_are_valid_and_round_trip(tmp_path):
+    path = tmp_path / "sarbot.yaml"
+    path.write_text(dump_config(Config()))
+    assert load_config(path) == Config()
+
+
+def test_unknown_key_is_named():
+    with pytest.raises(ConfigError, match=r"traversability\.roughnes_px: unknown key"):
+        config_from_dict({"traversability": {"roughnes_px": 3}})
+
+
+def test_bad_value_names_key_and_value():
+    with pytest.raises(ConfigError, match=r"stereo: .*multiple of 16.*"):
+        config_from_dict({"stereo": {"num_disparities": 50}})
+
+
+def test_band_distances_must_be_ordered():
+    with pytest.raises(ConfigError, match="free_distance_m must be larger"):
+        config_from_dict({"traversability": {"stop_distance_m": 5.0, "free_distance_m": 2.0}})
+
+
+def test_not_yaml_and_not_mapping(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("stereo: [unclosed")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(bad)
+    bad.write_text("- a\n- b\n")
+    with pytest.raises(ConfigError, match="expected a mapping"):
+        load_config(bad)
+
+
+def test_missing_file():
+    with pytest.raises(ConfigError, match="cannot read config"):
+        load_config("/nonexistent/sarbot.yaml")
