@@ -1,0 +1,242 @@
+"""Path planning around obstacles already seen: an ENU occupancy grid and A* on it.
+
+The grid covers a square of the map frame (ENU at the datum: x east, y north,
+metres); cell (row, col) has its centre at (x0 + (col + ½)·res, y0 + (row + ½)·res).
+Obstacles seen by the robot are marked and kept, so a dead end that was seen
+once is planned around ever after. Unknown cells count as free (optimistic).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+SQRT2 = math.sqrt(2.0)
+
+
+def astar(cost: np.ndarray, start: tuple[int, int], goal: tuple[int, int]) -> list[tuple[int, int]] | None:
+    """Cheapest 8-connected path on a cost grid, or ``None`` when the goal cannot be reached.
+
+    ``cost`` (rows, cols), float: per-cell cost ≥ 1 of entering it (inf = blocked).
+    A step costs its length in cells (1 or √2) times the mean cost of the two
+    cells; diagonal steps may not cut the corner of a blocked cell. The octile
+    heuristic is admissible because costs are ≥ 1, so the path is optimal.
+    Returns the cells from ``start`` to ``goal`` inclusive.
+    """
+    cost = np.asarray(cost, dtype=float)
+    if cost.ndim != 2 or cost.size == 0:
+        raise ValueError(f"cost must be a non-empty 2-D array, got shape {cost.shape}")
+    if np.any(cost[np.isfinite(cost)] < 1.0) or np.isnan(cost).any():
+        raise ValueError("cost cells must be >= 1 (or inf for blocked), no NaN")
+    rows, cols = cost.shape
+    for name, (r, c) in (("start", start), ("goal", goal)):
+        if not (0 <= r < rows and 0 <= c < cols):
+            raise ValueError(f"{name} cell {(r, c)} outside the grid {cost.shape}")
+    if not np.isfinite(cost[goal]) or not np.isfinite(cost[start]):
+        return None
+    flat = cost.ravel().tolist()
+    s, g = start[0] * cols + start[1], goal[0] * cols + goal[1]
+    gr, gc = goal
+    best = {s: 0.0}
+    parent = {s: -1}
+    closed = set()
+    heap = [(0.0, 0.0, s)]
+    steps = [(-1, 0, 1.0), (1, 0, 1.0), (0, -1, 1.0), (0, 1, 1.0),
+             (-1, -1, SQRT2), (-1, 1, SQRT2), (1, -1, SQRT2), (1, 1, SQRT2)]
+    inf = math.inf
+    while heap:
+        _, gcost, u = heapq.heappop(heap)
+        if u in closed:
+            continue
+        if u == g:
+            break
+        closed.add(u)
+        ur, uc = divmod(u, cols)
+        cu = flat[u]
+        for dr, dc, length in steps:
+            vr, vc = ur + dr, uc + dc
+            if not (0 <= vr < rows and 0 <= vc < cols):
+                continue
+            v = vr * cols + vc
+            cv = flat[v]
+            if cv == inf or v in closed:
+                continue
+            if dr and dc and (flat[ur * cols + vc] == inf or flat[vr * cols + uc] == inf):
+                continue
+            ng = gcost + length * 0.5 * (cu + cv)
+            if ng < best.get(v, inf):
+                best[v] = ng
+                parent[v] = u
+                ddr, ddc = abs(gr - vr), abs(gc - vc)
+                h = (ddr + ddc) + (SQRT2 - 2.0) * min(ddr, ddc)
+                heapq.heappush(heap, (ng + h, ng, v))
+    if g not in parent:
+        return None
+    path = []
+    u = g
+    while u != -1:
+        path.append(divmod(u, cols))
+        u = parent[u]
+    return path[::-1]
+
+
+@dataclass(frozen=True)
+class PlannedPath:
+    """A planned trajectory in the map frame: points (M, 2) [x east, y north] in metres."""
+
+    points: np.ndarray
+    length_m: float
+
+    def lookahead_point(self, x_m: float, y_m: float, lookahead_m: float) -> tuple[float, float, float]:
+        """The trajectory point ``lookahead_m`` further along the path than the robot's projection onto it.
+
+        Returns (x, y, remaining path length from the robot's projection to the end);
+        the end point when less than ``lookahead_m`` remains.
+        """
+        pts = self.points
+        if len(pts) == 1:
+            return float(pts[0, 0]), float(pts[0, 1]), float(np.hypot(pts[0, 0] - x_m, pts[0, 1] - y_m))
+        a, b = pts[:-1], pts[1:]
+        ab = b - a
+        seg = np.hypot(ab[:, 0], ab[:, 1])
+        t = np.clip(((x_m - a[:, 0]) * ab[:, 0] + (y_m - a[:, 1]) * ab[:, 1]) / np.maximum(seg**2, 1e-12), 0.0, 1.0)
+        proj = a + t[:, None] * ab
+        k = int(np.argmin(np.hypot(proj[:, 0] - x_m, proj[:, 1] - y_m)))
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s0 = cum[k] + t[k] * seg[k]
+        remaining = float(cum[-1] - s0)
+        s1 = min(s0 + lookahead_m, cum[-1])
+        j = int(np.clip(np.searchsorted(cum, s1, side="right") - 1, 0, len(seg) - 1))
+        u = (s1 - cum[j]) / seg[j] if seg[j] > 0 else 0.0
+        q = a[j] + u * ab[j]
+        return float(q[0]), float(q[1]), remaining
+
+
+class OccupancyGrid:
+    """Obstacles seen so far, on a square ENU grid of ``size_m`` centred at (cx, cy), ``resolution_m`` cells."""
+
+    def __init__(self, size_m: float = 80.0, resolution_m: float = 0.25, center_m: tuple[float, float] = (0.0, 0.0)):
+        if not (resolution_m > 0 and size_m > resolution_m):
+            raise ValueError(f"need size_m > resolution_m > 0, got size {size_m}, resolution {resolution_m}")
+        self.res = float(resolution_m)
+        self.n = int(math.ceil(size_m / resolution_m))
+        self.x0 = center_m[0] - self.n * self.res / 2
+        self.y0 = center_m[1] - self.n * self.res / 2
+        self.occupied = np.zeros((self.n, self.n), dtype=bool)
+        self.version = 0  # bumped whenever a new cell becomes occupied
+
+    def cell(self, x_m: float, y_m: float) -> tuple[int, int]:
+        """(row, col) of a map point, clipped into the grid."""
+        c = int(np.clip((x_m - self.x0) // self.res, 0, self.n - 1))
+        r = int(np.clip((y_m - self.y0) // self.res, 0, self.n - 1))
+        return r, c
+
+    def center(self, r: int, c: int) -> tuple[float, float]:
+        return self.x0 + (c + 0.5) * self.res, self.y0 + (r + 0.5) * self.res
+
+    def mark(self, points_xy: np.ndarray) -> int:
+        """Mark obstacle points (K, 2) in the map frame; returns how many cells were new."""
+        pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+        if pts.size == 0:
+            return 0
+        cols = np.floor((pts[:, 0] - self.x0) / self.res).astype(int)
+        rows = np.floor((pts[:, 1] - self.y0) / self.res).astype(int)
+        ok = (rows >= 0) & (rows < self.n) & (cols >= 0) & (cols < self.n)
+        rows, cols = rows[ok], cols[ok]
+        new = int((~self.occupied[rows, cols]).sum())
+        if new:
+            self.occupied[rows, cols] = True
+            self.version += 1
+        return new
+
+    def cost_map(self, inflate_m: float, margin_m: float, margin_cost: float) -> np.ndarray:
+        """Cost per cell: inf within ``inflate_m`` of an obstacle, 1 + up to ``margin_cost`` in the margin."""
+        if not self.occupied.any():
+            return np.ones(self.occupied.shape)
+        free = (~self.occupied).astype(np.uint8)
+        dist = cv2.distanceTransform(free, cv2.DIST_L2, 5) * self.res  # m to the nearest occupied cell
+        cost = np.ones(dist.shape)
+        if margin_m > 0:
+            t = np.clip((inflate_m + margin_m - dist) / margin_m, 0.0, 1.0)
+            cost += margin_cost * t
+        cost[dist <= inflate_m] = np.inf
+        return cost
+
+
+class PathPlanner:
+    """Plans from the robot to the current waypoint on an :class:`OccupancyGrid` with :func:`astar`.
+
+    When the robot itself stands within the inflation of an obstacle, the blocked
+    cells near it (but not the occupied ones) are opened so it can leave; a goal
+    inside an obstacle's inflation moves to the nearest open cell within 2 m.
+    ``plan`` returns ``None`` when no path exists on the grid.
+    """
+
+    def __init__(self, grid: OccupancyGrid, inflate_m: float = 0.55, margin_m: float = 0.6, margin_cost: float = 4.0):
+        self.grid = grid
+        self.inflate = float(inflate_m)
+        self.margin = float(margin_m)
+        self.margin_cost = float(margin_cost)
+        self._cost: np.ndarray | None = None
+        self._version = -1
+
+    @classmethod
+    def from_config(cls, cfg, center_m=(0.0, 0.0)) -> "PathPlanner":
+        """From a :class:`sarbot.config.PlannerConfig`."""
+        return cls(OccupancyGrid(cfg.size_m, cfg.resolution_m, center_m), cfg.inflate_m, cfg.margin_m, cfg.margin_cost)
+
+    def _costs(self) -> np.ndarray:
+        if self._cost is None or self._version != self.grid.version:
+            self._cost = self.grid.cost_map(self.inflate, self.margin, self.margin_cost)
+            self._version = self.grid.version
+        return self._cost
+
+    def blocked(self, path: PlannedPath) -> bool:
+        """Whether a path now crosses a blocked cell (new obstacles were seen on it)."""
+        cost = self._costs()
+        return any(not np.isfinite(cost[self.grid.cell(x, y)]) for x, y in path.points[1:])
+
+    def plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float]) -> PlannedPath | None:
+        g = self.grid
+        cost = self._costs()
+        s, t = g.cell(*start_xy), g.cell(*goal_xy)
+        if not np.isfinite(cost[s]):
+            cost = cost.copy()
+            k = int(math.ceil((self.inflate + g.res) / g.res))
+            r0, c0 = s
+            sl = (slice(max(r0 - k, 0), r0 + k + 1), slice(max(c0 - k, 0), c0 + k + 1))
+            patch = cost[sl]
+            patch[~np.isfinite(patch) & ~g.occupied[sl]] = 1.0 + self.margin_cost
+        if not np.isfinite(cost[t]):
+            rr, cc = np.nonzero(np.isfinite(cost))
+            if rr.size == 0:
+                return None
+            d = np.hypot(rr - t[0], cc - t[1]) * g.res
+            j = int(np.argmin(d))
+            if d[j] > 2.0:
+                return None
+            t = (int(rr[j]), int(cc[j]))
+        cells = astar(cost, s, t)
+        if cells is None:
+            return None
+        pts = np.array([g.center(r, c) for r, c in cells])
+        pts[0] = start_xy
+        if t == g.cell(*goal_xy):
+            pts[-1] = goal_xy
+        pts = _simplify(pts)
+        length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+        return PlannedPath(pts, length)
+
+
+def _simplify(pts: np.ndarray) -> np.ndarray:
+    """Drop interior points that lie on a straight run (keeps corners only)."""
+    if len(pts) <= 2:
+        return pts
+    d = np.diff(pts, axis=0)
+    turn = np.abs(d[1:, 0] * d[:-1, 1] - d[1:, 1] * d[:-1, 0]) > 1e-9
+    keep = np.concatenate([[True], turn, [True]])
+    return pts[keep]
