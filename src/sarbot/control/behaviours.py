@@ -166,7 +166,7 @@ class AvoidObstacles(Behaviour):
 
     name = "avoid_obstacles"
 
-    def __init__(self, grid: ActionGrid, c_mps: float = 2.0, prior_outside_fov: float = 0.3, timeout_s: float = 0.5):
+    def __init__(self, grid: ActionGrid, c_mps: float = 5.0, prior_outside_fov: float = 0.5, timeout_s: float = 0.5):
         super().__init__(grid, timeout_s)
         if not c_mps > 0:
             raise ValueError(f"c_mps must be > 0, got {c_mps}")
@@ -226,7 +226,7 @@ class GoToGoal(Behaviour):
 
     name = "go_to_goal"
 
-    def __init__(self, grid: ActionGrid, beta_rad: float = 0.35, slow_distance_m: float = 1.0, timeout_s: float = 1.0):
+    def __init__(self, grid: ActionGrid, beta_rad: float = 0.5, slow_distance_m: float = 1.0, timeout_s: float = 1.0):
         super().__init__(grid, timeout_s)
         if not beta_rad > 0:
             raise ValueError(f"beta_rad must be > 0, got {beta_rad}")

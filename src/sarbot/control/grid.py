@@ -20,7 +20,7 @@ class ActionGrid:
     """
 
     v_max_mps: float = 1.0
-    alpha_max_rad: float = 1.05
+    alpha_max_rad: float = float(np.pi)
     n_v: int = 41
     n_alpha: int = 61
     v: np.ndarray = field(init=False, repr=False, compare=False)
