@@ -99,7 +99,7 @@ class GroundLineConfig(Section):
     theta_step_deg: float = Field(0.5, gt=0.0, le=5.0)
     min_camera_height_m: float = Field(0.2, gt=0.0)
     max_camera_height_m: float = Field(5.0, gt=0.0)
-    refine_tolerance_px: float = Field(3.0, gt=0.0)
+    refine_tolerance_px: float = Field(2.0, gt=0.0)
     min_rows: int = Field(20, ge=2)
     # Temporal smoothing between frames (beyond the chapter), off by default.
     smoothing: float = Field(0.0, ge=0.0, lt=1.0)
@@ -115,17 +115,18 @@ class GroundLineConfig(Section):
 class TraversabilityConfig(Section):
     """Classification around the ground line and the per-column obstacle function.
 
-    Roughness (the chapter's single robot parameter) is either ``roughness_px``, a
-    fixed half-width of the ground band in v-disparity space (disparity pixels), or,
-    when ``roughness_m`` is set, the largest step in metres the robot drives over,
-    converted per row: a point at disparity d on a row with ground disparity d_g
+    Roughness (the chapter's single robot parameter) is either ``roughness_m``, the
+    largest step in metres the robot drives over (default 0.2 m), or, when
+    ``roughness_m`` is null, ``roughness_px``: a fixed half-width of the ground band
+    in v-disparity space (disparity pixels, as in the chapter). Metres are converted
+    per row: a point at disparity d on a row with ground disparity d_g
     stands h = H·(1 − d_g/d) above the ground plane (H the camera height from the
     line). ``min_band_px`` keeps the metric band from shrinking below the matcher's
     noise at long range.
     """
 
     roughness_px: float = Field(4.0, gt=0.0)
-    roughness_m: float | None = Field(None, gt=0.0)
+    roughness_m: float | None = Field(0.2, gt=0.0)
     min_band_px: float = Field(1.5, ge=0.0)
     # Obstacle function f(α): nearest obstacle per column, mapped to [0, 1].
     stop_distance_m: float = Field(0.8, gt=0.0)
@@ -152,7 +153,7 @@ class GridConfig(Section):
     """
 
     v_max_mps: float = Field(1.0, gt=0.0)
-    alpha_max_rad: float = Field(1.05, gt=0.0, le=3.1416)
+    alpha_max_rad: float = Field(3.141592653589793, gt=0.0, le=3.141592653589793)  # π: the goal may lie behind
     n_v: int = Field(41, ge=2)
     n_alpha: int = Field(61, ge=3)
 
@@ -172,15 +173,15 @@ class AvoidConfig(Section):
     ``prior_outside_fov`` is f for directions the camera does not see.
     """
 
-    c_mps: float = Field(2.0, gt=0.0)
-    prior_outside_fov: float = Field(0.3, ge=0.0, le=1.0)
+    c_mps: float = Field(5.0, gt=0.0)
+    prior_outside_fov: float = Field(0.5, ge=0.0, le=1.0)
     timeout_s: float = Field(0.5, gt=0.0)
 
 
 class GoalConfig(Section):
     """Go to goal (eqs. 4.7–4.9): o = 1/(1 + ((α−θ)/β)²) · o^v(v)."""
 
-    beta_rad: float = Field(0.35, gt=0.0)
+    beta_rad: float = Field(0.5, gt=0.0)
     slow_distance_m: float = Field(1.0, ge=0.0)
     timeout_s: float = Field(1.0, gt=0.0)
 
@@ -314,6 +315,40 @@ class NavigationConfig(Section):
     planner: PlannerConfig = PlannerConfig()
 
 
+class SimConfig(Section):
+    """The simulated crisis site (SPEC §6): world, robot, GPS, rendering and exports.
+
+    The stereo rig is the ``camera`` section; the GPS datum is ``navigation``'s. The robot
+    turns towards a commanded direction α with yaw rate ω = α / ``turn_time_constant_s``
+    (clipped to ``max_yaw_rate_radps``). Ground with a slope above ``max_slope_rad`` is an
+    obstacle in the ground truth; debris lower than 0.10 m counts as ground.
+    """
+
+    scenario: Literal["field", "rubble", "passages"] = "field"
+    seed: int = Field(0, ge=0)
+    size_m: float = Field(50.0, ge=30.0, le=200.0)
+    timestep_s: float = Field(0.002, gt=0.0, le=0.01)
+    control_period_s: float = Field(0.02, gt=0.0, le=0.2)
+    max_speed_mps: float = Field(1.0, gt=0.0, le=3.0)
+    max_yaw_rate_radps: float = Field(1.0, gt=0.0)
+    turn_time_constant_s: float = Field(0.6, gt=0.0)
+    camera_x_m: float = 0.48  # stereo rig ahead of base_link
+    shadow_size: int = Field(1024, ge=0, le=8192)
+    shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
+    mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)
+    terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
+    ground_texture_m: float = Field(2.5, gt=0.0)  # one ground texture tile spans this many metres
+    gps_sigma_m: float = Field(0.5, ge=0.0)
+    gps_bias_sigma_m: float = Field(0.8, ge=0.0)
+    gps_bias_tau_s: float = Field(60.0, gt=0.0)
+    gps_rate_hz: float = Field(5.0, gt=0.0)
+    heading_sigma_rad: float = Field(0.02, ge=0.0)
+    max_slope_rad: float = Field(0.35, gt=0.0, lt=1.57)
+    min_victim_pixels: int = Field(60, ge=1)
+    export_spacing_m: float = Field(1.0, gt=0.0)  # distance driven between exported frames
+    no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
+
+
 class Config(Section):
     """The whole sarbot configuration (one YAML file)."""
 
@@ -322,6 +357,7 @@ class Config(Section):
     traversability: TraversabilityConfig = TraversabilityConfig()
     control: ControlConfig = ControlConfig()
     navigation: NavigationConfig = NavigationConfig()
+    sim: SimConfig = SimConfig()
 
 
 class ConfigError(ValueError):

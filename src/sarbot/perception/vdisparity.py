@@ -125,13 +125,35 @@ def vote_mask(vdisp: np.ndarray, params: GroundLineConfig) -> np.ndarray:
     return keep.astype(np.uint8) * 255
 
 
-def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineConfig | None = None) -> GroundLineFit:
-    """Ground line in a v-disparity image: the longest Hough segment consistent with a ground plane.
+def line_support(vdisp: np.ndarray, slopes: np.ndarray, horizons: np.ndarray, tolerance_px: float) -> np.ndarray:
+    """Support of candidate ground lines in I_V: pixels within ±``tolerance_px`` of each.
 
-    Candidate segments from ``cv2.HoughLinesP`` are kept only if their slope
-    (disparity px per row) lies within :func:`slope_bounds`; the longest one is then
-    refined by a count-weighted least-squares fit of the I_V cells within
-    ``refine_tolerance_px`` of it, on every row from its top to the image bottom.
+    Line i is d = slopes[i]·(v − horizons[i]); only rows below its horizon count.
+    Returns (lines,) float64 pixel counts.
+    """
+    rows, bins = vdisp.shape
+    # cs[v, k] = number of pixels of row v in bins 1..k-1 (bin 0 is far background).
+    cs = np.zeros((rows, bins + 1))
+    cs[:, 2:] = np.cumsum(vdisp[:, 1:], axis=1, dtype=np.float64)
+    v = np.arange(rows, dtype=np.float64)[None, :]
+    pred = slopes[:, None] * (v - horizons[:, None])  # (lines, rows)
+    lo = np.clip(np.ceil(pred - tolerance_px), 1, bins).astype(np.int64)
+    hi = np.clip(np.floor(pred + tolerance_px) + 1, 1, bins).astype(np.int64)
+    r = np.broadcast_to(np.arange(rows), pred.shape)
+    return np.where(pred > 0.5, cs[r, hi] - cs[r, lo], 0.0).sum(axis=1)
+
+
+def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineConfig | None = None) -> GroundLineFit:
+    """Ground line in a v-disparity image by a Hough transform, consistent with a ground plane.
+
+    Candidate segments come from ``cv2.HoughLinesP`` on the I_V cells that vote
+    (:func:`vote_mask`); only those whose slope (disparity px per row) lies within
+    :func:`slope_bounds` and that span ``min_rows`` rows are kept. Among them the
+    chapter keeps the longest segment; we keep the line with the most pixels of I_V
+    along its whole length (:func:`line_support`). On clean frames that is the same
+    line; when the ground's band in I_V is wide (camera roll, road camber) segment
+    lengths depend on where Hough's gaps fall, and the longest was seen to be a
+    kerb or a row of parked cars. The winner is then refined (:func:`_refine`).
 
     Never raises on a scene without ground (a wall, a black frame): returns a
     :class:`GroundLineFit` with ``line=None`` and the reason.
@@ -156,24 +178,21 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
     if raw is None:
         return GroundLineFit(None, "no line segment in the v-disparity image", no_segments)
     segments = raw.reshape(-1, 4)
+    seg = segments.astype(np.float64)
+    flip = seg[:, 3] < seg[:, 1]
+    seg[flip] = seg[flip][:, [2, 3, 0, 1]]  # top end first
+    x1, y1, x2, y2 = seg.T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slopes = (x2 - x1) / (y2 - y1)
     lo, hi = slope_bounds(camera, params)
-    best, best_len = None, -1.0
-    for x1, y1, x2, y2 in segments.astype(np.float64):
-        if y2 < y1:
-            x1, y1, x2, y2 = x2, y2, x1, y1
-        if y2 - y1 < params.min_rows:
-            continue
-        slope = (x2 - x1) / (y2 - y1)
-        if not lo <= slope <= hi:
-            continue
-        length = math.hypot(x2 - x1, y2 - y1)
-        if length > best_len:
-            best, best_len = (x1, y1, x2, y2, slope), length
-    if best is None:
+    ok = (y2 - y1 >= params.min_rows) & (slopes >= lo) & (slopes <= hi)
+    if not ok.any():
         return GroundLineFit(None, "no segment consistent with a ground plane (slope or length)", segments)
-    x1, y1, x2, y2, slope = best
-    horizon = y1 - x1 / slope
-    line = _refine(vdisp, slope, horizon, int(y1), int(y2), params)
+    slopes, x1, y1, y2 = slopes[ok], x1[ok], y1[ok], y2[ok]
+    horizons = y1 - x1 / slopes
+    support = line_support(vdisp, slopes, horizons, params.refine_tolerance_px)
+    i = int(np.argmax(support))
+    line = _refine(vdisp, float(slopes[i]), float(horizons[i]), int(y1[i]), int(y2[i]), params)
     if line is None or not lo <= line.slope <= hi:
         return GroundLineFit(None, "ground line refinement left too little support", segments)
     return GroundLineFit(line, "ok", segments)
@@ -184,11 +203,11 @@ def _refine(
 ) -> GroundLine | None:
     """Robust refit of the Hough line: one ground disparity per row, then a line through them.
 
-    Per row, the cells of I_V within ``refine_tolerance_px`` of the current line give
-    the row's ground disparity as the count-weighted mean of the three bins around
-    their weighted median (robust to an obstacle's column grazing the band). The
-    line is then fitted to those rows by iteratively reweighted least squares
-    (weights √support × Huber with a 1 px scale); three passes.
+    Per row, the ground disparity is the peak of I_V within ``refine_tolerance_px``
+    of the current line (sub-bin by a parabola fit; the mode, not a mean, so an
+    obstacle's foot grazing the window does not pull it). The line is then
+    fitted to those rows by iteratively reweighted least squares (weights √support ×
+    Huber with a 1 px scale); three passes.
     """
     rows, bins = vdisp.shape
     tol = int(math.ceil(params.refine_tolerance_px))
@@ -209,11 +228,14 @@ def _refine(
         if np.count_nonzero(ok) < params.min_rows:
             return None
         v, idx, counts, row_support = v[ok], idx[ok], counts[ok], row_support[ok]
-        cum = np.cumsum(counts, axis=1)
-        med = np.argmax(cum >= 0.5 * row_support[:, None], axis=1)
-        near = np.abs(np.arange(counts.shape[1])[None, :] - med[:, None]) <= 1
-        wc = np.where(near, counts, 0.0)
-        d_row = (wc * idx).sum(axis=1) / wc.sum(axis=1)
+        peak = np.argmax(counts, axis=1)
+        rows_i = np.arange(len(peak))
+        c0 = counts[rows_i, peak]
+        cl = np.where(peak > 0, counts[rows_i, np.maximum(peak - 1, 0)], 0.0)
+        cr = np.where(peak < counts.shape[1] - 1, counts[rows_i, np.minimum(peak + 1, counts.shape[1] - 1)], 0.0)
+        denom = cl - 2.0 * c0 + cr
+        frac = np.where(denom < 0, 0.5 * (cl - cr) / np.where(denom < 0, denom, -1.0), 0.0)
+        d_row = idx[rows_i, peak] + np.clip(frac, -0.5, 0.5)
         support = int(row_support.sum())
         weights = np.sqrt(row_support)
         for _ in range(3):

@@ -1,0 +1,130 @@
+import math
+
+import numpy as np
+import pytest
+
+from sarbot.config import TraversabilityConfig
+from sarbot.perception.camera import StereoCamera
+from sarbot.perception.synthetic import Box, render_pair
+from sarbot.perception.traversability import (
+    OBSTACLE,
+    TRAVERSABLE,
+    UNKNOWN,
+    TraversabilityEstimator,
+    classify,
+    ground_band,
+)
+from sarbot.perception.vdisparity import GroundLine
+
+# A smaller copy of the default rig keeps the tests quick.
+CAM = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12, height_m=1.0, pitch_rad=0.26).scaled(320, 240)
+BOX = Box(x=0.0, s=3.0, width=0.8, depth=0.5, height=0.7)  # 3 m ahead, 0.7 m tall
+
+
+@pytest.fixture(scope="module")
+def scene():
+    pair = render_pair(CAM, (BOX,), seed=3)
+    result = TraversabilityEstimator(CAM).process(pair.left, pair.right)
+    return pair, result
+
+
+def height_above_ground(cam: StereoCamera, disparity: np.ndarray) -> np.ndarray:
+    """True height (m) of each pixel's point above the plane, from exact disparity."""
+    v = np.arange(cam.height, dtype=np.float64)[:, None]
+    d_g = cam.baseline_m * cam.fx / cam.height_m * ((v - cam.cy) * math.cos(cam.pitch_rad) / cam.fy + math.sin(cam.pitch_rad))
+    return cam.height_m * (1.0 - d_g / disparity)
+
+
+def test_tilted_plane_gives_its_line(scene):
+    _, result = scene
+    assert result.ground_line_found and result.status == "ok"
+    assert result.line.camera_height_m(CAM) == pytest.approx(1.0, rel=0.03)
+    assert result.line.horizon_row == pytest.approx(CAM.cy - CAM.fy * math.tan(0.26), abs=1.5)
+
+
+def test_box_on_the_plane_is_an_obstacle(scene):
+    pair, result = scene
+    h = height_above_ground(CAM, pair.disparity)
+    matched = np.isfinite(result.disparity)
+    tall = pair.obstacle & (h > 0.3) & matched  # well above the roughness band
+    assert tall.sum() > 500
+    assert (result.labels[tall] == OBSTACLE).mean() > 0.95
+
+
+def test_open_ground_is_traversable(scene):
+    pair, result = scene
+    depth = CAM.fx * CAM.baseline_m / pair.disparity
+    ground = ~pair.obstacle & np.isfinite(result.disparity) & (depth < 8.0)
+    assert (result.labels[ground] == TRAVERSABLE).mean() > 0.97
+
+
+def test_unmatched_pixels_are_unknown_not_free(scene):
+    _, result = scene
+    assert (result.labels[np.isnan(result.disparity)] == UNKNOWN).all()
+
+
+def test_obstacle_function_blocks_the_box_direction(scene):
+    pair, result = scene
+    obs = result.obstacles
+    box_cols = np.nonzero(pair.obstacle.any(axis=0))[0]
+    centre = box_cols[len(box_cols) // 2]
+    assert obs.f[centre] < 0.5
+    assert obs.nearest_m[centre] == pytest.approx(3.0 - BOX.depth / 2, rel=0.15)
+    # 0.5 rad to the right is open, matched ground: free. (As far to the left the
+    # matcher has no disparity — the left image border — so it is unknown: 0.5.)
+    right_col = int(np.argmin(np.abs(obs.alpha + 0.5)))
+    left_col = int(np.argmin(np.abs(obs.alpha - 0.5)))
+    assert obs.f[right_col] == 1.0
+    assert obs.f[left_col] == 0.5 and obs.valid_fraction[left_col] < 0.2
+    assert obs.alpha[centre] == pytest.approx(0.0, abs=0.05)
+    assert np.all((obs.f >= 0) & (obs.f <= 1))
+
+
+def test_inflation_widens_the_blocked_directions(scene):
+    pair, result = scene
+    wide = TraversabilityEstimator(CAM, TraversabilityConfig(inflate_m=0.5)).process_disparity(result.disparity)
+    narrow = TraversabilityEstimator(CAM, TraversabilityConfig(inflate_m=0.0)).process_disparity(result.disparity)
+    assert (wide.obstacles.f < 1).sum() > (narrow.obstacles.f < 1).sum()
+    assert np.all(wide.obstacles.f <= narrow.obstacles.f)
+
+
+def test_black_frame_reports_no_ground_and_blocks():
+    black = np.zeros(CAM.shape, np.uint8)
+    result = TraversabilityEstimator(CAM).process(black, black)
+    assert not result.ground_line_found
+    assert result.status != "ok"
+    assert (result.labels == UNKNOWN).all()
+    assert (result.obstacles.f == 0).all()
+
+
+def test_wall_filling_the_view_reports_no_ground():
+    wall = np.full(CAM.shape, 15.0, np.float32)
+    result = TraversabilityEstimator(CAM).process_disparity(wall)
+    assert not result.ground_line_found
+    assert (result.obstacles.f == 0).all()
+
+
+def test_metric_roughness_is_the_step_height():
+    line = GroundLine(slope=0.0581, horizon_row=54.0, v_top=60, v_bottom=239, support=1)
+    H = line.camera_height_m(CAM)
+    d_g, below, above = ground_band(line, CAM, TraversabilityConfig(roughness_m=0.2, min_band_px=0.0))
+    row = 200
+    # A point 0.2 m above the ground on this row is exactly at the upper band edge.
+    d_top = d_g[row] + above[row]
+    assert H * (1 - d_g[row] / d_top) == pytest.approx(0.2)
+    d_bottom = d_g[row] - below[row]
+    assert H * (1 - d_g[row] / d_bottom) == pytest.approx(-0.2)
+    fixed = ground_band(line, CAM, TraversabilityConfig(roughness_m=None, roughness_px=3.0))
+    assert (fixed[1] == 3.0).all() and (fixed[2] == 3.0).all()
+
+
+def test_classify_validates_band_shapes():
+    with pytest.raises(ValueError, match=r"one value per image row \(4,\)"):
+        classify(np.zeros((4, 5), np.float32), np.zeros(3), np.zeros(4), np.zeros(4))
+
+
+def test_wrong_image_size_is_rejected():
+    est = TraversabilityEstimator(CAM)
+    img = np.zeros((100, 100), np.uint8)
+    with pytest.raises(ValueError, match="the camera model expects 320x240"):
+        est.process(img, img)
