@@ -19,6 +19,7 @@ from sarbot.config import ConfigError, dump_config, load_config
 COMMAND_MODULES = [
     "sarbot.perception.commands",
     "sarbot.bench",
+    "sarbot.control.commands",
 ]
 
 
