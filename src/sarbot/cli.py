@@ -17,6 +17,7 @@ from sarbot import __version__
 from sarbot.config import ConfigError, dump_config, load_config
 
 COMMAND_MODULES = [
+    "sarbot.sim.commands",
     "sarbot.perception.commands",
     "sarbot.bench",
     "sarbot.control.commands",

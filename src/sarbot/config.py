@@ -349,6 +349,40 @@ class SimConfig(Section):
     no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
 
 
+class SimConfig(Section):
+    """The simulated crisis site (SPEC §6): world, robot, GPS, rendering and exports.
+
+    The stereo rig is the ``camera`` section; the GPS datum is ``navigation``'s. The robot
+    turns towards a commanded direction α with yaw rate ω = α / ``turn_time_constant_s``
+    (clipped to ``max_yaw_rate_radps``). Ground with a slope above ``max_slope_rad`` is an
+    obstacle in the ground truth; debris lower than 0.10 m counts as ground.
+    """
+
+    scenario: Literal["field", "rubble", "passages"] = "field"
+    seed: int = Field(0, ge=0)
+    size_m: float = Field(50.0, ge=30.0, le=200.0)
+    timestep_s: float = Field(0.002, gt=0.0, le=0.01)
+    control_period_s: float = Field(0.02, gt=0.0, le=0.2)
+    max_speed_mps: float = Field(1.0, gt=0.0, le=3.0)
+    max_yaw_rate_radps: float = Field(1.0, gt=0.0)
+    turn_time_constant_s: float = Field(0.6, gt=0.0)
+    camera_x_m: float = 0.48  # stereo rig ahead of base_link
+    shadow_size: int = Field(1024, ge=0, le=8192)
+    shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
+    mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)
+    terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
+    ground_texture_m: float = Field(2.5, gt=0.0)  # one ground texture tile spans this many metres
+    gps_sigma_m: float = Field(0.5, ge=0.0)
+    gps_bias_sigma_m: float = Field(0.8, ge=0.0)
+    gps_bias_tau_s: float = Field(60.0, gt=0.0)
+    gps_rate_hz: float = Field(5.0, gt=0.0)
+    heading_sigma_rad: float = Field(0.02, ge=0.0)
+    max_slope_rad: float = Field(0.35, gt=0.0, lt=1.57)
+    min_victim_pixels: int = Field(60, ge=1)
+    export_spacing_m: float = Field(1.0, gt=0.0)  # distance driven between exported frames
+    no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
+
+
 class Config(Section):
     """The whole sarbot configuration (one YAML file)."""
 
@@ -357,6 +391,7 @@ class Config(Section):
     traversability: TraversabilityConfig = TraversabilityConfig()
     control: ControlConfig = ControlConfig()
     navigation: NavigationConfig = NavigationConfig()
+    sim: SimConfig = SimConfig()
     sim: SimConfig = SimConfig()
 
 
