@@ -70,6 +70,10 @@ class StereoConfig(Section):
     # repeat rows back to full size. Epipolar lines are rows, so this keeps the
     # horizontal — disparity — resolution while the matcher does 1/n of the work.
     row_step: int = Field(2, ge=1, le=4)
+    # Pixels whose left-image neighbourhood (block_size × block_size) has an
+    # intensity standard deviation below this (grey levels) get no disparity: SGM
+    # would otherwise smear its neighbours' disparity over sky and blank walls.
+    texture_threshold: float = Field(1.5, ge=0.0)
 
     @model_validator(mode="after")
     def _check(self) -> "StereoConfig":
@@ -101,6 +105,10 @@ class GroundLineConfig(Section):
     max_camera_height_m: float = Field(5.0, gt=0.0)
     refine_tolerance_px: float = Field(2.0, gt=0.0)
     min_rows: int = Field(20, ge=2)
+    # Ground profile: the line bent to follow non-planar terrain (0 = straight line).
+    profile_max_offset_px: float = Field(3.0, ge=0.0)
+    profile_min_support: int = Field(10, ge=1)
+    profile_window_rows: int = Field(15, ge=1)
     # Temporal smoothing between frames (beyond the chapter), off by default.
     smoothing: float = Field(0.0, ge=0.0, lt=1.0)
     max_jump_px: float = Field(8.0, gt=0.0)
@@ -220,7 +228,9 @@ class FusionConfig(Section):
     (``inf`` allowed; the combined method needs 1 < p < ∞); ``ideal`` the ideal
     point o*; ``lambda_`` (YAML key ``lambda``) the combined method's λ ∈ [0, 1];
     ``history`` the reliability window h in ticks, ``reliability_gain`` the step
-    of the iterative activity update, activities start at ``initial_activity``.
+    of the iterative activity update, activities start at ``initial_activity``;
+    ``reliability_spread_*`` normalise the spread of the preferred v and α (the
+    c_j of eq. 4.10: σ_j = min(1, std_j / spread_j)).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
@@ -234,6 +244,8 @@ class FusionConfig(Section):
     history: int = Field(10, ge=2)
     reliability_gain: float = Field(0.2, gt=0.0, le=1.0)
     initial_activity: float = Field(0.5, ge=0.0, le=1.0)
+    reliability_spread_mps: float = Field(0.5, gt=0.0)  # std of the preferred v that means "no trust"
+    reliability_spread_rad: float = Field(0.5, gt=0.0)  # std of the preferred α that means "no trust"
 
     @model_validator(mode="after")
     def _check(self) -> "FusionConfig":
@@ -349,40 +361,6 @@ class SimConfig(Section):
     no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
 
 
-class SimConfig(Section):
-    """The simulated crisis site (SPEC §6): world, robot, GPS, rendering and exports.
-
-    The stereo rig is the ``camera`` section; the GPS datum is ``navigation``'s. The robot
-    turns towards a commanded direction α with yaw rate ω = α / ``turn_time_constant_s``
-    (clipped to ``max_yaw_rate_radps``). Ground with a slope above ``max_slope_rad`` is an
-    obstacle in the ground truth; debris lower than 0.10 m counts as ground.
-    """
-
-    scenario: Literal["field", "rubble", "passages"] = "field"
-    seed: int = Field(0, ge=0)
-    size_m: float = Field(50.0, ge=30.0, le=200.0)
-    timestep_s: float = Field(0.002, gt=0.0, le=0.01)
-    control_period_s: float = Field(0.02, gt=0.0, le=0.2)
-    max_speed_mps: float = Field(1.0, gt=0.0, le=3.0)
-    max_yaw_rate_radps: float = Field(1.0, gt=0.0)
-    turn_time_constant_s: float = Field(0.6, gt=0.0)
-    camera_x_m: float = 0.48  # stereo rig ahead of base_link
-    shadow_size: int = Field(1024, ge=0, le=8192)
-    shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
-    mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)
-    terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
-    ground_texture_m: float = Field(2.5, gt=0.0)  # one ground texture tile spans this many metres
-    gps_sigma_m: float = Field(0.5, ge=0.0)
-    gps_bias_sigma_m: float = Field(0.8, ge=0.0)
-    gps_bias_tau_s: float = Field(60.0, gt=0.0)
-    gps_rate_hz: float = Field(5.0, gt=0.0)
-    heading_sigma_rad: float = Field(0.02, ge=0.0)
-    max_slope_rad: float = Field(0.35, gt=0.0, lt=1.57)
-    min_victim_pixels: int = Field(60, ge=1)
-    export_spacing_m: float = Field(1.0, gt=0.0)  # distance driven between exported frames
-    no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
-
-
 class Config(Section):
     """The whole sarbot configuration (one YAML file)."""
 
@@ -391,7 +369,6 @@ class Config(Section):
     traversability: TraversabilityConfig = TraversabilityConfig()
     control: ControlConfig = ControlConfig()
     navigation: NavigationConfig = NavigationConfig()
-    sim: SimConfig = SimConfig()
     sim: SimConfig = SimConfig()
 
 

@@ -100,6 +100,42 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _demo(args: argparse.Namespace) -> int:
+    """Synthetic scene at the configured rig: the whole pipeline, pictures and a summary."""
+    from sarbot.cli import print_json
+    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.synthetic import Box, render_pair
+
+    config = load_config(args.config)
+    camera = StereoCamera.from_config(config.camera)
+    boxes = (Box(0.3, 4.0, 1.0, 0.6, 0.8), Box(-1.5, 2.5, 0.5, 0.5, 0.4), Box(2.0, 7.0, 2.0, 1.0, 1.5))
+    pair = render_pair(camera, boxes, seed=args.seed)
+    result = TraversabilityEstimator(camera, config.traversability, config.stereo).process(pair.left, pair.right)
+    out = Path(args.out)
+    paths = write_pictures(out, "", pair.left, result)
+    for name, image in (("left", pair.left), ("right", pair.right)):
+        cv2.imwrite(str(out / f"{name}.png"), image)
+    matched = np.isfinite(result.disparity)
+    pred = result.masks()["obstacle"] & matched
+    truth = pair.obstacle & matched
+    summary = _summary(result, camera) | {
+        "true_camera_height_m": camera.height_m,
+        "true_pitch_rad": camera.pitch_rad,
+        "obstacle_precision": round(float((pred & truth).sum() / max(pred.sum(), 1)), 4),
+        "obstacle_recall": round(float((pred & truth).sum() / max(truth.sum(), 1)), 4),
+        "pictures": [str(p) for p in paths],
+    }
+    if args.json:
+        print_json(summary)
+        return 0
+    print(f"synthetic scene: plane + {len(boxes)} boxes, {camera.width}x{camera.height}, camera {camera.height_m} m high, pitch {camera.pitch_rad} rad")
+    for key in ("status", "camera_height_m", "pitch_rad", "obstacle_precision", "obstacle_recall"):
+        print(f"  {key:<20} {summary[key]}")
+    print("  stage times: " + ", ".join(f"{k} {v:.1f} ms" for k, v in result.timings_ms.items()))
+    print(f"  pictures in {out}/")
+    return 0
+
+
 def add_commands(sub: argparse._SubParsersAction) -> None:
     trav = sub.add_parser("traversability", help="stereo terrain traversability (v-disparity)")
     tsub = trav.add_subparsers(dest="trav_command", required=True)
@@ -111,6 +147,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     show.add_argument("--out", required=True, help="directory for disparity.png, vdisparity.png, overlay.png")
     show.add_argument("--json", action="store_true", help="print one JSON object")
     show.set_defaults(func=_show)
+
+    demo = tsub.add_parser("demo", help="run on a rendered synthetic scene with known geometry and write the pictures")
+    demo.add_argument("--out", default="out/traversability-demo", help="directory for the pictures")
+    demo.add_argument("--seed", type=int, default=0, help="texture seed")
+    demo.add_argument("--json", action="store_true", help="print one JSON object")
+    demo.set_defaults(func=_demo)
 
     ev = tsub.add_parser("eval", help="evaluate on a KITTI-road or sarbot stereo dataset")
     ev.add_argument("dataset", help="dataset root (KITTI road layout or sarbot stereo layout)")

@@ -107,10 +107,22 @@ class DisparityMatcher:
         raw = self._sgbm.compute(gl, gr)  # int16, 4 fractional bits
         disp = raw.astype(np.float32) * np.float32(1.0 / 16.0)
         # Below min_disparity: no match. Disparity 0 means "at infinity": no depth either.
-        disp[raw <= max(self.params.min_disparity * 16 - 1, 0)] = np.nan
+        invalid = raw <= max(self.params.min_disparity * 16 - 1, 0)
+        if self.params.texture_threshold > 0:
+            invalid |= low_texture(gl, self.params.block_size, self.params.texture_threshold)
+        disp[invalid] = np.nan
         if step > 1:
             disp = np.repeat(disp, step, axis=0)[:rows]
         return disp
+
+
+def low_texture(gray: np.ndarray, block_size: int, threshold: float) -> np.ndarray:
+    """Boolean mask of pixels whose ``block_size``² neighbourhood has intensity std < ``threshold``."""
+    g = gray.astype(np.float32)
+    k = (block_size, block_size)
+    mean = cv2.boxFilter(g, -1, k)
+    var = cv2.boxFilter(g * g, -1, k) - mean * mean
+    return var < threshold * threshold
 
 
 def compute_disparity(

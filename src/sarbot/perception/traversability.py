@@ -17,24 +17,36 @@ import numpy as np
 from sarbot.config import StereoConfig, TraversabilityConfig
 from sarbot.perception.camera import StereoCamera
 from sarbot.perception.disparity import DisparityMatcher, check_disparity
-from sarbot.perception.vdisparity import GroundLine, GroundLineSmoother, disparity_bins, fit_ground_line, v_disparity
+from sarbot.perception.vdisparity import (
+    GroundLine,
+    GroundLineSmoother,
+    disparity_bins,
+    fit_ground_line,
+    ground_profile,
+    v_disparity,
+)
 
 UNKNOWN, TRAVERSABLE, OBSTACLE = 0, 1, 2
 
 
-def ground_band(line: GroundLine, camera: StereoCamera, params: TraversabilityConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def ground_band(
+    line: GroundLine, camera: StereoCamera, params: TraversabilityConfig, d_ground: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Ground disparity and band half-widths per image row.
 
     Returns ``(d_ground, below, above)``, each (rows,) float64 px: a pixel of row v is
-    ground when d_ground[v] − below[v] ≤ d ≤ d_ground[v] + above[v].
+    ground when d_ground[v] − below[v] ≤ d ≤ d_ground[v] + above[v]. ``d_ground`` is
+    the line's unless a ground profile (:func:`ground_profile`) is passed.
 
     With ``roughness_px`` the band is that many disparity px on both sides. With
     ``roughness_m`` = h it is exact for the plane: a point h above the ground has
     d = d_g·H/(H − h) and one h below has d = d_g·H/(H + h), H the camera height
     implied by the line; ``min_band_px`` bounds the band from below (matcher noise).
     """
-    rows = np.arange(camera.height, dtype=np.float64)
-    d_ground = line.disparity_at(rows)
+    if d_ground is None:
+        d_ground = line.disparity_at(np.arange(camera.height, dtype=np.float64))
+    elif np.shape(d_ground) != (camera.height,):
+        raise ValueError(f"d_ground must have one value per image row ({camera.height},), got shape {np.shape(d_ground)}")
     if params.roughness_m is None:
         half = np.full(camera.height, params.roughness_px)
         return d_ground, half, half.copy()
@@ -228,7 +240,8 @@ class TraversabilityEstimator:
             band = None
             obstacles = obstacle_function(disp, labels, self.camera, self.params, None)
         else:
-            band = ground_band(line, self.camera, self.params)
+            profile = ground_profile(vdisp, line, self.params.ground)
+            band = ground_band(line, self.camera, self.params, profile)
             labels = classify(disp, *band)
             obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
         t, timings["masks"] = _lap(t)

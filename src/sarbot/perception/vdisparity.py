@@ -198,55 +198,105 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
     return GroundLineFit(line, "ok", segments)
 
 
+def row_peaks(
+    vdisp: np.ndarray, slope: float, horizon: float, tolerance_px: float, top: int = 0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The ground's disparity on each row near a line: the I_V peak within ±tolerance.
+
+    Returns ``(v, d, support)`` for the rows from ``top`` down that are below the
+    line's horizon and have pixels in the window: row index, peak disparity (px,
+    sub-bin by a parabola through the peak and its neighbours) and the window's
+    pixel count. The peak (mode), not a mean, so an obstacle's foot grazing the
+    window does not pull it.
+    """
+    rows, bins = vdisp.shape
+    tol = int(math.ceil(tolerance_px))
+    offsets = np.arange(-tol, tol + 1)
+    v_all = np.arange(rows, dtype=np.float64)
+    pred = slope * (v_all - horizon)
+    use = (v_all >= max(top, 0)) & (pred > 0.5) & (pred < bins - 0.5)
+    v = v_all[use]
+    idx = np.rint(pred[use]).astype(np.int64)[:, None] + offsets[None, :]
+    inside = (idx >= 1) & (idx < bins)
+    counts = np.where(inside, vdisp[v.astype(np.int64)[:, None], np.clip(idx, 0, bins - 1)], 0).astype(np.float64)
+    support = counts.sum(axis=1)
+    ok = support > 0
+    v, idx, counts, support = v[ok], idx[ok], counts[ok], support[ok]
+    peak = np.argmax(counts, axis=1)
+    r = np.arange(len(peak))
+    last = counts.shape[1] - 1
+    c0 = counts[r, peak]
+    cl = np.where(peak > 0, counts[r, np.maximum(peak - 1, 0)], 0.0)
+    cr = np.where(peak < last, counts[r, np.minimum(peak + 1, last)], 0.0)
+    denom = cl - 2.0 * c0 + cr
+    frac = np.where(denom < 0, 0.5 * (cl - cr) / np.where(denom < 0, denom, -1.0), 0.0)
+    return v, idx[r, peak] + np.clip(frac, -0.5, 0.5), support
+
+
+def _weighted_line(v: np.ndarray, d: np.ndarray, w: np.ndarray) -> tuple[float, float]:
+    """Weighted least-squares d = a·v + b; returns (a, b)."""
+    sw = w.sum()
+    mv, md = (w * v).sum() / sw, (w * d).sum() / sw
+    var = (w * (v - mv) ** 2).sum()
+    a = (w * (v - mv) * (d - md)).sum() / var if var > 0 else 0.0
+    return float(a), float(md - a * mv)
+
+
 def _refine(
     vdisp: np.ndarray, slope: float, horizon: float, v_top: int, v_bottom: int, params: GroundLineConfig
 ) -> GroundLine | None:
-    """Robust refit of the Hough line: one ground disparity per row, then a line through them.
+    """Robust refit of the Hough line: one ground disparity per row (:func:`row_peaks`), then a line.
 
-    Per row, the ground disparity is the peak of I_V within ``refine_tolerance_px``
-    of the current line (sub-bin by a parabola fit; the mode, not a mean, so an
-    obstacle's foot grazing the window does not pull it). The line is then
-    fitted to those rows by iteratively reweighted least squares (weights √support ×
-    Huber with a 1 px scale); three passes.
+    The line is fitted to the rows by iteratively reweighted least squares (weights
+    support × Huber with a 1 px scale), and the rows are re-read around the new
+    line; three passes.
     """
-    rows, bins = vdisp.shape
-    tol = int(math.ceil(params.refine_tolerance_px))
-    offsets = np.arange(-tol, tol + 1)
-    v_all = np.arange(rows, dtype=np.float64)
-    top = max(v_top, 0)
     support = 0
     for _ in range(3):
-        pred = slope * (v_all - horizon)
-        use = (v_all >= top) & (pred > 0.5) & (pred < bins - 0.5)
-        v = v_all[use]
-        centre = np.rint(pred[use]).astype(np.int64)
-        idx = centre[:, None] + offsets[None, :]
-        inside = (idx >= 1) & (idx < bins)
-        counts = np.where(inside, vdisp[v.astype(np.int64)[:, None], np.clip(idx, 0, bins - 1)], 0).astype(np.float64)
-        row_support = counts.sum(axis=1)
-        ok = row_support > 0
-        if np.count_nonzero(ok) < params.min_rows:
+        v, d, row_support = row_peaks(vdisp, slope, horizon, params.refine_tolerance_px, v_top)
+        if len(v) < params.min_rows:
             return None
-        v, idx, counts, row_support = v[ok], idx[ok], counts[ok], row_support[ok]
-        peak = np.argmax(counts, axis=1)
-        rows_i = np.arange(len(peak))
-        c0 = counts[rows_i, peak]
-        cl = np.where(peak > 0, counts[rows_i, np.maximum(peak - 1, 0)], 0.0)
-        cr = np.where(peak < counts.shape[1] - 1, counts[rows_i, np.minimum(peak + 1, counts.shape[1] - 1)], 0.0)
-        denom = cl - 2.0 * c0 + cr
-        frac = np.where(denom < 0, 0.5 * (cl - cr) / np.where(denom < 0, denom, -1.0), 0.0)
-        d_row = idx[rows_i, peak] + np.clip(frac, -0.5, 0.5)
         support = int(row_support.sum())
-        weights = np.sqrt(row_support)
+        weights = row_support
         for _ in range(3):
-            a, b = np.polyfit(v, d_row, 1, w=np.sqrt(weights))
-            resid = np.abs(d_row - (a * v + b))
-            huber = np.minimum(1.0, 1.0 / np.maximum(resid, 1e-9))
-            weights = np.sqrt(row_support) * huber
+            a, b = _weighted_line(v, d, weights)
+            huber = np.minimum(1.0, 1.0 / np.maximum(np.abs(d - (a * v + b)), 1e-9))
+            weights = row_support * huber
         if a <= 0:
             return None
-        slope, horizon = float(a), float(-b / a)
+        slope, horizon = a, -b / a
     return GroundLine(slope, horizon, int(v_top), int(v_bottom), support)
+
+
+def ground_profile(vdisp: np.ndarray, line: GroundLine, params: GroundLineConfig | None = None) -> np.ndarray:
+    """Ground disparity per image row: the line, bent to follow the I_V ridge (beyond the chapter).
+
+    Real terrain is not one plane (a road's far end rises, the sim's ground has
+    slopes and ditches), so its ridge in I_V bends away from the straight line. On
+    rows whose window (±``refine_tolerance_px``) holds at least ``profile_min_support``
+    pixels, the offset of the ridge from the line is taken, median-filtered over
+    ``profile_window_rows`` rows, clipped to ±``profile_max_offset_px`` and
+    interpolated over rows without support. Returns (rows,) float64 px (≤ 0 above
+    the horizon). With ``profile_max_offset_px = 0`` this is the line itself.
+    """
+    params = params or GroundLineConfig()
+    rows = vdisp.shape[0]
+    base = line.disparity_at(np.arange(rows))
+    if params.profile_max_offset_px <= 0:
+        return base
+    v, d, support = row_peaks(vdisp, line.slope, line.horizon_row, params.refine_tolerance_px)
+    keep = support >= params.profile_min_support
+    if np.count_nonzero(keep) < params.min_rows:
+        return base
+    v, offset = v[keep].astype(np.int64), d[keep] - base[v[keep].astype(np.int64)]
+    half = params.profile_window_rows // 2
+    padded = np.pad(offset, half, mode="edge")
+    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1)
+    smooth = np.clip(np.median(windows, axis=1), -params.profile_max_offset_px, params.profile_max_offset_px)
+    below = base > 0
+    out = base.copy()
+    out[below] += np.interp(np.nonzero(below)[0], v, smooth)
+    return out
 
 
 class GroundLineSmoother:
