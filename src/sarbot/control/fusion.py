@@ -334,15 +334,19 @@ class ReliabilityEstimator:
     """Activities of the behaviours from the stability of their outputs (eqs. 4.10–4.11).
 
     For each behaviour the last ``history`` preferred actions (v, α) are kept. The
-    spread of output j is σ_j = min(1, c_j · std_window(ϖ_j)) with c_v = 2/v_max
-    and c_α = 1/α_max (the largest possible spread maps to 1). The target activity
+    spread of output j is σ_j = min(1, std_window(ϖ_j) / spread_j) (the c_j of eq.
+    4.10 is 1/spread_j: a standard deviation of ``spread_v_mps`` or
+    ``spread_alpha_rad`` or more means no trust in that output). The target activity
     is the mean over the outputs of 1 − σ_j (the printed sum divided by the number
     of outputs, so it stays in [0, 1]); the activity starts at ``initial`` and is
     improved iteratively: r ← r + gain · (target − r). A behaviour keeps its activity
     while inactive and its history is cleared, so it restarts from fresh outputs.
     """
 
-    def __init__(self, names: Sequence[str], grid: ActionGrid, history: int = 10, gain: float = 0.2, initial: float = 0.5):
+    def __init__(self, names: Sequence[str], history: int = 10, gain: float = 0.2, initial: float = 0.5,
+                 spread_v_mps: float = 0.5, spread_alpha_rad: float = 0.5):
+        if not (spread_v_mps > 0 and spread_alpha_rad > 0):
+            raise ValueError(f"spreads must be > 0, got {spread_v_mps}, {spread_alpha_rad}")
         if history < 2:
             raise ValueError(f"history must be >= 2 ticks, got {history}")
         if not 0 < gain <= 1:
@@ -350,7 +354,7 @@ class ReliabilityEstimator:
         self.names = tuple(names)
         self.h = int(history)
         self.gain = float(gain)
-        self.scale = np.array([2.0 / grid.v_max_mps, 1.0 / grid.alpha_max_rad])
+        self.scale = np.array([1.0 / spread_v_mps, 1.0 / spread_alpha_rad])
         self.activity = {n: float(initial) for n in self.names}
         self._hist: dict[str, list[tuple[float, float]]] = {n: [] for n in self.names}
 
@@ -435,7 +439,8 @@ class BehaviourFusion:
             raise ValueError(f"behaviour names must be unique, got {self.names}")
         self.strategy = strategy
         self.cfg = cfg
-        self.reliability = ReliabilityEstimator(self.names, grid, cfg.history, cfg.reliability_gain, cfg.initial_activity)
+        self.reliability = ReliabilityEstimator(self.names, cfg.history, cfg.reliability_gain, cfg.initial_activity,
+                                                cfg.reliability_spread_mps, cfg.reliability_spread_rad)
         self._w = np.array([cfg.weights.get(n, 0.0) for n in self.names])
         self._lo = np.array([cfg.intervals[n].low if n in cfg.intervals else 0.0 for n in self.names])
         self._hi = np.array([cfg.intervals[n].high if n in cfg.intervals else 1.0 for n in self.names])

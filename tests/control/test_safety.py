@@ -1,0 +1,49 @@
+import numpy as np
+import pytest
+
+from sarbot.control.behaviours import NS, ObstacleInput
+from sarbot.control.safety import SafetyLayer, speed_cap
+
+
+def _obs(stamp=0):
+    alpha = np.linspace(0.5, -0.5, 51)
+    nearest = np.full(51, np.inf)
+    nearest[np.abs(alpha - 0.2) < 0.05] = 1.5  # an obstacle 1.5 m away, 0.2 rad to the left
+    return ObstacleInput(alpha, np.ones(51), nearest, stamp)
+
+
+def test_speed_cap_formula():
+    assert speed_cap(1.5, 0.7, 0.6) == pytest.approx(np.sqrt(2 * 0.6 * 0.8))
+    assert speed_cap(0.5, 0.7, 0.6) == 0.0
+    assert speed_cap(np.inf, 0.7, 0.6) == np.inf
+
+
+def test_cap_only_in_the_direction_of_the_obstacle():
+    s = SafetyLayer(decel_mps2=0.6, stop_distance_m=0.7, window_rad=0.1)
+    towards = s.apply(1.0, 0.2, 0, _obs(), 0)
+    assert towards.v_mps == pytest.approx(np.sqrt(2 * 0.6 * 0.8)) and "1.50 m" in towards.reason
+    away = s.apply(1.0, -0.2, 0, _obs(), 0)
+    assert away.v_mps == 1.0 and away.reason == ""
+    assert towards.alpha_rad == 0.2
+
+
+def test_stale_command_gives_zero_speed():
+    s = SafetyLayer(command_timeout_s=0.3)
+    out = s.apply(1.0, -0.2, 0, _obs(int(0.4 * NS)), int(0.4 * NS))
+    assert out.v_mps == 0.0 and out.reason == "command stale"
+    assert s.apply(1.0, -0.2, None, _obs(), 0).v_mps == 0.0
+
+
+def test_unknown_directions_and_stale_obstacles_are_slow():
+    s = SafetyLayer(v_unknown_mps=0.3, obstacle_timeout_s=0.5)
+    assert s.apply(1.0, 1.2, 0, _obs(), 0).v_mps == 0.3  # outside the field of view
+    now = int(0.6 * NS)
+    assert s.apply(1.0, -0.2, now, _obs(0), now).v_mps == 0.3
+    assert s.apply(1.0, -0.2, 0, None, 0).v_mps == 0.3
+    bad = ObstacleInput(np.zeros(3), np.ones(3), np.ones(4), 0)
+    assert s.apply(1.0, 0.0, 0, bad, 0).v_mps == 0.0
+
+
+def test_parameters_validated():
+    with pytest.raises(ValueError, match="decel_mps2"):
+        SafetyLayer(decel_mps2=0.0)

@@ -1,0 +1,61 @@
+import math
+
+import numpy as np
+import pytest
+
+from sarbot.navigation.planner import OccupancyGrid, PathPlanner, PlannedPath, astar
+
+
+def test_astar_empty_grid_is_octile_optimal():
+    cost = np.ones((20, 30))
+    path = astar(cost, (2, 3), (12, 25))
+    assert path[0] == (2, 3) and path[-1] == (12, 25)
+    steps = np.diff(np.array(path), axis=0)
+    length = sum(math.hypot(*s) for s in steps)
+    assert length == pytest.approx(12 + 10 * math.sqrt(2))  # 22 cols, 10 rows: 10 diagonal + 12 straight
+
+
+def test_astar_goes_around_a_wall_and_reports_no_path():
+    cost = np.ones((11, 11))
+    cost[:9, 5] = np.inf  # wall with a gap at rows 9-10
+    path = astar(cost, (0, 0), (0, 10))
+    assert path is not None and all(np.isfinite(cost[c]) for c in path)
+    assert max(r for r, _ in path) >= 9
+    cost[:, 5] = np.inf
+    assert astar(cost, (0, 0), (0, 10)) is None
+    with pytest.raises(ValueError, match="outside the grid"):
+        astar(cost, (0, 0), (0, 11))
+    with pytest.raises(ValueError, match=">= 1"):
+        astar(np.zeros((3, 3)), (0, 0), (2, 2))
+
+
+def test_no_corner_cutting():
+    cost = np.ones((2, 2))
+    cost[0, 1] = cost[1, 0] = np.inf
+    assert astar(cost, (0, 0), (1, 1)) is None
+
+
+def test_planner_plans_around_a_seen_dead_end_and_keeps_clearance():
+    g = OccupancyGrid(40.0, 0.25)
+    ys = np.arange(-3, 3.01, 0.1)
+    xs = np.arange(4, 8.01, 0.1)
+    wall = np.vstack([np.column_stack([np.full(ys.size, 8.0), ys]), np.column_stack([xs, np.full(xs.size, 3.0)]),
+                      np.column_stack([xs, np.full(xs.size, -3.0)])])
+    pl = PathPlanner(g, inflate_m=0.5, margin_m=0.0)
+    straight = pl.plan((0.0, 0.0), (14.0, 0.0))
+    assert straight.length_m == pytest.approx(14.0, abs=0.15)  # nothing seen yet: straight (cell centres)
+    assert g.mark(wall) > 0 and g.mark(wall) == 0  # marking twice adds nothing
+    assert pl.blocked(straight)
+    around = pl.plan((0.0, 0.0), (14.0, 0.0))
+    assert around.length_m > 16.0
+    # every path point keeps the inflation distance from the wall points
+    dense = np.vstack([np.linspace(a, b, 20) for a, b in zip(around.points[:-1], around.points[1:])])
+    d = np.hypot(dense[:, None, 0] - wall[None, :, 0], dense[:, None, 1] - wall[None, :, 1]).min()
+    assert d > 0.5 - 0.25
+
+
+def test_lookahead_point_along_the_path():
+    p = PlannedPath(np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]), 8.0)
+    assert p.lookahead_point(0.0, 0.0, 1.5) == pytest.approx((1.5, 0.0, 8.0))
+    assert p.lookahead_point(3.5, 0.2, 1.5) == pytest.approx((4.0, 1.0, 4.5))
+    assert p.lookahead_point(4.0, 3.9, 1.5) == pytest.approx((4.0, 4.0, 0.1))
