@@ -198,7 +198,17 @@ class PathPlanner:
     def blocked(self, path: PlannedPath) -> bool:
         """Whether a path now crosses a blocked cell (new obstacles were seen on it)."""
         cost = self._costs()
-        return any(not np.isfinite(cost[self.grid.cell(x, y)]) for x, y in path.points[1:])
+        g = self.grid
+        pts = path.points
+        for a, b in zip(pts[:-1], pts[1:]):  # sample each segment at half a cell
+            n = max(int(np.ceil(np.hypot(*(b - a)) / (0.5 * g.res))), 1)
+            t = np.linspace(0.0, 1.0, n + 1)[1:, None]
+            q = a + t * (b - a)
+            cols = np.clip(((q[:, 0] - g.x0) // g.res).astype(int), 0, g.n - 1)
+            rows = np.clip(((q[:, 1] - g.y0) // g.res).astype(int), 0, g.n - 1)
+            if not np.all(np.isfinite(cost[rows, cols])):
+                return True
+        return False
 
     def plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float]) -> PlannedPath | None:
         g = self.grid
