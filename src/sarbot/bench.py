@@ -14,17 +14,6 @@ from sarbot.config import Config, load_config
 from sarbot.perception.camera import StereoCamera
 
 
-def _time(fn, repeat: int) -> tuple[float, object]:
-    """Median wall time (ms) of ``fn()`` over ``repeat`` runs after one warm-up, and its last result."""
-    out = fn()
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        times.append((time.perf_counter() - t) * 1e3)
-    return statistics.median(times), out
-
-
 def _bench_pair(config: Config, source: str | None, width: int, height: int):
     """A stereo pair and camera at ``width`` × ``height``: from a dataset's first frame, or synthetic."""
     import cv2
@@ -49,48 +38,36 @@ def _bench_pair(config: Config, source: str | None, width: int, height: int):
 
 
 def bench_traversability(config: Config, sizes: list[tuple[int, int]], repeat: int, source: str | None) -> list[dict]:
-    """Per-stage median times (ms) of the traversability pipeline at each image size."""
-    from sarbot.perception.traversability import (
-        TraversabilityEstimator,
-        classify,
-        ground_band,
-        obstacle_function,
-    )
-    from sarbot.perception.vdisparity import disparity_bins, fit_ground_line, v_disparity
+    """Median per-stage and whole-pipeline times (ms) of the traversability pipeline at each size.
+
+    Stage times are the pipeline's own (``TraversabilityResult.timings_ms``):
+    disparity (SGBM, incl. grey conversion and invalid marking), v_disparity
+    (binning + histogram), hough (line search + refinement), masks (ground profile,
+    band, labels, obstacle function). ``total_ms`` is the wall time of
+    ``TraversabilityEstimator.process``, validation included.
+    """
+    from sarbot.perception.traversability import TraversabilityEstimator
 
     rows = []
     for width, height in sizes:
         left, right, camera, label = _bench_pair(config, source, width, height)
         est = TraversabilityEstimator(camera, config.traversability, config.stereo)
-        tp = config.traversability
-        t_disp, disp = _time(lambda: est.matcher.compute(left, right), repeat)
-        nbins = est.matcher.max_disparity + 2
-        t_bins, bins = _time(lambda: disparity_bins(disp, nbins), repeat)
-        t_vd, vdisp = _time(lambda: v_disparity(disp, nbins, bins), repeat)
-        t_hough, fit = _time(lambda: fit_ground_line(vdisp, camera, tp.ground), repeat)
-        if fit.line is None:
-            raise ValueError(f"benchmark frame {label} at {width}x{height} has no ground line: {fit.reason}")
-
-        def masks():
-            band = ground_band(fit.line, camera, tp)
-            labels = classify(disp, *band)
-            return obstacle_function(disp, labels, camera, tp, fit.line.horizon_row, bins)
-
-        t_masks, _ = _time(masks, repeat)
-        t_total, _ = _time(lambda: est.process(left, right), repeat)
-        rows.append(
-            {
-                "size": f"{width}x{height}",
-                "frame": label,
-                "disparity_ms": round(t_disp, 2),
-                "v_disparity_ms": round(t_bins + t_vd, 2),
-                "hough_ms": round(t_hough, 2),
-                "masks_ms": round(t_masks, 2),
-                "total_ms": round(t_total, 2),
-                "repeat": repeat,
-            }
-        )
-        print(f"  {width}x{height}: total {t_total:.1f} ms", file=sys.stderr)
+        result = est.process(left, right)  # warm-up
+        if not result.ground_line_found:
+            raise ValueError(f"benchmark frame {label} at {width}x{height} has no ground line: {result.status}")
+        stages: dict[str, list[float]] = {k: [] for k in result.timings_ms}
+        totals = []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            result = est.process(left, right)
+            totals.append((time.perf_counter() - t) * 1e3)
+            for k, v in result.timings_ms.items():
+                stages[k].append(v)
+        row = {"size": f"{width}x{height}", "frame": label, "disparities": est.matcher.num_disparities}
+        row |= {f"{k}_ms": round(statistics.median(v), 2) for k, v in stages.items()}
+        row |= {"total_ms": round(statistics.median(totals), 2), "total_p90_ms": round(float(np.percentile(totals, 90)), 2), "repeat": repeat}
+        rows.append(row)
+        print(f"  {width}x{height}: total {row['total_ms']:.1f} ms (median of {repeat})", file=sys.stderr)
     return rows
 
 
@@ -122,7 +99,7 @@ def _traversability_cmd(args: argparse.Namespace) -> int:
     if args.json:
         print_json({"benchmark": "traversability", "threads": cv2.getNumThreads(), "rows": rows})
     else:
-        _print_table(rows, ["size", "disparity_ms", "v_disparity_ms", "hough_ms", "masks_ms", "total_ms", "frame"])
+        _print_table(rows, ["size", "disparities", "disparity_ms", "v_disparity_ms", "hough_ms", "masks_ms", "total_ms", "total_p90_ms", "frame"])
     return 0
 
 
