@@ -349,13 +349,13 @@ class SimConfig(Section):
     shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
     mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)
     terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
-    ground_texture_m: float = Field(2.5, gt=0.0)  # one ground texture tile spans this many metres
+    ground_texture_m: float = Field(4.0, gt=0.0)  # one ground texture tile spans this many metres
     gps_sigma_m: float = Field(0.5, ge=0.0)
     gps_bias_sigma_m: float = Field(0.8, ge=0.0)
     gps_bias_tau_s: float = Field(60.0, gt=0.0)
     gps_rate_hz: float = Field(5.0, gt=0.0)
     heading_sigma_rad: float = Field(0.02, ge=0.0)
-    max_slope_rad: float = Field(0.35, gt=0.0, lt=1.57)
+    max_slope_rad: float = Field(0.40, gt=0.0, lt=1.57)
     min_victim_pixels: int = Field(60, ge=1)
     export_spacing_m: float = Field(1.0, gt=0.0)  # distance driven between exported frames
     no_person_share: float = Field(0.2, ge=0.0, lt=1.0)

@@ -100,16 +100,17 @@ def make_terrain(
     hill_amplitude_m: float = 0.6,
     bump_amplitude_m: float = 0.06,
     ditches: int = 2,
-    ditch_depth_m: float = 0.35,
-    ditch_width_m: float = 2.4,
+    ditch_depth_m: float = 0.45,
+    ditch_width_m: float = 3.2,
 ) -> Terrain:
     """Mild rolling ground with a few ditches, as a :class:`Terrain`.
 
     ``hill_amplitude_m`` is the standard deviation of the long-wave relief (correlation
     ~12 m); ``bump_amplitude_m`` that of the short-wave bumps (~1 m). Each ditch is a
     straight trench with a cosine profile of the given depth and width, so its side
-    slope is about π·depth/width (≈ 0.45 rad for the defaults: the steepest parts are
-    marked as not drivable by the ground truth).
+    slope is at most π·depth/width (depth 0.6–1.0 × ``ditch_depth_m``, width 1.0–1.3 ×
+    ``ditch_width_m``: up to 0.44 rad for the defaults, so the steepest sides of the deepest
+    ditches are not drivable in the ground truth).
     """
     if size_m <= 0 or spacing_m <= 0 or spacing_m >= size_m:
         raise ValueError(f"terrain size_m and spacing_m must be positive with spacing < size, got {size_m}, {spacing_m}")
@@ -124,9 +125,10 @@ def make_terrain(
         angle = rng.uniform(0, np.pi)
         offset = rng.uniform(-0.6, 0.6) * half
         depth = ditch_depth_m * rng.uniform(0.6, 1.0)
+        width = ditch_width_m * rng.uniform(1.0, 1.3)
         # signed distance from the line through the origin at `angle`, shifted by offset
         d = -np.sin(angle) * X + np.cos(angle) * Y - offset
-        profile = np.where(np.abs(d) < ditch_width_m / 2, 0.5 * (1 + np.cos(2 * np.pi * d / ditch_width_m)), 0.0)
+        profile = np.where(np.abs(d) < width / 2, 0.5 * (1 + np.cos(2 * np.pi * d / width)), 0.0)
         # ditches fade out towards their ends so they can be driven around
         along = np.cos(angle) * X + np.sin(angle) * Y
         start = rng.uniform(-half, 0.0)
@@ -142,7 +144,7 @@ def ground_texture(rng: np.random.Generator, size_px: int = 1024) -> np.ndarray:
     Periodic (the noise is filtered on a torus), so it tiles without seams.
     """
     n = size_px
-    grass = smooth_noise(rng, n, n / 6.0)
+    grass = smooth_noise(rng, n, n / 12.0)
     wet = smooth_noise(rng, n, n / 10.0)
     detail = (
         0.55 * smooth_noise(rng, n, 1.0)
@@ -152,7 +154,7 @@ def ground_texture(rng: np.random.Generator, size_px: int = 1024) -> np.ndarray:
     soil = np.array([120.0, 98.0, 72.0])
     grass_c = np.array([86.0, 104.0, 52.0])
     dark = np.array([70.0, 60.0, 48.0])
-    wgrass = np.clip(0.5 + 0.6 * grass, 0, 1)[..., None]
+    wgrass = np.clip(0.5 + 0.3 * grass, 0, 1)[..., None]
     wdark = np.clip(0.3 * wet, 0, 0.5)[..., None]
     img = soil * (1 - wgrass) + grass_c * wgrass
     img = img * (1 - wdark) + dark * wdark

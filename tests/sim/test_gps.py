@@ -1,0 +1,42 @@
+import numpy as np
+import pytest
+
+from sarbot.navigation.geodesy import LocalFrame
+from sarbot.navigation.nmea import parse_nmea
+from sarbot.sim.gps import GpsReceiver, format_gga, format_rmc, nmea_checksum
+
+
+def test_nmea_sentences_parse_back():
+    frame = LocalFrame(50.844, 4.396, 60.0)
+    gps = GpsReceiver(frame, np.random.default_rng(0), sigma_m=0.0, bias_sigma_m=0.0)
+    fix = gps.fix(3_723_450_000_000, 12.0, -7.5, 0.5, speed_mps=0.8, yaw_rad=np.pi / 2)  # heading north
+    gga, rmc = format_gga(fix), format_rmc(fix)
+    assert gga.startswith("$GPGGA,010203.45,") and rmc.startswith("$GPRMC,010203.45,A,")
+    body, cs = gga[1:].split("*")
+    assert nmea_checksum(body) == cs
+    for sentence in (gga, rmc):
+        parsed = parse_nmea(sentence)
+        assert parsed.valid
+        assert parsed.lat_deg == pytest.approx(fix.lat_deg, abs=2e-7)
+        assert parsed.lon_deg == pytest.approx(fix.lon_deg, abs=2e-7)
+    e, n, _ = frame.to_enu(fix.lat_deg, fix.lon_deg, fix.alt_m)
+    assert (e, n) == pytest.approx((12.0, -7.5), abs=1e-3)
+    assert parse_nmea(rmc).course_rad == pytest.approx(0.0, abs=1e-3)  # north
+    assert parse_nmea(rmc).speed_mps == pytest.approx(0.8, abs=0.01)
+
+
+def test_noise_statistics_and_determinism():
+    frame = LocalFrame(50.844, 4.396, 0.0)
+    a = GpsReceiver(frame, np.random.default_rng(5), sigma_m=0.5, bias_sigma_m=0.0)
+    b = GpsReceiver(frame, np.random.default_rng(5), sigma_m=0.5, bias_sigma_m=0.0)
+    fa = [a.fix(i * 200_000_000, 0.0, 0.0, 0.0) for i in range(2000)]
+    fb = [b.fix(i * 200_000_000, 0.0, 0.0, 0.0) for i in range(2000)]
+    assert fa == fb
+    east = np.array([f.east_m for f in fa])
+    assert np.std(east) == pytest.approx(0.5, rel=0.1)
+    assert abs(np.mean(east)) < 0.05
+
+
+def test_bad_noise_parameters():
+    with pytest.raises(ValueError, match="sigma_m"):
+        GpsReceiver(LocalFrame(50.0, 4.0), np.random.default_rng(0), sigma_m=-1.0)

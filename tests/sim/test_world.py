@@ -1,0 +1,98 @@
+import math
+
+import numpy as np
+import pytest
+
+from sarbot.config import CameraConfig, Config
+from sarbot.sim.scenarios import SCENARIOS
+from sarbot.sim.world import Simulator
+
+
+
+@pytest.mark.parametrize("name", list(SCENARIOS))
+def test_every_scenario_steps_with_noisy_commands_without_warnings(name, make_sim):
+    with make_sim(name, seed=1) as sim:
+        rng = np.random.default_rng(0)
+        x0, y0, _ = sim.pose()
+        for _ in range(50):  # 1 s
+            info = sim.step(0.8 + rng.normal(0, 0.2), rng.normal(0, 0.4))
+        assert sim.warnings() == {}, sim.warnings()
+        assert info.time_s == pytest.approx(1.0)
+        x, y, _ = sim.pose()
+        assert 0.2 < math.hypot(x - x0, y - y0) < 1.1
+        R = sim.data.xmat[sim._robot_body].reshape(3, 3)
+        assert R[2, 2] > 0.9  # upright
+        left, right = sim.render_stereo()
+        assert left.shape == (120, 160, 3) and left.dtype == np.uint8 and left.std() > 10
+
+
+def test_same_seed_same_trajectory_bit_for_bit(make_sim):
+    runs = []
+    for _ in range(2):
+        with make_sim("rubble", seed=4) as sim:
+            rng = np.random.default_rng(9)
+            for _ in range(40):
+                sim.step(rng.uniform(0, 1), rng.normal(0, 0.5))
+            runs.append((sim.data.qpos.copy(), sim.data.qvel.copy(), sim.gps_fix()))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    assert runs[0][2] == runs[1][2]
+
+
+def test_drives_at_commanded_speed_and_turns_left_for_positive_alpha(make_sim):
+    with make_sim("field", seed=0) as sim:
+        _, _, yaw0 = sim.pose()
+        sim.step(1.0, 0.0, 3.0)
+        v = float(sim.data.sensordata[sim._vel])
+        assert v == pytest.approx(1.0, abs=0.1)
+        _, _, yaw1 = sim.pose()
+        assert abs(yaw1 - yaw0) < 0.1
+        sim.step(0.0, 0.4, 2.0)  # turn on the spot towards the left
+        _, _, yaw2 = sim.pose()
+        dyaw = math.atan2(math.sin(yaw2 - yaw1), math.cos(yaw2 - yaw1))
+        assert 0.6 < dyaw < 1.8  # ω = α/τ = 0.67 rad/s for 2 s, with spin-up
+
+
+def test_collision_with_a_barrel_is_reported(make_sim):
+    with make_sim("field", seed=0) as sim:
+        barrel = next(o for o in sim.scenario.obstacles if o["kind"] == "barrel")
+        # start 2 m from the barrel, facing it, and drive into it
+        ang = 0.3
+        sim.place_robot(barrel["x"] - 2.2 * math.cos(ang), barrel["y"] - 2.2 * math.sin(ang), ang)
+        sim._touching.clear()
+        sim.collisions.clear()
+        sim.step(0.8, 0.0, 3.0)
+        assert any(c["with"] == "obstacle" and c["index"] == barrel["index"] for c in sim.collisions)
+
+
+def test_bad_inputs(make_sim):
+    with pytest.raises(ValueError, match="valid scenarios"):
+        Simulator("moon")
+    with make_sim("field") as sim:
+        with pytest.raises(ValueError, match="finite"):
+            sim.step(float("nan"), 0.0)
+        with pytest.raises(ValueError, match="outside the site"):
+            sim.place_robot(40.0, 0.0, 0.0)
+        with pytest.raises(ValueError, match="camera"):
+            sim.render("middle")
+    cfg = Config(camera=CameraConfig(cx=300.0))
+    with pytest.raises(ValueError, match="principal point"):
+        Simulator("field", cfg)
+
+
+def test_cameras_follow_the_camera_config():
+    cfg = Config(camera=CameraConfig(height_m=1.2, pitch_rad=0.3, baseline_m=0.2))
+    with Simulator("field", cfg, 160, 120).reset(seed=0) as sim:
+        pl, Rl = sim.camera_pose("left")
+        pr, Rr = sim.camera_pose("right")
+        x, y, yaw = sim.pose()
+        ground = sim.scenario.terrain.height(pl[0], pl[1])
+        assert pl[2] - ground == pytest.approx(1.2, abs=0.05)
+        # right camera at +baseline along the optical x axis (to the robot's right)
+        assert (pr - pl) @ Rl[:, 0] == pytest.approx(0.2, abs=1e-6)
+        # optical axis pitched down by 0.3 rad
+        assert math.asin(-Rl[2, 2]) == pytest.approx(0.3, abs=0.03)
+        import mujoco
+
+        fovy = sim.model.cam_fovy[mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_CAMERA, "left")]
+        assert math.radians(fovy) == pytest.approx(2 * math.atan(60 / sim.rig.fy), abs=1e-6)
