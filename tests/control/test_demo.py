@@ -37,7 +37,7 @@ def test_unicycle_turns_towards_alpha_and_bumps():
 
 
 def test_scene_registry():
-    assert {"field", "u-trap", "passage"} <= set(SCENES)
+    assert {"field", "u-trap", "passage", "clutter", "teleop"} <= set(SCENES)
     with pytest.raises(ValueError, match="unknown scene"):
         get_scene("moon")
 

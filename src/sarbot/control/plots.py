@@ -17,7 +17,7 @@ from sarbot.control.scenes import Scene  # noqa: E402
 
 def plot_path(res: DemoResult, scene: Scene, out: Path) -> Path:
     """Top-down map (x east, y north, metres): obstacles, cells seen, path, waypoints, last plan."""
-    fig, ax = plt.subplots(figsize=(8, 7), dpi=100)
+    fig, ax = plt.subplots(figsize=(8, 7.5), dpi=100)
     if res.seen_cells is not None and len(res.seen_cells):
         ax.scatter(res.seen_cells[:, 0], res.seen_cells[:, 1], s=14, marker="s", c="#f4b6b6", label="cells seen (map)",
                    zorder=1)
@@ -46,7 +46,7 @@ def plot_path(res: DemoResult, scene: Scene, out: Path) -> Path:
     ax.set_ylabel("y north (m)")
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4, fontsize=8)
     fig.tight_layout()
     out = Path(out)
     fig.savefig(out)
@@ -57,7 +57,8 @@ def plot_path(res: DemoResult, scene: Scene, out: Path) -> Path:
 def plot_heatmaps(res: DemoResult, grid: ActionGrid, out: Path) -> Path | None:
     """Each active behaviour's objective o_i(v, α) and the strategy's fused score at the snapshot tick.
 
-    α runs from +α_max (left) to −α_max (right) so the picture's left is the robot's left.
+    α runs from left (+) to right (−) so the picture's left is the robot's left; the
+    picture shows |α| ≤ 100° unless the chosen or a preferred action lies further out.
     """
     snap = res.snapshot
     if snap is None or snap.result.objectives is None:
@@ -71,9 +72,12 @@ def plot_heatmaps(res: DemoResult, grid: ActionGrid, out: Path) -> Path | None:
     da = np.degrees(grid.alpha_step_rad) / 2
     dv = grid.v_max_mps / (grid.n_v - 1) / 2
     ext = [np.degrees(grid.alpha[0]) - da, np.degrees(grid.alpha[-1]) + da, -dv, grid.v_max_mps + dv]
+    # show |α| ≤ 100° unless an action of interest lies further out (the camera sees ±33°)
+    marks = [abs(np.degrees(r.alpha_rad))] + [abs(np.degrees(p[1])) for p in r.preferred.values() if p is not None]
+    half = float(min(ext[1], max(100.0, max(marks) + 10.0)))
     for ax, (name, m) in zip(axes[0], panels):
         im = ax.imshow(m, origin="lower", extent=ext, aspect="auto", cmap="magma", vmin=0, vmax=1)
-        ax.set_xlim(ext[1], ext[0])  # robot's left on the picture's left
+        ax.set_xlim(half, -half)  # robot's left on the picture's left
         ax.set_xlabel("α (deg, + = left)")
         ax.set_ylabel("v (m/s)")
         title = name if name.startswith("fused") else f"{name}  w={r.weights[name]:.2f}"

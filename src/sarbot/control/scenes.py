@@ -86,7 +86,20 @@ def _teleop() -> Scene:
                  obs, (0.0, 0.0, 0.0), ((12.0, 6.0),), 90.0, _teleop_stick)
 
 
-SCENES: dict[str, Callable[[], Scene]] = {"field": _field, "u-trap": _u_trap, "passage": _passage, "teleop": _teleop}
+def _clutter() -> Scene:
+    rng = np.random.default_rng(7)  # fixed layout
+    centres: list[tuple[float, float]] = []
+    while len(centres) < 32:
+        x, y = rng.uniform(3.0, 18.0), rng.uniform(-6.0, 6.0)
+        if all(np.hypot(x - a, y - b) > 1.9 for a, b in centres) and np.hypot(x - 21.0, y) > 2.0:
+            centres.append((x, y))
+    obs = np.vstack([barrel(x, y, 0.4) for x, y in centres])
+    return Scene("clutter", "32 barrels closer together than in the field, gaps of about 1 to 2 m",
+                 obs, (0.0, 0.0, 0.0), ((21.0, 0.0), (0.0, 3.0)), 150.0)
+
+
+SCENES: dict[str, Callable[[], Scene]] = {"field": _field, "u-trap": _u_trap, "passage": _passage, "clutter": _clutter,
+                                          "teleop": _teleop}
 
 
 def get_scene(name: str) -> Scene:
