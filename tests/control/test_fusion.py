@@ -205,3 +205,16 @@ def test_fusion_from_config_and_lambda_override():
     assert fu.strategy.lam == 0.25 and fu.strategy.name == "combined"
     with pytest.raises(ValueError):
         fusion_from_config(ControlConfig(), strategy="combined", lam=1.5)
+
+
+def test_strategy_switch_at_run_time_keeps_the_activities():
+    fu = _fusion("weighted-sum")
+    for k in range(5):
+        fu.tick(_all_inputs(k * 10**8), k * 10**8)
+    before = dict(fu.reliability.activity)
+    fu.set_strategy("combined", lam=0.3)
+    r = fu.tick(_all_inputs(6 * 10**8), 6 * 10**8)
+    assert r.strategy == "combined" and r.lam == 0.3
+    assert fu.reliability.activity["go_to_goal"] != 0.5 and before["go_to_goal"] != 0.5
+    with pytest.raises(ValueError, match="unknown fusion strategy"):
+        fu.set_strategy("nope")

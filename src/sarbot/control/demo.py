@@ -18,15 +18,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sarbot.config import Config
-from sarbot.control.behaviours import NS, GoalInput, JoystickInput, ObstacleInput
+from sarbot.control.behaviours import NS, JoystickInput, ObstacleInput
 from sarbot.control.fusion import FusionResult, fusion_from_config
 from sarbot.control.safety import SafetyLayer
 from sarbot.control.scenes import Scene
 from sarbot.control.sim2d import ScanCamera, UnicycleBase
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.navigation.nmea import format_gga, parse_nmea
-from sarbot.navigation.planner import PathPlanner
-from sarbot.navigation.waypoints import WaypointTracker, validate_waypoints
+from sarbot.navigation.navigator import Navigator
 
 
 @dataclass
@@ -90,25 +89,17 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
     if not dt_s > 0:
         raise ValueError(f"dt_s must be > 0, got {dt_s}")
     rng = np.random.default_rng(seed)
-    nav = cfg.navigation
-    frame = LocalFrame.from_config(nav)
+    nav_cfg = cfg.navigation
+    frame = LocalFrame.from_config(nav_cfg)
     geo = [frame.to_geodetic(x, y)[:2] for x, y in scene.waypoints_enu]
-    waypoints = validate_waypoints(geo, frame, nav.max_radius_m, nav.min_separation_m)
-    tracker = WaypointTracker(waypoints, nav.reach_radius_m)
     x0, x1, y0, y1 = scene.bounds
-    pcfg = nav.planner
-    planner = PathPlanner.from_config(pcfg.model_copy(update={"size_m": max(x1 - x0, y1 - y0) + 20.0}),
-                                      ((x0 + x1) / 2, (y0 + y1) / 2))
+    nav = Navigator.from_config(geo, nav_cfg, ((x0 + x1) / 2, (y0 + y1) / 2), size_m=max(x1 - x0, y1 - y0) + 20.0)
     fusion = fusion_from_config(cfg.control, strategy, lam)
     safety = SafetyLayer.from_config(cfg.control.safety)
     camera = camera_from_config(cfg)
     base = UnicycleBase(*scene.start, turn_time_constant_s=cfg.control.turn_time_constant_s,
                         max_turn_rate_radps=cfg.control.max_turn_rate_radps)
     obstacles = scene.obstacles
-    path = None
-    last_plan_t = -1e9
-    planned_for = -1
-    replans = 0
     snapshot = None
     traj = [base.pose]
     wsum = {n: 0.0 for n in fusion.names}
@@ -118,30 +109,16 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
     for k in range(steps + 1):
         t = k * dt_s
         now = int(round(t * NS))
-        # GPS → NMEA → map frame; heading from the pose source
+        # the receiver reports the (noisy) position as NMEA; heading comes from the pose source
         lat, lon, alt = frame.to_geodetic(base.x + rng.normal(0, gps_noise_m), base.y + rng.normal(0, gps_noise_m), 0.0)
         stamp = (dt.datetime(2026, 1, 1) + dt.timedelta(seconds=t)).time()
         fix = parse_nmea(format_gga(lat, lon, alt, stamp))
-        ex, ny, _ = frame.to_enu(fix.lat_deg, fix.lon_deg, fix.alt_m)
-        pose = (ex, ny, base.yaw)
-        current = tracker.update(ex, ny)
-        if current is None:
+        out = nav.step(fix, base.yaw, camera.visible_points(obstacles, base.pose), now)
+        if out.done:
             break
-        # map what the camera sees, plan around it
-        planner.grid.mark(camera.visible_points(obstacles, base.pose))
-        due = t - last_plan_t >= pcfg.replan_period_s
-        if path is None or planned_for != tracker.index or due or planner.blocked(path):
-            path = planner.plan((ex, ny), (current.east_m, current.north_m))
-            last_plan_t, planned_for = t, tracker.index
-            replans += 1
-        if path is not None:
-            tx, ty, remaining = path.lookahead_point(ex, ny, pcfg.lookahead_m)
-        else:  # no path on the map: head for the waypoint and let the behaviours cope
-            tx, ty = current.east_m, current.north_m
-            remaining = math.hypot(tx - ex, ty - ny)
         alpha, f, nearest = camera.sense(obstacles, base.pose)
         obs_in = ObstacleInput(alpha, f, nearest, now)
-        inputs = {"avoid_obstacles": obs_in, "go_to_goal": GoalInput(ex, ny, pose[2], tx, ty, now, remaining)}
+        inputs = {"avoid_obstacles": obs_in, "go_to_goal": out.goal}
         if scene.joystick is not None:
             stick = scene.joystick(t)
             if stick is not None:
@@ -149,20 +126,22 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
         want_snap = snapshot is None and np.nanmin(nearest) < 3.0
         res = fusion.tick(inputs, now, keep_maps=want_snap)
         if want_snap:
-            snapshot = Snapshot(t, base.pose, res, (tx, ty))
+            target = (out.goal.target_x_m, out.goal.target_y_m) if out.goal else (np.nan, np.nan)
+            snapshot = Snapshot(t, base.pose, res, target)
         for n in wsum:
             wsum[n] += res.weights[n]
         ticks += 1
         cmd = safety.apply(res.v_mps, res.alpha_rad, now, obs_in, now)
         base.step(cmd.v_mps, cmd.alpha_rad, dt_s, obstacles)
         traj.append(base.pose)
+    planner, tracker, path = nav.planner, nav.tracker, nav.path
     seen = np.argwhere(planner.grid.occupied)
     seen_xy = np.array([planner.grid.center(r, c) for r, c in seen]) if seen.size else np.zeros((0, 2))
     return DemoResult(
         scene=scene.name, strategy=fusion.strategy.name, lam=fusion.strategy.lam,
-        waypoints_total=len(waypoints), waypoints_reached=tracker.reached, collisions=base.collisions,
-        path_length_m=base.path_length_m, time_s=t, completed=tracker.done, replans=replans,
+        waypoints_total=len(nav.waypoints), waypoints_reached=tracker.reached, collisions=base.collisions,
+        path_length_m=base.path_length_m, time_s=t, completed=tracker.done, replans=nav.replans,
         trajectory=np.array(traj), seen_cells=seen_xy, planned=None if path is None else path.points,
-        waypoints_xy=np.array([(w.east_m, w.north_m) for w in waypoints]), snapshot=snapshot,
-        reach_radius_m=nav.reach_radius_m, mean_weights={n: v / max(ticks, 1) for n, v in wsum.items()},
+        waypoints_xy=np.array([(w.east_m, w.north_m) for w in nav.waypoints]), snapshot=snapshot,
+        reach_radius_m=nav_cfg.reach_radius_m, mean_weights={n: v / max(ticks, 1) for n, v in wsum.items()},
     )

@@ -448,6 +448,16 @@ class BehaviourFusion:
         self._grid_v = np.repeat(grid.v, grid.n_alpha)
         self._grid_a = np.tile(grid.alpha, grid.n_v)
 
+    def set_strategy(self, name: str, lam: float | None = None) -> None:
+        """Switch the strategy (and λ) at run time, e.g. from the operator console.
+
+        The reliability history and activities are kept, so the switch is smooth.
+        """
+        over = {} if lam is None else {"lambda_": lam}
+        cfg = FusionConfig.model_validate({**self.cfg.model_dump(), **over})
+        self.strategy = make_strategy(name, cfg)
+        self.cfg = cfg
+
     def context(self, active: np.ndarray) -> FusionContext:
         """The operator's settings restricted to the active behaviours (boolean mask)."""
         lo, hi = self._lo[active], self._hi[active]

@@ -1,0 +1,102 @@
+"""The navigation node's core: GPS fix → pose → waypoint → A* path → the go-to-goal target.
+
+:class:`Navigator` holds the datum, the waypoint tracker and the planner's map.
+``step(fix, yaw_rad, obstacle_points, now_ns)`` takes a parsed receiver report
+(:class:`sarbot.navigation.nmea.GnssFix`), the heading from the pose source
+(rad, ENU: from east towards north), the obstacle points seen this tick (map
+frame, metres) and returns a :class:`NavOutput` with the go-to-goal input.
+It never raises on a bad fix: without a valid fix it keeps the last position
+and says so; with no position yet there is no goal.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sarbot.control.behaviours import GoalInput
+from sarbot.navigation.geodesy import LocalFrame
+from sarbot.navigation.nmea import GnssFix
+from sarbot.navigation.planner import PathPlanner, PlannedPath
+from sarbot.navigation.waypoints import Waypoint, WaypointTracker, validate_waypoints
+
+
+@dataclass(frozen=True)
+class NavOutput:
+    """One navigation tick. ``goal`` is None when there is no position yet or the mission is done."""
+
+    goal: GoalInput | None
+    position: tuple[float, float] | None  # map frame (ENU), metres
+    waypoint_index: int
+    done: bool
+    replanned: bool
+    path: PlannedPath | None
+    status: str = ""
+
+
+class Navigator:
+    """Waypoints (lat/lon, validated), reached one after the other; the path is replanned on the map of
+    obstacles seen so far every ``replan_period_s``, when the waypoint changes, or when new obstacles
+    block it. The go-to-goal target is the path point ``lookahead_m`` ahead; without a path on the map
+    it is the waypoint itself."""
+
+    def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float = 1.5,
+                 max_radius_m: float = 2000.0, min_separation_m: float = 0.5, lookahead_m: float = 1.5,
+                 replan_period_s: float = 1.0):
+        self.frame = frame
+        self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
+        self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
+        self.planner = planner
+        if not lookahead_m > 0 or not replan_period_s > 0:
+            raise ValueError(f"lookahead_m and replan_period_s must be > 0, got {lookahead_m}, {replan_period_s}")
+        self.lookahead = float(lookahead_m)
+        self.replan_ns = int(replan_period_s * 1e9)
+        self.position: tuple[float, float] | None = None
+        self.path: PlannedPath | None = None
+        self.replans = 0
+        self._planned_at: int | None = None
+        self._planned_for = -1
+
+    @classmethod
+    def from_config(cls, waypoints_latlon, nav_cfg, center_m=(0.0, 0.0), size_m: float | None = None) -> "Navigator":
+        """From a :class:`sarbot.config.NavigationConfig`; the map is centred at ``center_m``."""
+        pcfg = nav_cfg.planner if size_m is None else nav_cfg.planner.model_copy(update={"size_m": size_m})
+        return cls(waypoints_latlon, LocalFrame.from_config(nav_cfg), PathPlanner.from_config(pcfg, center_m),
+                   nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
+                   pcfg.replan_period_s)
+
+    def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int) -> NavOutput:
+        status = ""
+        if fix is not None and fix.valid and fix.lat_deg is not None:
+            try:
+                e, n, _ = self.frame.to_enu(fix.lat_deg, fix.lon_deg)
+                self.position = (float(e), float(n))
+            except ValueError as err:
+                status = f"fix rejected: {err}"
+        else:
+            status = "no fix"
+        if obstacle_points is not None and len(obstacle_points):
+            self.planner.grid.mark(obstacle_points)
+        if self.position is None:
+            return NavOutput(None, None, self.tracker.index, self.tracker.done, False, None, status or "no position yet")
+        x, y = self.position
+        current = self.tracker.update(x, y)
+        if current is None:
+            return NavOutput(None, self.position, self.tracker.index, True, False, self.path, "all waypoints reached")
+        replanned = False
+        due = self._planned_at is None or now_ns - self._planned_at >= self.replan_ns
+        if self.path is None or self._planned_for != self.tracker.index or due or self.planner.blocked(self.path):
+            self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
+            self._planned_at, self._planned_for = now_ns, self.tracker.index
+            self.replans += 1
+            replanned = True
+        if self.path is not None:
+            tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
+        else:
+            tx, ty = current.east_m, current.north_m
+            remaining = math.hypot(tx - x, ty - y)
+            status = status or "no path on the map: heading for the waypoint"
+        goal = GoalInput(x, y, float(yaw_rad), tx, ty, int(now_ns), remaining)
+        return NavOutput(goal, self.position, self.tracker.index, False, replanned, self.path, status)
