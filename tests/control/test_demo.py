@@ -26,6 +26,18 @@ def test_scan_camera_sees_a_wall_ahead_and_its_distance():
     assert seen.tolist() == [[3.0, 0.0]]
 
 
+def test_phantom_obstacles_only_with_rate_and_rng():
+    cam = ScanCamera(columns=64)
+    none = np.zeros((0, 2))
+    rng = np.random.default_rng(1)
+    frames = [cam.sense(none, (0.0, 0.0, 0.0), rng, 0.5)[2] for _ in range(200)]
+    hit = np.array([np.isfinite(n).any() for n in frames])
+    assert 0.4 < hit.mean() < 0.6
+    widths = [np.isfinite(n).sum() for n in frames if np.isfinite(n).any()]
+    assert min(widths) >= 4 and max(widths) <= 10
+    assert not np.isfinite(cam.sense(none, (0.0, 0.0, 0.0), rng, 0.0)[2]).any()
+
+
 def test_unicycle_turns_towards_alpha_and_bumps():
     b = UnicycleBase(0.0, 0.0, 0.0, turn_time_constant_s=0.5, max_turn_rate_radps=10.0)
     b.step(0.0, 0.1, 0.1, np.zeros((0, 2)))
@@ -37,7 +49,7 @@ def test_unicycle_turns_towards_alpha_and_bumps():
 
 
 def test_scene_registry():
-    assert {"field", "u-trap", "passage", "clutter", "teleop"} <= set(SCENES)
+    assert {"field", "u-trap", "passage", "clutter", "teleop", "flicker"} <= set(SCENES)
     with pytest.raises(ValueError, match="unknown scene"):
         get_scene("moon")
 

@@ -34,7 +34,9 @@ def _demo(args) -> int:
         return 0
     cfg = _cfg_with_lambda(args)
     scene = get_scene(args.scene)
-    res = run_demo(scene, cfg, strategy=args.strategy, seed=args.seed)
+    if not args.gps_noise >= 0:
+        raise ValueError(f"--gps-noise must be >= 0 m, got {args.gps_noise}")
+    res = run_demo(scene, cfg, strategy=args.strategy, seed=args.seed, gps_noise_m=args.gps_noise)
     out = res.as_dict()
     if args.out:
         from sarbot.control.grid import ActionGrid
@@ -111,7 +113,9 @@ def add_commands(subparsers) -> None:
                       help="fusion strategy (default: control.fusion.strategy of the config)")
     demo.add_argument("--lambda", dest="lam", type=float, default=None,
                       help="λ ∈ [0, 1] of the combined strategy (1 = human-centred, 0 = robot-centred)")
-    demo.add_argument("--seed", type=int, default=0, help="seed of the GPS noise")
+    demo.add_argument("--seed", type=int, default=0, help="seed of the GPS noise and the phantom obstacles")
+    demo.add_argument("--gps-noise", type=float, default=0.03, metavar="M",
+                      help="standard deviation of the simulated GPS position noise (m, default 0.03)")
     demo.add_argument("--list", action="store_true", help="list the scenes and exit")
     demo.add_argument("--json", action="store_true", help="print one JSON object")
     demo.set_defaults(func=_demo)

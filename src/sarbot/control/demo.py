@@ -116,7 +116,7 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
         out = nav.step(fix, base.yaw, camera.visible_points(obstacles, base.pose), now)
         if out.done:
             break
-        alpha, f, nearest = camera.sense(obstacles, base.pose)
+        alpha, f, nearest = camera.sense(obstacles, base.pose, rng, scene.phantom_rate)
         obs_in = ObstacleInput(alpha, f, nearest, now)
         inputs = {"avoid_obstacles": obs_in, "go_to_goal": out.goal}
         if scene.joystick is not None:

@@ -41,6 +41,7 @@ class Scene:
     waypoints_enu: tuple[tuple[float, float], ...]
     time_limit_s: float = 120.0
     joystick: Callable[[float], tuple[float, float] | None] | None = field(default=None, repr=False)
+    phantom_rate: float = 0.0  # share of camera frames with a phantom obstacle (stereo artefact)
 
     @property
     def bounds(self) -> tuple[float, float, float, float]:
@@ -98,8 +99,14 @@ def _clutter() -> Scene:
                  obs, (0.0, 0.0, 0.0), ((21.0, 0.0), (0.0, 3.0)), 150.0)
 
 
+def _flicker() -> Scene:
+    f = _field()
+    return Scene("flicker", "the field, with a phantom obstacle (a stereo artefact) in 40 % of the camera frames",
+                 f.obstacles, f.start, f.waypoints_enu, f.time_limit_s, phantom_rate=0.4)
+
+
 SCENES: dict[str, Callable[[], Scene]] = {"field": _field, "u-trap": _u_trap, "passage": _passage, "clutter": _clutter,
-                                          "teleop": _teleop}
+                                          "teleop": _teleop, "flicker": _flicker}
 
 
 def get_scene(name: str) -> Scene:

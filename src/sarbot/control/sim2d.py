@@ -49,8 +49,13 @@ class ScanCamera:
         keep = (np.hypot(xr, yr) <= self.range_m) & (np.abs(bearing) <= self.fov_rad / 2) & (xr > 0)
         return xr[keep], yr[keep]
 
-    def sense(self, points: np.ndarray, pose: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(alpha_rad, f, nearest_m) per column for the robot at ``pose``."""
+    def sense(self, points: np.ndarray, pose: tuple[float, float, float], rng: np.random.Generator | None = None,
+              phantom_rate: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(alpha_rad, f, nearest_m) per column for the robot at ``pose``.
+
+        With probability ``phantom_rate`` per call (needs ``rng``) a phantom obstacle —
+        a matcher artefact — blocks 4 to 10 adjacent columns at 1.2 to 3 m for this frame only.
+        """
         alpha = self.alpha
         xr, yr = self._local(points, pose)
         nearest = np.full(alpha.shape, np.inf)
@@ -60,6 +65,10 @@ class ScanCamera:
             lateral = np.abs(-sa * xr[None, :] + ca * yr[None, :])
             hit = (along > 0) & (lateral <= self.inflate_m)
             nearest = np.where(hit, along, np.inf).min(axis=1)
+        if rng is not None and phantom_rate > 0 and rng.random() < phantom_rate:
+            width = int(rng.integers(4, 11))
+            start = int(rng.integers(0, self.columns - width + 1))
+            nearest[start:start + width] = np.minimum(nearest[start:start + width], rng.uniform(1.2, 3.0))
         f = np.clip((nearest - self.stop_distance_m) / (self.free_distance_m - self.stop_distance_m), 0.0, 1.0)
         return alpha, f, nearest
 
