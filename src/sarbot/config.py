@@ -70,10 +70,12 @@ class StereoConfig(Section):
     # repeat rows back to full size. Epipolar lines are rows, so this keeps the
     # horizontal — disparity — resolution while the matcher does 1/n of the work.
     row_step: int = Field(2, ge=1, le=4)
+    # Match the left image's first num_disparities columns too (OpenCV skips them).
+    pad_left: bool = True
     # Pixels whose left-image neighbourhood (block_size × block_size) has an
     # intensity standard deviation below this (grey levels) get no disparity: SGM
     # would otherwise smear its neighbours' disparity over sky and blank walls.
-    texture_threshold: float = Field(1.5, ge=0.0)
+    texture_threshold: float = Field(0.0, ge=0.0)
 
     @model_validator(mode="after")
     def _check(self) -> "StereoConfig":
@@ -92,7 +94,8 @@ class GroundLineConfig(Section):
     A cell of I_V votes if it holds at least ``min_cell_votes`` pixels and at least
     ``row_fraction`` of its row's largest cell. Segments are kept only if they are
     consistent with a ground plane: disparity grows downwards with a slope that
-    implies a camera height in ``[min_camera_height_m, max_camera_height_m]``.
+    implies a camera height in ``[min_camera_height_m, max_camera_height_m]``, and a
+    horizon that implies a pitch within ``max_pitch_deviation_rad`` of the nominal one.
     """
 
     min_cell_votes: int = Field(3, ge=1)
@@ -101,14 +104,20 @@ class GroundLineConfig(Section):
     min_length_px: int = Field(40, ge=2)
     max_gap_px: int = Field(12, ge=0)
     theta_step_deg: float = Field(0.5, gt=0.0, le=5.0)
+    # Ground is within this of the camera's nominal pitch (0 when unknown): the
+    # terrain's own slope plus the robot's pitching.
+    max_pitch_deviation_rad: float = Field(0.35, gt=0.0)
     min_camera_height_m: float = Field(0.2, gt=0.0)
-    max_camera_height_m: float = Field(5.0, gt=0.0)
+    max_camera_height_m: float = Field(3.0, gt=0.0)
     refine_tolerance_px: float = Field(2.0, gt=0.0)
     min_rows: int = Field(20, ge=2)
-    # Ground profile: the line bent to follow non-planar terrain (0 = straight line).
+    # Ground surface (beyond the chapter, see perception/ground.py): the line tilted
+    # for camera roll, and bent per row by at most profile_max_offset_px (0 = not
+    # bent) to follow terrain that is not one plane.
+    tilt: bool = True
     profile_max_offset_px: float = Field(3.0, ge=0.0)
-    profile_min_support: int = Field(10, ge=1)
-    profile_window_rows: int = Field(15, ge=1)
+    profile_min_support: int = Field(40, ge=1)
+    profile_window_rows: int = Field(24, ge=1)
     # Temporal smoothing between frames (beyond the chapter), off by default.
     smoothing: float = Field(0.0, ge=0.0, lt=1.0)
     max_jump_px: float = Field(8.0, gt=0.0)

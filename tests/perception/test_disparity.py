@@ -23,11 +23,18 @@ def test_shifted_image_gives_its_shift(shift, row_step):
     assert np.nanmean(np.abs(inner - shift) <= 0.5) > 0.95
 
 
-def test_unmatched_left_border_is_marked_not_guessed():
+def test_left_border_is_matched_where_a_partner_exists():
     left, right = shifted_pair((80, 160), 10, seed=1)
     disp = compute_disparity(left, right, StereoConfig(num_disparities=32))
     assert disp.dtype == np.float32 and disp.shape == left.shape
-    assert np.isnan(disp[:, :30]).all()
+    # A disparity d at column u needs a partner at u − d ≥ 0 in the right image.
+    u = np.arange(disp.shape[1])[None, :]
+    assert np.all(np.isnan(disp) | (disp <= u))
+    assert np.isnan(disp[:, :5]).all()
+    # OpenCV alone leaves the first num_disparities columns unmatched; padded, they match.
+    assert np.nanmedian(disp[:, 14:32]) == pytest.approx(10.0, abs=0.1)
+    unpadded = compute_disparity(left, right, StereoConfig(num_disparities=32, pad_left=False))
+    assert np.isnan(unpadded[:, :30]).all()
 
 
 def test_auto_range_from_camera():

@@ -70,14 +70,19 @@ def test_obstacle_function_blocks_the_box_direction(scene):
     centre = box_cols[len(box_cols) // 2]
     assert obs.f[centre] < 0.5
     assert obs.nearest_m[centre] == pytest.approx(3.0 - BOX.depth / 2, rel=0.15)
-    # 0.5 rad to the right is open, matched ground: free. (As far to the left the
-    # matcher has no disparity — the left image border — so it is unknown: 0.5.)
-    right_col = int(np.argmin(np.abs(obs.alpha + 0.5)))
-    left_col = int(np.argmin(np.abs(obs.alpha - 0.5)))
-    assert obs.f[right_col] == 1.0
-    assert obs.f[left_col] == 0.5 and obs.valid_fraction[left_col] < 0.2
+    # 0.5 rad to either side is open, matched ground: free.
+    for side in (-0.5, 0.5):
+        assert obs.f[int(np.argmin(np.abs(obs.alpha - side)))] == 1.0
     assert obs.alpha[centre] == pytest.approx(0.0, abs=0.05)
     assert np.all((obs.f >= 0) & (obs.f <= 1))
+
+
+def test_columns_without_disparity_are_not_known_free(scene):
+    _, result = scene
+    disp = result.disparity.copy()
+    disp[:, :40] = np.nan  # e.g. a blank wall the matcher cannot see
+    obs = TraversabilityEstimator(CAM).process_disparity(disp).obstacles
+    assert (obs.f[:40] == 0.5).all() and (obs.valid_fraction[:40] == 0).all()
 
 
 def test_inflation_widens_the_blocked_directions(scene):
@@ -119,8 +124,10 @@ def test_metric_roughness_is_the_step_height():
 
 
 def test_classify_validates_band_shapes():
-    with pytest.raises(ValueError, match=r"one value per image row \(4,\)"):
+    with pytest.raises(ValueError, match=r"d_ground must be per row \(4,\) or per pixel \(4, 5\)"):
         classify(np.zeros((4, 5), np.float32), np.zeros(3), np.zeros(4), np.zeros(4))
+    with pytest.raises(ValueError, match=r"below must have one value per image row \(4,\)"):
+        classify(np.zeros((4, 5), np.float32), np.zeros(4), np.zeros(5), np.zeros(4))
 
 
 def test_wrong_image_size_is_rejected():

@@ -104,10 +104,22 @@ class DisparityMatcher:
             small = (gl.shape[1], -(-rows // step))
             gl = cv2.resize(gl, small, interpolation=cv2.INTER_AREA)
             gr = cv2.resize(gr, small, interpolation=cv2.INTER_AREA)
+        pad = self.num_disparities + self.params.min_disparity if self.params.pad_left else 0
+        if pad:
+            # OpenCV leaves the leftmost numDisparities columns unmatched; with black
+            # columns in front, a point there is matched whenever its partner lies
+            # inside the right image (u − d ≥ 0).
+            gl = cv2.copyMakeBorder(gl, 0, 0, pad, 0, cv2.BORDER_CONSTANT, value=0)
+            gr = cv2.copyMakeBorder(gr, 0, 0, pad, 0, cv2.BORDER_CONSTANT, value=0)
         raw = self._sgbm.compute(gl, gr)  # int16, 4 fractional bits
+        if pad:
+            raw, gl = raw[:, pad:], gl[:, pad:]
         disp = raw.astype(np.float32) * np.float32(1.0 / 16.0)
         # Below min_disparity: no match. Disparity 0 means "at infinity": no depth either.
         invalid = raw <= max(self.params.min_disparity * 16 - 1, 0)
+        if pad:
+            # A match inside the black padding (u − d < 0) has no partner: not a disparity.
+            invalid |= disp > np.arange(disp.shape[1], dtype=np.float32)[None, :]
         if self.params.texture_threshold > 0:
             invalid |= low_texture(gl, self.params.block_size, self.params.texture_threshold)
         disp[invalid] = np.nan

@@ -17,12 +17,12 @@ import numpy as np
 from sarbot.config import StereoConfig, TraversabilityConfig
 from sarbot.perception.camera import StereoCamera
 from sarbot.perception.disparity import DisparityMatcher, check_disparity
+from sarbot.perception.ground import GroundSurface, fit_ground_surface
 from sarbot.perception.vdisparity import (
     GroundLine,
     GroundLineSmoother,
     disparity_bins,
     fit_ground_line,
-    ground_profile,
     v_disparity,
 )
 
@@ -36,7 +36,7 @@ def ground_band(
 
     Returns ``(d_ground, below, above)``, each (rows,) float64 px: a pixel of row v is
     ground when d_ground[v] − below[v] ≤ d ≤ d_ground[v] + above[v]. ``d_ground`` is
-    the line's unless a ground profile (:func:`ground_profile`) is passed.
+    the line's unless another (e.g. a :class:`GroundSurface`'s rows) is passed.
 
     With ``roughness_px`` the band is that many disparity px on both sides. With
     ``roughness_m`` = h it is exact for the plane: a point h above the ground has
@@ -59,18 +59,25 @@ def ground_band(
 
 
 def classify(disparity: np.ndarray, d_ground: np.ndarray, below: np.ndarray, above: np.ndarray) -> np.ndarray:
-    """Label each pixel UNKNOWN / TRAVERSABLE / OBSTACLE from its disparity and its row's band.
+    """Label each pixel UNKNOWN / TRAVERSABLE / OBSTACLE from its disparity and the ground band.
 
-    ``disparity`` (rows, cols) px with NaN invalid; the band arrays are (rows,) px as
-    returned by :func:`ground_band`. Returns (rows, cols) uint8 labels.
+    ``disparity`` (rows, cols) px with NaN invalid; ``d_ground`` the ground's
+    disparity, (rows,) per row or (rows, cols) per pixel (a tilted surface);
+    ``below``/``above`` (rows,) band half-widths as returned by :func:`ground_band`.
+    Returns (rows, cols) uint8 labels.
     """
     disp = check_disparity(disparity)
     rows = disp.shape[0]
-    for name, arr in (("d_ground", d_ground), ("below", below), ("above", above)):
+    for name, arr in (("below", below), ("above", above)):
         if np.shape(arr) != (rows,):
             raise ValueError(f"{name} must have one value per image row ({rows},), got shape {np.shape(arr)}")
-    lo = (d_ground - below).astype(np.float32)[:, None]
-    hi = (d_ground + above).astype(np.float32)[:, None]
+    ground = np.asarray(d_ground, dtype=np.float32)
+    if ground.shape == (rows,):
+        ground = ground[:, None]
+    elif ground.shape != disp.shape:
+        raise ValueError(f"d_ground must be per row ({rows},) or per pixel {disp.shape}, got shape {ground.shape}")
+    lo = ground - np.asarray(below, np.float32)[:, None]
+    hi = ground + np.asarray(above, np.float32)[:, None]
     labels = np.full(disp.shape, OBSTACLE, np.uint8)
     with np.errstate(invalid="ignore"):
         labels[(disp >= lo) & (disp <= hi)] = TRAVERSABLE
@@ -164,7 +171,8 @@ class TraversabilityResult:
     """Everything one frame of the traversability pipeline produced.
 
     ``labels`` (rows, cols) uint8; ``vdisparity`` (rows, bins) int32; ``band`` the
-    (d_ground, below, above) per-row arrays or ``None`` without a ground line;
+    (d_ground, below, above) per-row arrays (on the optical centre's column) or
+    ``None`` without a ground line; ``surface`` the tilted, bent ground;
     ``status`` is ``"ok"`` or the reason no ground line was found; ``timings_ms``
     per stage.
     """
@@ -175,6 +183,7 @@ class TraversabilityResult:
     status: str
     labels: np.ndarray
     band: tuple[np.ndarray, np.ndarray, np.ndarray] | None
+    surface: GroundSurface | None
     obstacles: ColumnObstacles
     segments: np.ndarray
     timings_ms: dict[str, float] = field(default_factory=dict)
@@ -237,15 +246,16 @@ class TraversabilityEstimator:
         t, timings["hough"] = _lap(t)
         if line is None:
             labels = np.zeros(disp.shape, np.uint8)
-            band = None
+            band = surface = None
             obstacles = obstacle_function(disp, labels, self.camera, self.params, None)
         else:
-            profile = ground_profile(vdisp, line, self.params.ground)
-            band = ground_band(line, self.camera, self.params, profile)
-            labels = classify(disp, *band)
+            surface = fit_ground_surface(disp, line, self.camera, self.params.ground)
+            band = ground_band(line, self.camera, self.params, surface.row_disparity)
+            d_ground = surface.disparity_map(disp.shape[1]) if surface.tilt_px_per_col else band[0]
+            labels = classify(disp, d_ground, band[1], band[2])
             obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
         t, timings["masks"] = _lap(t)
-        return TraversabilityResult(disp, vdisp, line, status, labels, band, obstacles, fit.segments, timings)
+        return TraversabilityResult(disp, vdisp, line, status, labels, band, surface, obstacles, fit.segments, timings)
 
 
 def _lap(t: float) -> tuple[float, float]:

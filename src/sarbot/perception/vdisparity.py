@@ -107,10 +107,13 @@ class GroundLineFit:
 def slope_bounds(camera: StereoCamera, params: GroundLineConfig) -> tuple[float, float]:
     """Range of ground-line slopes (disparity px per row) for the configured camera heights.
 
-    Pitch is bounded to ±60° here; cos θ ≥ 0.5 widens the lower bound accordingly.
+    slope = B·fx·cos θ / (fy·H): the lower bound takes the highest camera and the
+    largest pitch allowed (nominal pitch ± ``max_pitch_deviation_rad``).
     """
     k = camera.baseline_m * camera.fx / camera.fy
-    return 0.5 * k / params.max_camera_height_m, k / params.min_camera_height_m
+    nominal = camera.pitch_rad if camera.pitch_rad is not None else 0.0
+    max_pitch = min(abs(nominal) + params.max_pitch_deviation_rad, 1.4)
+    return math.cos(max_pitch) * k / params.max_camera_height_m, k / params.min_camera_height_m
 
 
 def vote_mask(vdisp: np.ndarray, params: GroundLineConfig) -> np.ndarray:
@@ -148,7 +151,8 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
 
     Candidate segments come from ``cv2.HoughLinesP`` on the I_V cells that vote
     (:func:`vote_mask`); only those whose slope (disparity px per row) lies within
-    :func:`slope_bounds` and that span ``min_rows`` rows are kept. Among them the
+    :func:`slope_bounds`, whose implied pitch is within ``max_pitch_deviation_rad``
+    of the camera's nominal pitch, and that span ``min_rows`` rows are kept. Among them the
     chapter keeps the longest segment; we keep the line with the most pixels of I_V
     along its whole length (:func:`line_support`). On clean frames that is the same
     line; when the ground's band in I_V is wide (camera roll, road camber) segment
@@ -175,27 +179,67 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
         minLineLength=params.min_length_px,
         maxLineGap=params.max_gap_px,
     )
-    if raw is None:
-        return GroundLineFit(None, "no line segment in the v-disparity image", no_segments)
-    segments = raw.reshape(-1, 4)
+    segments = raw.reshape(-1, 4) if raw is not None else np.zeros((0, 4), np.int32)
     seg = segments.astype(np.float64)
     flip = seg[:, 3] < seg[:, 1]
     seg[flip] = seg[flip][:, [2, 3, 0, 1]]  # top end first
     x1, y1, x2, y2 = seg.T
     with np.errstate(divide="ignore", invalid="ignore"):
         slopes = (x2 - x1) / (y2 - y1)
+        horizons = y1 - x1 / slopes
     lo, hi = slope_bounds(camera, params)
     ok = (y2 - y1 >= params.min_rows) & (slopes >= lo) & (slopes <= hi)
-    if not ok.any():
+    slopes, horizons, y1, y2 = slopes[ok], horizons[ok], y1[ok], y2[ok]
+    # HoughLinesP can miss a wide, jagged ridge; the standard transform restricted to
+    # ground-plane slopes adds its strongest lines as candidates too.
+    s_lines, s_horizons = _standard_hough_lines(mask, lo, hi, params)
+    if len(s_lines):
+        y_top = np.maximum(s_horizons, 0.0)
+        slopes = np.concatenate([slopes, s_lines])
+        horizons = np.concatenate([horizons, s_horizons])
+        y1 = np.concatenate([y1, y_top])
+        y2 = np.concatenate([y2, np.full(len(s_lines), vdisp.shape[0] - 1.0)])
+    if len(slopes) == 0:
         return GroundLineFit(None, "no segment consistent with a ground plane (slope or length)", segments)
-    slopes, x1, y1, y2 = slopes[ok], x1[ok], y1[ok], y2[ok]
-    horizons = y1 - x1 / slopes
+    pitch_ok = _pitch_ok(horizons, camera, params)
+    if not pitch_ok.any():
+        return GroundLineFit(None, "no segment consistent with a ground plane (pitch)", segments)
+    slopes, horizons, y1, y2 = slopes[pitch_ok], horizons[pitch_ok], y1[pitch_ok], y2[pitch_ok]
     support = line_support(vdisp, slopes, horizons, params.refine_tolerance_px)
     i = int(np.argmax(support))
     line = _refine(vdisp, float(slopes[i]), float(horizons[i]), int(y1[i]), int(y2[i]), params)
-    if line is None or not lo <= line.slope <= hi:
+    if line is None or not lo <= line.slope <= hi or not _pitch_ok(np.array([line.horizon_row]), camera, params)[0]:
         return GroundLineFit(None, "ground line refinement left too little support", segments)
     return GroundLineFit(line, "ok", segments)
+
+
+def _standard_hough_lines(
+    mask: np.ndarray, lo: float, hi: float, params: GroundLineConfig, count: int = 8
+) -> tuple[np.ndarray, np.ndarray]:
+    """The ``count`` strongest lines of ``cv2.HoughLines`` with slopes in [lo, hi]: (slopes, horizons).
+
+    OpenCV's line is x·cos θ + y·sin θ = ρ with x = disparity, y = row; the ground
+    line d = s·(v − v0) has θ = π − atan(s) and v0 = ρ / sin θ.
+    """
+    lines = cv2.HoughLines(
+        mask,
+        rho=1.0,
+        theta=math.radians(params.theta_step_deg) / 2,
+        threshold=params.hough_threshold,
+        min_theta=math.pi - math.atan(hi),
+        max_theta=math.pi - math.atan(lo),
+    )
+    if lines is None:
+        return np.zeros(0), np.zeros(0)
+    rho, theta = lines.reshape(-1, 2)[:count].T.astype(np.float64)
+    return -np.tan(theta), rho / np.sin(theta)
+
+
+def _pitch_ok(horizons: np.ndarray, camera: StereoCamera, params: GroundLineConfig) -> np.ndarray:
+    """Lines whose implied pitch lies within ``max_pitch_deviation_rad`` of the nominal one (0 if unknown)."""
+    pitch = np.arctan2(camera.cy - horizons, camera.fy)
+    nominal = camera.pitch_rad if camera.pitch_rad is not None else 0.0
+    return np.abs(pitch - nominal) <= params.max_pitch_deviation_rad
 
 
 def row_peaks(
@@ -266,37 +310,6 @@ def _refine(
             return None
         slope, horizon = a, -b / a
     return GroundLine(slope, horizon, int(v_top), int(v_bottom), support)
-
-
-def ground_profile(vdisp: np.ndarray, line: GroundLine, params: GroundLineConfig | None = None) -> np.ndarray:
-    """Ground disparity per image row: the line, bent to follow the I_V ridge (beyond the chapter).
-
-    Real terrain is not one plane (a road's far end rises, the sim's ground has
-    slopes and ditches), so its ridge in I_V bends away from the straight line. On
-    rows whose window (±``refine_tolerance_px``) holds at least ``profile_min_support``
-    pixels, the offset of the ridge from the line is taken, median-filtered over
-    ``profile_window_rows`` rows, clipped to ±``profile_max_offset_px`` and
-    interpolated over rows without support. Returns (rows,) float64 px (≤ 0 above
-    the horizon). With ``profile_max_offset_px = 0`` this is the line itself.
-    """
-    params = params or GroundLineConfig()
-    rows = vdisp.shape[0]
-    base = line.disparity_at(np.arange(rows))
-    if params.profile_max_offset_px <= 0:
-        return base
-    v, d, support = row_peaks(vdisp, line.slope, line.horizon_row, params.refine_tolerance_px)
-    keep = support >= params.profile_min_support
-    if np.count_nonzero(keep) < params.min_rows:
-        return base
-    v, offset = v[keep].astype(np.int64), d[keep] - base[v[keep].astype(np.int64)]
-    half = params.profile_window_rows // 2
-    padded = np.pad(offset, half, mode="edge")
-    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1)
-    smooth = np.clip(np.median(windows, axis=1), -params.profile_max_offset_px, params.profile_max_offset_px)
-    below = base > 0
-    out = base.copy()
-    out[below] += np.interp(np.nonzero(below)[0], v, smooth)
-    return out
 
 
 class GroundLineSmoother:
