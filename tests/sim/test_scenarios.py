@@ -38,7 +38,7 @@ def test_scenario_contents(name):
     assert parts & {"hair", "helmet"}
     # terrain is uneven but mild: some relief, mostly drivable
     slope = scn.terrain.slope_map()
-    assert np.ptp(scn.terrain.heights) > 0.3
+    assert np.ptp(scn.terrain.heights) > 0.3  # ditches and hills
     assert np.mean(slope < 0.35) > 0.9
 
 

@@ -127,26 +127,32 @@ def drive_poses(sim: Simulator, frames: int, rng: np.random.Generator, spacing_m
     scn = sim.scenario
     x, y, _ = scn.start
     cur = _nearest_free(cost, origin, (x, y), rng, 1.0) or (x, y)
-    goals: list[tuple[float, float]] = []
     victims = [p for p in scn.people]
     wps = list(scn.waypoints)
-    while len(goals) < 400:
+    h = scn.terrain.half_size_m - 3
+
+    def next_goal(k: int) -> tuple[float, float]:
         r = rng.random()
         if goals_mode == "victims" and r < 0.6 and victims:
+            # approach a person and pass it at 1-3 m, as a robot does that has spotted someone
             p = victims[int(rng.integers(len(victims)))]
-            ang = rng.uniform(-np.pi, np.pi)
-            d = rng.uniform(3.0, 7.0)
-            goals.append((p.x + d * math.cos(ang), p.y + d * math.sin(ang)))
-        elif r < 0.8 and wps:
-            goals.append(wps[len(goals) % len(wps)])
-        else:
-            h = scn.terrain.half_size_m - 3
-            goals.append((rng.uniform(-h, h), rng.uniform(-h, h)))
+            d = np.array([p.x - cur[0], p.y - cur[1]])
+            dist = float(np.hypot(*d))
+            if dist < 1e-6:
+                return (p.x + 3.0, p.y)
+            u = d / dist
+            side = np.array([-u[1], u[0]]) * rng.choice([-1.0, 1.0]) * rng.uniform(1.2, 3.0)
+            q = np.array([p.x, p.y]) + side + u * rng.uniform(-1.0, 2.0)
+            return (float(q[0]), float(q[1]))
+        if r < 0.8 and wps:
+            return wps[k % len(wps)]
+        return (float(rng.uniform(-h, h)), float(rng.uniform(-h, h)))
+
     poses: list[tuple[float, float, float]] = []
     gi = 0
     carry = 0.0
-    while len(poses) < frames and gi < len(goals):
-        g = _nearest_free(cost, origin, goals[gi], rng, 2.0)
+    while len(poses) < frames and gi < 400:
+        g = _nearest_free(cost, origin, next_goal(gi), rng, 1.0)
         gi += 1
         if g is None:
             continue

@@ -271,7 +271,7 @@ def generate(name: str, seed: int, size_m: float = 50.0, spacing_m: float = 0.25
     half = size_m / 2
     lighting = _lighting(rng)
     terrain = make_terrain(rng, size_m=size_m, spacing_m=spacing_m, ditches={"field": 3, "rubble": 1, "passages": 1}[name],
-                           hill_amplitude_m={"field": 0.6, "rubble": 0.35, "passages": 0.25}[name])
+                           hill_amplitude_m={"field": 0.35, "rubble": 0.25, "passages": 0.2}[name])
     layout = _Layout(rng, half)
     start = (-half + 4.0, -half + 4.0, np.pi / 4)
     terrain.flatten(start[0], start[1], 2.5, 1.5)

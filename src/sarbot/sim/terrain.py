@@ -69,9 +69,13 @@ class Terrain:
         return np.arctan(np.hypot(gx, gy))
 
     def slope(self, x, y) -> np.ndarray | float:
-        """Slope angle (rad) at map position(s), nearest grid point."""
+        """Slope angle (rad) at map position(s), bilinear between grid points."""
         c, r = self._index(x, y)
-        s = self._slopes()[np.rint(r).astype(int), np.rint(c).astype(int)]
+        c0, r0 = np.floor(c).astype(int), np.floor(r).astype(int)
+        fc, fr = c - c0, r - r0
+        m = self._slopes()
+        s = (m[r0, c0] * (1 - fc) * (1 - fr) + m[r0, c0 + 1] * fc * (1 - fr)
+             + m[r0 + 1, c0] * (1 - fc) * fr + m[r0 + 1, c0 + 1] * fc * fr)
         return float(s) if np.ndim(s) == 0 else s
 
     def _slopes(self) -> np.ndarray:

@@ -100,13 +100,14 @@ def victim_boxes(sim: Simulator, seg: np.ndarray, depth: np.ndarray) -> list[Vic
     owner = np.where(is_person, owner, -1)
     ids = np.unique(owner[owner >= 0])
     min_px = max(1, int(round(sim.sim_cfg.min_victim_pixels * (w * h) / (640 * 480))))
+    min_side = max(2, int(round(6 * w / 640)))  # 6 px at 640 x 480
     out = []
     for pid in ids:
         ys, xs = np.nonzero(owner == pid)
         if ys.size < min_px:
             continue
         x0, x1, y0, y1 = int(xs.min()), int(xs.max()) + 1, int(ys.min()), int(ys.max()) + 1
-        if x1 - x0 < 4 or y1 - y0 < 4:
+        if min(x1 - x0, y1 - y0) < min_side:
             continue
         p = sim.scenario.people[int(pid)]
         cls = classify(sim, p, (x0, y0, x1, y1))
