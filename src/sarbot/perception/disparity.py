@@ -119,7 +119,8 @@ class DisparityMatcher:
         invalid = raw <= max(self.params.min_disparity * 16 - 1, 0)
         if pad:
             # A match inside the black padding (u − d < 0) has no partner: not a disparity.
-            invalid |= disp > np.arange(disp.shape[1], dtype=np.float32)[None, :]
+            # (with the block half-width as margin: its window must lie in the image).
+            invalid |= disp > np.arange(disp.shape[1], dtype=np.float32)[None, :] - self.params.block_size // 2
         if self.params.texture_threshold > 0:
             invalid |= low_texture(gl, self.params.block_size, self.params.texture_threshold)
         disp[invalid] = np.nan

@@ -6,9 +6,9 @@ in the optical frame. The v-disparity line is its cut at zero roll (n_x = 0). A
 robot on uneven ground rolls, and then one image row sees the ground at
 different disparities from left to right: the line alone would call one side of
 the image an obstacle. So the line is refined into d = a_u·(u − cx) + b·v + c by a
-trimmed least-squares fit on the pixels near it, and then bent per row (the
-median residual of the ground pixels of that row) to follow terrain that is not
-one plane. Image origin top-left; disparities in px.
+trimmed least-squares fit on the pixels near it, and then bent to follow terrain that is not
+one plane: by the median residual of the ground pixels in each cell of a coarse
+grid, smoothed and bounded. Image origin top-left; disparities in px.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from sarbot.config import GroundLineConfig
@@ -28,22 +29,29 @@ TOLERANCES_PX = (6.0, 3.0, 1.5)  # trimming schedule of the plane fit
 
 @dataclass(frozen=True)
 class GroundSurface:
-    """Ground disparity d_g(u, v) = ``row_disparity[v]`` + ``tilt_px_per_col``·(u − cx).
+    """Ground disparity d_g(u, v) = plane(u, v) + ``offset[v, u]``.
 
-    ``row_disparity`` (rows,) px is the ground's disparity on the optical centre's
-    column; ``tilt_px_per_col`` the change per column (0 without roll; positive
-    when the ground is nearer on the right side of the image).
+    ``row_disparity`` (rows,) px is the ground's mean disparity per row on the
+    optical centre's column; ``tilt_px_per_col`` the plane's change per column (0
+    without roll; positive when the ground is nearer on the right of the image);
+    ``offset`` (rows, cols) px the bend of the terrain away from the plane, or
+    ``None`` (the plane itself).
     """
 
     row_disparity: np.ndarray
     tilt_px_per_col: float
     cx: float
     inliers: int
+    offset: np.ndarray | None = None
 
     def disparity_map(self, cols: int) -> np.ndarray:
         """(rows, cols) float32 ground disparity for every pixel (≤ 0 above the horizon)."""
         u = np.arange(cols, dtype=np.float32) - np.float32(self.cx)
-        return self.row_disparity.astype(np.float32)[:, None] + np.float32(self.tilt_px_per_col) * u[None, :]
+        row = self.row_disparity.astype(np.float32)
+        if self.offset is not None:
+            row = row - self.offset.mean(axis=1, dtype=np.float32)
+            return row[:, None] + np.float32(self.tilt_px_per_col) * u[None, :] + self.offset
+        return row[:, None] + np.float32(self.tilt_px_per_col) * u[None, :]
 
     def roll_rad(self, camera: StereoCamera, line: GroundLine) -> float:
         """Camera roll (rad) implied by the tilt: n_x = tilt·H / B, positive = rolled so the right side is lower."""
@@ -97,25 +105,50 @@ def fit_ground_surface(
         coef = new
     b, c, a = coef
     row_d = b * v_all + c
-
+    offset = None
     if params.profile_max_offset_px > 0:
-        resid = d[keep] - (b * v[keep] + c + a * u[keep])
-        srows = vs[keep]
-        n_rows = sample.shape[0]
-        counts = np.bincount(srows, minlength=n_rows)
-        ok = counts >= max(1, params.profile_min_support // SAMPLE_STEP)
-        if np.count_nonzero(ok) >= 3:
-            # Per sample row: median residual of its ground pixels.
-            order = np.argsort(srows, kind="stable")
-            split = np.split(resid[order], np.cumsum(counts)[:-1])
-            med = np.array([np.median(x) if len(x) else 0.0 for x in split])
-            r_ok = np.nonzero(ok)[0]
-            offs = med[r_ok]
-            half = max(1, params.profile_window_rows // (2 * SAMPLE_STEP))
-            padded = np.pad(offs, half, mode="edge")
-            smooth = np.median(np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1), axis=1)
-            smooth = np.clip(smooth, -params.profile_max_offset_px, params.profile_max_offset_px)
-            below = row_d > 0
-            row_d = row_d.copy()
-            row_d[below] += np.interp(v_all[below], r_ok * float(SAMPLE_STEP), smooth)
-    return GroundSurface(row_d, float(a), camera.cx, int(np.count_nonzero(keep)))
+        offset = _bend(disparity.shape, vs, us, d - (b * v + c + a * u), row_d, params)
+        if offset is not None:
+            row_d = row_d + offset.mean(axis=1)
+    return GroundSurface(row_d, float(a), camera.cx, int(np.count_nonzero(keep)), offset)
+
+
+CELL_PX = (16, 80)  # bend grid cell (rows, cols) in pixels: 30 × 8 cells at 640×480
+
+
+def _bend(
+    shape: tuple[int, int], vs: np.ndarray, us: np.ndarray, resid: np.ndarray, plane_row_d: np.ndarray, params: GroundLineConfig
+) -> np.ndarray | None:
+    """Per-pixel offset (px) of the ground from the plane: median residual per grid cell, smoothed.
+
+    Only sample pixels within ±(max offset + 1) px of the plane count, so an
+    obstacle standing in a cell does not pull it; cells with fewer than
+    ``profile_min_support`` / 16 samples are filled from their column's neighbours.
+    Returns (rows, cols) float32 clipped to ±``profile_max_offset_px``, 0 above the
+    horizon; None without enough support.
+    """
+    rows, cols = shape
+    limit = params.profile_max_offset_px
+    near = (np.abs(resid) <= limit + 1.0) & (plane_row_d[vs * SAMPLE_STEP] > 0.5)
+    vs, us, resid = vs[near], us[near], resid[near]
+    nr, nc = -(-rows // CELL_PX[0]), -(-cols // CELL_PX[1])
+    cell = (vs * SAMPLE_STEP // CELL_PX[0]) * nc + (us * SAMPLE_STEP // CELL_PX[1])
+    counts = np.bincount(cell, minlength=nr * nc)
+    min_count = max(3, params.profile_min_support // (SAMPLE_STEP * SAMPLE_STEP))
+    if np.count_nonzero(counts >= min_count) < 3:
+        return None
+    order = np.argsort(cell, kind="stable")
+    groups = np.split(resid[order], np.cumsum(counts)[:-1])
+    grid = np.array([np.median(g) if len(g) >= min_count else np.nan for g in groups]).reshape(nr, nc)
+    # Fill cells without support: along each column of cells, then from the row mean.
+    centres = np.arange(nr, dtype=np.float64)
+    for j in range(nc):
+        ok = np.isfinite(grid[:, j])
+        if ok.any():
+            grid[:, j] = np.interp(centres, centres[ok], grid[ok, j])
+    row_mean = np.nanmean(np.where(np.isfinite(grid), grid, np.nan), axis=1) if np.isfinite(grid).any() else None
+    grid = np.where(np.isfinite(grid), grid, np.nan_to_num(row_mean, nan=0.0)[:, None] if row_mean is not None else 0.0)
+    grid = cv2.medianBlur(np.clip(grid, -limit, limit).astype(np.float32), 3)
+    offset = cv2.resize(grid, (nc * CELL_PX[1], nr * CELL_PX[0]), interpolation=cv2.INTER_LINEAR)[:rows, :cols]
+    offset[plane_row_d <= 0.5] = 0.0
+    return offset

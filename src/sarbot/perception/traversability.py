@@ -251,7 +251,7 @@ class TraversabilityEstimator:
         else:
             surface = fit_ground_surface(disp, line, self.camera, self.params.ground)
             band = ground_band(line, self.camera, self.params, surface.row_disparity)
-            d_ground = surface.disparity_map(disp.shape[1]) if surface.tilt_px_per_col else band[0]
+            d_ground = surface.disparity_map(disp.shape[1]) if surface.tilt_px_per_col or surface.offset is not None else band[0]
             labels = classify(disp, d_ground, band[1], band[2])
             obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
         t, timings["masks"] = _lap(t)
