@@ -60,10 +60,12 @@ class GroundSurface:
 
 
 def _solve(v: np.ndarray, u: np.ndarray, d: np.ndarray) -> np.ndarray | None:
-    """Least squares d = b·v + c + a·u; returns (b, c, a) or None when degenerate."""
+    """Least squares d = b·v + c + a·u by the normal equations; (b, c, a) or None when degenerate."""
     design = np.stack([v, np.ones_like(v), u], axis=1)
-    coef, _, rank, _ = np.linalg.lstsq(design, d, rcond=None)
-    return coef if rank == 3 else None
+    gram = design.T @ design
+    if np.linalg.cond(gram) > 1e12:
+        return None
+    return np.linalg.solve(gram, design.T @ d)
 
 
 def fit_ground_surface(
@@ -137,9 +139,11 @@ def _bend(
     min_count = max(3, params.profile_min_support // (SAMPLE_STEP * SAMPLE_STEP))
     if np.count_nonzero(counts >= min_count) < 3:
         return None
-    order = np.argsort(cell, kind="stable")
-    groups = np.split(resid[order], np.cumsum(counts)[:-1])
-    grid = np.array([np.median(g) if len(g) >= min_count else np.nan for g in groups]).reshape(nr, nc)
+    # Median per cell, vectorised: sort by (cell, residual), pick each group's middle.
+    ordered = resid[np.lexsort((resid, cell))]
+    starts = np.cumsum(counts) - counts
+    middle = ordered[np.minimum(starts + counts // 2, len(ordered) - 1)] if len(ordered) else np.zeros(len(counts))
+    grid = np.where(counts >= min_count, middle, np.nan).reshape(nr, nc)
     # Fill cells without support: along each column of cells, then from the row mean.
     centres = np.arange(nr, dtype=np.float64)
     for j in range(nc):

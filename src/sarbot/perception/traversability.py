@@ -76,11 +76,11 @@ def classify(disparity: np.ndarray, d_ground: np.ndarray, below: np.ndarray, abo
         ground = ground[:, None]
     elif ground.shape != disp.shape:
         raise ValueError(f"d_ground must be per row ({rows},) or per pixel {disp.shape}, got shape {ground.shape}")
-    lo = ground - np.asarray(below, np.float32)[:, None]
-    hi = ground + np.asarray(above, np.float32)[:, None]
-    labels = np.full(disp.shape, OBSTACLE, np.uint8)
-    with np.errstate(invalid="ignore"):
-        labels[(disp >= lo) & (disp <= hi)] = TRAVERSABLE
+    lo = np.broadcast_to(ground - np.asarray(below, np.float32)[:, None], disp.shape)
+    hi = np.broadcast_to(ground + np.asarray(above, np.float32)[:, None], disp.shape)
+    # cv2.inRange is one SIMD pass; NaN compares false, so it falls outside the band.
+    inside = cv2.inRange(disp, np.ascontiguousarray(lo), np.ascontiguousarray(hi))
+    labels = np.where(inside > 0, np.uint8(TRAVERSABLE), np.uint8(OBSTACLE))
     labels[np.isnan(disp)] = UNKNOWN
     return labels
 
