@@ -65,7 +65,8 @@ def _show(args: argparse.Namespace) -> int:
         if result.line:
             print(
                 f"ground line: d = {result.line.slope:.4f}·(v − {result.line.horizon_row:.1f}); camera "
-                f"{summary['camera_height_m']:.3f} m high, pitched {math.degrees(summary['pitch_rad']):.2f}° down"
+                f"{summary['camera_height_m']:.3f} m above the ground, pitch {math.degrees(summary['pitch_rad']):+.2f}° "
+                "(positive = looking down)"
             )
         else:
             print(f"no ground line: {result.status} (view treated as unknown/blocked)")
