@@ -96,3 +96,14 @@ def test_cameras_follow_the_camera_config():
 
         fovy = sim.model.cam_fovy[mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_CAMERA, "left")]
         assert math.radians(fovy) == pytest.approx(2 * math.atan(60 / sim.rig.fy), abs=1e-6)
+
+
+def test_driving_into_a_person_is_reported_as_such(make_sim):
+    with make_sim("field", seed=0) as sim:
+        p = next(p for p in sim.scenario.people if p.kind == "standing")
+        sim.place_robot(p.x - 2.0, p.y, 0.0)
+        sim._touching.clear()
+        sim.collisions.clear()
+        sim.step(0.8, 0.0, 3.0)
+        hits = [c for c in sim.collisions if c["with"] == "person"]
+        assert hits and hits[0]["index"] == p.index

@@ -32,6 +32,12 @@ def add_commands(subparsers) -> None:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_list)
 
+    p = sub.add_parser("waypoints", help="the scenario's default waypoint list (ENU and lat/lon)")
+    p.add_argument("--scenario", help="scenario kind (default: config sim.scenario)")
+    p.add_argument("--seed", type=int, help="world seed (default: config sim.seed)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_waypoints)
+
     p = sub.add_parser("view", help="write a top-down map and a few camera frames of a world")
     _common(p, frames=4)
     p.add_argument("--out", required=True, help="output directory")
@@ -81,11 +87,34 @@ def _list(args) -> int:
     return 0
 
 
+def _waypoints(args) -> int:
+    from sarbot.cli import print_json
+    from sarbot.navigation.geodesy import LocalFrame
+    from sarbot.sim.scenarios import check_scenario_name, generate
+
+    cfg = load_config(args.config)
+    scenario = check_scenario_name(args.scenario or cfg.sim.scenario)
+    seed = cfg.sim.seed if args.seed is None else args.seed
+    scn = generate(scenario, seed, cfg.sim.size_m, cfg.sim.terrain_spacing_m)
+    frame = LocalFrame.from_config(cfg.navigation)
+    pts = []
+    for x, y in scn.waypoints:
+        lat, lon, _ = frame.to_geodetic(x, y, 0.0)
+        pts.append({"east_m": round(float(x), 3), "north_m": round(float(y), 3), "lat_deg": float(lat), "lon_deg": float(lon)})
+    if args.json:
+        print_json({"scenario": scenario, "seed": seed, "start": {"east_m": scn.start[0], "north_m": scn.start[1], "yaw_rad": scn.start[2]},
+                    "waypoints": pts})
+    else:
+        for k, p in enumerate(pts):
+            print(f"{k + 1:2d}  lat {p['lat_deg']:.7f}  lon {p['lon_deg']:.7f}   (E {p['east_m']:7.2f} m, N {p['north_m']:7.2f} m)")
+    return 0
+
+
 def _view(args) -> int:
     import cv2
 
     from sarbot.cli import print_json
-    from sarbot.sim.export import drive_poses
+    from sarbot.sim.export import CELL_M, cost_map, drive_poses
     from sarbot.sim.truth import CLASSES, frame_truth
 
     if args.frames < 0:
@@ -106,12 +135,13 @@ def _view(args) -> int:
                 d = rng.uniform(3.5, 6.0)
                 views.append((p.x + d * math.cos(ang), p.y + d * math.sin(ang), ang + math.pi))
         views += drive_poses(sim, 2, rng, 3.0)[:2]
+        cost, origin = cost_map(sim, inflate_m=0.6)
         colours = [(0, 0, 255), (0, 255, 255), (255, 128, 0), (0, 200, 0)]
         for i, (x, y, yaw) in enumerate(views):
-            try:
-                sim.place_robot(x, y, yaw)
-            except ValueError:
-                continue
+            r, c = int((y - origin) / CELL_M), int((x - origin) / CELL_M)
+            if not (0 <= r < cost.shape[0] and 0 <= c < cost.shape[1]) or not np.isfinite(cost[r, c]):
+                continue  # the robot would stand inside something
+            sim.place_robot(x, y, yaw)
             left, right = sim.render_stereo()
             ft = frame_truth(sim)
             img = left.copy()

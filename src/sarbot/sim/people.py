@@ -82,7 +82,7 @@ class Appearance:
             shirt=pick(HIVIS) if responder else pick(SHIRT),
             trousers=pick(TROUSERS),
             shoes=pick(SHOES),
-            scale=float(rng.uniform(0.82, 1.08)),
+            scale=float(rng.uniform(0.82, 1.08) if responder or rng.random() > 0.12 else rng.uniform(0.6, 0.75)),
             girth=float(rng.uniform(0.88, 1.25)),
             long_sleeves=bool(responder or rng.random() < 0.5),
             long_hair=bool(rng.random() < 0.35),
@@ -142,8 +142,8 @@ def pose_rotations(pose: str, rng: np.random.Generator) -> tuple[np.ndarray, dic
         root = np.eye(3)
         rot["waist"] = np.array([0, -0.15 + j(), 0])
         for side, sgn in (("l", 1.0), ("r", -1.0)):
-            rot[f"{side}_hip"] = np.array([sgn * 0.15, -1.45 + j(0.1), 0])
-            rot[f"{side}_knee"] = np.array([0, 0.5 + abs(j(0.4)), 0])
+            rot[f"{side}_hip"] = np.array([sgn * 0.15, -1.5 + j(0.05), 0])
+            rot[f"{side}_knee"] = np.array([0, 0.1 + abs(j(0.15)), 0])
             rot[f"{side}_shoulder"] = np.array([sgn * 0.2, 0.35 + j(0.1), 0])
             rot[f"{side}_elbow"] = np.array([0, -0.3, 0])
         rot["neck"] = np.array([0, 0.3 + j(), j(0.3)])
@@ -205,6 +205,8 @@ def person_geoms(prefix: str, pose: str, app: Appearance, rng: np.random.Generat
         ell("hair", P["head"] + Rw["neck"] @ (np.array([-0.02, 0, 0.03]) * s), Rw["neck"], np.array([0.1, 0.086, 0.1]) * s, _rgba(app.hair))
         if app.long_hair:
             ell("hair_back", P["head"] + Rw["neck"] @ (np.array([-0.06, 0, -0.06]) * s), Rw["neck"], np.array([0.06, 0.085, 0.12]) * s, _rgba(app.hair))
+    # shoulders (the silhouette's width at the top of the torso)
+    cap("shoulders", "l_shoulder", "r_shoulder", 0.06 * s * g, cloth)
     # arms
     for side in ("l", "r"):
         cap(f"{side}_upper_arm", f"{side}_shoulder", f"{side}_elbow", 0.05 * s * g, cloth)

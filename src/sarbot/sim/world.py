@@ -386,6 +386,23 @@ class Simulator:
         yaw = self.pose()[2] + float(self._heading_rng.normal(0, self.sim_cfg.heading_sigma_rad))
         return math.atan2(math.sin(yaw), math.cos(yaw))
 
+    def observe(self, images: bool = True) -> dict:
+        """What the robot's sensors report now: time, GPS fix (and its NMEA), heading, body rates, stereo pair."""
+        from sarbot.sim.gps import format_gga, format_rmc
+
+        fix = self.gps_fix()
+        obs = {
+            "stamp_ns": self.stamp_ns,
+            "gps": fix,
+            "nmea": [format_gga(fix), format_rmc(fix)],
+            "heading_rad": self.heading(),
+            "speed_mps": float(self.data.sensordata[self._vel]),
+            "yaw_rate_radps": float(self.data.sensordata[self._gyro + 2]),
+        }
+        if images:
+            obs["left"], obs["right"] = self.render_stereo()
+        return obs
+
     # ------------------------------------------------------------------ rendering
     def renderer(self) -> mujoco.Renderer:
         if self._renderer is None:
