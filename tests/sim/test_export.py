@@ -73,4 +73,6 @@ def test_view_writes_map_and_frames(tmp_path, capsys):
                  "--width", "160", "--height", "120"]) == 0
     m = cv2.imread(str(tmp_path / "map.png"))
     assert m.shape == (1024, 1024, 3)
-    assert (tmp_path / "frame_00.png").exists()
+    frames = sorted(tmp_path.glob("frame_*.png"))
+    assert frames and frames[0].name == "frame_00.png"
+    assert cv2.imread(str(frames[0])).shape == (240, 320, 3)  # left, right / overlay, mask at 160 x 120

@@ -59,7 +59,7 @@ def test_people_rest_on_the_ground():
         assert abs(lowest - scn.terrain.height(p.x, p.y)) < 0.03
         top = max(g.highest_z() for g in geoms) - lowest
         if p.kind == "standing":
-            assert 1.35 < top < 2.1
+            assert 1.2 < p.keypoints["head"][2] - lowest < 1.9  # head centre of a 1.5-1.9 m adult
         elif p.kind in ("prone", "supine"):
             assert top < 0.6  # lying flat
 

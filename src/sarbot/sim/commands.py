@@ -152,7 +152,7 @@ def _view(args) -> int:
             over = left.copy()
             over[ft.obstacle == 255] = (0.5 * over[ft.obstacle == 255] + [0, 0, 127]).astype(np.uint8)
             over[ft.obstacle == 0] = (0.6 * over[ft.obstacle == 0] + [0, 100, 0]).astype(np.uint8)
-            path = out / f"frame_{i:02d}.png"
+            path = out / f"frame_{len(written) - 1:02d}.png"
             cv2.imwrite(str(path), np.vstack([np.hstack([img, right]), np.hstack([over, cv2.cvtColor(ft.obstacle, cv2.COLOR_GRAY2BGR)])]))
             written.append(str(path))
     if args.json:
