@@ -1,0 +1,136 @@
+"""OpenCV's cascade XML ("new" format, as ``opencv_traincascade`` wrote it): write and read.
+
+Stumps are written as ``internalNodes = "0 -1 featIdx threshold"`` with
+``leafValues = "left right"`` (OpenCV: ``value < threshold`` goes left); features
+carry only the rects used, renumbered in order of first use; floats are written
+with 9 significant digits so that OpenCV's float32 reads back the same numbers.
+Writes are atomic: a temporary file in the same directory, then a rename.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from sarbot.victims.cascade import Cascade, Stage
+from sarbot.victims.features import FeatureSet
+
+
+def _f(x) -> str:
+    return f"{float(np.float32(x)):.9g}"
+
+
+def cascade_to_xml(cascade: Cascade) -> str:
+    """The cascade as OpenCV cascade XML text (only used features, renumbered)."""
+    c = cascade.compact()
+    p = c.params
+    out = ['<?xml version="1.0"?>', "<opencv_storage>", '<cascade type_id="opencv-cascade-classifier">',
+           "  <stageType>BOOST</stageType>", "  <featureType>HAAR</featureType>",
+           f"  <height>{c.height}</height>", f"  <width>{c.width}</width>", "  <stageParams>",
+           f"    <boostType>{p.get('boost_type', 'GAB')}</boostType>",
+           f"    <minHitRate>{_f(p.get('min_hit_rate', 0.995))}</minHitRate>",
+           f"    <maxFalseAlarm>{_f(p.get('max_false_alarm', 0.5))}</maxFalseAlarm>",
+           f"    <weightTrimRate>{_f(p.get('weight_trim_rate', 1.0))}</weightTrimRate>",
+           "    <maxDepth>1</maxDepth>",
+           f"    <maxWeakCount>{int(p.get('max_weak_count', max([len(s) for s in c.stages] or [1])))}</maxWeakCount></stageParams>",
+           "  <featureParams>", "    <maxCatCount>0</maxCatCount>", "    <featSize>1</featSize>",
+           f"    <mode>{c.mode}</mode></featureParams>", f"  <stageNum>{len(c.stages)}</stageNum>", "  <stages>"]
+    for i, s in enumerate(c.stages):
+        out += [f"    <!-- stage {i} -->", "    <_>", f"      <maxWeakCount>{len(s)}</maxWeakCount>",
+                f"      <stageThreshold>{_f(s.stage_threshold)}</stageThreshold>", "      <weakClassifiers>"]
+        for f, t, l, r in zip(s.feature, s.threshold, s.left, s.right):
+            out += ["        <_>", f"          <internalNodes>0 -1 {int(f)} {_f(t)}</internalNodes>",
+                    f"          <leafValues>{_f(l)} {_f(r)}</leafValues></_>"]
+        out += ["      </weakClassifiers></_>"]
+    out += ["  </stages>", "  <features>"]
+    for k in range(len(c.features)):
+        out += ["    <_>", "      <rects>"]
+        for r in range(3):
+            w = c.features.weights[k, r]
+            if w == 0:
+                continue
+            x, y, ww, hh = (int(v) for v in c.features.rects[k, r])
+            out.append(f"        <_>{x} {y} {ww} {hh} {_f(w)}</_>")
+        out += ["      </rects>", f"      <tilted>{int(bool(c.features.tilted[k]))}</tilted></_>"]
+    out += ["  </features>", "</cascade>", "</opencv_storage>", ""]
+    return "\n".join(out)
+
+
+def atomic_write_text(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` via a temporary file in the same directory and a rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fp:
+            fp.write(text)
+            fp.flush()
+            os.fsync(fp.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_cascade(cascade: Cascade, path: str | Path) -> None:
+    """Write the cascade to ``path`` as OpenCV cascade XML, atomically."""
+    atomic_write_text(path, cascade_to_xml(cascade))
+
+
+def _nums(el: ET.Element | None, what: str) -> list[float]:
+    if el is None or el.text is None:
+        raise ValueError(f"cascade XML: missing <{what}>")
+    return [float(v) for v in el.text.split()]
+
+
+def read_cascade(path: str | Path) -> Cascade:
+    """Read an OpenCV new-format HAAR cascade of stumps (as written by :func:`write_cascade` or traincascade)."""
+    path = Path(path)
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as err:
+        raise ValueError(f"cannot read cascade XML {path}: {err}") from None
+    c = root.find("cascade")
+    if c is None:
+        raise ValueError(f"{path}: no <cascade> element (old-format cascades are not supported)")
+    if (c.findtext("featureType") or "").strip() != "HAAR":
+        raise ValueError(f"{path}: featureType must be HAAR, got {c.findtext('featureType')!r}")
+    width, height = int(c.findtext("width")), int(c.findtext("height"))
+    rects, weights, tilted = [], [], []
+    for fe in c.find("features").findall("_"):
+        rs = [_nums(r, "rects/_") for r in fe.find("rects").findall("_")]
+        if not 2 <= len(rs) <= 3:
+            raise ValueError(f"{path}: a feature has {len(rs)} rects, expected 2 or 3")
+        while len(rs) < 3:
+            rs.append([0, 0, 0, 0, 0.0])
+        rects.append([r[:4] for r in rs])
+        weights.append([r[4] for r in rs])
+        tilted.append(bool(int((fe.findtext("tilted") or "0").strip())))
+    feats = FeatureSet(np.array(rects, np.int32).reshape(-1, 3, 4), np.array(weights, np.float32).reshape(-1, 3),
+                       np.array(tilted, bool))
+    stages = []
+    for i, st in enumerate(c.find("stages").findall("_")):
+        fi, th, le, ri = [], [], [], []
+        for wc in st.find("weakClassifiers").findall("_"):
+            nodes = _nums(wc.find("internalNodes"), "internalNodes")
+            leaves = _nums(wc.find("leafValues"), "leafValues")
+            if len(nodes) != 4 or len(leaves) != 2 or nodes[0] != 0 or nodes[1] != -1:
+                raise ValueError(f"{path}: stage {i}: only stumps (one node, two leaves) are supported")
+            fi.append(int(nodes[2]))
+            th.append(nodes[3])
+            le.append(leaves[0])
+            ri.append(leaves[1])
+        stages.append(Stage(np.array(fi), np.array(th), np.array(le), np.array(ri), float(st.findtext("stageThreshold"))))
+    mode = (c.findtext("featureParams/mode") or "BASIC").strip()
+    sp = c.find("stageParams")
+    params = {}
+    if sp is not None:
+        for key, name in (("boostType", "boost_type"), ("minHitRate", "min_hit_rate"), ("maxFalseAlarm", "max_false_alarm")):
+            if sp.findtext(key):
+                params[name] = sp.findtext(key).strip()
+    return Cascade(width, height, feats, stages, mode, params)
