@@ -236,13 +236,22 @@ def _add_person(rng, t, layout, people, geoms, kind, pos=None, covered=False, co
     heading = float(np.arctan2(body_axis[1], body_axis[0])) if kind != "standing" else yaw
     people.append(Person(idx, kind, covered, x, y, z, heading, kp, app))
     if covered:
-        # a board or slab lying across the legs or the torso
-        w = rng.uniform(0.25, 0.5)
         frac = rng.uniform(0.0, 0.35)
         cxy = kp["feet"][:2] + (kp["head"][:2] - kp["feet"][:2]) * frac
-        R = rot_z(heading + np.pi / 2 + rng.normal(0, 0.3)) @ rot_x(rng.normal(0, 0.1))
-        geoms.append(GeomSpec(f"obs{cover_owner}/cover", "box", (rng.uniform(0.6, 0.9), w, 0.03), pos=(cxy[0], cxy[1], z + 0.26),
-                              R=R, rgba=_rgba((0.55, 0.45, 0.32)), material="bark", owner=cover_owner))
+        if rng.random() < 0.5:
+            # a board lying across the legs or the lower torso
+            w = rng.uniform(0.25, 0.5)
+            R = rot_z(heading + np.pi / 2 + rng.normal(0, 0.3)) @ rot_x(rng.normal(0, 0.1))
+            geoms.append(GeomSpec(f"obs{cover_owner}/cover", "box", (rng.uniform(0.6, 0.9), w, 0.03), pos=(cxy[0], cxy[1], z + 0.26),
+                                  R=R, rgba=_rgba((0.55, 0.45, 0.32)), material="bark", owner=cover_owner))
+        else:
+            # a few blocks of rubble on the legs
+            axis = (kp["head"][:2] - kp["feet"][:2]) / max(float(np.linalg.norm(kp["head"][:2] - kp["feet"][:2])), 1e-6)
+            for k in range(int(rng.integers(2, 5))):
+                c = cxy + axis * rng.uniform(-0.3, 0.3) + np.array([-axis[1], axis[0]]) * rng.normal(0, 0.12)
+                R = rot_z(rng.uniform(0, 6.3)) @ rot_x(rng.normal(0, 0.3))
+                geoms.append(GeomSpec(f"obs{cover_owner}/cover{k}", "box", (rng.uniform(0.12, 0.25), rng.uniform(0.1, 0.2), rng.uniform(0.06, 0.12)),
+                                      pos=(c[0], c[1], z + rng.uniform(0.18, 0.3)), R=R, rgba=_rgba((0.55, 0.54, 0.5)), material="concrete", owner=cover_owner))
     return people[-1]
 
 

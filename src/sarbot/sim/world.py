@@ -78,11 +78,14 @@ def sun_light(scn: Scenario) -> tuple[np.ndarray, str]:
     sun = -np.array([math.cos(L.sun_elevation) * math.cos(L.sun_azimuth), math.cos(L.sun_elevation) * math.sin(L.sun_azimuth), math.sin(L.sun_elevation)])
     diffuse = 0.85 * (1 - L.overcast) + 0.25 * L.overcast
     shadow = "true" if L.overcast < 0.5 else "false"
+    # a low sun is warmer (morning / evening light)
+    warm = float(np.clip((0.7 - L.sun_elevation) / 0.25, 0.0, 1.0)) * (1 - L.overcast)
+    tint = np.array([1.0, 1.0 - 0.12 * warm, 0.95 - 0.25 * warm]) * diffuse
     # The sun travels with the robot (mode "track": fixed offset, fixed world orientation) so that
     # its shadow map covers the area in front of the cameras at a useful resolution.
     pos = np.array([6.0, 0.0, 0.0]) - 30.0 * sun
     return sun, (f'<light name="sun" mode="track" directional="true" pos="{_rgb(pos)}" dir="{_rgb(sun)}" '
-                 f'diffuse="{diffuse:.3f} {diffuse:.3f} {diffuse * 0.95:.3f}" specular="0.2 0.2 0.2" castshadow="{shadow}"/>')
+                 f'diffuse="{_rgb(tint)}" specular="0.2 0.2 0.2" castshadow="{shadow}"/>')
 
 
 def robot_mjcf(scn: Scenario) -> str:
