@@ -31,6 +31,9 @@ def test_export_stereo_layout(tmp_path, capsys):
         disp = read_kitti_disparity(out / "disparity" / name)
         assert np.isfinite(disp[ob != 128]).all() and np.isnan(disp[ob == 128]).all()
         assert np.nanmax(disp) < 160
+        height = cv2.imread(str(out / "height" / name), cv2.IMREAD_UNCHANGED)
+        assert height.dtype == np.uint16 and (height[ob == 128] == 65535).all()
+        assert np.median(height[ob == 0]) < 50  # ground pixels lie on the terrain (mm)
 
 
 def test_export_victims_layout(tmp_path, capsys):

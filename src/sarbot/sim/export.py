@@ -179,6 +179,21 @@ def drive_poses(sim: Simulator, frames: int, rng: np.random.Generator, spacing_m
     return poses
 
 
+def height_mm(sim: Simulator, ft) -> np.ndarray:
+    """Height of every left pixel's 3-D point above the terrain under it, uint16 mm (0 at or
+    below the ground, 65535 = nothing rendered): lets an evaluation ignore obstacle pixels
+    lower than the robot's step."""
+    from sarbot.sim.truth import back_project
+
+    hit = np.isfinite(ft.depth)
+    out = np.full(ft.depth.shape, 65535, np.uint16)
+    if hit.any():
+        pts = back_project(sim, np.where(hit, ft.depth, 0.0))
+        h = pts[..., 2][hit] - sim.scenario.terrain.height(pts[..., 0][hit], pts[..., 1][hit])
+        out[hit] = np.clip(np.round(h * 1000.0), 0, 65534).astype(np.uint16)
+    return out
+
+
 def _write_png(path: Path, img: np.ndarray) -> None:
     if not cv2.imwrite(str(path), img):
         raise ValueError(f"cannot write {path}")
@@ -197,7 +212,7 @@ def export_stereo(sim: Simulator, out: str | Path, frames: int, progress: bool =
     if frames <= 0:
         raise ValueError(f"frames must be positive, got {frames}")
     out = Path(out)
-    _prepare(out, ["left", "right", "obstacle", "disparity"], overwrite)
+    _prepare(out, ["left", "right", "obstacle", "disparity", "height"], overwrite)
     rng = np.random.default_rng([sim.seed, 21])
     poses = drive_poses(sim, frames, rng, sim.sim_cfg.export_spacing_m * 1.5, "stereo")
     sim.rig.to_yaml(out / "calib.yaml")
@@ -216,12 +231,13 @@ def export_stereo(sim: Simulator, out: str | Path, frames: int, progress: bool =
             _write_png(out / "right" / name, right)
             _write_png(out / "obstacle" / name, ft.obstacle)
             write_kitti_disparity(out / "disparity" / name, ft.disparity)
+            _write_png(out / "height" / name, height_mm(sim, ft))
             shares.append(float(np.mean(ft.obstacle == 255)))
             fp.write(json.dumps({"frame": i, "x": round(x, 4), "y": round(y, 4), "yaw": round(yaw, 5)}) + "\n")
             bar.update(i + 1)
     bar.close()
     meta = {"format": "sarbot-stereo", "version": 1, "frames": frames, "scenario": sim.scenario_name, "seed": sim.seed,
-            "width": sim.rig.width, "height": sim.rig.height, "max_slope_rad": sim.sim_cfg.max_slope_rad, "low_obstacle_m": 0.10}
+            "width": sim.rig.width, "height": sim.rig.height, "max_slope_rad": sim.sim_cfg.max_slope_rad, "low_obstacle_m": sim.sim_cfg.low_obstacle_m}
     (out / "sarbot-stereo.yaml").write_text(yaml.safe_dump(meta, sort_keys=False), encoding="utf-8")
     return {"frames": frames, "out": str(out), "render_ms_per_pair": round(1000 * float(np.median(t_render)), 1),
             "obstacle_pixel_share": round(float(np.mean(shares)), 4)}

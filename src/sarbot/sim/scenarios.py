@@ -23,7 +23,7 @@ SCENARIOS = {
 }
 
 LOW_OBSTACLE_M = 0.10
-"""Debris whose top is less than this above the ground counts as ground (drivable)."""
+"""Default: debris whose top is less than this above the ground counts as ground (drivable)."""
 
 VICTIM_POSES = ("prone", "prone", "prone", "supine", "curled", "sitting")
 
@@ -269,8 +269,9 @@ def _lighting(rng) -> Lighting:
     return Lighting(float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(0.45, 1.25)), overcast, tuple(top), tuple(horizon))
 
 
-def generate(name: str, seed: int, size_m: float = 50.0, spacing_m: float = 0.25) -> Scenario:
-    """The scenario ``name`` for ``seed`` (one of :data:`SCENARIOS`)."""
+def generate(name: str, seed: int, size_m: float = 50.0, spacing_m: float = 0.5, low_obstacle_m: float = LOW_OBSTACLE_M) -> Scenario:
+    """The scenario ``name`` for ``seed`` (one of :data:`SCENARIOS`); geoms whose top is less than
+    ``low_obstacle_m`` above the ground are marked ``low`` (ground for the ground truth)."""
     check_scenario_name(name)
     if not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
@@ -387,6 +388,6 @@ def generate(name: str, seed: int, size_m: float = 50.0, spacing_m: float = 0.25
     for g in geoms:
         if g.kind == "obstacle":
             top = g.highest_z() - float(terrain.height(g.pos[0] if g.fromto is None else g.fromto[0], g.pos[1] if g.fromto is None else g.fromto[1]))
-            if top < LOW_OBSTACLE_M:
+            if top < low_obstacle_m:
                 g.kind = "low"
     return Scenario(name, int(seed), terrain, geoms, people, waypoints, start, lighting, obstacles)

@@ -4,7 +4,7 @@ Obstacle mask (uint8, per left-camera pixel): 0 = traversable ground, 255 = obst
 128 = not evaluated (sky, nothing rendered, the robot itself). Every pixel of a non-ground
 body (rubble, barrels, walls, cars, trees, people, covers) is 255; terrain pixels are 0
 unless the local slope exceeds ``max_slope_rad`` (then 255); debris lower than
-:data:`sarbot.sim.scenarios.LOW_OBSTACLE_M` counts as ground (0).
+``low_obstacle_m`` (config ``sim``, default 0.10 m) counts as ground (0).
 
 Disparity (float32 px, NaN = none): d = fx·B / z from the depth buffer, z along the
 optical axis.

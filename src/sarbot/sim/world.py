@@ -174,7 +174,7 @@ class Simulator:
         """Build the world for ``seed`` and put the robot at the scenario's start."""
         self.close()
         self.seed = int(seed)
-        scn = generate(self.scenario_name, self.seed, self.sim_cfg.size_m, self.sim_cfg.terrain_spacing_m)
+        scn = generate(self.scenario_name, self.seed, self.sim_cfg.size_m, self.sim_cfg.terrain_spacing_m, self.sim_cfg.low_obstacle_m)
         self.scenario = scn
         robot_xml = robot_mjcf(scn).encode("utf-8")
         xml = build_mjcf(scn, self.sim_cfg, self.rig)
