@@ -46,6 +46,8 @@ def test_export_victims_layout(tmp_path, capsys):
     assert len(poses) == 4
     assert all({"stamp_ns", "x", "y", "yaw", "lat_deg", "lon_deg"} <= set(p) for p in poses)
     assert poses[1]["stamp_ns"] > poses[0]["stamp_ns"]
+    assert [p["segment"] for p in poses].count("background") == 1  # 20 % of 4, rounded
+    assert not (out / "labels" / "000003.txt").read_text().strip()  # background frames come last
     nboxes = 0
     for i in range(4):
         assert cv2.imread(str(out / "images" / f"{i:06d}.png")).shape == (120, 160, 3)

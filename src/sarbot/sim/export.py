@@ -194,6 +194,41 @@ def height_mm(sim: Simulator, ft) -> np.ndarray:
     return out
 
 
+def person_in_view(sim: Simulator, margin_px: float = 20.0, max_range_m: float = 40.0) -> bool:
+    """Whether any part of any person may appear in the left image at the robot's current pose."""
+    pts = []
+    for p in sim.scenario.people:
+        for k in ("head", "pelvis", "feet"):
+            pts.append(p.keypoints[k])
+    if not pts:
+        return False
+    uv, z = sim.project(np.array(pts))
+    ok = (z > 0.1) & (z < max_range_m)
+    ok &= (uv[:, 0] > -margin_px) & (uv[:, 0] < sim.rig.width + margin_px)
+    ok &= (uv[:, 1] > -margin_px) & (uv[:, 1] < sim.rig.height + margin_px)
+    return bool(ok.any())
+
+
+def background_poses(sim: Simulator, n: int, rng: np.random.Generator) -> list[tuple[float, float, float]]:
+    """``n`` free poses from which no person is in view (frames without a person)."""
+    if n <= 0:
+        return []
+    cost, origin = cost_map(sim)
+    free = np.argwhere(np.isfinite(cost))
+    out: list[tuple[float, float, float]] = []
+    for _ in range(50 * n):
+        if len(out) == n:
+            break
+        r, c = free[int(rng.integers(len(free)))]
+        x, y, yaw = origin + (c + 0.5) * CELL_M, origin + (r + 0.5) * CELL_M, float(rng.uniform(-np.pi, np.pi))
+        sim.place_robot(float(x), float(y), yaw)
+        if not person_in_view(sim):
+            out.append((float(x), float(y), yaw))
+    if len(out) < n:
+        raise ValueError(f"found only {len(out)} of {n} views without a person; lower sim.no_person_share")
+    return out
+
+
 def _write_png(path: Path, img: np.ndarray) -> None:
     if not cv2.imwrite(str(path), img):
         raise ValueError(f"cannot write {path}")
@@ -250,7 +285,10 @@ def export_victims(sim: Simulator, out: str | Path, frames: int, progress: bool 
     out = Path(out)
     _prepare(out, ["images", "labels", "right"], overwrite)
     rng = np.random.default_rng([sim.seed, 31])
-    poses = drive_poses(sim, frames, rng, sim.sim_cfg.export_spacing_m, "victims")
+    n_background = int(round(frames * sim.sim_cfg.no_person_share))
+    poses = drive_poses(sim, frames - n_background, rng, sim.sim_cfg.export_spacing_m, "victims") if frames > n_background else []
+    segments = ["drive"] * len(poses) + ["background"] * n_background
+    poses += background_poses(sim, n_background, rng)
     sim.rig.to_yaml(out / "calib.yaml")
     (out / "classes.txt").write_text("\n".join(CLASSES) + "\n", encoding="utf-8")
     bar = Progress(f"export-victims {sim.scenario_name} seed {sim.seed}", frames, enabled=progress)
@@ -272,7 +310,7 @@ def export_victims(sim: Simulator, out: str | Path, frames: int, progress: bool 
                 counts[b.class_name] += 1
             empty += not ft.victims
             fix = sim.gps_fix()
-            rec = {"frame": i, "image": f"images/{name}.png", "stamp_ns": sim.stamp_ns, "frame_id": "map",
+            rec = {"frame": i, "image": f"images/{name}.png", "segment": segments[i], "stamp_ns": sim.stamp_ns, "frame_id": "map",
                    "x": round(x, 4), "y": round(y, 4), "yaw": round(yaw, 5),
                    "lat_deg": fix.lat_deg, "lon_deg": fix.lon_deg, "gps_east_m": round(fix.east_m, 3), "gps_north_m": round(fix.north_m, 3),
                    "heading_rad": round(sim.heading(), 5),
