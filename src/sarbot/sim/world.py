@@ -25,7 +25,7 @@ import mujoco
 from sarbot.config import CameraConfig, Config, SimConfig
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.perception.camera import StereoCamera
-from sarbot.sim.geoms import quat_from_matrix
+from sarbot.sim.geoms import quat_from_matrix, rot_x, rot_y, rot_z
 from sarbot.sim.gps import GpsFix, GpsReceiver
 from sarbot.sim.scenarios import Scenario, generate
 from sarbot.sim.terrain import ground_texture, noise_texture
@@ -305,8 +305,6 @@ class Simulator:
         a, bf, bl = np.linalg.lstsq(A, wz, rcond=None)[0]
         pitch = -math.atan(bf)
         roll = math.atan(bl)
-        from sarbot.sim.geoms import rot_x, rot_y, rot_z
-
         R = rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
         pos = np.array([x, y, a]) + R @ np.array([0, 0, WHEEL_RADIUS_M + 0.003])
         d = self.data
@@ -318,7 +316,12 @@ class Simulator:
         mujoco.mj_forward(self.model, d)
 
     def step(self, v: float, alpha: float, duration_s: float | None = None) -> StepInfo:
-        """Drive with speed ``v`` (m/s) towards direction ``alpha`` (rad) for ``duration_s`` (default one control period)."""
+        """Drive with speed ``v`` (m/s) towards direction ``alpha`` (rad) for ``duration_s`` (default one control period).
+
+        The duration is rounded to whole control periods (``sim.control_period_s``); commands
+        beyond the robot's limits are clipped (speed ±``max_speed_mps``, yaw rate ±``max_yaw_rate_radps``).
+        Returns the new contacts with obstacles and people (see :attr:`collisions` for all of them).
+        """
         self._require()
         if not (math.isfinite(v) and math.isfinite(alpha)):
             raise ValueError(f"command (v, alpha) must be finite, got ({v}, {alpha})")
@@ -451,7 +454,7 @@ class Simulator:
             self._map_renderer = mujoco.Renderer(self.model, size_px, size_px)
         r = self._map_renderer
         r.update_scene(self.data, camera="topdown")
-        return r.render()[::1].copy()
+        return r.render().copy()
 
     def map_pixel(self, x, y, size_px: int = 1024):
         """Pixel (u, v) of map point(s) (x, y) in :meth:`render_map`'s image."""
