@@ -107,3 +107,27 @@ def test_driving_into_a_person_is_reported_as_such(make_sim):
         sim.step(0.8, 0.0, 3.0)
         hits = [c for c in sim.collisions if c["with"] == "person"]
         assert hits and hits[0]["index"] == p.index
+
+
+def test_drives_a_planned_path_to_the_first_waypoint_on_uneven_ground(make_sim):
+    from sarbot.sim.export import cost_map, plan
+
+    with make_sim("field", seed=0) as sim:
+        cost, origin = cost_map(sim)
+        x, y, _ = sim.pose()
+        goal = sim.scenario.waypoints[0]
+        path = plan(cost, origin, (x, y), goal)
+        assert path is not None
+        k = 0
+        for _ in range(int(60 / 0.1)):  # at most 60 s
+            x, y, yaw = sim.pose()
+            while k < len(path) - 1 and math.hypot(path[k][0] - x, path[k][1] - y) < 1.5:
+                k += 1  # pure pursuit: aim 1.5 m ahead on the path
+            bearing = math.atan2(path[k][1] - y, path[k][0] - x) - yaw
+            alpha = math.atan2(math.sin(bearing), math.cos(bearing))
+            sim.step(0.8 * max(0.2, math.cos(alpha)), alpha, 0.1)
+            if math.hypot(goal[0] - x, goal[1] - y) < 1.0:
+                break
+        assert math.hypot(goal[0] - x, goal[1] - y) < 1.0
+        assert sim.collisions == [] and sim.warnings() == {}
+        assert sim.time_s < 50
