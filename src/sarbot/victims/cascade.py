@@ -205,9 +205,10 @@ def scan(cascade: Cascade, grey: np.ndarray, step: int = 1, origins: np.ndarray 
     """Evaluate every window of one grey image at its own scale (no pyramid).
 
     Windows at origins (x, y) on a grid of ``step`` px, or the given ``origins``.
-    With ``opencv_order`` the grid follows ``detectMultiScale``'s own scan at one
-    scale: rows and columns every ``step`` px, and the next column skipped after a
-    window rejected by the first stage (so the same windows are evaluated).
+    With ``opencv_order`` the grid follows ``detectMultiScale``'s own scan of an
+    image at one scale: rows and columns every ``step`` px, rows limited by its
+    stripes (:func:`opencv_row_limit`), and the next column skipped after a window
+    rejected by the first stage — so the same windows are evaluated.
     """
     grey = to_grey(grey)
     h, w = grey.shape
@@ -220,7 +221,10 @@ def scan(cascade: Cascade, grey: np.ndarray, step: int = 1, origins: np.ndarray 
     stride = w + 1
     offsets = cascade.features.corner_offsets(stride, s.size)
     if origins is None:
-        ys, xs = np.mgrid[0:h - cascade.height + 1:step, 0:w - cascade.width + 1:step]
+        rows = h - cascade.height + 1
+        if opencv_order:
+            rows = min(rows, opencv_row_limit((w - cascade.width + 1), rows, step))
+        ys, xs = np.mgrid[0:rows:step, 0:w - cascade.width + 1:step]
         origins = np.column_stack([xs.ravel(), ys.ravel()])
     origins = np.asarray(origins, np.int64).reshape(-1, 2)
     nf = norm_factors(s, q, origins[:, 0], origins[:, 1], cascade.width, cascade.height)
@@ -231,6 +235,14 @@ def scan(cascade: Cascade, grey: np.ndarray, step: int = 1, origins: np.ndarray 
     if opencv_order:
         depth = _opencv_skip(origins, depth, step)
     return ScanResult(origins, depth)
+
+
+def opencv_row_limit(working_width: int, working_height: int, step: int) -> int:
+    """Rows detectMultiScale evaluates at one scale: it splits the rows into ceil(width/32) stripes of
+    max((height // step + n − 1) // n, 1)·step rows and stops at n·stripe (which can leave out the last row)."""
+    n = -(-working_width // 32)
+    stripe = max((working_height // step + n - 1) // n, 1) * step
+    return min(n * stripe, working_height)
 
 
 def _opencv_skip(origins: np.ndarray, depth: np.ndarray, step: int) -> np.ndarray:

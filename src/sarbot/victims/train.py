@@ -1,0 +1,371 @@
+"""The cascade trainer: stages of boosted stumps with hard negatives mined stage by stage.
+
+What ``opencv_traincascade`` did, in NumPy, writing the same XML. For stage k:
+
+1. positives: the positive windows the first k stages still accept;
+2. negatives: windows of background images (every pyramid scale, a grid of
+   ``mine_step`` px, windows overlapping labelled people excluded) that the first
+   k stages accept — hard negatives — at most ``max_per_image`` per image, until
+   ``num_neg`` are found; the share of scanned windows accepted is the cascade's
+   false-alarm rate so far;
+3. boosting (Gentle or Discrete AdaBoost) on ``features_per_stage`` features
+   drawn from the mode's set, adding stumps until the false-alarm rate on the
+   negatives is ≤ ``max_false_alarm`` with the stage threshold set for a hit rate
+   ≥ ``min_hit_rate``, or ``max_weak_count`` stumps;
+4. checkpoint: the cascade so far and the state, written atomically, so a
+   stopped run resumes at the next stage.
+
+Windows whose grey-level spread fails OpenCV's variance gate (std ≲ 10) are
+dropped: the detector never evaluates them.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from sarbot.victims.boost import BOOST_TYPES, BoostState, SortedValues, boost_round, feature_values, stage_threshold
+from sarbot.victims.cascade import Cascade, Stage, evaluate_windows, pyramid_scales, scan, window_buffers
+from sarbot.victims.data import Background, read_grey
+from sarbot.victims.features import MODES, FeatureSet, generate_features, inverse_norm, norm_factors, variance_ok
+from sarbot.victims.integral import integral
+from sarbot.victims.xml import atomic_write_text, read_cascade, write_cascade
+
+
+class DataExhausted(ValueError):
+    """The backgrounds (or positives) cannot supply what a stage needs."""
+
+
+@dataclass(frozen=True)
+class TrainParams:
+    """Cascade training parameters (names follow traincascade's where they exist)."""
+
+    width: int = 40
+    height: int = 12
+    mode: str = "BASIC"
+    boost_type: str = "GAB"
+    stages: int = 15
+    min_hit_rate: float = 0.995
+    max_false_alarm: float = 0.5
+    max_weak_count: int = 100
+    num_neg: int = 4000
+    features_per_stage: int = 10000
+    mine_scale_factor: float = 1.25
+    mine_step: int = 2
+    max_per_image: int = 40
+    mine_with_opencv: bool = True  # scan backgrounds with cv2.CascadeClassifier (exactly our decisions, faster)
+    min_acceptance: float = 1e-6  # stop (successfully) once the cascade accepts fewer background windows than this
+    seed: int = 0
+    jobs: int = 2
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
+        if self.boost_type not in BOOST_TYPES:
+            raise ValueError(f"boost_type must be one of {BOOST_TYPES}, got {self.boost_type!r}")
+        if self.width < 6 or self.height < 6:
+            raise ValueError(f"window must be at least 6 x 6 px, got {self.width} x {self.height}")
+        if not 0.5 < self.min_hit_rate <= 1.0:
+            raise ValueError(f"min_hit_rate must be in (0.5, 1], got {self.min_hit_rate}")
+        if not 0.0 < self.max_false_alarm < 1.0:
+            raise ValueError(f"max_false_alarm must be in (0, 1), got {self.max_false_alarm}")
+        for name in ("stages", "max_weak_count", "num_neg", "features_per_stage", "mine_step", "max_per_image", "jobs"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.mine_scale_factor <= 1.0:
+            raise ValueError(f"mine_scale_factor must be > 1, got {self.mine_scale_factor}")
+
+    @property
+    def window(self) -> tuple[int, int]:
+        return (self.width, self.height)
+
+    def cascade_params(self) -> dict:
+        return {"boost_type": self.boost_type, "min_hit_rate": self.min_hit_rate, "max_false_alarm": self.max_false_alarm,
+                "weight_trim_rate": 1.0, "max_weak_count": self.max_weak_count}
+
+
+@dataclass
+class StageReport:
+    stage: int
+    positives: int
+    negatives: int
+    weak: int
+    hit_rate: float
+    false_alarm: float
+    acceptance: float  # share of scanned background windows the cascade so far accepted
+    scanned: int
+    seconds: float
+    mining_s: float
+    features_s: float
+    boosting_s: float
+
+
+@dataclass
+class TrainResult:
+    cascade: Cascade
+    reports: list[StageReport] = field(default_factory=list)
+    stopped: str = ""
+    resumed_from: int = 0
+
+
+# ------------------------------------------------------------------ mining
+def opencv_classifier(cascade: Cascade) -> cv2.CascadeClassifier:
+    """``cv2.CascadeClassifier`` loaded from the cascade's XML in memory."""
+    from sarbot.victims.xml import cascade_to_xml
+
+    fs = cv2.FileStorage(cascade_to_xml(cascade), cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
+    cc = cv2.CascadeClassifier()
+    if not cc.read(fs.getNode("cascade")) or cc.empty():
+        raise ValueError("OpenCV could not load the cascade being trained")
+    return cc
+
+
+def accepted_at_scale(cascade: Cascade, img: np.ndarray, step: int, classifier=None) -> tuple[np.ndarray, int]:
+    """Origins (x, y) of the windows the cascade accepts in ``img`` at its own scale, and how many were evaluated.
+
+    With ``classifier`` (the same cascade in OpenCV) OpenCV scans (step 2, its own
+    order) — the agreement test shows it accepts exactly the windows sarbot's
+    evaluator accepts; otherwise sarbot's evaluator scans a ``step`` grid.
+    """
+    win = (cascade.width, cascade.height)
+    n_evaluated = ((img.shape[0] - win[1]) // step + 1) * ((img.shape[1] - win[0]) // step + 1)
+    if classifier is not None:
+        r = classifier.detectMultiScale(img, scaleFactor=4.0, minNeighbors=0, minSize=win, maxSize=win)
+        org = np.asarray(r, np.int64).reshape(-1, 4)[:, :2]
+        return org, ((img.shape[0] - win[1]) // 2 + 1) * ((img.shape[1] - win[0]) // 2 + 1)
+    res = scan(cascade, img, step)
+    return res.accepted(len(cascade.stages)), n_evaluated
+
+
+def _mine_one(args) -> tuple[list[np.ndarray], int, int]:
+    cascade, bg, window, scale_factor, step, limit, seed, use_opencv = args
+    cv2.setNumThreads(1)
+    rng = np.random.default_rng(seed)
+    grey = read_grey(bg.path)
+    H, W = grey.shape
+    ex = np.array(bg.exclude, np.float64).reshape(-1, 4)
+    n_stages = len(cascade.stages)
+    classifier = opencv_classifier(cascade) if (use_opencv and n_stages) else None
+    cand: list[tuple[np.ndarray, np.ndarray]] = []
+    scanned = accepted = 0
+    for factor, sz in pyramid_scales((W, H), window, scale_factor):
+        img = grey if factor == 1.0 else cv2.resize(grey, sz, interpolation=cv2.INTER_LINEAR)
+        if n_stages == 0:  # no stage yet: every window that passes the variance gate; draw a random subset
+            k = 4 * limit
+            org = np.column_stack([rng.integers(0, sz[0] - window[0] + 1, k), rng.integers(0, sz[1] - window[1] + 1, k)])
+            org = scan(cascade, img, origins=org).accepted(0)
+            n_eval = len(org)
+        else:
+            org, n_eval = accepted_at_scale(cascade, img, step, classifier)
+        scanned += n_eval
+        if len(ex) and len(org):
+            bx0, by0 = org[:, 0] * factor, org[:, 1] * factor
+            bx1, by1 = bx0 + window[0] * factor, by0 + window[1] * factor
+            hit = ((bx0[:, None] < ex[None, :, 2]) & (bx1[:, None] > ex[None, :, 0]) &
+                   (by0[:, None] < ex[None, :, 3]) & (by1[:, None] > ex[None, :, 1])).any(1)
+            org = org[~hit]
+        accepted += len(org)
+        if len(org):
+            cand.append((img, org))
+    pool = [(img, o) for img, org in cand for o in org]
+    if len(pool) > limit:
+        pick = rng.choice(len(pool), limit, replace=False)
+        pool = [pool[i] for i in pick]
+    found = [img[y:y + window[1], x:x + window[0]].copy() for img, (x, y) in pool]
+    return found, scanned, accepted
+
+
+def mine_negatives(cascade: Cascade, sources: list[Background], need: int, params: TrainParams,
+                   rng: np.random.Generator, stage: int) -> tuple[np.ndarray, float, int]:
+    """``need`` background windows the cascade accepts; returns (windows, acceptance, scanned).
+
+    Raises :class:`DataExhausted` when all backgrounds together hold fewer."""
+    if not sources:
+        raise DataExhausted("no background images: the dataset has none and no --negatives were given")
+    order = rng.permutation(len(sources))
+    found: list[np.ndarray] = []
+    scanned = accepted = 0
+    batch = max(4, 2 * params.jobs)
+    pool = ProcessPoolExecutor(max_workers=params.jobs) if params.jobs > 1 else None
+    try:
+        for a in range(0, len(order), batch):
+            tasks = [(cascade, sources[i], params.window, params.mine_scale_factor, params.mine_step,
+                      params.max_per_image, int(rng.integers(2**31)), params.mine_with_opencv) for i in order[a:a + batch]]
+            results = pool.map(_mine_one, tasks) if pool else map(_mine_one, tasks)
+            for wins, sc, acc in results:
+                found += wins
+                scanned += sc
+                accepted += acc
+            if len(found) >= need:
+                break
+    finally:
+        if pool:
+            pool.shutdown()
+    acceptance = accepted / max(1, scanned)
+    if len(found) < need:
+        raise DataExhausted(
+            f"only {len(found)} negative windows left at stage {stage} (of {need} needed; the cascade so far accepts "
+            f"{acceptance:.2g} of {scanned} background windows); add background images (--negatives DIR), "
+            f"raise --max-per-image, or train fewer stages")
+    pick = rng.permutation(len(found))[:need]
+    return np.array([found[i] for i in pick], np.uint8), acceptance, scanned
+
+
+# ------------------------------------------------------------------ checkpoints
+def _ckpt_dir(out: Path) -> Path:
+    return out.with_name(out.name + ".ckpt")
+
+
+def _save_checkpoint(out: Path, cascade: Cascade, params: TrainParams, reports: list[StageReport]) -> None:
+    d = _ckpt_dir(out)
+    d.mkdir(parents=True, exist_ok=True)
+    write_cascade(cascade, d / "cascade.xml")
+    atomic_write_text(d / "state.json", json.dumps({"params": asdict(params), "stages_done": len(cascade.stages),
+                                                    "reports": [asdict(r) for r in reports]}, indent=1))
+
+
+def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[StageReport]] | None:
+    d = _ckpt_dir(out)
+    if not (d / "state.json").is_file() or not (d / "cascade.xml").is_file():
+        return None
+    state = json.loads((d / "state.json").read_text(encoding="utf-8"))
+    saved = dict(state["params"])
+    now = asdict(params)
+    differ = sorted(k for k in now if k not in ("stages", "jobs") and saved.get(k) != now[k])
+    if differ:
+        raise ValueError(f"checkpoint {d} was made with other parameters ({', '.join(f'{k}: {saved.get(k)} -> {now[k]}' for k in differ)}); "
+                         f"delete it or train with --restart")
+    cascade = read_cascade(d / "cascade.xml")
+    cascade.params = params.cascade_params()
+    cascade.mode = params.mode
+    return cascade, [StageReport(**r) for r in state["reports"]][: len(cascade.stages)]
+
+
+# ------------------------------------------------------------------ training
+def _log(msg: str, stream) -> None:
+    if stream is not None:
+        stream.write(msg + "\n")
+        stream.flush()
+
+
+def gate_windows(windows: np.ndarray, window: tuple[int, int]) -> np.ndarray:
+    """Boolean: windows that pass OpenCV's variance gate (the only ones it evaluates)."""
+    s, q = integral(windows)
+    return variance_ok(norm_factors(s, q), *window)
+
+
+def train_stage(positives: np.ndarray, negatives: np.ndarray, features: FeatureSet, params: TrainParams,
+                log=None) -> tuple[FeatureSet, Stage, dict]:
+    """Boost one stage on fixed samples; returns (the used features, the stage on them, stats)."""
+    t0 = time.perf_counter()
+    win = np.concatenate([positives, negatives])
+    y = np.r_[np.ones(len(positives)), -np.ones(len(negatives))]
+    buf, nf = window_buffers(win)
+    values = feature_values(buf, inverse_norm(nf), features, params.window, params.jobs)
+    sv = SortedValues.from_values(values, params.jobs)
+    del values
+    t1 = time.perf_counter()
+    state = BoostState.start(y)
+    stumps = []
+    npos = len(positives)
+    fa = hr = 1.0
+    thr = 0.0
+    while len(stumps) < params.max_weak_count:
+        stumps.append(boost_round(state, sv, params.boost_type, params.jobs))
+        thr = stage_threshold(state.score[:npos], params.min_hit_rate)
+        cut = float(np.float32(np.float32(thr) - np.float32(1e-5)))
+        hr = float(np.mean(state.score[:npos] >= cut))
+        fa = float(np.mean(state.score[npos:] >= cut))
+        if log is not None and len(stumps) % 10 == 0:
+            _log(f"    {len(stumps)} weak: hit {hr:.4f} false alarm {fa:.4f}", log)
+        if fa <= params.max_false_alarm:
+            break
+    used = sorted({s.feature for s in stumps})
+    remap = {f: i for i, f in enumerate(used)}
+    stage = Stage(np.array([remap[s.feature] for s in stumps]), np.array([s.threshold for s in stumps]),
+                  np.array([s.left for s in stumps]), np.array([s.right for s in stumps]), thr)
+    t2 = time.perf_counter()
+    return features.subset(np.array(used)), stage, {"hit_rate": hr, "false_alarm": fa, "features_s": t1 - t0, "boosting_s": t2 - t1}
+
+
+def train_cascade(positives: np.ndarray, sources: list[Background], params: TrainParams, out: str | Path | None = None,
+                  log=sys.stderr, restart: bool = False, feature_pool: FeatureSet | None = None) -> TrainResult:
+    """Train a cascade on positive windows (N, H, W) uint8 and background sources.
+
+    With ``out`` the finished cascade is written there and every stage is
+    checkpointed beside it (``OUT.ckpt/``); an existing checkpoint with the same
+    parameters is resumed unless ``restart``. Progress goes to ``log`` (stderr).
+    """
+    if not isinstance(positives, np.ndarray) or positives.dtype != np.uint8 or positives.ndim != 3:
+        raise ValueError("positives must be a uint8 stack (N, H, W)")
+    if positives.shape[1:] != (params.height, params.width):
+        raise ValueError(f"positives are {positives.shape[2]}x{positives.shape[1]}, the window is {params.width}x{params.height}")
+    ok = gate_windows(positives, params.window)
+    if not ok.all():
+        _log(f"dropping {int((~ok).sum())} of {len(ok)} positives too flat for OpenCV's variance gate (std < ~10)", log)
+    positives = positives[ok]
+    if len(positives) < 10:
+        raise DataExhausted(f"only {len(positives)} usable positive windows; label more people or relax the size limits")
+    out = Path(out) if out is not None else None
+    cascade = Cascade(params.width, params.height, FeatureSet.concat([]), [], params.mode, params.cascade_params())
+    reports: list[StageReport] = []
+    resumed = 0
+    if out is not None:
+        if restart and _ckpt_dir(out).exists():
+            for p in _ckpt_dir(out).iterdir():
+                p.unlink()
+        ck = _load_checkpoint(out, params)
+        if ck is not None:
+            cascade, reports = ck
+            resumed = len(cascade.stages)
+            _log(f"resuming from checkpoint {_ckpt_dir(out)}: {resumed} stages done", log)
+    pool = feature_pool if feature_pool is not None else generate_features(params.width, params.height, params.mode)
+    _log(f"training {params.width}x{params.height} {params.mode} ({len(pool)} features, {params.features_per_stage} per stage), "
+         f"{params.boost_type}, {len(positives)} positives, {params.num_neg} negatives per stage, {len(sources)} backgrounds", log)
+    stopped = ""
+    for si in range(len(cascade.stages), params.stages):
+        t0 = time.perf_counter()
+        rng = np.random.default_rng([params.seed, si])
+        depth = evaluate_windows(cascade, positives)
+        pos = positives[depth >= si]
+        if len(pos) < 10:
+            raise DataExhausted(f"only {len(pos)} positives pass the first {si} stages; label more people")
+        try:
+            neg, acceptance, scanned = mine_negatives(cascade, sources, params.num_neg, params, rng, si)
+        except DataExhausted as err:
+            if si > 0 and "accepts" in str(err):
+                acc = float(str(err).split("accepts ")[1].split(" ")[0])
+                if acc < params.min_acceptance:
+                    stopped = f"false-alarm rate {acc:.2g} below min_acceptance {params.min_acceptance:g} after {si} stages"
+                    _log(stopped, log)
+                    break
+            raise
+        t1 = time.perf_counter()
+        if si > 0 and acceptance < params.min_acceptance:
+            stopped = f"false-alarm rate {acceptance:.2g} below min_acceptance {params.min_acceptance:g} after {si} stages"
+            _log(stopped, log)
+            break
+        feats = pool.subset(np.sort(rng.choice(len(pool), size=min(params.features_per_stage, len(pool)), replace=False)))
+        used, stage, st = train_stage(pos, neg, feats, params, log)
+        cascade.add_stage(used, stage)
+        cascade = cascade.compact()
+        t2 = time.perf_counter()
+        rep = StageReport(si, len(pos), len(neg), len(stage), round(st["hit_rate"], 5), round(st["false_alarm"], 5),
+                          acceptance, scanned, round(t2 - t0, 2), round(t1 - t0, 2), round(st["features_s"], 2), round(st["boosting_s"], 2))
+        reports.append(rep)
+        _log(f"stage {si + 1}/{params.stages}: {len(pos)} pos, {len(neg)} neg (cascade so far accepts {acceptance:.3g} "
+             f"of {scanned} windows), {len(stage)} weak, hit {st['hit_rate']:.4f}, false alarm {st['false_alarm']:.4f}, "
+             f"{t2 - t0:.1f} s (mining {t1 - t0:.1f}, features {st['features_s']:.1f}, boosting {st['boosting_s']:.1f})", log)
+        if out is not None:
+            _save_checkpoint(out, cascade, params, reports)
+    if out is not None:
+        write_cascade(cascade, out)
+    return TrainResult(cascade, reports, stopped, resumed)
