@@ -218,3 +218,12 @@ def test_strategy_switch_at_run_time_keeps_the_activities():
     assert fu.reliability.activity["go_to_goal"] != 0.5 and before["go_to_goal"] != 0.5
     with pytest.raises(ValueError, match="unknown fusion strategy"):
         fu.set_strategy("nope")
+
+
+def test_speed_limit_blocks_directions_without_admissible_speed():
+    fu = _fusion("weighted-sum")
+    free = fu.tick({"go_to_goal": GoalInput(0.0, 0.0, 0.0, 6.0, 0.0, 0)}, 0)
+    assert free.v_mps == 1.0 and free.alpha_rad == 0.0
+    blocked = fu.tick({"go_to_goal": GoalInput(0.0, 0.0, 0.0, 6.0, 0.0, 0)}, 0,
+                      speed_limit=lambda a: np.where(np.abs(a) < 0.3, 0.0, np.inf))
+    assert blocked.v_mps > 0 and abs(blocked.alpha_rad) >= 0.3

@@ -47,3 +47,28 @@ def test_unknown_directions_and_stale_obstacles_are_slow():
 def test_parameters_validated():
     with pytest.raises(ValueError, match="decel_mps2"):
         SafetyLayer(decel_mps2=0.0)
+
+
+def test_speed_limits_agree_with_apply_and_use_remembered_points():
+    s = SafetyLayer(decel_mps2=0.6, stop_distance_m=0.7, window_rad=0.1, v_unknown_mps=0.3)
+    alphas = np.linspace(-1.5, 1.5, 31)
+    known = np.array([[0.3, 0.8], [1.2, -0.2]])  # beside the robot (left) and ahead-right
+    lim = s.speed_limits(alphas, _obs(), 0, known)
+    for a, l in zip(alphas, lim):
+        out = s.apply(5.0, a, 0, _obs(), 0, known)
+        assert out.v_mps == pytest.approx(min(5.0, l))
+    # the remembered point 1.2 m ahead (0.2 m to the right) is in the heading corridor: caps every direction
+    assert np.all(lim <= np.sqrt(2 * 0.6 * 0.5) + 1e-9)
+    assert s.speed_limits(alphas, None, 0).tolist() == [0.3] * 31
+    bad = ObstacleInput(np.zeros(3), np.ones(3), np.ones(4), 0)
+    assert np.all(s.speed_limits(alphas, bad, 0) == 0.0)
+
+
+def test_obstacle_memory_forgets_by_distance_driven():
+    from sarbot.control.safety import ObstacleMemory
+
+    m = ObstacleMemory(keep_distance_m=5.0, radius_m=3.0)
+    m.add(np.array([[2.0, 1.0], [10.0, 0.0]]), odometer_m=0.0)
+    local = m.local((1.0, 1.0, np.pi / 2), odometer_m=1.0)  # facing north: (2, 1) is 1 m to the right
+    assert local.shape == (1, 2) and local[0] == pytest.approx([0.0, -1.0])
+    assert len(m.local((1.0, 1.0, 0.0), odometer_m=6.0)) == 0

@@ -36,7 +36,8 @@ def _demo(args) -> int:
     scene = get_scene(args.scene)
     if not args.gps_noise >= 0:
         raise ValueError(f"--gps-noise must be >= 0 m, got {args.gps_noise}")
-    res = run_demo(scene, cfg, strategy=args.strategy, seed=args.seed, gps_noise_m=args.gps_noise)
+    res = run_demo(scene, cfg, strategy=args.strategy, seed=args.seed, gps_noise_m=args.gps_noise,
+                   use_map=not args.no_map)
     out = res.as_dict()
     if args.out:
         from sarbot.control.grid import ActionGrid
@@ -68,7 +69,8 @@ def _missions(args) -> int:
     from sarbot.control.scenes import SCENES, get_scene
 
     cfg = _cfg_with_lambda(args)
-    rows = [run_demo(get_scene(sc), cfg, strategy=st, seed=args.seed).as_dict() for sc in SCENES for st in STRATEGIES]
+    rows = [run_demo(get_scene(sc), cfg, strategy=st, seed=args.seed, use_map=not args.no_map).as_dict()
+            for sc in SCENES for st in STRATEGIES]
     if args.json:
         print_json({"missions": rows})
         return 0
@@ -116,6 +118,8 @@ def add_commands(subparsers) -> None:
     demo.add_argument("--seed", type=int, default=0, help="seed of the GPS noise and the phantom obstacles")
     demo.add_argument("--gps-noise", type=float, default=0.03, metavar="M",
                       help="standard deviation of the simulated GPS position noise (m, default 0.03)")
+    demo.add_argument("--no-map", action="store_true",
+                      help="reactive ablation: no obstacle map for the planner (straight line to each waypoint)")
     demo.add_argument("--list", action="store_true", help="list the scenes and exit")
     demo.add_argument("--json", action="store_true", help="print one JSON object")
     demo.set_defaults(func=_demo)
@@ -123,6 +127,7 @@ def add_commands(subparsers) -> None:
     mis = sub.add_parser("missions", help="every strategy on every scripted scene: waypoints and collisions")
     mis.add_argument("--lambda", dest="lam", type=float, default=None, help="λ of the combined strategy")
     mis.add_argument("--seed", type=int, default=0)
+    mis.add_argument("--no-map", action="store_true", help="reactive ablation: no obstacle map for the planner")
     mis.add_argument("--json", action="store_true")
     mis.set_defaults(func=_missions)
 

@@ -20,7 +20,7 @@ import numpy as np
 from sarbot.config import Config
 from sarbot.control.behaviours import NS, JoystickInput, ObstacleInput
 from sarbot.control.fusion import FusionResult, fusion_from_config
-from sarbot.control.safety import SafetyLayer
+from sarbot.control.safety import ObstacleMemory, SafetyLayer
 from sarbot.control.scenes import Scene
 from sarbot.control.sim2d import ScanCamera, UnicycleBase
 from sarbot.navigation.geodesy import LocalFrame
@@ -57,6 +57,7 @@ class DemoResult:
     snapshot: Snapshot | None = field(repr=False, default=None)
     reach_radius_m: float = 1.5
     mean_weights: dict[str, float] = field(default_factory=dict)
+    used_map: bool = True
 
     def as_dict(self) -> dict:
         return {
@@ -71,6 +72,7 @@ class DemoResult:
             "completed": self.completed,
             "replans": self.replans,
             "mean_weights": {k: round(v, 3) for k, v in self.mean_weights.items()},
+            "map": self.used_map,
         }
 
 
@@ -83,8 +85,12 @@ def camera_from_config(cfg: Config) -> ScanCamera:
 
 
 def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = None, lam: float | None = None,
-             seed: int = 0, dt_s: float = 0.1, gps_noise_m: float = 0.03) -> DemoResult:
-    """Drive ``scene`` closed-loop; deterministic for a given ``seed`` (GPS noise)."""
+             seed: int = 0, dt_s: float = 0.1, gps_noise_m: float = 0.03, use_map: bool = True) -> DemoResult:
+    """Drive ``scene`` closed-loop; deterministic for a given ``seed`` (GPS noise, phantoms).
+
+    ``use_map=False`` is the purely reactive ablation: nothing is put on the
+    planner's map, so the target is always on the straight line to the waypoint.
+    """
     cfg = cfg or Config()
     if not dt_s > 0:
         raise ValueError(f"dt_s must be > 0, got {dt_s}")
@@ -95,7 +101,9 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
     x0, x1, y0, y1 = scene.bounds
     nav = Navigator.from_config(geo, nav_cfg, ((x0 + x1) / 2, (y0 + y1) / 2), size_m=max(x1 - x0, y1 - y0) + 20.0)
     fusion = fusion_from_config(cfg.control, strategy, lam)
-    safety = SafetyLayer.from_config(cfg.control.safety)
+    scfg = cfg.control.safety
+    safety = SafetyLayer.from_config(scfg)
+    memory = ObstacleMemory(scfg.memory_distance_m, scfg.memory_radius_m)
     camera = camera_from_config(cfg)
     base = UnicycleBase(*scene.start, turn_time_constant_s=cfg.control.turn_time_constant_s,
                         max_turn_rate_radps=cfg.control.max_turn_rate_radps)
@@ -113,7 +121,9 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
         lat, lon, alt = frame.to_geodetic(base.x + rng.normal(0, gps_noise_m), base.y + rng.normal(0, gps_noise_m), 0.0)
         stamp = (dt.datetime(2026, 1, 1) + dt.timedelta(seconds=t)).time()
         fix = parse_nmea(format_gga(lat, lon, alt, stamp))
-        out = nav.step(fix, base.yaw, camera.visible_points(obstacles, base.pose), now)
+        seen = camera.visible_points(obstacles, base.pose)
+        memory.add(seen, base.path_length_m)
+        out = nav.step(fix, base.yaw, seen if use_map else None, now)
         if out.done:
             break
         alpha, f, nearest = camera.sense(obstacles, base.pose, rng, scene.phantom_rate)
@@ -124,14 +134,16 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
             if stick is not None:
                 inputs["obey_joystick"] = JoystickInput(stick[0], stick[1], now)
         want_snap = snapshot is None and np.nanmin(nearest) < 3.0
-        res = fusion.tick(inputs, now, keep_maps=want_snap)
+        known = memory.local(base.pose, base.path_length_m)
+        res = fusion.tick(inputs, now, keep_maps=want_snap,
+                          speed_limit=lambda a: safety.speed_limits(a, obs_in, now, known))
         if want_snap:
             target = (out.goal.target_x_m, out.goal.target_y_m) if out.goal else (np.nan, np.nan)
             snapshot = Snapshot(t, base.pose, res, target)
         for n in wsum:
             wsum[n] += res.weights[n]
         ticks += 1
-        cmd = safety.apply(res.v_mps, res.alpha_rad, now, obs_in, now)
+        cmd = safety.apply(res.v_mps, res.alpha_rad, now, obs_in, now, known)
         base.step(cmd.v_mps, cmd.alpha_rad, dt_s, obstacles)
         traj.append(base.pose)
     planner, tracker, path = nav.planner, nav.tracker, nav.path
@@ -143,5 +155,5 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
         path_length_m=base.path_length_m, time_s=t, completed=tracker.done, replans=nav.replans,
         trajectory=np.array(traj), seen_cells=seen_xy, planned=None if path is None else path.points,
         waypoints_xy=np.array([(w.east_m, w.north_m) for w in nav.waypoints]), snapshot=snapshot,
-        reach_radius_m=nav_cfg.reach_radius_m, mean_weights={n: v / max(ticks, 1) for n, v in wsum.items()},
+        reach_radius_m=nav_cfg.reach_radius_m, used_map=use_map, mean_weights={n: v / max(ticks, 1) for n, v in wsum.items()},
     )

@@ -116,6 +116,7 @@ class FusionContext:
     high: np.ndarray
     ideal: np.ndarray  # o*
     activities: np.ndarray  # reliability activities r_i ∈ [0, 1] (eq. 4.11)
+    admissible: np.ndarray | None = None  # (N,) bool: candidates the safety layer lets through
 
 
 @dataclass(frozen=True)
@@ -162,8 +163,14 @@ class FusionStrategy:
         raise NotImplementedError
 
 
-def _argmax(score: np.ndarray) -> int:
-    return int(np.argmax(score))  # ties: the first candidate (behaviours' preferred actions first)
+def _argmax(score: np.ndarray, ctx: FusionContext | None = None) -> int:
+    """Best candidate; ties go to the first (the behaviours' preferred actions come first).
+
+    With ``ctx.admissible`` only admissible candidates are considered (v = 0 always is).
+    """
+    if ctx is not None and ctx.admissible is not None:
+        return int(np.argmax(np.where(ctx.admissible, score, -np.inf)))
+    return int(np.argmax(score))
 
 
 @register
@@ -178,7 +185,7 @@ class WeightedSum(FusionStrategy):
 
     def choose(self, O, ctx):
         score = ctx.weights @ O
-        return Choice(_argmax(score), ctx.weights, score)
+        return Choice(_argmax(score, ctx), ctx.weights, score)
 
 
 @register
@@ -209,6 +216,8 @@ class IntervalWeights(FusionStrategy):
             verts = self._cache[key] = interval_vertices(ctx.low, ctx.high)
         scores = verts @ O  # (M, N)
         worst = scores.min(axis=0)
+        if ctx.admissible is not None:
+            scores = np.where(ctx.admissible[None, :], scores, -np.inf)
         sols = np.argmax(scores, axis=1)  # one solution per vertex
         m = int(np.argmax(worst[sols]))
         return Choice(int(sols[m]), verts[m], worst)
@@ -227,7 +236,7 @@ class GoalProgramming(FusionStrategy):
 
     def choose(self, O, ctx):
         score = -goal_programming_cost(O, ctx.weights, ctx.ideal, self.p)
-        return Choice(_argmax(score), ctx.weights, score)
+        return Choice(_argmax(score, ctx), ctx.weights, score)
 
 
 @register
@@ -246,7 +255,7 @@ class Reliability(FusionStrategy):
     def choose(self, O, ctx):
         w = _normalise(ctx.activities)
         score = -goal_programming_cost(O, w, ctx.ideal, self.p)
-        return Choice(_argmax(score), w, score)
+        return Choice(_argmax(score, ctx), w, score)
 
 
 @register
@@ -290,14 +299,14 @@ class Combined(FusionStrategy):
         r = project_box_simplex(_normalise(ctx.activities), ctx.low, ctx.high)
         if lam >= 1.0:
             score = -(ctx.weights @ d)
-            return Choice(_argmax(score), ctx.weights, score)
+            return Choice(_argmax(score, ctx), ctx.weights, score)
         if lam <= 0.0:
             score = -(r @ d)
-            return Choice(_argmax(score), r, score)
+            return Choice(_argmax(score, ctx), r, score)
         W = self.inner_weights(d, r, ctx.low, ctx.high)
         cost = lam * (W * d).sum(axis=0) + (1.0 - lam) * (np.abs(W - r[:, None]) ** p).sum(axis=0)
         score = -cost
-        i = _argmax(score)
+        i = _argmax(score, ctx)
         return Choice(i, W[:, i].copy(), score)
 
     def inner_weights(self, d: np.ndarray, r: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -473,7 +482,17 @@ class BehaviourFusion:
             activities=acts,
         )
 
-    def tick(self, inputs: Mapping[str, object], now_ns: int, keep_maps: bool = False) -> FusionResult:
+    def tick(self, inputs: Mapping[str, object], now_ns: int, keep_maps: bool = False, speed_limit=None) -> FusionResult:
+        """One tick.
+
+        ``speed_limit(alpha) -> v_max`` (m/s per direction, e.g.
+        :meth:`sarbot.control.safety.SafetyLayer.speed_limits` bound to this tick's data)
+        makes the directions in which the safety layer allows no speed at all
+        inadmissible for v > 0 (turning in place stays possible), so the fusion does
+        not keep choosing an action the safety layer will stop. Positive limits are
+        left to the safety layer's cap: masking every candidate above them would make
+        the slow but right action lose to standing still under go-to-goal's
+        (v/v_max)² term. Without ``speed_limit`` every grid action is admissible."""
         outs = {b.name: b.update(inputs.get(b.name), now_ns) for b in self.behaviours}
         activities = self.reliability.observe(outs)
         active = np.array([outs[n].active for n in self.names])
@@ -491,6 +510,11 @@ class BehaviourFusion:
         O = np.stack([np.concatenate([np.broadcast_to(outs[n].evaluate(pv, pa), pv.shape), outs[n].objective.ravel()])
                       for n in act_names])
         ctx = self.context(active)
+        if speed_limit is not None:
+            lim_grid = np.asarray(speed_limit(self.grid.alpha), dtype=float)
+            lim = np.concatenate([np.asarray(speed_limit(pa), dtype=float).reshape(-1), np.tile(lim_grid, self.grid.n_v)])
+            ok = (lim > 0.0) | (cand_v == 0.0)
+            ctx = FusionContext(ctx.names, ctx.weights, ctx.low, ctx.high, ctx.ideal, ctx.activities, ok)
         ch = self.strategy.choose(O, ctx)
         i = ch.index
         vals = O[:, i]
