@@ -280,7 +280,12 @@ class SafetyConfig(Section):
     obstacle (m, from the robot centre) among the columns within ``window_rad`` of
     the chosen α; ``v_unknown_mps`` caps directions the camera does not see or
     when the obstacle data are older than ``obstacle_timeout_s``; a command older
-    than ``command_timeout_s`` gives zero speed.
+    than ``command_timeout_s`` gives zero speed. The current heading is checked as
+    well as α (the base moves along its heading while it turns). Obstacle points
+    remembered until the robot has driven ``memory_distance_m`` further, within
+    ``memory_radius_m`` (seen earlier, perhaps
+    now beside or behind the camera's view) cap the speed too when they lie in the
+    corridor of half-width ``corridor_half_width_m`` along the heading or along α.
     """
 
     decel_mps2: float = Field(0.6, gt=0.0)
@@ -289,6 +294,10 @@ class SafetyConfig(Section):
     v_unknown_mps: float = Field(0.3, ge=0.0)
     command_timeout_s: float = Field(0.3, gt=0.0)
     obstacle_timeout_s: float = Field(0.5, gt=0.0)
+    # obstacles seen before and now outside the view (a short memory in the map frame)
+    corridor_half_width_m: float = Field(0.5, ge=0.0)  # the robot footprint radius
+    memory_distance_m: float = Field(20.0, ge=0.0)  # forget after driving this far (odometry drift)
+    memory_radius_m: float = Field(4.0, gt=0.0)
 
 
 class ControlConfig(Section):
