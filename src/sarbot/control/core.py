@@ -48,8 +48,10 @@ class ControlCore:
 
     def step(self, inputs: ControlInputs) -> ControlOutputs:
         now = int(inputs.now_ns)
-        res = self.fusion.tick({"obey_joystick": inputs.joystick, "avoid_obstacles": inputs.obstacles,
-                                "go_to_goal": inputs.goal}, now)
+        obstacles = inputs.obstacles
+        res = self.fusion.tick({"obey_joystick": inputs.joystick, "avoid_obstacles": obstacles,
+                                "go_to_goal": inputs.goal}, now,
+                               speed_limit=lambda a: self.safety.speed_limits(a, obstacles, now))
         self._obstacles = inputs.obstacles
         cmd = self.safety.apply(res.v_mps, res.alpha_rad, now, inputs.obstacles, now)
         self.last = ControlOutputs(cmd, res, now)
