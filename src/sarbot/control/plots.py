@@ -46,7 +46,7 @@ def plot_path(res: DemoResult, scene: Scene, out: Path) -> Path:
     ax.set_ylabel("y north (m)")
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4, fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=4, fontsize=8)
     fig.tight_layout()
     out = Path(out)
     fig.savefig(out)
@@ -86,13 +86,14 @@ def plot_heatmaps(res: DemoResult, grid: ActionGrid, out: Path) -> Path | None:
         pref = r.preferred.get(name)
         if pref is not None:
             ax.plot(np.degrees(pref[1]), pref[0], "wo", mfc="none", ms=10, mew=1.5, label="own best")
-        ax.legend(loc="upper right", fontsize=7)
         fig.colorbar(im, ax=ax, shrink=0.85)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, facecolor="#bbbbbb")
     lam = "" if r.lam is None else f", λ={r.lam:g}"
     fig.suptitle(f"t = {snap.t_s:.1f} s: chosen v = {r.v_mps:.2f} m/s, α = {np.degrees(r.alpha_rad):.1f}° "
                  f"({r.strategy}{lam}); shares " + ", ".join(f"{k} {v:.2f}" for k, v in r.shares.items() if v),
                  fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     out = Path(out)
     fig.savefig(out)
     plt.close(fig)
