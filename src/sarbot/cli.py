@@ -21,6 +21,7 @@ COMMAND_MODULES = [
     "sarbot.perception.commands",
     "sarbot.bench",
     "sarbot.control.commands",
+    "sarbot.victims.commands",
 ]
 
 

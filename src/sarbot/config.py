@@ -380,6 +380,71 @@ class SimConfig(Section):
     no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
 
 
+class VictimsTrainConfig(Section):
+    """Cascade training defaults (``sarbot victims train``; flags override).
+
+    Window ``width`` × ``height`` px (a lying body is wide); ``mode`` the Haar set
+    (BASIC, CORE, ALL); ``boost_type`` GAB (Gentle) or DAB (Discrete); per stage
+    hit rate ≥ ``min_hit_rate`` and false alarm ≤ ``max_false_alarm`` with at most
+    ``max_weak_count`` stumps, ``num_neg`` mined negatives and
+    ``features_per_stage`` features drawn from the set. Boxes smaller than
+    ``min_box_width_px`` × ``min_box_height_px`` are not used as positives;
+    ``jitter`` shifted/scaled copies are added per box.
+    """
+
+    width: int = Field(40, ge=6)
+    height: int = Field(12, ge=6)
+    mode: Literal["BASIC", "CORE", "ALL"] = "BASIC"
+    boost_type: Literal["GAB", "DAB"] = "GAB"
+    stages: int = Field(15, ge=1)
+    min_hit_rate: float = Field(0.995, gt=0.5, le=1.0)
+    max_false_alarm: float = Field(0.5, gt=0.0, lt=1.0)
+    max_weak_count: int = Field(100, ge=1)
+    num_neg: int = Field(4000, ge=1)
+    features_per_stage: int = Field(10000, ge=1)
+    max_per_image: int = Field(40, ge=1)
+    jitter: int = Field(3, ge=0)
+    min_box_width_px: float = Field(30.0, ge=0.0)
+    min_box_height_px: float = Field(8.0, ge=0.0)
+    seed: int = Field(0, ge=0)
+    jobs: int = Field(2, ge=1)
+
+
+class VictimsConfig(Section):
+    """Victim detection (SPEC §2): the detector, stereo-guided search, tracking.
+
+    ``cascade`` is the head-left lying-body cascade XML (null = the shipped one);
+    ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
+    ``upper_body`` fuses OpenCV's stock upper-body cascade. Stereo-guided search
+    looks for bodies ``body_min_m``..``body_max_m`` across, up to ``max_depth_m``,
+    in ``bands`` row bands below the horizon. Tracking reports a victim seen in
+    ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track.
+    """
+
+    cascade: str | None = None
+    scale_factor: float = Field(1.1, gt=1.0, le=2.0)
+    min_neighbors: int = Field(3, ge=0)
+    upper_body: bool = True
+    upper_min_neighbors: int = Field(3, ge=0)
+    stereo_guided: bool = True
+    body_min_m: float = Field(0.6, gt=0.0)
+    body_max_m: float = Field(2.2, gt=0.0)
+    max_depth_m: float = Field(30.0, gt=0.0)
+    bands: int = Field(6, ge=1)
+    track_k: int = Field(3, ge=1)
+    track_n: int = Field(5, ge=1)
+    track_gate_m: float = Field(1.5, gt=0.0)
+    train: VictimsTrainConfig = VictimsTrainConfig()
+
+    @model_validator(mode="after")
+    def _check(self) -> "VictimsConfig":
+        if self.track_k > self.track_n:
+            raise ValueError(f"track_k ({self.track_k}) must be <= track_n ({self.track_n})")
+        if self.body_max_m <= self.body_min_m:
+            raise ValueError("body_max_m must be larger than body_min_m")
+        return self
+
+
 class Config(Section):
     """The whole sarbot configuration (one YAML file)."""
 
@@ -389,6 +454,7 @@ class Config(Section):
     control: ControlConfig = ControlConfig()
     navigation: NavigationConfig = NavigationConfig()
     sim: SimConfig = SimConfig()
+    victims: VictimsConfig = VictimsConfig()
 
 
 class ConfigError(ValueError):

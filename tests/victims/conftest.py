@@ -1,6 +1,6 @@
 import pytest
 
-from .victims_synth import make_yolo_dataset
+from sarbot.victims.synthetic import make_yolo_dataset
 
 
 @pytest.fixture(scope="session")

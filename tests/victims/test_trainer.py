@@ -10,7 +10,7 @@ from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, rea
 from sarbot.victims.train import DataExhausted, TrainParams, train_cascade
 from sarbot.victims.xml import read_cascade, write_cascade
 
-from .victims_synth import textured
+from sarbot.victims.synthetic import textured
 
 
 @pytest.mark.parametrize("boost_type", ["GAB", "DAB"])

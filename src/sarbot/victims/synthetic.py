@@ -1,4 +1,4 @@
-"""Synthetic victim data for the trainer tests: textured ground with dark lying 'bodies'."""
+"""Synthetic victim data (benchmarks and tests): textured ground with dark lying bodies and distractors."""
 
 from __future__ import annotations
 

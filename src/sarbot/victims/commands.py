@@ -1,0 +1,239 @@
+"""``sarbot victims ...``: train, bench, detect, eval, track-eval."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _datasets(paths: list[str]):
+    from sarbot.victims.data import read_yolo_dataset
+
+    return [read_yolo_dataset(p) for p in paths]
+
+
+def _train(args: argparse.Namespace) -> int:
+    from sarbot.config import load_config
+    from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows
+    from sarbot.victims.train import TrainParams, train_cascade
+
+    cfg = load_config(args.config).victims.train
+    params = TrainParams(width=args.width or cfg.width, height=args.height or cfg.height, mode=args.mode or cfg.mode,
+                         boost_type=args.boost or cfg.boost_type, stages=args.stages or cfg.stages,
+                         min_hit_rate=args.min_hit_rate or cfg.min_hit_rate, max_false_alarm=args.max_false_alarm or cfg.max_false_alarm,
+                         max_weak_count=args.max_weak or cfg.max_weak_count, num_neg=args.num_neg or cfg.num_neg,
+                         features_per_stage=args.features or cfg.features_per_stage, max_per_image=args.max_per_image or cfg.max_per_image,
+                         seed=cfg.seed if args.seed is None else args.seed, jobs=args.jobs or cfg.jobs)
+    rng = np.random.default_rng(params.seed)
+    pos, bgs, summary = [], [], []
+    for ds in _datasets(args.dataset):
+        spec = PositiveSpec(tuple(ds.class_ids(args.classes.split(",") if args.classes else None)),
+                            tuple(ds.class_ids(args.mirror_classes.split(","))) if args.mirror_classes else (),
+                            flip=args.flip, jitter=args.jitter if args.jitter is not None else cfg.jitter,
+                            min_width=cfg.min_box_width_px, min_height=cfg.min_box_height_px)
+        p, st = positive_windows(ds, spec, params.window, rng)
+        pos.append(p)
+        bgs += backgrounds(ds, None)
+        summary.append(f"{ds.root.name}: {st['boxes']} boxes -> {st['windows']} windows ({st['too_small']} too small, {st['truncated']} truncated)")
+    if args.negatives:
+        bgs += backgrounds(None, args.negatives)
+    positives = np.concatenate(pos) if pos else np.zeros((0, params.height, params.width), np.uint8)
+    for s in summary:
+        print(s, file=sys.stderr)
+    t0 = time.perf_counter()
+    res = train_cascade(positives, bgs, params, out=args.out, restart=args.restart)
+    total = time.perf_counter() - t0
+    report = {"out": str(args.out), "stages": len(res.cascade.stages), "weak": res.cascade.weak_count,
+              "positives": int(len(positives)), "negatives_per_stage": params.num_neg, "seconds": round(total, 1),
+              "resumed_from": res.resumed_from, "stopped": res.stopped,
+              "per_stage": [{"stage": r.stage, "weak": r.weak, "seconds": r.seconds, "positives": r.positives,
+                             "false_alarm": r.false_alarm, "acceptance": r.acceptance} for r in res.reports]}
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(report)
+    else:
+        print(f"wrote {args.out}: {report['stages']} stages, {report['weak']} weak classifiers, {total:.1f} s")
+    return 0
+
+
+def add_commands(subparsers) -> None:
+    p = subparsers.add_parser("victims", help="victim detection: train cascades, detect, evaluate")
+    sub = p.add_subparsers(dest="victims_action", required=True)
+
+    t = sub.add_parser("train", help="train a Haar cascade (OpenCV XML) from YOLO datasets")
+    t.add_argument("dataset", nargs="+", help="YOLO dataset directories (images/, labels/, classes.txt)")
+    t.add_argument("--out", required=True, help="cascade XML to write (checkpoints go to OUT.ckpt/)")
+    t.add_argument("--classes", help="comma-separated positive classes (names or numbers; default all)")
+    t.add_argument("--mirror-classes", help="classes used horizontally mirrored (e.g. head-right for a head-left cascade)")
+    t.add_argument("--flip", action="store_true", help="also add a mirrored copy of every positive")
+    t.add_argument("--negatives", help="directory of extra background images (no people)")
+    t.add_argument("--width", type=int)
+    t.add_argument("--height", type=int)
+    t.add_argument("--mode", choices=["BASIC", "CORE", "ALL"])
+    t.add_argument("--boost", choices=["GAB", "DAB"], help="Gentle (default) or Discrete AdaBoost")
+    t.add_argument("--stages", type=int)
+    t.add_argument("--min-hit-rate", type=float)
+    t.add_argument("--max-false-alarm", type=float)
+    t.add_argument("--max-weak", type=int)
+    t.add_argument("--num-neg", type=int, help="negative windows per stage")
+    t.add_argument("--features", type=int, help="features drawn per stage")
+    t.add_argument("--max-per-image", type=int, help="negative windows taken from one image per stage")
+    t.add_argument("--jitter", type=int, help="jittered copies per positive box")
+    t.add_argument("--seed", type=int)
+    t.add_argument("--jobs", type=int, help="worker processes/threads (default 2)")
+    t.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
+    t.add_argument("--json", action="store_true")
+    t.set_defaults(func=_train)
+    _add_more(sub)
+
+
+def _detector(args, cfg):
+    from sarbot.victims.detect import VictimDetector
+
+    return VictimDetector(lying=args.cascade or cfg.cascade, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
+                          scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors)
+
+
+def _stereo_bands_fn(ds_root: Path, cfg, full_cfg):
+    """Per image: the ground line from its stereo pair (right/ and calib.yaml beside images/) → search bands."""
+    import cv2
+
+    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.detect import search_bands
+
+    calib = ds_root / "calib.yaml"
+    if not calib.is_file() or not (ds_root / "right").is_dir():
+        raise ValueError(f"--stereo needs {ds_root}/calib.yaml and {ds_root}/right/ (as 'sarbot sim export-victims' writes)")
+    cam = StereoCamera.from_yaml(calib)
+    est = {}
+
+    def fn(im, img):
+        right = cv2.imread(str(ds_root / "right" / im.path.name), cv2.IMREAD_COLOR)
+        left = cv2.imread(str(im.path), cv2.IMREAD_COLOR)
+        c = cam.scaled(img.shape[1], img.shape[0])
+        if (left.shape[1], left.shape[0]) != c.size:
+            left = cv2.resize(left, c.size, interpolation=cv2.INTER_AREA)
+            right = cv2.resize(right, c.size, interpolation=cv2.INTER_AREA)
+        e = est.setdefault(c.size, TraversabilityEstimator(c, full_cfg.traversability, full_cfg.stereo))
+        res = e.process(left, right)
+        return search_bands(res.line, c, (40, 12), cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) if res.line else None
+
+    return fn
+
+
+def _detect(args: argparse.Namespace) -> int:
+    import cv2
+
+    from sarbot.config import load_config
+    from sarbot.victims.detect import draw_detections
+
+    cfg = load_config(args.config).victims
+    img = cv2.imread(args.image, cv2.IMREAD_COLOR)
+    if img is None:
+        raise ValueError(f"cannot read image {args.image}")
+    det = _detector(args, cfg)
+    t0 = time.perf_counter()
+    dets = det.detect(img)
+    ms = (time.perf_counter() - t0) * 1e3
+    if args.out:
+        if not cv2.imwrite(args.out, draw_detections(img, dets)):
+            raise ValueError(f"cannot write {args.out}")
+    rows = [{"kind": d.kind, "box": list(d.box), "score": d.score} for d in dets]
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json({"image": args.image, "detections": rows, "ms": round(ms, 1)})
+    else:
+        for r in rows:
+            print(f"{r['kind']:10s} {r['box']} score {r['score']:.0f}")
+        print(f"{len(rows)} detections, {ms:.1f} ms", file=sys.stderr)
+    return 0
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from sarbot.config import load_config
+    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.evaluate import evaluate
+
+    full = load_config(args.config)
+    cfg = full.victims
+    ds = read_yolo_dataset(args.dataset)
+    det = _detector(args, cfg)
+    bands = _stereo_bands_fn(Path(args.dataset), cfg, full) if args.stereo else None
+    r = evaluate(det, ds, bands_fn=bands, limit=args.limit, min_width=cfg.train.min_box_width_px, min_height=cfg.train.min_box_height_px)
+    r["stereo_guided"] = bool(args.stereo)
+    r["upper_body"] = "upper_body" in det._classifiers
+    r["lying_cascade"] = str(det.lying) if det.lying else None
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(r)
+    else:
+        print(json.dumps(r, indent=1))
+    return 0
+
+
+def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
+    """Train a fixed small cascade (synthetic data, 24 x 8 window, BASIC, 6 stages) and time each stage."""
+    import tempfile
+
+    from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
+    from sarbot.victims.synthetic import make_yolo_dataset
+    from sarbot.victims.train import TrainParams, train_cascade
+
+    with tempfile.TemporaryDirectory() as tmp:
+        root = make_yolo_dataset(Path(tmp) / "ds", n_images=60, seed=seed, size=(320, 240))
+        ds = read_yolo_dataset(root)
+        spec = PositiveSpec(tuple(ds.class_ids(["head-left"])), tuple(ds.class_ids(["head-right"])), jitter=9)
+        pos, _ = positive_windows(ds, spec, (24, 8), np.random.default_rng(seed))
+        params = TrainParams(width=24, height=8, mode="BASIC", stages=6, num_neg=1000, features_per_stage=5000,
+                             max_weak_count=30, jobs=jobs, seed=seed)
+        res = train_cascade(pos, backgrounds(ds), params, log=sys.stderr)
+    return [{"stage": r.stage + 1, "positives": r.positives, "negatives": r.negatives, "weak": r.weak,
+             "mining_s": r.mining_s, "features_s": r.features_s, "boosting_s": r.boosting_s, "total_s": r.seconds}
+            for r in res.reports]
+
+
+def _bench(args: argparse.Namespace) -> int:
+    rows = bench_training(args.jobs)
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json({"stages": rows, "total_s": round(sum(r["total_s"] for r in rows), 2)})
+        return 0
+    cols = list(rows[0])
+    print("  ".join(f"{c:>10s}" for c in cols))
+    for r in rows:
+        print("  ".join(f"{r[c]:>10}" for c in cols))
+    print(f"total {sum(r['total_s'] for r in rows):.1f} s")
+    return 0
+
+
+def _add_more(sub) -> None:
+    d = sub.add_parser("detect", help="detect victims in one image")
+    d.add_argument("image")
+    d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
+    d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
+    d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
+    d.add_argument("--json", action="store_true")
+    d.set_defaults(func=_detect)
+    e = sub.add_parser("eval", help="recall / precision / false positives per image on a YOLO dataset")
+    e.add_argument("dataset")
+    e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
+    e.add_argument("--no-upper-body", action="store_true")
+    e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
+    e.add_argument("--limit", type=int, help="first N images only")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(func=_eval)
+    b = sub.add_parser("bench", help="train a fixed small cascade and print the time per stage")
+    b.add_argument("--jobs", type=int, default=2)
+    b.add_argument("--json", action="store_true")
+    b.set_defaults(func=_bench)
