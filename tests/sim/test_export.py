@@ -81,3 +81,23 @@ def test_view_writes_map_and_frames(tmp_path, capsys):
     frames = sorted(tmp_path.glob("frame_*.png"))
     assert frames and frames[0].name == "frame_00.png"
     assert cv2.imread(str(frames[0])).shape == (240, 320, 3)  # left, right / overlay, mask at 160 x 120
+
+
+def test_cost_map_blocks_thin_walls_and_leaves_the_gaps():
+    from sarbot.config import Config
+    from sarbot.sim.export import CELL_M, cost_map, plan
+    from sarbot.sim.world import Simulator
+
+    with Simulator("passages", Config(), 160, 120).reset(seed=1) as sim:
+        cost, origin = cost_map(sim)
+        walls = [g for g in sim.scenario.geoms if "/wall" in g.name and abs(g.pos[0] + 12.0) < 0.01]
+        for g in walls:
+            r, c = int((g.pos[1] - origin) / CELL_M), int((g.pos[0] - origin) / CELL_M)
+            assert not np.isfinite(cost[r, c - 1: c + 2]).any()
+        # yet the waypoints (which thread the gaps) are connected
+        wps = sim.scenario.waypoints
+        path = plan(cost, origin, wps[0], wps[1])
+        assert path is not None
+        assert min(abs(p[0] + 12.0) for p in path) < 0.3  # it crosses the wall line x = -12 ...
+        crossing = path[np.argmin(np.abs(path[:, 0] + 12.0))]
+        assert abs(crossing[1] - wps[0][1]) < 1.5  # ... through the gap

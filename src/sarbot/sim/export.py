@@ -47,13 +47,14 @@ class Progress:
             self.stream.flush()
 
 
-def _footprint(g: GeomSpec, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
-    """Cells (centres X, Y) covered by a geom's footprint on the ground."""
+def _footprint(g: GeomSpec, X: np.ndarray, Y: np.ndarray, pad: float = 0.75 * CELL_M) -> np.ndarray:
+    """Cells (centres X, Y) touched by a geom's footprint on the ground (grown by ``pad`` so
+    that thin walls between cell centres still block their cells)."""
     if g.fromto is not None:
         a, b = np.asarray(g.fromto[:2]), np.asarray(g.fromto[3:5])
         ab = b - a
         t = np.clip(((X - a[0]) * ab[0] + (Y - a[1]) * ab[1]) / max(float(ab @ ab), 1e-9), 0, 1)
-        return np.hypot(X - a[0] - t * ab[0], Y - a[1] - t * ab[1]) <= g.size[0]
+        return np.hypot(X - a[0] - t * ab[0], Y - a[1] - t * ab[1]) <= g.size[0] + pad
     R = np.eye(3) if g.R is None else g.R
     px, py = X - g.pos[0], Y - g.pos[1]
     if g.type == "box":
@@ -63,15 +64,15 @@ def _footprint(g: GeomSpec, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
         lz = R[0, 2] * px + R[1, 2] * py
         ext = np.abs(R[2, :]) * 0  # (flat boxes) ignore the vertical extent
         s = np.asarray(g.size)
-        return (np.abs(lx) <= s[0] + ext[0]) & (np.abs(ly) <= s[1] + ext[1]) & (np.abs(lz) <= s[2] + 0.5)
+        return (np.abs(lx) <= s[0] + ext[0] + pad) & (np.abs(ly) <= s[1] + ext[1] + pad) & (np.abs(lz) <= s[2] + 0.5)
     r = max(g.size) if g.type == "ellipsoid" else g.size[0]
     if g.type in ("cylinder", "capsule"):
         axis = R[:, 2]
         r = max(r, abs(axis[0]) * g.size[1] + r, abs(axis[1]) * g.size[1] + r) if abs(axis[2]) < 0.7 else r
-    return np.hypot(px, py) <= r
+    return np.hypot(px, py) <= r + pad
 
 
-def cost_map(sim: Simulator, inflate_m: float = 0.75) -> tuple[np.ndarray, float]:
+def cost_map(sim: Simulator, inflate_m: float = 0.55) -> tuple[np.ndarray, float]:
     """A* cost grid (rows = y, cols = x, inf = blocked) of the site and its origin (m)."""
     scn = sim.scenario
     half = scn.terrain.half_size_m
@@ -131,11 +132,15 @@ def drive_poses(sim: Simulator, frames: int, rng: np.random.Generator, spacing_m
     wps = list(scn.waypoints)
     h = scn.terrain.half_size_m - 3
 
+    target = [None]  # the person the current leg approaches, if any
+
     def next_goal(k: int) -> tuple[float, float]:
         r = rng.random()
+        target[0] = None
         if goals_mode == "victims" and r < 0.6 and victims:
             # approach a person and pass it at 1-3 m, as a robot does that has spotted someone
             p = victims[int(rng.integers(len(victims)))]
+            target[0] = p
             d = np.array([p.x - cur[0], p.y - cur[1]])
             dist = float(np.hypot(*d))
             if dist < 1e-6:
@@ -170,6 +175,11 @@ def drive_poses(sim: Simulator, frames: int, rng: np.random.Generator, spacing_m
             # heading: towards a point 1 m ahead on the path
             ahead = path[min(len(path) - 1, int(np.searchsorted(cum, s + 1.0)))]
             yaw = math.atan2(ahead[1] - py, ahead[0] - px) if np.hypot(ahead[0] - px, ahead[1] - py) > 0.05 else (poses[-1][2] if poses else 0.0)
+            p = target[0]
+            if p is not None and math.hypot(p.x - px, p.y - py) < 10.0:
+                # within 10 m of the person it approaches, the robot looks towards it (up to 0.6 rad off its path)
+                off = math.atan2(p.y - py, p.x - px) - yaw
+                yaw += float(np.clip(math.atan2(math.sin(off), math.cos(off)), -0.6, 0.6))
             poses.append((float(px), float(py), float(yaw)))
             s += spacing_m
         carry = cum[-1] - (s - spacing_m)

@@ -306,11 +306,11 @@ def generate(name: str, seed: int, size_m: float = 50.0, spacing_m: float = 0.5,
             gaps = sorted(rng.uniform(-half + 5, half - 5, 2))
             if gaps[1] - gaps[0] < 8:
                 gaps = [gaps[0], min(half - 4, gaps[0] + 10)]
-            edges = [-half + 1.5]
+            edges = [-half + 0.1]
             for gc in gaps:
                 gw = rng.uniform(1.6, 2.4)
                 edges += [gc - gw / 2, gc + gw / 2]
-            edges.append(half - 1.5)
+            edges.append(half - 0.1)
             for a, b in zip(edges[0::2], edges[1::2]):
                 i = new_obstacle("wall", wx, (a + b) / 2, (b - a) / 2)
                 geoms += make_wall(rng, terrain, i, wx, a, wx, b, rng.uniform(1.8, 2.6), broken=rng.random() < 0.3)
