@@ -115,7 +115,7 @@ class GroundLineConfig(Section):
     # for camera roll, and bent per row by at most profile_max_offset_px (0 = not
     # bent) to follow terrain that is not one plane.
     tilt: bool = True
-    profile_max_offset_px: float = Field(3.0, ge=0.0)
+    profile_max_offset_px: float = Field(2.0, ge=0.0)
     profile_min_support: int = Field(40, ge=1)
     profile_window_rows: int = Field(24, ge=1)
     # Temporal smoothing between frames (beyond the chapter), off by default.

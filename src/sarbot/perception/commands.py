@@ -88,7 +88,16 @@ def _eval(args: argparse.Namespace) -> int:
         def on_frame(frame, result, left, row):  # noqa: ARG001 - signature fixed by evaluate_traversability
             write_pictures(out, f"{frame.name}_", left, result)
 
-    report = evaluate_traversability(dataset, config, args.max_range, args.limit, on_frame, progress=not args.quiet)
+    min_height = args.min_height if args.min_height is not None else config.traversability.roughness_m
+    report = evaluate_traversability(
+        dataset,
+        config,
+        max_range_m=args.max_range,
+        limit=args.limit,
+        min_height_m=min_height or None,
+        on_frame=on_frame,
+        progress=not args.quiet,
+    )
     if args.json:
         print_json(report)
         return 0
@@ -98,6 +107,11 @@ def _eval(args: argparse.Namespace) -> int:
     for key in ("road_recall", "road_recall_min", "obstacle_precision", "obstacle_recall", "obstacle_iou", "unknown_fraction"):
         if report.get(key) is not None:
             print(f"  {key:<21} {report[key]:.4f}")
+    near = report["within_10m"]
+    if near["obstacle_precision"] is not None or near["obstacle_recall"] is not None:
+        print("  within 10 m: " + ", ".join(f"{k.replace('obstacle_', '')} {v:.4f}" for k, v in near.items() if v is not None))
+    if report["min_obstacle_height_m"]:
+        print(f"  (obstacle pixels lower than {report['min_obstacle_height_m']} m above the terrain not scored)")
     return 0
 
 
@@ -159,6 +173,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("dataset", help="dataset root (KITTI road layout or sarbot stereo layout)")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
     ev.add_argument("--max-range", type=float, default=None, metavar="M", help="score obstacles only within M metres (needs GT disparity)")
+    ev.add_argument(
+        "--min-height",
+        type=float,
+        default=None,
+        metavar="M",
+        help="do not score obstacle pixels lower than M above the terrain (needs height GT; "
+        "default: the config's roughness_m, the robot's step; 0 scores all)",
+    )
     ev.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N frames")
     ev.add_argument("--out", default=None, metavar="DIR", help="write the pictures of every frame here")
     ev.add_argument("--quiet", action="store_true", help="no progress on stderr")

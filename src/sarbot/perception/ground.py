@@ -7,8 +7,8 @@ robot on uneven ground rolls, and then one image row sees the ground at
 different disparities from left to right: the line alone would call one side of
 the image an obstacle. So the line is refined into d = a_u·(u − cx) + b·v + c by a
 trimmed least-squares fit on the pixels near it, and then bent to follow terrain that is not
-one plane: by the median residual of the ground pixels in each cell of a coarse
-grid, smoothed and bounded. Image origin top-left; disparities in px.
+one plane: by a low quantile of the residuals of the pixels near the plane in
+each cell of a coarse grid, smoothed and bounded. Image origin top-left; disparities in px.
 """
 
 from __future__ import annotations
@@ -116,12 +116,13 @@ def fit_ground_surface(
 
 
 CELL_PX = (16, 80)  # bend grid cell (rows, cols) in pixels: 30 × 8 cells at 640×480
+GROUND_QUANTILE = 0.15  # of the residuals in a cell, taken as its ground
 
 
 def _bend(
     shape: tuple[int, int], vs: np.ndarray, us: np.ndarray, resid: np.ndarray, plane_row_d: np.ndarray, params: GroundLineConfig
 ) -> np.ndarray | None:
-    """Per-pixel offset (px) of the ground from the plane: median residual per grid cell, smoothed.
+    """Per-pixel offset (px) of the ground from the plane: a low residual quantile per grid cell, smoothed.
 
     Only sample pixels within ±(max offset + 1) px of the plane count, so an
     obstacle standing in a cell does not pull it; cells with fewer than
@@ -139,11 +140,15 @@ def _bend(
     min_count = max(3, params.profile_min_support // (SAMPLE_STEP * SAMPLE_STEP))
     if np.count_nonzero(counts >= min_count) < 3:
         return None
-    # Median per cell, vectorised: sort by (cell, residual), pick each group's middle.
+    # A low quantile per cell, vectorised: sort by (cell, residual), pick each group's
+    # GROUND_QUANTILE point. Low, not the median: an obstacle's foot is nearer than
+    # the ground around it (larger residual), and where it fills half a cell the
+    # median would climb onto it; the ground stays in the lower part.
     ordered = resid[np.lexsort((resid, cell))]
     starts = np.cumsum(counts) - counts
-    middle = ordered[np.minimum(starts + counts // 2, len(ordered) - 1)] if len(ordered) else np.zeros(len(counts))
-    grid = np.where(counts >= min_count, middle, np.nan).reshape(nr, nc)
+    pick = np.minimum(starts + (counts * GROUND_QUANTILE).astype(np.int64), len(ordered) - 1)
+    low = ordered[pick] if len(ordered) else np.zeros(len(counts))
+    grid = np.where(counts >= min_count, low, np.nan).reshape(nr, nc)
     # Fill cells without support: along each column of cells, then from the row mean.
     centres = np.arange(nr, dtype=np.float64)
     for j in range(nc):

@@ -16,6 +16,8 @@ Two layouts are read (:func:`open_stereo_dataset` tells them apart):
     left/NNNNNN.png        right/NNNNNN.png
     obstacle/NNNNNN.png    uint8 GT per left pixel: 0 ground, 255 obstacle, 128 not evaluated
     disparity/NNNNNN.png   optional GT disparity, KITTI uint16 (d·256, 0 = none)
+    height/NNNNNN.png      optional GT height of each pixel's point above the terrain
+                           under it, uint16 mm (65535 = nothing rendered)
 """
 
 from __future__ import annotations
@@ -52,6 +54,7 @@ class StereoFrame:
     road_gt: Path | None = None
     obstacle_gt: Path | None = None
     disparity_gt: Path | None = None
+    height_gt: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -127,16 +130,17 @@ def _open_sarbot(root: Path) -> StereoDataset:
         right = root / "right" / left.name
         if not right.is_file():
             raise ValueError(f"sarbot stereo frame {left.stem}: missing {right}")
-        obst = root / "obstacle" / left.name
-        disp = root / "disparity" / left.name
+        optional = {sub: root / sub / left.name for sub in ("obstacle", "disparity", "height")}
+        optional = {sub: (p if p.is_file() else None) for sub, p in optional.items()}
         frames.append(
             StereoFrame(
                 left.stem,
                 left,
                 right,
                 camera,
-                obstacle_gt=obst if obst.is_file() else None,
-                disparity_gt=disp if disp.is_file() else None,
+                obstacle_gt=optional["obstacle"],
+                disparity_gt=optional["disparity"],
+                height_gt=optional["height"],
             )
         )
     if not frames:
@@ -217,17 +221,28 @@ class _Counts:
         }
 
 
+RANGE_BREAKDOWN_M = 10.0  # the obstacle figures are also reported for GT depth ≤ 10 m
+
+
 def score_frame(
-    frame: StereoFrame, result: TraversabilityResult, max_range_m: float | None = None
-) -> _Counts:
-    """Pixel counts of one frame against its ground truth.
+    frame: StereoFrame,
+    result: TraversabilityResult,
+    max_range_m: float | None = None,
+    min_height_m: float | None = None,
+) -> dict[str, _Counts]:
+    """Pixel counts of one frame against its ground truth: ``{"all": ..., "within_10m": ...}``.
 
     Road recall: share of GT road pixels *with a valid disparity* labelled traversable.
-    Obstacles: per pixel over GT-evaluated pixels (optionally only those whose GT
-    depth is within ``max_range_m``); a pixel predicted unknown is not an obstacle
-    prediction, so unknown GT obstacles count as misses.
+    Obstacles: per pixel over the GT-evaluated pixels; a pixel predicted unknown is
+    not an obstacle prediction, so unknown GT obstacles count as misses. Not
+    evaluated, besides GT 128: pixels no stereo pair can match (GT partner outside
+    the right image, u − d < 0); with ``max_range_m``, pixels whose GT depth is
+    farther; with ``min_height_m`` and height GT, obstacle pixels lower than that
+    above the terrain (the robot's step: the chapter's roughness band calls them
+    ground by design). ``within_10m`` also drops GT depths beyond 10 m.
     """
     c = _Counts()
+    near = _Counts()
     labels = result.labels
     valid = np.isfinite(result.disparity)
     if frame.road_gt is not None:
@@ -242,21 +257,32 @@ def score_frame(
         if gt.shape != labels.shape:
             raise ValueError(f"{frame.obstacle_gt}: size {gt.shape[1]}x{gt.shape[0]} differs from the image")
         evaluated = gt != GT_IGNORE
-        if max_range_m is not None:
-            if frame.disparity_gt is None:
-                raise ValueError(f"frame {frame.name}: --max-range needs ground-truth disparity (disparity/{frame.name}.png)")
+        gt_disp = None
+        if frame.disparity_gt is not None:
             gt_disp = read_kitti_disparity(frame.disparity_gt)
-            min_disp = frame.camera.fx * frame.camera.baseline_m / max_range_m
             with np.errstate(invalid="ignore"):
-                evaluated &= gt_disp >= min_disp
-        gt_obst = (gt == GT_OBSTACLE) & evaluated
-        pred = (labels == OBSTACLE) & evaluated
-        c.tp = int((gt_obst & pred).sum())
-        c.fp = int((pred & ~gt_obst).sum())
-        c.fn = int((gt_obst & ~pred).sum())
-        c.evaluated = int(evaluated.sum())
-        c.unknown = int(((labels == 0) & evaluated).sum())
-    return c
+                evaluated &= ~(np.arange(gt.shape[1])[None, :] - gt_disp < 0)
+        elif max_range_m is not None:
+            raise ValueError(f"frame {frame.name}: --max-range needs ground-truth disparity (disparity/{frame.name}.png)")
+        if min_height_m and frame.height_gt is not None:
+            height = read_image(frame.height_gt, cv2.IMREAD_UNCHANGED)
+            evaluated &= ~((gt == GT_OBSTACLE) & (height < min_height_m * 1000.0))
+        fxb = frame.camera.fx * frame.camera.baseline_m
+        for counts, limit in ((c, max_range_m), (near, RANGE_BREAKDOWN_M)):
+            mask = evaluated
+            if limit is not None and gt_disp is not None:
+                with np.errstate(invalid="ignore"):
+                    mask = evaluated & (gt_disp >= fxb / limit)
+            elif limit is not None:
+                continue
+            gt_obst = (gt == GT_OBSTACLE) & mask
+            pred = (labels == OBSTACLE) & mask
+            counts.tp = int((gt_obst & pred).sum())
+            counts.fp = int((pred & ~gt_obst).sum())
+            counts.fn = int((gt_obst & ~pred).sum())
+            counts.evaluated = int(mask.sum())
+            counts.unknown = int(((labels == 0) & mask).sum())
+    return {"all": c, "within_10m": near}
 
 
 def evaluate_traversability(
@@ -264,6 +290,7 @@ def evaluate_traversability(
     config: Config,
     max_range_m: float | None = None,
     limit: int | None = None,
+    min_height_m: float | None = None,
     on_frame: Callable[[StereoFrame, TraversabilityResult, np.ndarray, dict], None] | None = None,
     progress: bool = True,
 ) -> dict:
@@ -273,11 +300,11 @@ def evaluate_traversability(
     enabled, sees a sequence). ``ms_per_frame`` is the median wall time of the whole
     pipeline, disparity included, at the dataset's image size (image decoding
     excluded). ``on_frame(frame, result, left, per_frame_row)`` sees each result
-    (e.g. to write pictures).
+    (e.g. to write pictures). ``min_height_m``: see :func:`score_frame`.
     """
     frames = dataset.frames[:limit] if limit else dataset.frames
     estimators: dict[StereoCamera, TraversabilityEstimator] = {}
-    total = _Counts()
+    total, total_near = _Counts(), _Counts()
     times, rows = [], []
     for i, frame in enumerate(frames):
         est = estimators.get(frame.camera)
@@ -288,8 +315,10 @@ def evaluate_traversability(
         result = est.process(left, right)
         ms = (time.perf_counter() - t) * 1e3
         times.append(ms)
-        counts = score_frame(frame, result, max_range_m)
+        scores = score_frame(frame, result, max_range_m, min_height_m)
+        counts = scores["all"]
         total.add(counts)
+        total_near.add(scores["within_10m"])
         line = result.line
         row = {
             "name": frame.name,
@@ -315,8 +344,11 @@ def evaluate_traversability(
         "ms_per_frame": round(statistics.median(times), 2) if times else None,
         "ground_line_found": sum(r["ground_line_found"] for r in rows),
         "max_range_m": max_range_m,
+        "min_obstacle_height_m": min_height_m,
         **total.metrics(),
     }
+    near = total_near.metrics()
+    out["within_10m"] = {k: near[k] for k in ("obstacle_precision", "obstacle_recall", "obstacle_iou", "unknown_fraction")}
     road = [r["road_recall"] for r in rows if r["road_recall"] is not None]
     out["road_recall_min"] = min(road) if road else None
     out["per_frame"] = rows
