@@ -113,7 +113,7 @@ def add_commands(subparsers) -> None:
     demo.add_argument("--scene", default="u-trap", choices=sorted(SCENES), help="scripted scene (default u-trap)")
     demo.add_argument("--strategy", default=None, choices=sorted(STRATEGIES),
                       help="fusion strategy (default: control.fusion.strategy of the config)")
-    demo.add_argument("--lambda", dest="lam", type=float, default=None,
+    demo.add_argument("--lambda", dest="lam", type=float, default=None, metavar="X",
                       help="λ ∈ [0, 1] of the combined strategy (1 = human-centred, 0 = robot-centred)")
     demo.add_argument("--seed", type=int, default=0, help="seed of the GPS noise and the phantom obstacles")
     demo.add_argument("--gps-noise", type=float, default=0.03, metavar="M",
@@ -125,7 +125,7 @@ def add_commands(subparsers) -> None:
     demo.set_defaults(func=_demo)
 
     mis = sub.add_parser("missions", help="every strategy on every scripted scene: waypoints and collisions")
-    mis.add_argument("--lambda", dest="lam", type=float, default=None, help="λ of the combined strategy")
+    mis.add_argument("--lambda", dest="lam", type=float, default=None, metavar="X", help="λ of the combined strategy")
     mis.add_argument("--seed", type=int, default=0)
     mis.add_argument("--no-map", action="store_true", help="reactive ablation: no obstacle map for the planner")
     mis.add_argument("--json", action="store_true")
