@@ -103,9 +103,26 @@ def _traversability_cmd(args: argparse.Namespace) -> int:
     return 0
 
 
+def _fusion_cmd(args: argparse.Namespace) -> int:
+    from sarbot.cli import print_json
+    from sarbot.control.bench import format_table, run_fusion_bench
+
+    config = load_config(args.config)
+    rows = run_fusion_bench(repeats=args.repeat, cfg=config.control)
+    if args.json:
+        print_json({"benchmark": "fusion", "rows": rows})
+    else:
+        print(format_table(rows))
+    return 0
+
+
 def add_commands(sub: argparse._SubParsersAction) -> None:
     bench = sub.add_parser("bench", help="benchmarks (print timing tables)")
     bsub = bench.add_subparsers(dest="bench_command", required=True)
+    fusion = bsub.add_parser("fusion", help="ms per fusion tick per strategy (three behaviours, 41 x 61 grid)")
+    fusion.add_argument("--repeat", type=int, default=300, help="timed ticks per strategy")
+    fusion.add_argument("--json", action="store_true", help="print one JSON object")
+    fusion.set_defaults(func=_fusion_cmd)
     trav = bsub.add_parser("traversability", help="per-stage times of the stereo traversability pipeline")
     trav.add_argument("--size", type=_size, action="append", help="image size WxH (repeatable; default 640x480 and 1242x375)")
     trav.add_argument("--repeat", type=int, default=30, help="timed runs per stage (median reported)")
