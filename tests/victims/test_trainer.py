@@ -26,6 +26,23 @@ def test_stump_separates_separable_data(boost_type):
     assert np.all(np.sign(st.predict(values[4])) == y)
 
 
+@pytest.mark.parametrize("boost_type", ["GAB", "DAB"])
+def test_histogram_stump_separates_separable_data(boost_type):
+    from sarbot.victims.boost import BinnedValues, best_stump_binned
+
+    # 200 samples and 256 bins: every gap between neighbouring values is a bin edge, so the split is exact
+    rng = np.random.default_rng(1)
+    n = 200
+    y = np.where(rng.random(n) < 0.3, 1.0, -1.0)
+    values = rng.normal(size=(5, n)).astype(np.float32)
+    values[2] = np.where(y > 0, -3.0 - rng.random(n), rng.random(n)).astype(np.float32)  # positives below
+    st = best_stump_binned(BinnedValues.from_values(values, 256), y, np.full(n, 1 / n), boost_type)
+    assert st.feature == 2
+    assert values[2][y > 0].max() < st.threshold <= values[2][y < 0].min()
+    assert st.left > 0 > st.right
+    assert np.all(np.sign(st.predict(values[2])) == y)
+
+
 def test_stump_threshold_respects_opencv_rule_on_ties():
     # values 1, 1, 2, 2: the only split is between 1 and 2; value < threshold goes left
     values = np.array([[1, 2, 1, 2]], np.float32)

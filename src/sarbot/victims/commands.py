@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import statistics
 import sys
 import time
@@ -92,6 +93,7 @@ def add_commands(subparsers) -> None:
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_train)
     _add_more(sub)
+    _add_track(sub)
 
 
 def _detector(args, cfg):
@@ -237,3 +239,118 @@ def _add_more(sub) -> None:
     b.add_argument("--jobs", type=int, default=2)
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
+
+
+def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=sys.stderr) -> dict:
+    """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
+
+    A person is *present* when at least ``k`` frames hold a usable box of them
+    (not cut by the border, not smaller than the training minimum); *found* when a
+    report lies within ``match_m`` of their true position; a report near no
+    person is a *false report*. ``position_error_m`` is the mean distance of the
+    matched reports (horizontal, ENU).
+    """
+    import cv2
+
+    from sarbot.navigation.geodesy import LocalFrame
+    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.detect import search_bands
+    from sarbot.victims.track import VictimTracker, box_disparity, detection_in_robot_frame, robot_to_map
+
+    cfg = full_cfg.victims
+    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "errors": [], "frames": 0, "reports": 0}
+    per = []
+    for root in datasets:
+        truth = json.loads((root / "victims.json").read_text(encoding="utf-8"))
+        frame = LocalFrame(truth["datum"]["lat_deg"], truth["datum"]["lon_deg"], truth["datum"]["alt_m"])
+        cam = StereoCamera.from_yaml(root / "calib.yaml")
+        est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
+        tracker = VictimTracker(frame, cfg.track_k, cfg.track_n, cfg.track_gate_m)
+        poses = [json.loads(l) for l in (root / "poses.jsonl").read_text(encoding="utf-8").splitlines() if l.strip()]
+        if limit:
+            poses = poses[:limit]
+        seen: dict[int, int] = {}
+        for rec in poses:
+            left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
+            right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
+            res = est.process(left, right)
+            bands = search_bands(res.line, cam, det.window, cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) \
+                if (res.line is not None and cfg.stereo_guided) else None
+            dets = [d for d in det.detect(left, bands)]
+            pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
+            pose = (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
+            obs = []
+            for d in dets:
+                disp = box_disparity(res.disparity, d.box)
+                if disp is None:
+                    continue
+                f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
+                if f > cfg.max_depth_m:
+                    continue
+                obs.append((*robot_to_map(f, l, pose), d.kind))
+            tracker.update(rec["frame"], obs)
+            for b in rec["boxes"]:
+                x0, y0, x1, y1 = b["box"]
+                if not b["truncated"] and x1 - x0 >= cfg.train.min_box_width_px and y1 - y0 >= cfg.train.min_box_height_px:
+                    seen[b["person"]] = seen.get(b["person"], 0) + 1
+        people = {p["id"]: p for p in truth["people"]}
+        present = [pid for pid, c in seen.items() if c >= cfg.track_k and pid in people]
+        reps = tracker.reports
+        used = set()
+        found, errors = 0, []
+        for pid in present:
+            p = people[pid]
+            dists = [(math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), i) for i, r in enumerate(reps) if i not in used]
+            if dists and min(dists)[0] <= match_m:
+                dmin, i = min(dists)
+                used.add(i)
+                found += 1
+                errors.append(dmin)
+        false = 0
+        for i, r in enumerate(reps):
+            if i in used:
+                continue
+            near = min((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]) for p in people.values()), default=1e9)
+            false += int(near > match_m)
+        per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
+                    "false_reports": false, "reports": len(reps)})
+        print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log)
+        tot["victims_present"] += len(present)
+        tot["victims_found"] += found
+        tot["false_reports"] += false
+        tot["errors"] += errors
+        tot["frames"] += len(poses)
+        tot["reports"] += len(reps)
+    errs = tot.pop("errors")
+    tot["position_error_m"] = round(float(np.mean(errs)), 3) if errs else None
+    tot["found_share"] = round(tot["victims_found"] / tot["victims_present"], 4) if tot["victims_present"] else None
+    tot["match_radius_m"] = match_m
+    tot["datasets"] = per
+    return tot
+
+
+def _track_eval(args: argparse.Namespace) -> int:
+    from sarbot.config import load_config
+
+    full = load_config(args.config)
+    det = _detector(args, full.victims)
+    r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit)
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(r)
+    else:
+        print(json.dumps(r, indent=1))
+    return 0
+
+
+def _add_track(sub) -> None:
+    t = sub.add_parser("track-eval", help="tracking and victim positions on exported drives (poses, stereo, truth)")
+    t.add_argument("dataset", nargs="+", help="'sarbot sim export-victims' directories")
+    t.add_argument("--cascade", help="lying-body (head-left) cascade XML")
+    t.add_argument("--no-upper-body", action="store_true")
+    t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
+    t.add_argument("--limit", type=int, help="first N frames of each drive")
+    t.add_argument("--json", action="store_true")
+    t.set_defaults(func=_track_eval)

@@ -32,7 +32,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from sarbot.victims.boost import BOOST_TYPES, BoostState, SortedValues, boost_round, feature_values, stage_threshold
+from sarbot.victims.boost import (BOOST_TYPES, BinnedValues, BoostState, SortedValues, boost_round, feature_values,
+                                  stage_threshold)
 from sarbot.victims.cascade import Cascade, Stage, evaluate_windows, pyramid_scales, scan, window_buffers
 from sarbot.victims.data import Background, read_grey
 from sarbot.victims.features import MODES, FeatureSet, generate_features, inverse_norm, norm_factors, variance_ok
@@ -61,6 +62,7 @@ class TrainParams:
     mine_scale_factor: float = 1.25
     mine_step: int = 2
     max_per_image: int = 40
+    bins: int = 256  # histogram boosting with this many bins per feature; 0 = exact thresholds (sorted values)
     mine_with_opencv: bool = True  # scan backgrounds with cv2.CascadeClassifier (exactly our decisions, faster)
     min_acceptance: float = 1e-6  # stop (successfully) once the cascade accepts fewer background windows than this
     seed: int = 0
@@ -269,8 +271,13 @@ def train_stage(positives: np.ndarray, negatives: np.ndarray, features: FeatureS
     win = np.concatenate([positives, negatives])
     y = np.r_[np.ones(len(positives)), -np.ones(len(negatives))]
     buf, nf = window_buffers(win)
-    values = feature_values(buf, inverse_norm(nf), features, params.window, params.jobs)
-    sv = SortedValues.from_values(values, params.jobs)
+    inv = inverse_norm(nf)
+    values = feature_values(buf, inv, features, params.window, params.jobs)
+    if params.bins:
+        table = BinnedValues.from_values(values, params.bins, jobs=params.jobs, rng=np.random.default_rng(params.seed))
+        row = lambda k: feature_values(buf, inv, features.subset([k]), params.window)[0]  # noqa: E731
+    else:
+        table, row = SortedValues.from_values(values, params.jobs), None
     del values
     t1 = time.perf_counter()
     state = BoostState.start(y)
@@ -279,7 +286,7 @@ def train_stage(positives: np.ndarray, negatives: np.ndarray, features: FeatureS
     fa = hr = 1.0
     thr = 0.0
     while len(stumps) < params.max_weak_count:
-        stumps.append(boost_round(state, sv, params.boost_type, params.jobs))
+        stumps.append(boost_round(state, table, params.boost_type, params.jobs, row))
         thr = stage_threshold(state.score[:npos], params.min_hit_rate)
         cut = float(np.float32(np.float32(thr) - np.float32(1e-5)))
         hr = float(np.mean(state.score[:npos] >= cut))

@@ -1,0 +1,13 @@
+"""Victim detection as part of perception: the fused detector lives in :mod:`sarbot.victims`.
+
+Re-exported here so ``sarbot.perception.victims.VictimDetector`` works as the
+perception pipeline names it.
+"""
+
+from sarbot.victims.detect import (KIND_COLOURS, Detection, SearchBand, VictimDetector, draw_detections,
+                                   merge_same_kind, search_bands, stock_upper_body_path)
+from sarbot.victims.track import VictimReport, VictimTracker, box_disparity, detection_in_robot_frame, robot_to_map
+
+__all__ = ["KIND_COLOURS", "Detection", "SearchBand", "VictimDetector", "draw_detections", "merge_same_kind",
+           "search_bands", "stock_upper_body_path", "VictimReport", "VictimTracker", "box_disparity",
+           "detection_in_robot_frame", "robot_to_map"]

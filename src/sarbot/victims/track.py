@@ -1,0 +1,132 @@
+"""Victim positions from disparity and the robot pose, and k-of-n tracking over frames.
+
+Frames: the camera's optical frame (x right, y down, z forward), the robot's
+base_link (x forward, y left, z up; REP 103) and the map, ENU at the datum
+(x east, y north; REP 105); the robot pose is (east, north, yaw), yaw from east
+counter-clockwise. The camera sits ``camera_x_m`` ahead of base_link, pitched
+down by ``pitch_rad``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sarbot.navigation.geodesy import LocalFrame
+from sarbot.victims.detect import Detection
+
+
+def box_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_valid: int = 5) -> float | None:
+    """Robust disparity (px) of a box: the median of the valid (finite, > 0) values in its central half,
+    or ``None`` with fewer than ``min_valid`` of them."""
+    if disparity.ndim != 2:
+        raise ValueError(f"disparity must be 2-D, got shape {disparity.shape}")
+    x, y, w, h = box
+    x0, x1 = max(0, x + w // 4), min(disparity.shape[1], x + w - w // 4)
+    y0, y1 = max(0, y + h // 4), min(disparity.shape[0], y + h - h // 4)
+    patch = disparity[y0:y1, x0:x1]
+    vals = patch[np.isfinite(patch) & (patch > 0)]
+    if vals.size < min_valid:
+        return None
+    return float(np.median(vals))
+
+
+def detection_in_robot_frame(box, disparity_px: float, camera, pitch_rad: float, camera_x_m: float = 0.0) -> tuple[float, float]:
+    """(forward, left) in metres, in base_link, of the box centre at ``disparity_px``."""
+    if not disparity_px > 0:
+        raise ValueError(f"disparity must be > 0 px, got {disparity_px}")
+    x, y, w, h = box
+    u, v = x + w / 2.0, y + h / 2.0
+    z = camera.fx * camera.baseline_m / disparity_px
+    xc = (u - camera.cx) * z / camera.fx
+    yc = (v - camera.cy) * z / camera.fy
+    forward = camera_x_m + z * math.cos(pitch_rad) - yc * math.sin(pitch_rad)
+    return forward, -xc
+
+
+def robot_to_map(forward: float, left: float, pose: tuple[float, float, float]) -> tuple[float, float]:
+    """(east, north) of a base_link point for robot pose (east, north, yaw)."""
+    e, n, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return e + c * forward - s * left, n + s * forward + c * left
+
+
+@dataclass
+class Track:
+    id: int
+    east: list[float] = field(default_factory=list)
+    north: list[float] = field(default_factory=list)
+    kinds: list[str] = field(default_factory=list)
+    hits: list[int] = field(default_factory=list)  # frame numbers with a detection
+    reported: bool = False
+
+    @property
+    def position(self) -> tuple[float, float]:
+        return float(np.median(self.east)), float(np.median(self.north))
+
+
+@dataclass(frozen=True)
+class VictimReport:
+    """One report per victim: ENU position (m), lat/lon (deg), the kind seen most, frames seen, first frame."""
+
+    track_id: int
+    east_m: float
+    north_m: float
+    lat_deg: float
+    lon_deg: float
+    kind: str
+    frames_seen: int
+    first_frame: int
+
+
+class VictimTracker:
+    """Associates per-frame victim positions (ENU) with tracks; reports a track seen in k of the last n frames, once."""
+
+    def __init__(self, frame: LocalFrame, k: int = 3, n: int = 5, gate_m: float = 1.5):
+        if not 1 <= k <= n:
+            raise ValueError(f"need 1 <= k <= n, got k={k}, n={n}")
+        if gate_m <= 0:
+            raise ValueError(f"gate_m must be > 0, got {gate_m}")
+        self.frame, self.k, self.n, self.gate_m = frame, k, n, gate_m
+        self.tracks: list[Track] = []
+        self.reports: list[VictimReport] = []
+        self._next = 0
+
+    def update(self, frame_no: int, observations: list[tuple[float, float, str]]) -> list[VictimReport]:
+        """Add one frame's observations (east, north, kind); returns reports newly confirmed in this frame."""
+        used: set[int] = set()
+        for e, n, kind in observations:
+            best, dist = None, self.gate_m
+            for t in self.tracks:
+                if t.id in used:
+                    continue
+                pe, pn = t.position
+                d = math.hypot(e - pe, n - pn)
+                if d <= dist:
+                    best, dist = t, d
+            if best is None:
+                best = Track(self._next)
+                self._next += 1
+                self.tracks.append(best)
+            used.add(best.id)
+            best.east.append(e)
+            best.north.append(n)
+            best.kinds.append(kind)
+            if not best.hits or best.hits[-1] != frame_no:
+                best.hits.append(frame_no)
+        new = []
+        for t in self.tracks:
+            recent = [h for h in t.hits if h > frame_no - self.n]
+            if not t.reported and len(recent) >= self.k:
+                t.reported = True
+                e, n = t.position
+                lat, lon, _ = self.frame.to_geodetic(e, n, 0.0)
+                kind = max(set(t.kinds), key=t.kinds.count)
+                rep = VictimReport(t.id, round(e, 3), round(n, 3), lat, lon, kind, len(t.hits), t.hits[0])
+                self.reports.append(rep)
+                new.append(rep)
+        # forget unconfirmed tracks not seen within the window
+        self.tracks = [t for t in self.tracks if t.reported or t.hits[-1] > frame_no - self.n]
+        return new

@@ -1,0 +1,100 @@
+import math
+
+import cv2
+import numpy as np
+import pytest
+
+from sarbot.navigation.geodesy import LocalFrame
+from sarbot.perception.camera import StereoCamera
+from sarbot.perception.vdisparity import GroundLine
+from sarbot.perception.victims import (VictimDetector, VictimTracker, box_disparity, detection_in_robot_frame,
+                                       merge_same_kind, robot_to_map, search_bands)
+from sarbot.victims.data import read_yolo_dataset
+from sarbot.victims.evaluate import evaluate, iou
+
+CAM = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12, 1.0, 0.0)
+
+
+def test_neighbours_are_merged_into_their_mean_box():
+    raw = np.array([[100, 50, 40, 12], [104, 52, 40, 12], [96, 48, 44, 14], [400, 300, 40, 12]])
+    boxes, score = merge_same_kind(raw, 2)
+    assert len(boxes) == 1  # the lone box has too few neighbours
+    assert np.allclose(boxes[0], raw[:3].mean(0), atol=1)
+    assert score[0] == 3
+
+
+def test_iou_known_values():
+    assert iou([[0, 0, 10, 10]], [[5, 0, 10, 10]])[0, 0] == pytest.approx(50 / 150)
+    assert iou([[0, 0, 10, 10]], [[20, 20, 5, 5]])[0, 0] == 0.0
+
+
+def test_position_of_a_box_in_front_of_a_level_camera():
+    # a box centred on the optical axis at disparity fx·B/5 m lies 5 m ahead (+ the camera's offset)
+    d = CAM.fx * CAM.baseline_m / 5.0
+    f, l = detection_in_robot_frame((300, 230, 39, 19), d, CAM, 0.0, camera_x_m=0.5)
+    assert f == pytest.approx(5.5) and l == pytest.approx(0.0, abs=1e-9)
+    # 100 px to the right at 5 m is 100·5/fx m to the right (negative left)
+    f, l = detection_in_robot_frame((400, 230, 39, 19), d, CAM, 0.0)
+    assert l == pytest.approx(-100 * 5 / CAM.fx)
+    # robot facing north (yaw π/2) at (10, 20): a point 5 m ahead is at (10, 25)
+    e, n = robot_to_map(5.0, 0.0, (10.0, 20.0, math.pi / 2))
+    assert (e, n) == pytest.approx((10.0, 25.0))
+
+
+def test_box_disparity_ignores_invalid_pixels():
+    disp = np.full((50, 50), np.nan)
+    disp[10:30, 10:30] = 12.0
+    disp[15, 15] = 200.0  # one outlier
+    assert box_disparity(disp, (10, 10, 20, 20)) == 12.0
+    assert box_disparity(np.full((50, 50), np.nan), (10, 10, 20, 20)) is None
+
+
+def test_tracker_reports_k_of_n_once_and_drops_flicker():
+    frame = LocalFrame(50.844, 4.396)
+    tr = VictimTracker(frame, k=3, n=5, gate_m=1.0)
+    rng = np.random.default_rng(0)
+    reports = []
+    for i in range(10):
+        obs = [(10 + rng.normal(0, 0.2), 5 + rng.normal(0, 0.2), "head-left")]
+        if i == 4:
+            obs.append((-20.0, 3.0, "upper-body"))  # a single false alarm
+        reports += tr.update(i, obs)
+    assert len(reports) == 1
+    r = reports[0]
+    assert r.first_frame == 0 and r.kind == "head-left"
+    assert math.hypot(r.east_m - 10, r.north_m - 5) < 0.3
+    lat, lon, _ = frame.to_geodetic(r.east_m, r.north_m)
+    assert (r.lat_deg, r.lon_deg) == pytest.approx((lat, lon))
+
+
+def test_search_bands_follow_the_ground_line():
+    # level camera 1 m high: ground disparity d(v) = B·fy/H·(v − cy)/fy·fx ... slope = B·fx/(fy·H)
+    line = GroundLine(slope=CAM.baseline_m * CAM.fx / (CAM.fy * 1.0), horizon_row=CAM.cy, v_top=250, v_bottom=479, support=1000)
+    bands = search_bands(line, CAM, (40, 12), n_bands=4, body_m=(0.6, 2.2), max_depth_m=30.0)
+    assert len(bands) == 4
+    assert all(b.y1 > CAM.cy for b in bands)  # nothing is searched above the horizon
+    widths = [b.max_size[0] for b in bands]
+    assert widths == sorted(widths)  # nearer (lower) bands search larger windows
+    # the lowest band reaches the bottom row, at depth H·fy/(479.5 − cy) ≈ 2.05 m: a 2.2 m body is ≈ 528 px wide
+    assert bands[-1].max_size[0] == pytest.approx(2.2 * CAM.fx / (1.0 * CAM.fy / (479 - CAM.cy)), rel=0.02)
+    assert search_bands(None, CAM, (40, 12)) == []
+
+
+def test_detector_finds_synthetic_bodies_with_a_tiny_cascade(tiny_cascade_path, synth_dataset):
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_neighbors=1)
+    ds = read_yolo_dataset(synth_dataset)
+    r = evaluate(det, ds, size=(160, 120), min_width=20, min_height=6)
+    assert r["images"] == len(ds.images)
+    assert r["iou30"]["recall"] >= 0.5  # a 3-stage cascade: found, not yet clean
+    assert set(r) >= {"images", "recall", "precision", "fp_per_image", "iou30", "ms_per_frame"}
+    img = cv2.imread(str(ds.images[0].path))
+    dets = det.detect(img)
+    assert {d.kind for d in dets} <= {"head-left", "head-right"}
+
+
+def test_detector_rejects_bad_input(tiny_cascade_path):
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False)
+    with pytest.raises(ValueError, match="uint8"):
+        det.detect(np.zeros((10, 10), np.float32))
+    with pytest.raises(ValueError, match="cannot load cascade"):
+        VictimDetector(lying="/nonexistent.xml")
