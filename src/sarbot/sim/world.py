@@ -208,6 +208,7 @@ class Simulator:
         self.gps = GpsReceiver(self.frame, np.random.default_rng([self.seed, 11]), self.sim_cfg.gps_sigma_m,
                                self.sim_cfg.gps_bias_sigma_m, self.sim_cfg.gps_bias_tau_s)
         self._heading_rng = np.random.default_rng([self.seed, 13])
+        self._image_rng = np.random.default_rng([self.seed, 17])
         x, y, yaw = scn.start
         self.place_robot(x, y, yaw)
         return self
@@ -442,10 +443,17 @@ class Simulator:
         return img.copy()
 
     def render_stereo(self) -> tuple[np.ndarray, np.ndarray]:
-        """Left and right images, 8-bit BGR (OpenCV order)."""
-        left = self.render("left", "rgb")[..., ::-1]
-        right = self.render("right", "rgb")[..., ::-1]
-        return np.ascontiguousarray(left), np.ascontiguousarray(right)
+        """Left and right images, 8-bit BGR (OpenCV order), with sensor noise of ``image_noise_sigma``
+        (grey levels, independent per pixel and camera; from the seed, so a run repeats exactly)."""
+        pair = []
+        for cam in ("left", "right"):
+            img = self.render(cam, "rgb")[..., ::-1]
+            sigma = self.sim_cfg.image_noise_sigma
+            if sigma > 0:
+                noise = self._image_rng.normal(0.0, sigma, img.shape[:2])[..., None]  # luminance noise
+                img = np.clip(img + noise, 0, 255).astype(np.uint8)
+            pair.append(np.ascontiguousarray(img))
+        return pair[0], pair[1]
 
     def render_map(self, size_px: int = 1024) -> np.ndarray:
         """Top-down orthographic RGB view of the whole site, north up; pixel (u, v) ↔ map (x, y) via :meth:`map_pixel`."""
