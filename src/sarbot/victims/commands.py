@@ -99,11 +99,21 @@ def add_commands(subparsers) -> None:
 def _detector(args, cfg):
     from sarbot.victims.detect import VictimDetector
 
-    return VictimDetector(lying=args.cascade or cfg.cascade, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
+    lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
+    return VictimDetector(lying=lying, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
                           scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors)
 
 
-def _stereo_bands_fn(ds_root: Path, cfg, full_cfg):
+def guided_bands(line, camera, cfg, window, upper_window):
+    """Stereo-guided search bands for the lying-body and the upper-body cascades (None where not used)."""
+    from sarbot.victims.detect import search_bands
+
+    lying = search_bands(line, camera, window, cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) if window[0] else None
+    upper = search_bands(line, camera, upper_window, cfg.bands, (0.35, 0.9), cfg.max_depth_m, rise_m=1.9) if upper_window[0] else None
+    return lying, upper
+
+
+def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, window: tuple[int, int], upper_window: tuple[int, int]):
     """Per image: the ground line from its stereo pair (right/ and calib.yaml beside images/) → search bands."""
     import cv2
 
@@ -126,7 +136,9 @@ def _stereo_bands_fn(ds_root: Path, cfg, full_cfg):
             right = cv2.resize(right, c.size, interpolation=cv2.INTER_AREA)
         e = est.setdefault(c.size, TraversabilityEstimator(c, full_cfg.traversability, full_cfg.stereo))
         res = e.process(left, right)
-        return search_bands(res.line, c, (40, 12), cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) if res.line else None
+        if res.line is None:
+            return None, None
+        return guided_bands(res.line, c, cfg, window, upper_window)
 
     return fn
 
@@ -169,7 +181,7 @@ def _eval(args: argparse.Namespace) -> int:
     cfg = full.victims
     ds = read_yolo_dataset(args.dataset)
     det = _detector(args, cfg)
-    bands = _stereo_bands_fn(Path(args.dataset), cfg, full) if args.stereo else None
+    bands = _stereo_bands_fn(Path(args.dataset), cfg, full, det.window, det.upper_window) if args.stereo else None
     r = evaluate(det, ds, bands_fn=bands, limit=args.limit, min_width=cfg.train.min_box_width_px, min_height=cfg.train.min_box_height_px)
     r["stereo_guided"] = bool(args.stereo)
     r["upper_body"] = "upper_body" in det._classifiers
@@ -231,6 +243,7 @@ def _add_more(sub) -> None:
     e.add_argument("dataset")
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     e.add_argument("--no-upper-body", action="store_true")
+    e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
     e.add_argument("--limit", type=int, help="first N images only")
     e.add_argument("--json", action="store_true")
@@ -275,9 +288,9 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
             right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
             res = est.process(left, right)
-            bands = search_bands(res.line, cam, det.window, cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) \
-                if (res.line is not None and cfg.stereo_guided) else None
-            dets = [d for d in det.detect(left, bands)]
+            bands = guided_bands(res.line, cam, cfg, det.window, det.upper_window) \
+                if (res.line is not None and cfg.stereo_guided) else (None, None)
+            dets = det.detect(left, *bands)
             pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
             pose = (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
             obs = []

@@ -61,13 +61,14 @@ class SearchBand:
 
 
 def search_bands(line, camera, window: tuple[int, int], n_bands: int = 6, body_m: tuple[float, float] = (0.6, 2.2),
-                 max_depth_m: float = 30.0) -> list[SearchBand]:
+                 max_depth_m: float = 30.0, rise_m: float = 0.0) -> list[SearchBand]:
     """Bands of rows and the window widths a lying body can have there (stereo-guided search).
 
     ``line`` is the ground line (``disparity_at(rows)``); a body whose lowest point
     is on row v lies at depth fx·B/d_g(v) and spans ``body_m`` metres (its
     extent across the image, from end-on to side-on), so its box is between
-    body_m·fx/Z px wide. Each band also covers the rows of the tallest box above it.
+    body_m·fx/Z px wide. Each band also covers the rows of the tallest box above it,
+    and ``rise_m`` metres more (for upright people whose upper body is above the ground).
     """
     if line is None:
         return []
@@ -89,7 +90,8 @@ def search_bands(line, camera, window: tuple[int, int], n_bands: int = 6, body_m
         wmin = max(window[0], int(body_m[0] * camera.fx / z_far))
         wmax = max(wmin, int(math.ceil(body_m[1] * camera.fx / z_near)))
         hmax = int(math.ceil(wmax * aspect))
-        out.append(SearchBand(max(0, a - hmax), int(b), (wmin, int(round(wmin * aspect))), (wmax, hmax)))
+        rise = int(math.ceil(rise_m * camera.fy / z_near))
+        out.append(SearchBand(max(0, a - hmax - rise), int(b), (wmin, int(round(wmin * aspect))), (wmax, hmax)))
     return out
 
 
@@ -114,7 +116,7 @@ class VictimDetector:
     """Fused detector. ``lying`` is a head-left lying-body cascade XML; ``head_right`` an optional
     cascade of its own (else the mirrored image is searched); ``upper_body`` True uses OpenCV's stock one."""
 
-    lying: str | Path | None = None
+    lying: str | Path | None | bool = None  # None: the shipped cascade; False: none
     head_right: str | Path | None = None
     upper_body: bool | str | Path = True
     scale_factor: float = 1.1
@@ -126,6 +128,8 @@ class VictimDetector:
     def __post_init__(self) -> None:
         if self.lying is None:
             self.lying = default_lying_cascade()
+        elif self.lying is False:  # upper body only (the baseline)
+            self.lying = None
         for key, path in (("lying", self.lying), ("head_right", self.head_right),
                           ("upper_body", stock_upper_body_path() if self.upper_body is True else self.upper_body)):
             if path:
@@ -139,6 +143,10 @@ class VictimDetector:
     @property
     def window(self) -> tuple[int, int]:
         return tuple(self._classifiers["lying"].getOriginalWindowSize()) if "lying" in self._classifiers else (0, 0)
+
+    @property
+    def upper_window(self) -> tuple[int, int]:
+        return tuple(self._classifiers["upper_body"].getOriginalWindowSize()) if "upper_body" in self._classifiers else (0, 0)
 
     def _raw(self, key: str, grey: np.ndarray, bands: list[SearchBand] | None, mirror: bool = False) -> np.ndarray:
         c = self._classifiers[key]
@@ -166,8 +174,10 @@ class VictimDetector:
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r
 
-    def detect(self, image: np.ndarray, bands: list[SearchBand] | None = None) -> list[Detection]:
-        """Detections on a BGR or grey uint8 image; ``bands`` restricts the lying-body search (stereo-guided)."""
+    def detect(self, image: np.ndarray, bands: list[SearchBand] | None = None,
+               upper_bands: list[SearchBand] | None = None) -> list[Detection]:
+        """Detections on a BGR or grey uint8 image; ``bands`` restricts the lying-body search and
+        ``upper_bands`` the upper-body search (stereo-guided, see :func:`search_bands`)."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
@@ -179,7 +189,7 @@ class VictimDetector:
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
                 dets += [Detection(kind, *map(int, b), float(s)) for b, s in zip(boxes, score)]
         if "upper_body" in self._classifiers:
-            raw = self._raw("upper_body", grey, None)
+            raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
             dets += [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
         return dets

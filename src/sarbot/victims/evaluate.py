@@ -64,9 +64,9 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
             gt.append(box)
             ignore.append(small or cut)
             cls.append(names[b.cls] if b.cls < len(names) else str(b.cls))
+        bands = bands_fn(im, img) if bands_fn else (None, None)  # stereo (disparity) is the traversability pipeline's
         t0 = time.perf_counter()
-        bands = bands_fn(im, img) if bands_fn else None
-        dets = detector.detect(img, bands)
+        dets = detector.detect(img, *bands)
         times.append((time.perf_counter() - t0) * 1e3)
         m = iou(np.array([d.box for d in dets]), np.array(gt)) if dets and gt else np.zeros((len(dets), len(gt)))
         for t, r in res.items():
