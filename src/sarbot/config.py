@@ -375,7 +375,7 @@ class SimConfig(Section):
     heading_sigma_rad: float = Field(0.02, ge=0.0)
     max_slope_rad: float = Field(0.40, gt=0.0, lt=1.57)
     low_obstacle_m: float = Field(0.10, ge=0.0)  # debris lower than this is ground in the ground truth
-    image_noise_sigma: float = Field(2.0, ge=0.0, le=50.0)  # camera noise, grey levels (8-bit)
+    image_noise_sigma: float = Field(0.0, ge=0.0, le=50.0)  # camera noise, grey levels (8-bit); off by default
     min_victim_pixels: int = Field(60, ge=1)
     export_spacing_m: float = Field(1.0, gt=0.0)  # distance driven between exported frames
     no_person_share: float = Field(0.2, ge=0.0, lt=1.0)
