@@ -131,3 +131,17 @@ def test_drives_a_planned_path_to_the_first_waypoint_on_uneven_ground(make_sim):
         assert math.hypot(goal[0] - x, goal[1] - y) < 1.0
         assert sim.collisions == [] and sim.warnings() == {}
         assert sim.time_s < 50
+
+
+def test_camera_noise_is_seeded():
+    from sarbot.config import SimConfig
+
+    cfg = Config(sim=SimConfig(image_noise_sigma=3.0))
+    pairs = []
+    for _ in range(2):
+        with Simulator("field", cfg, 160, 120).reset(seed=2) as sim:
+            pairs.append(sim.render_stereo())
+            clean = sim.render("left", "rgb")[..., ::-1].astype(float)
+    np.testing.assert_array_equal(pairs[0][0], pairs[1][0])
+    diff = pairs[0][0].astype(float) - clean
+    assert 2.0 < diff.std() < 4.0  # about the configured sigma (clipping aside)
