@@ -78,6 +78,9 @@ def _print_table(rows: list[dict], columns: list[str]) -> None:
         print("  ".join(str(r[c]).ljust(w) for c, w in zip(columns, widths)))
 
 
+DEFAULT_SIZES = [(640, 480), (1242, 375)]  # the robot's rig and KITTI
+
+
 def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(x) for x in text.lower().split("x"))
@@ -95,7 +98,7 @@ def _traversability_cmd(args: argparse.Namespace) -> int:
     import cv2
 
     print(f"OpenCV {cv2.__version__}, {cv2.getNumThreads()} threads; {args.repeat} runs per stage", file=sys.stderr)
-    rows = bench_traversability(config, args.size, args.repeat, args.dataset)
+    rows = bench_traversability(config, args.size or DEFAULT_SIZES, args.repeat, args.dataset)
     if args.json:
         print_json({"benchmark": "traversability", "threads": cv2.getNumThreads(), "rows": rows})
     else:
@@ -128,10 +131,4 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     trav.add_argument("--repeat", type=int, default=30, help="timed runs per stage (median reported)")
     trav.add_argument("--dataset", default=None, help="take the first frame of this stereo dataset (default: synthetic scene)")
     trav.add_argument("--json", action="store_true", help="print one JSON object")
-    trav.set_defaults(func=_traversability_cmd, size=None)
-
-    def fix_sizes(args):
-        args.size = args.size or [(640, 480), (1242, 375)]
-        return _traversability_cmd(args)
-
-    trav.set_defaults(func=fix_sizes)
+    trav.set_defaults(func=_traversability_cmd)
