@@ -98,3 +98,19 @@ def test_detector_rejects_bad_input(tiny_cascade_path):
         det.detect(np.zeros((10, 10), np.float32))
     with pytest.raises(ValueError, match="cannot load cascade"):
         VictimDetector(lying="/nonexistent.xml")
+
+
+def test_ground_prior_keeps_only_body_sized_windows_on_the_ground():
+    from sarbot.victims.detect import GroundPrior
+
+    line = GroundLine(slope=CAM.baseline_m * CAM.fx / (CAM.fy * 1.0), horizon_row=CAM.cy, v_top=250, v_bottom=479, support=1000)
+    prior = GroundPrior(line, CAM, (0.6, 2.2), 30.0)
+    # ground 5 m away (level camera 1 m high) is on row cy + fy·1/5
+    v = CAM.cy + CAM.fy / 5.0
+    w_body = 1.5 * CAM.fx / 5.0  # a 1.5 m body at 5 m
+    rects = np.array([[100, v - 30, w_body, 30],  # body-sized, bottom on the ground: kept
+                      [100, v - 6, 20, 6],  # far too small for that distance
+                      [100, v - 30, 4 * w_body, 30],  # far too large
+                      [100, CAM.cy - 50, 60, 18]])  # bottom above the horizon
+    assert list(prior.keep(rects)) == [True, False, False, False]
+    assert 0 <= prior.top_row(12 / 40) < CAM.cy

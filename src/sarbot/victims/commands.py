@@ -106,10 +106,10 @@ def _detector(args, cfg):
 
 def guided_bands(line, camera, cfg, window, upper_window):
     """Stereo-guided search bands for the lying-body and the upper-body cascades (None where not used)."""
-    from sarbot.victims.detect import search_bands
+    from sarbot.victims.detect import GroundPrior
 
-    lying = search_bands(line, camera, window, cfg.bands, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) if window[0] else None
-    upper = search_bands(line, camera, upper_window, cfg.bands, (0.35, 0.9), cfg.max_depth_m, rise_m=1.9) if upper_window[0] else None
+    lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m) if window[0] else None
+    upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if upper_window[0] else None
     return lying, upper
 
 

@@ -95,6 +95,54 @@ def search_bands(line, camera, window: tuple[int, int], n_bands: int = 6, body_m
     return out
 
 
+@dataclass(frozen=True)
+class GroundPrior:
+    """Stereo-guided search from the ground line: only rows below ``top_row`` are searched (one
+    region), and a raw window is kept only if its width fits a body of ``body_m`` metres standing
+    (``rise_m`` > 0: the window's bottom lies that far above the ground) or lying on the ground at
+    the depth of the ground under its bottom edge."""
+
+    line: object
+    camera: object
+    body_m: tuple[float, float] = (0.6, 2.2)
+    max_depth_m: float = 30.0
+    rise_m: float = 0.0
+
+    def top_row(self, aspect: float) -> int:
+        """The highest row a window (height/width = ``aspect``) of a body on the ground can reach."""
+        cam = self.camera
+        v = np.arange(cam.height, dtype=np.float64)
+        d = self.line.disparity_at(v)
+        ground = d > cam.fx * cam.baseline_m / self.max_depth_m
+        if not ground.any():
+            return cam.height
+        z = cam.fx * cam.baseline_m / d[ground]
+        top = v[ground] - self.body_m[1] * cam.fx / z * aspect * 1.25 - self.rise_m * cam.fy / z
+        return int(max(0, np.floor(top.min())))
+
+    def keep(self, rects: np.ndarray) -> np.ndarray:
+        """Boolean per raw window (x, y, w, h): consistent with the ground and the body size."""
+        rects = np.asarray(rects, np.float64).reshape(-1, 4)
+        if len(rects) == 0:
+            return np.zeros(0, bool)
+        cam = self.camera
+        bottom = rects[:, 1] + rects[:, 3]
+        if self.rise_m > 0:  # an upper body: the feet are about rise_m·fy/Z below the window; search by depth
+            z = np.linspace(1.0, self.max_depth_m, 60)
+            feet = bottom[:, None] + self.rise_m * cam.fy / z[None, :]
+            dg = self.line.disparity_at(feet)
+            zg = np.where(dg > 0, cam.fx * cam.baseline_m / np.maximum(dg, 1e-9), np.inf)
+            ok_depth = np.abs(zg - z[None, :]) < 0.15 * z[None, :]
+            w_lo = self.body_m[0] * cam.fx / z[None, :]
+            w_hi = self.body_m[1] * cam.fx / z[None, :]
+            return np.any(ok_depth & (rects[:, 2:3] >= w_lo) & (rects[:, 2:3] <= w_hi), axis=1)
+        dg = self.line.disparity_at(bottom)
+        z = np.where(dg > 0, cam.fx * cam.baseline_m / np.maximum(dg, 1e-9), np.inf)
+        ok = (dg > 0) & (z <= self.max_depth_m)
+        w = rects[:, 2]
+        return ok & (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
+
+
 def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
     """Group overlapping boxes and replace each group by its mean box (``cv2.groupRectangles``).
 
@@ -153,6 +201,17 @@ class VictimDetector:
         img = grey[:, ::-1].copy() if mirror else grey
         W = grey.shape[1]
         out = []
+        if isinstance(bands, GroundPrior):
+            win = c.getOriginalWindowSize()
+            top = bands.top_row(win[1] / win[0])
+            sub = img[top:]
+            if sub.shape[0] < win[1]:
+                return np.zeros((0, 4), np.int64)
+            r = np.asarray(c.detectMultiScale(sub, scaleFactor=self.scale_factor, minNeighbors=0), np.int64).reshape(-1, 4)
+            r[:, 1] += top
+            if mirror and len(r):
+                r[:, 0] = W - r[:, 0] - r[:, 2]
+            return r[bands.keep(r)]
         regions = bands if bands is not None else [None]
         for band in regions:
             if band is None:
