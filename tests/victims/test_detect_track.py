@@ -113,4 +113,6 @@ def test_ground_prior_keeps_only_body_sized_windows_on_the_ground():
                       [100, v - 30, 4 * w_body, 30],  # far too large
                       [100, CAM.cy - 50, 60, 18]])  # bottom above the horizon
     assert list(prior.keep(rects)) == [True, False, False, False]
-    assert 0 <= prior.top_row(12 / 40) < CAM.cy
+    # the farthest ground searched (30 m) is row 256; a 2.2 m body there is 36 px wide, its 40 x 12 window
+    # (with 25 % slack) 13.6 px high: nothing above row 242 can hold a body
+    assert prior.top_row(12 / 40) == 242
