@@ -416,17 +416,20 @@ class VictimsConfig(Section):
 
     ``cascade`` is the head-left lying-body cascade XML (null = the shipped one);
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
-    ``upper_body`` fuses OpenCV's stock upper-body cascade. Stereo-guided search
+    ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
+    shrunk by ``upper_downscale`` (it is the slowest part). Stereo-guided search
     looks for bodies ``body_min_m``..``body_max_m`` across, up to ``max_depth_m``,
     in ``bands`` row bands below the horizon. Tracking reports a victim seen in
-    ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track.
+    ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track;
+    only detections nearer than ``track_max_depth_m`` are placed and tracked.
     """
 
     cascade: str | None = None
     scale_factor: float = Field(1.1, gt=1.0, le=2.0)
-    min_neighbors: int = Field(3, ge=0)
+    min_neighbors: int = Field(6, ge=0)
     upper_body: bool = True
     upper_min_neighbors: int = Field(3, ge=0)
+    upper_downscale: float = Field(2.0, ge=1.0, le=4.0)
     stereo_guided: bool = True
     body_min_m: float = Field(0.6, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
@@ -435,6 +438,7 @@ class VictimsConfig(Section):
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)
+    track_max_depth_m: float = Field(15.0, gt=0.0)  # positions from farther detections are too uncertain
     train: VictimsTrainConfig = VictimsTrainConfig()
 
     @model_validator(mode="after")

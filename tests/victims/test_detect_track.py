@@ -116,3 +116,12 @@ def test_ground_prior_keeps_only_body_sized_windows_on_the_ground():
     # the farthest ground searched (30 m) is row 256; a 2.2 m body there is 36 px wide, its 40 x 12 window
     # (with 25 % slack) 13.6 px high: nothing above row 242 can hold a body
     assert prior.top_row(12 / 40) == 242
+
+
+def test_one_body_seen_both_ways_keeps_the_stronger_orientation():
+    from sarbot.victims.detect import Detection, resolve_orientation
+
+    dets = [Detection("head-left", 100, 50, 90, 27, 12.0), Detection("head-right", 105, 52, 90, 27, 40.0),
+            Detection("head-left", 400, 60, 50, 15, 7.0)]
+    kept = resolve_orientation(dets)
+    assert [(d.kind, d.x) for d in kept] == [("head-right", 105), ("head-left", 400)]

@@ -101,7 +101,8 @@ def _detector(args, cfg):
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
     return VictimDetector(lying=lying, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
-                          scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors)
+                          scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors,
+                          upper_downscale=cfg.upper_downscale)
 
 
 def guided_bands(line, camera, cfg, window, upper_window):
@@ -254,14 +255,17 @@ def _add_more(sub) -> None:
     b.set_defaults(func=_bench)
 
 
-def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=sys.stderr) -> dict:
+def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=sys.stderr,
+               true_pose: bool = False) -> dict:
     """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
 
-    A person is *present* when at least ``k`` frames hold a usable box of them
-    (not cut by the border, not smaller than the training minimum); *found* when a
-    report lies within ``match_m`` of their true position; a report near no
-    person is a *false report*. ``position_error_m`` is the mean distance of the
-    matched reports (horizontal, ENU).
+    A victim (``victim: true`` in victims.json: lying, curled, covered people) is
+    *present* when at least ``k`` frames hold a usable box of them (not cut by the
+    border, not smaller than the training minimum); *found* when a report lies
+    within ``match_m`` of their true position; a report near no person is a
+    *false report* (one near a standing responder is not). ``position_error_m``
+    is the mean distance of the matched reports (horizontal, ENU). The robot pose
+    is the GPS fix and heading of each frame, or with ``true_pose`` the simulator's.
     """
     import cv2
 
@@ -292,14 +296,15 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 if (res.line is not None and cfg.stereo_guided) else (None, None)
             dets = det.detect(left, *bands)
             pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
-            pose = (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
+            pose = (rec["x"], rec["y"], rec["yaw"]) if true_pose else \
+                (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
             obs = []
             for d in dets:
                 disp = box_disparity(res.disparity, d.box)
                 if disp is None:
                     continue
                 f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
-                if f > cfg.max_depth_m:
+                if f > cfg.track_max_depth_m:
                     continue
                 obs.append((*robot_to_map(f, l, pose), d.kind))
             tracker.update(rec["frame"], obs)
@@ -308,7 +313,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 if not b["truncated"] and x1 - x0 >= cfg.train.min_box_width_px and y1 - y0 >= cfg.train.min_box_height_px:
                     seen[b["person"]] = seen.get(b["person"], 0) + 1
         people = {p["id"]: p for p in truth["people"]}
-        present = [pid for pid, c in seen.items() if c >= cfg.track_k and pid in people]
+        present = [pid for pid, c in seen.items() if c >= cfg.track_k and pid in people and people[pid].get("victim", True)]
         reps = tracker.reports
         used = set()
         found, errors = 0, []
@@ -348,7 +353,8 @@ def _track_eval(args: argparse.Namespace) -> int:
 
     full = load_config(args.config)
     det = _detector(args, full.victims)
-    r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit)
+    r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, true_pose=args.true_pose)
+    r["pose"] = "simulator truth" if args.true_pose else "GPS fix and heading"
     if args.json:
         from sarbot.cli import print_json
 
@@ -365,5 +371,6 @@ def _add_track(sub) -> None:
     t.add_argument("--no-upper-body", action="store_true")
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")
+    t.add_argument("--true-pose", action="store_true", help="place victims from the true robot pose instead of GPS")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_track_eval)

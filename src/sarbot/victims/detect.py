@@ -143,6 +143,25 @@ class GroundPrior:
         return ok & (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
 
 
+def resolve_orientation(dets: list[Detection], min_iou: float = 0.3) -> list[Detection]:
+    """Where a head-left and a head-right detection overlap (IoU ≥ ``min_iou``) they are one body
+    seen both ways: keep the one with more merged windows."""
+    def iou(a: Detection, b: Detection) -> float:
+        ix = max(0, min(a.x + a.w, b.x + b.w) - max(a.x, b.x))
+        iy = max(0, min(a.y + a.h, b.y + b.h) - max(a.y, b.y))
+        inter = ix * iy
+        return inter / float(a.w * a.h + b.w * b.h - inter)
+
+    drop = set()
+    for i, a in enumerate(dets):
+        for j, b in enumerate(dets):
+            if j <= i or a.kind == b.kind or i in drop or j in drop:
+                continue
+            if iou(a, b) >= min_iou:
+                drop.add(j if a.score >= b.score else i)
+    return [d for k, d in enumerate(dets) if k not in drop]
+
+
 def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
     """Group overlapping boxes and replace each group by its mean box (``cv2.groupRectangles``).
 
@@ -168,9 +187,11 @@ class VictimDetector:
     head_right: str | Path | None = None
     upper_body: bool | str | Path = True
     scale_factor: float = 1.1
-    min_neighbors: int = 3
+    min_neighbors: int = 6
     upper_min_neighbors: int = 3
     max_size: tuple[int, int] | None = None
+    upper_downscale: float = 2.0
+    resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one  # the upper-body cascade searches the image shrunk by this factor
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -196,47 +217,37 @@ class VictimDetector:
     def upper_window(self) -> tuple[int, int]:
         return tuple(self._classifiers["upper_body"].getOriginalWindowSize()) if "upper_body" in self._classifiers else (0, 0)
 
-    def _raw(self, key: str, grey: np.ndarray, bands: list[SearchBand] | None, mirror: bool = False) -> np.ndarray:
+    def _raw(self, key: str, grey: np.ndarray, prior: "GroundPrior | None", mirror: bool = False) -> np.ndarray:
+        """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
+
+        The upper-body cascade searches the image shrunk by ``upper_downscale``;
+        with a ground ``prior`` only the rows from its top row down are searched and
+        windows inconsistent with the ground are dropped.
+        """
         c = self._classifiers[key]
-        img = grey[:, ::-1].copy() if mirror else grey
         W = grey.shape[1]
-        out = []
-        if isinstance(bands, GroundPrior):
-            win = c.getOriginalWindowSize()
-            top = bands.top_row(win[1] / win[0])
-            sub = img[top:]
-            if sub.shape[0] < win[1]:
-                return np.zeros((0, 4), np.int64)
-            r = np.asarray(c.detectMultiScale(sub, scaleFactor=self.scale_factor, minNeighbors=0), np.int64).reshape(-1, 4)
-            r[:, 1] += top
-            if mirror and len(r):
-                r[:, 0] = W - r[:, 0] - r[:, 2]
-            return r[bands.keep(r)]
-        regions = bands if bands is not None else [None]
-        for band in regions:
-            if band is None:
-                kw = {} if self.max_size is None else {"maxSize": self.max_size}
-                r = c.detectMultiScale(img, scaleFactor=self.scale_factor, minNeighbors=0, **kw)
-                r = np.asarray(r, np.int64).reshape(-1, 4)
-            else:
-                sub = img[band.y0:band.y1]
-                win = c.getOriginalWindowSize()
-                if sub.shape[0] < win[1]:
-                    continue
-                r = c.detectMultiScale(sub, scaleFactor=self.scale_factor, minNeighbors=0, minSize=band.min_size,
-                                       maxSize=band.max_size)
-                r = np.asarray(r, np.int64).reshape(-1, 4)
-                r[:, 1] += band.y0
-            out.append(r)
-        r = np.concatenate(out) if out else np.zeros((0, 4), np.int64)
+        img = grey[:, ::-1] if mirror else grey
+        scale = self.upper_downscale if key == "upper_body" else 1.0
+        win = c.getOriginalWindowSize()
+        top = prior.top_row(win[1] / win[0]) if prior is not None else 0
+        sub = img[top:]
+        if scale != 1.0:
+            sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
+        if sub.shape[0] < win[1] or sub.shape[1] < win[0]:
+            return np.zeros((0, 4), np.int64)
+        kw = {} if self.max_size is None else {"maxSize": self.max_size}
+        r = np.asarray(c.detectMultiScale(np.ascontiguousarray(sub), scaleFactor=self.scale_factor, minNeighbors=0, **kw),
+                       np.float64).reshape(-1, 4)
+        r = np.round(r * scale).astype(np.int64)
+        r[:, 1] += top
         if mirror and len(r):
             r[:, 0] = W - r[:, 0] - r[:, 2]
-        return r
+        return r if prior is None else r[prior.keep(r)]
 
-    def detect(self, image: np.ndarray, bands: list[SearchBand] | None = None,
-               upper_bands: list[SearchBand] | None = None) -> list[Detection]:
-        """Detections on a BGR or grey uint8 image; ``bands`` restricts the lying-body search and
-        ``upper_bands`` the upper-body search (stereo-guided, see :func:`search_bands`)."""
+    def detect(self, image: np.ndarray, bands: "GroundPrior | None" = None,
+               upper_bands: "GroundPrior | None" = None) -> list[Detection]:
+        """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
+        lying-body search and ``upper_bands`` the upper-body search (stereo-guided)."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
@@ -244,9 +255,11 @@ class VictimDetector:
         if "lying" in self._classifiers:
             left = self._raw("lying", grey, bands)
             right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
+            lying = []
             for kind, raw in (("head-left", left), ("head-right", right)):
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
-                dets += [Detection(kind, *map(int, b), float(s)) for b, s in zip(boxes, score)]
+                lying += [Detection(kind, *map(int, b), float(s)) for b, s in zip(boxes, score)]
+            dets += resolve_orientation(lying) if self.resolve_orientation else lying
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)

@@ -82,14 +82,20 @@ class VictimReport:
 
 
 class VictimTracker:
-    """Associates per-frame victim positions (ENU) with tracks; reports a track seen in k of the last n frames, once."""
+    """Associates per-frame victim positions (ENU) with tracks; reports a track seen in k of the last n frames, once.
 
-    def __init__(self, frame: LocalFrame, k: int = 3, n: int = 5, gate_m: float = 1.5):
+    Observations join the nearest track within ``gate_m``; a newly confirmed track
+    within ``merge_m`` of an earlier report is taken as the same victim and not
+    reported again.
+    """
+
+    def __init__(self, frame: LocalFrame, k: int = 3, n: int = 5, gate_m: float = 1.5, merge_m: float | None = None):
         if not 1 <= k <= n:
             raise ValueError(f"need 1 <= k <= n, got k={k}, n={n}")
         if gate_m <= 0:
             raise ValueError(f"gate_m must be > 0, got {gate_m}")
         self.frame, self.k, self.n, self.gate_m = frame, k, n, gate_m
+        self.merge_m = 2.0 * gate_m if merge_m is None else merge_m  # a confirmed track this near a report is that victim
         self.tracks: list[Track] = []
         self.reports: list[VictimReport] = []
         self._next = 0
@@ -122,6 +128,8 @@ class VictimTracker:
             if not t.reported and len(recent) >= self.k:
                 t.reported = True
                 e, n = t.position
+                if any(math.hypot(e - r.east_m, n - r.north_m) <= self.merge_m for r in self.reports):
+                    continue  # the same victim seen again from elsewhere: one report per victim
                 lat, lon, _ = self.frame.to_geodetic(e, n, 0.0)
                 kind = max(set(t.kinds), key=t.kinds.count)
                 rep = VictimReport(t.id, round(e, 3), round(n, 3), lat, lon, kind, len(t.hits), t.hits[0])

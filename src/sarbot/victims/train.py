@@ -241,7 +241,9 @@ def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[Stag
     state = json.loads((d / "state.json").read_text(encoding="utf-8"))
     saved = dict(state["params"])
     now = asdict(params)
-    differ = sorted(k for k in now if k not in ("stages", "jobs") and saved.get(k) != now[k])
+    # stages already trained stay valid when only these change
+    free = ("stages", "jobs", "max_per_image", "mine_with_opencv", "min_acceptance")
+    differ = sorted(k for k in now if k not in free and saved.get(k) != now[k])
     if differ:
         raise ValueError(f"checkpoint {d} was made with other parameters ({', '.join(f'{k}: {saved.get(k)} -> {now[k]}' for k in differ)}); "
                          f"delete it or train with --restart")
