@@ -25,6 +25,7 @@ from sarbot.perception.vdisparity import GroundLine
 
 SAMPLE_STEP = 4  # fit on every 4th row and column: ~19k points at 640×480, plenty for 3 unknowns
 TOLERANCES_PX = (6.0, 3.0, 1.5)  # trimming schedule of the plane fit
+GRADIENT_ROWS = 16  # rows over which a sample's disparity growth tells ground from upright faces
 
 
 @dataclass(frozen=True)
@@ -75,7 +76,7 @@ def fit_ground_surface(
 
     ``disparity`` (rows, cols) px with NaN invalid; ``line`` the v-disparity ground
     line. With ``params.tilt`` off the plane keeps zero tilt; with
-    ``profile_max_offset_px = 0`` it is not bent. If too few pixels support a
+    ``profile_max_offset_m = 0`` it is not bent. If too few pixels support a
     tilted plane, the line is kept as it is.
     """
     params = params or GroundLineConfig()
@@ -85,7 +86,17 @@ def fit_ground_surface(
     fallback = GroundSurface(line_d, 0.0, camera.cx, 0)
 
     sample = disparity[::SAMPLE_STEP, ::SAMPLE_STEP]
-    vs, us = np.nonzero(np.isfinite(sample))
+    # Ground-like samples only: on the ground, disparity grows downwards at the
+    # line's rate; on an upright face (a wall, a barrel) it stays the same. Compared
+    # over GRADIENT_ROWS rows, a sample whose growth is not within ×[0.5, 2] of the
+    # ground's is not used for the fit nor for the bend.
+    k = GRADIENT_ROWS // SAMPLE_STEP
+    growth = np.full(sample.shape, np.nan, np.float32)
+    growth[:-k] = sample[k:] - sample[:-k]
+    expected = line.slope * GRADIENT_ROWS
+    with np.errstate(invalid="ignore"):
+        ground_like = (growth >= 0.25 * expected) & (growth <= 3.0 * expected)
+    vs, us = np.nonzero(ground_like)
     d = sample[vs, us].astype(np.float64)
     v = vs * float(SAMPLE_STEP)
     u = us * float(SAMPLE_STEP) - camera.cx
@@ -108,8 +119,9 @@ def fit_ground_surface(
     b, c, a = coef
     row_d = b * v_all + c
     offset = None
-    if params.profile_max_offset_px > 0:
-        offset = _bend(disparity.shape, vs, us, d - (b * v + c + a * u), row_d, params)
+    if params.profile_max_offset_m > 0:
+        height = line.camera_height_m(camera)
+        offset = _bend(disparity.shape, vs, us, d - (b * v + c + a * u), row_d, height, params)
         if offset is not None:
             row_d = row_d + offset.mean(axis=1)
     return GroundSurface(row_d, float(a), camera.cx, int(np.count_nonzero(keep)), offset)
@@ -120,19 +132,27 @@ GROUND_QUANTILE = 0.15  # of the residuals in a cell, taken as its ground
 
 
 def _bend(
-    shape: tuple[int, int], vs: np.ndarray, us: np.ndarray, resid: np.ndarray, plane_row_d: np.ndarray, params: GroundLineConfig
+    shape: tuple[int, int],
+    vs: np.ndarray,
+    us: np.ndarray,
+    resid: np.ndarray,
+    plane_row_d: np.ndarray,
+    camera_height_m: float,
+    params: GroundLineConfig,
 ) -> np.ndarray | None:
     """Per-pixel offset (px) of the ground from the plane: a low residual quantile per grid cell, smoothed.
 
-    Only sample pixels within ±(max offset + 1) px of the plane count, so an
-    obstacle standing in a cell does not pull it; cells with fewer than
+    The terrain may leave the plane by ``profile_max_offset_m`` in height; on a row
+    with plane disparity d_p that is d_p·m/(H − m) px (at least
+    ``profile_min_offset_px``): large near the robot, small far away. Only sample
+    pixels within that limit + 1 px count; cells with fewer than
     ``profile_min_support`` / 16 samples are filled from their column's neighbours.
-    Returns (rows, cols) float32 clipped to ±``profile_max_offset_px``, 0 above the
-    horizon; None without enough support.
+    Returns (rows, cols) float32, 0 above the horizon; None without enough support.
     """
     rows, cols = shape
-    limit = params.profile_max_offset_px
-    near = (np.abs(resid) <= limit + 1.0) & (plane_row_d[vs * SAMPLE_STEP] > 0.5)
+    m = min(params.profile_max_offset_m, 0.9 * camera_height_m)
+    limit_row = np.maximum(np.maximum(plane_row_d, 0.0) * m / (camera_height_m - m), params.profile_min_offset_px)
+    near = (np.abs(resid) <= limit_row[vs * SAMPLE_STEP] + 1.0) & (plane_row_d[vs * SAMPLE_STEP] > 0.5)
     vs, us, resid = vs[near], us[near], resid[near]
     nr, nc = -(-rows // CELL_PX[0]), -(-cols // CELL_PX[1])
     cell = (vs * SAMPLE_STEP // CELL_PX[0]) * nc + (us * SAMPLE_STEP // CELL_PX[1])
@@ -157,6 +177,8 @@ def _bend(
             grid[:, j] = np.interp(centres, centres[ok], grid[ok, j])
     row_mean = np.nanmean(np.where(np.isfinite(grid), grid, np.nan), axis=1) if np.isfinite(grid).any() else None
     grid = np.where(np.isfinite(grid), grid, np.nan_to_num(row_mean, nan=0.0)[:, None] if row_mean is not None else 0.0)
+    centre_rows = np.minimum((np.arange(nr) + 0.5) * CELL_PX[0], rows - 1).astype(np.int64)
+    limit = limit_row[centre_rows][:, None]
     grid = cv2.medianBlur(np.clip(grid, -limit, limit).astype(np.float32), 3)
     offset = cv2.resize(grid, (nc * CELL_PX[1], nr * CELL_PX[0]), interpolation=cv2.INTER_LINEAR)[:rows, :cols]
     offset[plane_row_d <= 0.5] = 0.0

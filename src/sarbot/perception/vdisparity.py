@@ -108,12 +108,19 @@ def slope_bounds(camera: StereoCamera, params: GroundLineConfig) -> tuple[float,
     """Range of ground-line slopes (disparity px per row) for the configured camera heights.
 
     slope = B·fx·cos θ / (fy·H): the lower bound takes the highest camera and the
-    largest pitch allowed (nominal pitch ± ``max_pitch_deviation_rad``).
+    largest pitch allowed (nominal pitch ± ``max_pitch_deviation_rad``). H ranges
+    over [``min_camera_height_m``, ``max_camera_height_m``], narrowed to the nominal
+    mounting height ×/÷ ``height_tolerance`` when the camera model has one (on a
+    hill the ground ahead tilts, but the camera stays on the robot).
     """
     k = camera.baseline_m * camera.fx / camera.fy
     nominal = camera.pitch_rad if camera.pitch_rad is not None else 0.0
     max_pitch = min(abs(nominal) + params.max_pitch_deviation_rad, 1.4)
-    return math.cos(max_pitch) * k / params.max_camera_height_m, k / params.min_camera_height_m
+    h_lo, h_hi = params.min_camera_height_m, params.max_camera_height_m
+    if camera.height_m is not None:
+        h_lo = max(h_lo, camera.height_m / params.height_tolerance)
+        h_hi = min(h_hi, camera.height_m * params.height_tolerance)
+    return math.cos(max_pitch) * k / h_hi, k / h_lo
 
 
 def vote_mask(vdisp: np.ndarray, params: GroundLineConfig) -> np.ndarray:
