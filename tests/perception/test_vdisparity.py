@@ -8,6 +8,7 @@ from sarbot.perception.camera import StereoCamera
 from sarbot.perception.vdisparity import GroundLine, GroundLineSmoother, fit_ground_line, v_disparity
 
 CAM = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12, height_m=1.0, pitch_rad=0.26)
+UNMOUNTED = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12)  # no nominal height or pitch
 
 
 def plane_disparity(cam: StereoCamera, height_m: float, pitch_rad: float) -> np.ndarray:
@@ -39,7 +40,7 @@ def test_v_disparity_rejects_bad_input():
 @pytest.mark.parametrize("height_m,pitch_rad", [(1.0, 0.26), (0.6, 0.1), (1.6, 0.0), (1.2, -0.05)])
 def test_plane_gives_its_line(height_m, pitch_rad):
     disp = plane_disparity(CAM, height_m, pitch_rad)
-    fit = fit_ground_line(v_disparity(disp, 128), CAM)
+    fit = fit_ground_line(v_disparity(disp, 128), UNMOUNTED)
     assert fit.found, fit.reason
     line = fit.line
     assert line.slope == pytest.approx(CAM.baseline_m * CAM.fx * math.cos(pitch_rad) / (CAM.fy * height_m), rel=0.01)
@@ -71,8 +72,16 @@ def test_no_ground_is_a_reported_state(disp, reason):
 
 def test_slope_bounds_reject_implausible_camera_height():
     disp = plane_disparity(CAM, 1.0, 0.26)
-    fit = fit_ground_line(v_disparity(disp, 128), CAM, GroundLineConfig(min_camera_height_m=2.0, max_camera_height_m=5.0))
+    fit = fit_ground_line(v_disparity(disp, 128), UNMOUNTED, GroundLineConfig(min_camera_height_m=2.0, max_camera_height_m=5.0))
     assert not fit.found
+
+
+def test_nominal_mounting_height_bounds_the_line():
+    low = plane_disparity(CAM, 0.5, 0.26)  # half the rig's nominal 1.0 m: not this robot's ground
+    assert not fit_ground_line(v_disparity(low, 128), CAM).found
+    assert fit_ground_line(v_disparity(low, 128), UNMOUNTED).found
+    fit = fit_ground_line(v_disparity(low, 128), CAM, GroundLineConfig(min_camera_height_m=2.0, max_camera_height_m=3.0))
+    assert not fit.found and "range empty" in fit.reason
 
 
 def test_smoother_off_passes_through_and_on_smooths():

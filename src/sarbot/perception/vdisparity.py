@@ -195,6 +195,8 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
         slopes = (x2 - x1) / (y2 - y1)
         horizons = y1 - x1 / slopes
     lo, hi = slope_bounds(camera, params)
+    if lo >= hi:
+        return GroundLineFit(None, f"no ground plane possible: camera height range empty ({lo:.4f} >= {hi:.4f} px/row)", segments)
     ok = (y2 - y1 >= params.min_rows) & (slopes >= lo) & (slopes <= hi)
     slopes, horizons, y1, y2 = slopes[ok], horizons[ok], y1[ok], y2[ok]
     # HoughLinesP can miss a wide, jagged ridge; the standard transform restricted to
