@@ -12,7 +12,7 @@ extras=""
 [ "${1:-}" = "--test" ] && extras="[test]"
 
 # Debian packages: headless OpenGL for MuJoCo rendering (EGL, OSMesa).
-DEB_PACKAGES=(libegl1 libgl1 libgl1-mesa-dri libosmesa6 libglib2.0-0)
+DEB_PACKAGES=(libegl1 libgl1 libgl1-mesa-dri libopengl0 libosmesa6)
 
 PY=${PYTHON:-python3}
 if ! command -v "$PY" >/dev/null; then
