@@ -217,7 +217,62 @@ def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
             for r in res.reports]
 
 
+def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) -> list[dict]:
+    """Median ms per 640 x 480 frame of the detector, whole-frame and stereo-guided, and of its parts.
+
+    The ground line comes from the traversability pipeline (which runs anyway) and is
+    not timed here.
+    """
+    import cv2
+
+    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.detect import VictimDetector
+
+    cfg = full_cfg.victims
+    cam = StereoCamera.from_yaml(dataset / "calib.yaml").scaled(640, 480)
+    est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
+    names = sorted((dataset / "images").iterdir())[:frames]
+    data = []
+    for p in names:
+        left = cv2.resize(cv2.imread(str(p), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
+        right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
+        line = est.process(left, right).line
+        data.append((left, line))
+    kw = dict(lying=cfg.cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors,
+              upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale)
+    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**kw, upper_body=False),
+                "upper body only": VictimDetector(**{**kw, "lying": False})}
+    rows = []
+    for name, det in variants.items():
+        for guided in (False, True):
+            times = []
+            for left, line in data:
+                bands = guided_bands(line, cam, cfg, det.window, det.upper_window) if (guided and line is not None) else (None, None)
+                det.detect(left, *bands)
+                for _ in range(repeat):
+                    t0 = time.perf_counter()
+                    det.detect(left, *bands)
+                    times.append((time.perf_counter() - t0) * 1e3)
+            rows.append({"detector": name, "stereo_guided": guided, "ms_median": round(statistics.median(times), 1),
+                         "ms_p90": round(float(np.percentile(times, 90)), 1), "frames": len(data)})
+    return rows
+
+
 def _bench(args: argparse.Namespace) -> int:
+    if args.detect:
+        from sarbot.config import load_config
+
+        rows = bench_detection(Path(args.detect), load_config(args.config), args.frames)
+        if args.json:
+            from sarbot.cli import print_json
+
+            print_json({"detection": rows})
+        else:
+            for r in rows:
+                print(f"{r['detector']:16s} {'stereo-guided' if r['stereo_guided'] else 'whole frame':13s} "
+                      f"{r['ms_median']:7.1f} ms median  {r['ms_p90']:7.1f} ms p90  ({r['frames']} frames)")
+        return 0
     rows = bench_training(args.jobs)
     if args.json:
         from sarbot.cli import print_json
@@ -251,6 +306,8 @@ def _add_more(sub) -> None:
     e.set_defaults(func=_eval)
     b = sub.add_parser("bench", help="train a fixed small cascade and print the time per stage")
     b.add_argument("--jobs", type=int, default=2)
+    b.add_argument("--detect", metavar="DATASET", help="time the detector instead, on an export with right/ and calib.yaml")
+    b.add_argument("--frames", type=int, default=30)
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
 

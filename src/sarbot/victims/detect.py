@@ -186,11 +186,12 @@ class VictimDetector:
     lying: str | Path | None | bool = None  # None: the shipped cascade; False: none
     head_right: str | Path | None = None
     upper_body: bool | str | Path = True
-    scale_factor: float = 1.1
+    scale_factor: float = 1.2
     min_neighbors: int = 6
     upper_min_neighbors: int = 3
     max_size: tuple[int, int] | None = None
     upper_downscale: float = 2.0
+    lying_box_aspect: float | None = 5.0  # width/height of the reported body box (training boxes' median); None: the window
     resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one  # the upper-body cascade searches the image shrunk by this factor
     _classifiers: dict = field(default_factory=dict, repr=False)
 
@@ -244,6 +245,15 @@ class VictimDetector:
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
 
+    def _body_box(self, b) -> tuple[int, int, int, int]:
+        """The body's box from a merged window: training grew each body box to the window's aspect
+        around its centre, so the body is the window's width and ``width / lying_box_aspect`` high."""
+        x, y, w, h = (int(v) for v in b)
+        if not self.lying_box_aspect:
+            return x, y, w, h
+        bh = min(h, max(1, int(round(w / self.lying_box_aspect))))
+        return x, y + (h - bh) // 2, w, bh
+
     def detect(self, image: np.ndarray, bands: "GroundPrior | None" = None,
                upper_bands: "GroundPrior | None" = None) -> list[Detection]:
         """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
@@ -258,7 +268,7 @@ class VictimDetector:
             lying = []
             for kind, raw in (("head-left", left), ("head-right", right)):
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
-                lying += [Detection(kind, *map(int, b), float(s)) for b, s in zip(boxes, score)]
+                lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
             dets += resolve_orientation(lying) if self.resolve_orientation else lying
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
