@@ -107,15 +107,19 @@ class GroundLineConfig(Section):
     # Ground is within this of the camera's nominal pitch (0 when unknown): the
     # terrain's own slope plus the robot's pitching.
     max_pitch_deviation_rad: float = Field(0.35, gt=0.0)
+    # With a known mounting height (camera.height_m), the line's implied height stays
+    # within ×/÷ this of it.
+    height_tolerance: float = Field(1.4, gt=1.0)
     min_camera_height_m: float = Field(0.2, gt=0.0)
     max_camera_height_m: float = Field(3.0, gt=0.0)
     refine_tolerance_px: float = Field(2.0, gt=0.0)
     min_rows: int = Field(20, ge=2)
     # Ground surface (beyond the chapter, see perception/ground.py): the line tilted
-    # for camera roll, and bent per row by at most profile_max_offset_px (0 = not
-    # bent) to follow terrain that is not one plane.
+    # for camera roll, and bent to follow terrain that leaves the plane by up to
+    # profile_max_offset_m in height (0 = not bent).
     tilt: bool = True
-    profile_max_offset_px: float = Field(2.0, ge=0.0)
+    profile_max_offset_m: float = Field(0.25, ge=0.0)
+    profile_min_offset_px: float = Field(1.0, ge=0.0)
     profile_min_support: int = Field(40, ge=1)
     profile_window_rows: int = Field(24, ge=1)
     # Temporal smoothing between frames (beyond the chapter), off by default.
