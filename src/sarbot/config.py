@@ -154,6 +154,9 @@ class TraversabilityConfig(Section):
     free_distance_m: float = Field(6.0, gt=0.0)
     min_obstacle_pixels: int = Field(8, ge=1)
     inflate_m: float = Field(0.45, ge=0.0)
+    # No ground line in a frame: still label obstacles against the nominal mounting
+    # (camera.height_m, camera.pitch_rad) when it is known; f(α) stays 0 (blocked).
+    nominal_fallback: bool = True
     ground: GroundLineConfig = GroundLineConfig()
 
     @model_validator(mode="after")

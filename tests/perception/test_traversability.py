@@ -103,10 +103,16 @@ def test_black_frame_reports_no_ground_and_blocks():
 
 
 def test_wall_filling_the_view_reports_no_ground():
-    wall = np.full(CAM.shape, 15.0, np.float32)
+    wall = np.full(CAM.shape, 15.0, np.float32)  # 2 m away
     result = TraversabilityEstimator(CAM).process_disparity(wall)
     assert not result.ground_line_found
     assert (result.obstacles.f == 0).all()
+    # The rig's nominal mounting still says what the wall is: above the horizon and
+    # well above the ground in front, it is an obstacle.
+    assert "nominal mounting" in result.status
+    assert (result.labels[:150] == OBSTACLE).all()
+    off = TraversabilityEstimator(CAM, TraversabilityConfig(nominal_fallback=False)).process_disparity(wall)
+    assert (off.labels == UNKNOWN).all() and "nominal" not in off.status
 
 
 def test_metric_roughness_is_the_step_height():

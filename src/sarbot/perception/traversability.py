@@ -8,6 +8,7 @@ hole below it).
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -56,6 +57,19 @@ def ground_band(
     above = np.maximum(dg * h / (height - h), params.min_band_px)
     below = np.maximum(dg * h / (height + h), params.min_band_px)
     return d_ground, below, above
+
+
+def nominal_ground_line(camera: StereoCamera) -> GroundLine | None:
+    """The ground line of a level ground plane for the camera's nominal mounting, or None if unknown.
+
+    d_g(v) = (B·fx/H)·((v − cy)·cos θ / fy + sin θ): slope B·fx·cos θ / (fy·H),
+    horizon cy − fy·tan θ (θ = ``pitch_rad``, positive down; H = ``height_m``).
+    """
+    if camera.height_m is None or camera.pitch_rad is None:
+        return None
+    slope = camera.baseline_m * camera.fx * math.cos(camera.pitch_rad) / (camera.fy * camera.height_m)
+    horizon = camera.cy - camera.fy * math.tan(camera.pitch_rad)
+    return GroundLine(slope, horizon, 0, camera.height - 1, 0)
 
 
 def classify(disparity: np.ndarray, d_ground: np.ndarray, below: np.ndarray, above: np.ndarray) -> np.ndarray:
@@ -245,8 +259,16 @@ class TraversabilityEstimator:
         status = "ok" if line is not None else fit.reason
         t, timings["hough"] = _lap(t)
         if line is None:
-            labels = np.zeros(disp.shape, np.uint8)
+            # No ground seen: the view is blocked/unknown for driving (f = 0). With a
+            # known mounting, pixels are still labelled against the nominal ground
+            # plane, so a wall filling the view shows as an obstacle, not as nothing.
+            nominal = nominal_ground_line(self.camera) if self.params.nominal_fallback else None
             band = surface = None
+            labels = np.zeros(disp.shape, np.uint8)
+            if nominal is not None:
+                band = ground_band(nominal, self.camera, self.params)
+                labels = classify(disp, *band)
+                status += "; labels from the nominal mounting"
             obstacles = obstacle_function(disp, labels, self.camera, self.params, None)
         else:
             surface = fit_ground_surface(disp, line, self.camera, self.params.ground)
