@@ -197,7 +197,8 @@ def _eval(args: argparse.Namespace) -> int:
 
 
 def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
-    """Train a fixed small cascade (synthetic data, 24 x 8 window, BASIC, 6 stages) and time each stage."""
+    """Train a fixed small cascade (synthetic data: 200 images 320 x 240 with bodies and body-like
+    distractors; 24 x 8 window, BASIC, 5,000 features per stage, 2,000 negatives, 6 stages) and time each stage."""
     import tempfile
 
     from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
@@ -205,12 +206,12 @@ def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
     from sarbot.victims.train import TrainParams, train_cascade
 
     with tempfile.TemporaryDirectory() as tmp:
-        root = make_yolo_dataset(Path(tmp) / "ds", n_images=60, seed=seed, size=(320, 240))
+        root = make_yolo_dataset(Path(tmp) / "ds", n_images=200, seed=seed, size=(320, 240), distractors=40)
         ds = read_yolo_dataset(root)
-        spec = PositiveSpec(tuple(ds.class_ids(["head-left"])), tuple(ds.class_ids(["head-right"])), jitter=9)
+        spec = PositiveSpec(tuple(ds.class_ids(["head-left"])), tuple(ds.class_ids(["head-right"])), jitter=5)
         pos, _ = positive_windows(ds, spec, (24, 8), np.random.default_rng(seed))
-        params = TrainParams(width=24, height=8, mode="BASIC", stages=6, num_neg=1000, features_per_stage=5000,
-                             max_weak_count=30, jobs=jobs, seed=seed)
+        params = TrainParams(width=24, height=8, mode="BASIC", stages=6, num_neg=2000, features_per_stage=5000,
+                             max_weak_count=50, max_per_image=100, jobs=jobs, seed=seed)
         res = train_cascade(pos, backgrounds(ds), params, log=sys.stderr)
     return [{"stage": r.stage + 1, "positives": r.positives, "negatives": r.negatives, "weak": r.weak,
              "mining_s": r.mining_s, "features_s": r.features_s, "boosting_s": r.boosting_s, "total_s": r.seconds}
@@ -333,7 +334,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     from sarbot.victims.track import VictimTracker, box_disparity, detection_in_robot_frame, robot_to_map
 
     cfg = full_cfg.victims
-    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "errors": [], "frames": 0, "reports": 0}
+    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
     per = []
     for root in datasets:
         truth = json.loads((root / "victims.json").read_text(encoding="utf-8"))
@@ -377,10 +378,13 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
         for pid in present:
             p = people[pid]
             dists = [(math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), i) for i, r in enumerate(reps) if i not in used]
+            kk = tot["by_kind"].setdefault(p.get("kind", "?"), {"present": 0, "found": 0})
+            kk["present"] += 1
             if dists and min(dists)[0] <= match_m:
                 dmin, i = min(dists)
                 used.add(i)
                 found += 1
+                kk["found"] += 1
                 errors.append(dmin)
         false = 0
         for i, r in enumerate(reps):

@@ -21,7 +21,7 @@ def draw_body(img: np.ndarray, x: int, y: int, w: int, h: int, head_left: bool =
     cv2.circle(img, (hx, cy), max(1, int(h * 0.4)), 235, -1)
 
 
-def make_yolo_dataset(root, n_images: int = 12, seed: int = 0, size=(160, 120)):
+def make_yolo_dataset(root, n_images: int = 12, seed: int = 0, size=(160, 120), distractors: int = 6):
     """A YOLO dataset: images with 1–2 bodies each (class 0 head-left, 1 head-right), a few without."""
     rng = np.random.default_rng(seed)
     (root / "images").mkdir(parents=True)
@@ -30,7 +30,13 @@ def make_yolo_dataset(root, n_images: int = 12, seed: int = 0, size=(160, 120)):
     W, H = size
     for i in range(n_images):
         img = textured(rng, H, W)
-        for _ in range(6):  # distractors: dark blobs and bright spots that are not bodies
+        for k in range(distractors):  # distractors: dark blobs and bright spots that are not bodies
+            if k % 3 == 2:  # a headless or two-headed "body": close to the real thing
+                bw = int(rng.integers(20, 50))
+                x, y = int(rng.integers(0, W - bw)), int(rng.integers(0, H - bw // 3))
+                draw_body(img, x, y, bw, bw // 3, bool(rng.random() < 0.5))
+                cv2.circle(img, (x + bw // 2, y + bw // 6), max(1, bw // 8), int(rng.integers(0, 255)), -1)
+                continue
             cx, cy = int(rng.integers(0, W)), int(rng.integers(0, H))
             ax = (int(rng.integers(3, 20)), int(rng.integers(2, 8)))
             cv2.ellipse(img, (cx, cy), ax, float(rng.uniform(0, 180)), 0, 360, int(rng.integers(10, 60)), -1)
