@@ -64,7 +64,8 @@ def _solve(v: np.ndarray, u: np.ndarray, d: np.ndarray) -> np.ndarray | None:
     """Least squares d = b·v + c + a·u by the normal equations; (b, c, a) or None when degenerate."""
     design = np.stack([v, np.ones_like(v), u], axis=1)
     gram = design.T @ design
-    if np.linalg.cond(gram) > 1e12:
+    # Degenerate when the samples do not span rows and columns (det ≈ 0 relative to the diagonal).
+    if abs(np.linalg.det(gram)) <= 1e-12 * abs(np.prod(np.diag(gram))):
         return None
     return np.linalg.solve(gram, design.T @ d)
 
