@@ -33,20 +33,26 @@ def _to_bgr(image: np.ndarray) -> np.ndarray:
 def vdisparity_picture(result: TraversabilityResult, scale: int = 3) -> np.ndarray:
     """The v-disparity image (log-scaled counts) with the ground line and the band lines (Fig. 4.10).
 
-    Horizontally stretched by ``scale`` (disparity bins are few); rows stay image rows.
+    Red: the Hough ground line; pink: the edges of the ground band around the
+    (tilted, bent) ground surface on the optical centre's column. Horizontally
+    stretched by ``scale`` (disparity bins are few); rows stay image rows.
     """
     vd = result.vdisparity.astype(np.float32)
     grey = (np.log1p(vd) / max(np.log1p(vd.max()), 1e-6) * 255).astype(np.uint8)
     pic = cv2.cvtColor(cv2.resize(grey, (grey.shape[1] * scale, grey.shape[0]), interpolation=cv2.INTER_NEAREST), cv2.COLOR_GRAY2BGR)
+    rows = np.arange(result.vdisparity.shape[0])
+    curves = []
     if result.band is not None:
         d_ground, below, above = result.band
-        rows = np.arange(len(d_ground))
-        for d, colour in ((d_ground, RED), (d_ground - below, PINK), (d_ground + above, PINK)):
-            ok = d >= 0
-            pts = np.stack([d[ok] * scale, rows[ok]], axis=1).round().astype(np.int32)
-            if len(pts) > 1:
-                cv2.polylines(pic, [pts], False, colour, 1, cv2.LINE_AA)
-    else:
+        curves += [(d_ground - below, PINK), (d_ground + above, PINK)]
+    if result.line is not None:
+        curves.append((result.line.disparity_at(rows), RED))  # the Hough ground line itself
+    for d, colour in curves:
+        ok = d >= 0
+        pts = np.stack([d[ok] * scale, rows[ok]], axis=1).round().astype(np.int32)
+        if len(pts) > 1:
+            cv2.polylines(pic, [pts], False, colour, 1, cv2.LINE_AA)
+    if result.line is None:
         cv2.putText(pic, "no ground line", (4, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.45, RED, 1, cv2.LINE_AA)
     return pic
 
