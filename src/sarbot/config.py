@@ -445,7 +445,7 @@ class VictimsConfig(Section):
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)
-    track_max_depth_m: float = Field(15.0, gt=0.0)  # positions from farther detections are too uncertain
+    track_max_depth_m: float = Field(25.0, gt=0.0)  # positions from farther detections are too uncertain
     train: VictimsTrainConfig = VictimsTrainConfig()
 
     @model_validator(mode="after")

@@ -70,6 +70,9 @@ def atomic_write_text(path: str | Path, text: str) -> None:
             fp.write(text)
             fp.flush()
             os.fsync(fp.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (mkstemp makes it private)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
