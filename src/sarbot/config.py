@@ -154,6 +154,11 @@ class TraversabilityConfig(Section):
     free_distance_m: float = Field(6.0, gt=0.0)
     min_obstacle_pixels: int = Field(8, ge=1)
     inflate_m: float = Field(0.45, ge=0.0)
+    # Sloping terrain: obstacle pixels less than slope_release_m above the ground
+    # surface whose disparity grows downwards at >= slope_release_growth of the
+    # ground's rate are ground rising, not an upright obstacle (0 = off).
+    slope_release_m: float = Field(0.3, ge=0.0)
+    slope_release_growth: float = Field(0.7, gt=0.0)
     # No ground line in a frame: still label obstacles against the nominal mounting
     # (camera.height_m, camera.pitch_rad) when it is known; f(α) stays 0 (blocked).
     nominal_fallback: bool = True

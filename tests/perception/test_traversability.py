@@ -141,3 +141,28 @@ def test_wrong_image_size_is_rejected():
     img = np.zeros((100, 100), np.uint8)
     with pytest.raises(ValueError, match="the camera model expects 320x240"):
         est.process(img, img)
+
+
+def test_rising_ground_is_released_but_an_upright_face_is_not():
+    from sarbot.perception.traversability import release_slopes
+
+    line = GroundLine(slope=0.1159, horizon_row=54.0, v_top=60, v_bottom=239, support=1)
+    H = line.camera_height_m(CAM)
+    assert H == pytest.approx(1.0, rel=0.01)
+    rows = np.arange(CAM.height, dtype=np.float64)
+    d_ground = line.disparity_at(rows)
+    disp = np.repeat(d_ground[:, None], CAM.width, axis=1).astype(np.float32)
+    # Columns 40-80: the ground rises 0.28 m above the plane but keeps growing
+    # downwards like ground. Columns 200-240: an upright face (constant disparity).
+    lifted = (d_ground * H / (H - 0.28)).astype(np.float32)
+    disp[140:220, 40:80] = lifted[140:220, None]
+    disp[140:220, 200:240] = lifted[160]
+    params = TraversabilityConfig(roughness_m=0.2, slope_release_m=0.3, slope_release_growth=0.7)
+    d_g, below, above = ground_band(line, CAM, params)
+    labels = classify(disp, d_g, below, above)
+    ramp = (slice(150, 200), slice(40, 80))
+    face = labels[140:220, 200:240] == OBSTACLE
+    assert (labels[ramp] == OBSTACLE).all() and face.sum() > 400
+    release_slopes(labels, disp, d_g, line, CAM, params)
+    assert (labels[ramp] == TRAVERSABLE).all()
+    assert (labels[140:220, 200:240][face] == OBSTACLE).all()

@@ -99,6 +99,31 @@ def classify(disparity: np.ndarray, d_ground: np.ndarray, below: np.ndarray, abo
     return labels
 
 
+SLOPE_ROWS = 16  # rows over which a pixel's disparity growth is measured
+
+
+def release_slopes(
+    labels: np.ndarray, disparity: np.ndarray, d_ground: np.ndarray, line: GroundLine, camera: StereoCamera, params: TraversabilityConfig
+) -> None:
+    """Relabel in place as traversable the obstacle pixels that are only sloping ground.
+
+    Terrain rising ahead leaves the ground surface by more than the roughness, yet
+    it is no obstacle: unlike an upright face, its disparity still grows downwards
+    at ≥ ``slope_release_growth`` of the ground's rate (over 16 rows). Only pixels
+    less than ``slope_release_m`` above the surface are released, so the tops of
+    boxes and cars (also growing like ground) stay obstacles.
+    """
+    height = line.camera_height_m(camera)
+    h = min(params.slope_release_m, 0.95 * height)
+    ground = np.broadcast_to(np.asarray(d_ground, np.float32).reshape(-1, 1) if np.ndim(d_ground) == 1 else d_ground, disparity.shape)
+    growth = np.full(disparity.shape, np.nan, np.float32)
+    growth[:-SLOPE_ROWS] = disparity[SLOPE_ROWS:] - disparity[:-SLOPE_ROWS]
+    with np.errstate(invalid="ignore"):
+        low = disparity <= ground * np.float32(height / (height - h))
+        sloped = growth >= np.float32(params.slope_release_growth * line.slope * SLOPE_ROWS)
+    labels[(labels == OBSTACLE) & low & sloped & (ground > 0)] = TRAVERSABLE
+
+
 @dataclass(frozen=True)
 class ColumnObstacles:
     """The per-column obstacle function used by the avoidance behaviour (SPEC §3, eq. 4.6).
@@ -275,6 +300,8 @@ class TraversabilityEstimator:
             band = ground_band(line, self.camera, self.params, surface.row_disparity)
             d_ground = surface.disparity_map(disp.shape[1]) if surface.tilt_px_per_col or surface.offset is not None else band[0]
             labels = classify(disp, d_ground, band[1], band[2])
+            if self.params.slope_release_m > 0:
+                release_slopes(labels, disp, d_ground, line, self.camera, self.params)
             obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
         t, timings["masks"] = _lap(t)
         return TraversabilityResult(disp, vdisp, line, status, labels, band, surface, obstacles, fit.segments, timings)
