@@ -23,3 +23,23 @@ def test_train_reports_unknown_class(synth_dataset, tmp_path, capsys):
     rc = main(["victims", "train", str(synth_dataset), "--out", str(tmp_path / "x.xml"), "--classes", "sitting"])
     assert rc == 2
     assert "unknown class 'sitting'" in capsys.readouterr().err
+
+
+def test_negatives_dir_adds_backgrounds(synth_dataset, tmp_path, capsys):
+    import cv2
+    import numpy as np
+
+    from sarbot.victims.synthetic import textured
+
+    neg = tmp_path / "neg"
+    neg.mkdir()
+    rng = np.random.default_rng(4)
+    for i in range(3):
+        cv2.imwrite(str(neg / f"{i}.png"), textured(rng, 120, 160))
+    rc = main(["victims", "train", str(synth_dataset), "--negatives", str(neg), "--out", str(tmp_path / "n.xml"),
+               "--classes", "head-left", "--width", "24", "--height", "8", "--stages", "1", "--num-neg", "50",
+               "--features", "200", "--max-weak", "3", "--jobs", "1"])
+    assert rc == 0
+    assert "27 backgrounds" in capsys.readouterr().err  # 24 dataset images + 3 from --negatives
+    rc = main(["victims", "train", str(synth_dataset), "--negatives", str(tmp_path / "missing"), "--out", str(tmp_path / "m.xml")])
+    assert rc == 2

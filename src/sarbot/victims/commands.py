@@ -313,7 +313,7 @@ def _add_more(sub) -> None:
     b.set_defaults(func=_bench)
 
 
-def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=sys.stderr,
+def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=None,
                true_pose: bool = False) -> dict:
     """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
 
@@ -394,7 +394,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             false += int(near > match_m)
         per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
                     "false_reports": false, "reports": len(reps)})
-        print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log)
+        print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log or sys.stderr)
         tot["victims_present"] += len(present)
         tot["victims_found"] += found
         tot["false_reports"] += false

@@ -306,13 +306,16 @@ def train_stage(positives: np.ndarray, negatives: np.ndarray, features: FeatureS
 
 
 def train_cascade(positives: np.ndarray, sources: list[Background], params: TrainParams, out: str | Path | None = None,
-                  log=sys.stderr, restart: bool = False, feature_pool: FeatureSet | None = None) -> TrainResult:
+                  log="stderr", restart: bool = False, feature_pool: FeatureSet | None = None) -> TrainResult:
     """Train a cascade on positive windows (N, H, W) uint8 and background sources.
 
     With ``out`` the finished cascade is written there and every stage is
     checkpointed beside it (``OUT.ckpt/``); an existing checkpoint with the same
-    parameters is resumed unless ``restart``. Progress goes to ``log`` (stderr).
+    parameters is resumed unless ``restart``. Progress goes to ``log`` (a text stream;
+    ``"stderr"``: the current ``sys.stderr``; ``None``: nowhere).
     """
+    if log == "stderr":
+        log = sys.stderr
     if not isinstance(positives, np.ndarray) or positives.dtype != np.uint8 or positives.ndim != 3:
         raise ValueError("positives must be a uint8 stack (N, H, W)")
     if positives.shape[1:] != (params.height, params.width):
