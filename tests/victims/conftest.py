@@ -12,7 +12,12 @@ def synth_dataset(tmp_path_factory):
 @pytest.fixture(scope="session")
 def tiny_cascade_path(synth_dataset, tmp_path_factory):
     """A 3-stage 24 x 8 head-left cascade trained on the synthetic dataset."""
-    from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
+    from sarbot.victims.data import (
+        PositiveSpec,
+        backgrounds,
+        positive_windows,
+        read_yolo_dataset,
+    )
     from sarbot.victims.train import TrainParams, train_cascade
 
     ds = read_yolo_dataset(synth_dataset)

@@ -7,8 +7,15 @@ import pytest
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.perception.camera import StereoCamera
 from sarbot.perception.vdisparity import GroundLine
-from sarbot.perception.victims import (VictimDetector, VictimTracker, box_disparity, detection_in_robot_frame,
-                                       merge_same_kind, robot_to_map, search_bands)
+from sarbot.perception.victims import (
+    VictimDetector,
+    VictimTracker,
+    box_disparity,
+    detection_in_robot_frame,
+    merge_same_kind,
+    robot_to_map,
+    search_bands,
+)
 from sarbot.victims.data import read_yolo_dataset
 from sarbot.victims.evaluate import evaluate, iou
 

@@ -2,7 +2,13 @@ import cv2
 import numpy as np
 import pytest
 
-from sarbot.victims.features import generate_features, norm_factors, rect_values, inverse_norm, variance_ok
+from sarbot.victims.features import (
+    generate_features,
+    inverse_norm,
+    norm_factors,
+    rect_values,
+    variance_ok,
+)
 from sarbot.victims.integral import box_sum, integrals, tilted_sum
 
 

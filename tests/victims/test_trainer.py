@@ -6,11 +6,15 @@ import pytest
 
 from sarbot.victims.boost import SortedValues, best_stump, stage_threshold
 from sarbot.victims.cascade import evaluate_windows, scan
-from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
+from sarbot.victims.data import (
+    PositiveSpec,
+    backgrounds,
+    positive_windows,
+    read_yolo_dataset,
+)
+from sarbot.victims.synthetic import textured
 from sarbot.victims.train import DataExhausted, TrainParams, train_cascade
 from sarbot.victims.xml import read_cascade, write_cascade
-
-from sarbot.victims.synthetic import textured
 
 
 @pytest.mark.parametrize("boost_type", ["GAB", "DAB"])

@@ -4,10 +4,36 @@ Re-exported here so ``sarbot.perception.victims.VictimDetector`` works as the
 perception pipeline names it.
 """
 
-from sarbot.victims.detect import (KIND_COLOURS, Detection, SearchBand, VictimDetector, draw_detections,
-                                   merge_same_kind, search_bands, stock_upper_body_path)
-from sarbot.victims.track import VictimReport, VictimTracker, box_disparity, detection_in_robot_frame, robot_to_map
+from sarbot.victims.detect import (
+                                   KIND_COLOURS,
+                                   Detection,
+                                   SearchBand,
+                                   VictimDetector,
+                                   draw_detections,
+                                   merge_same_kind,
+                                   search_bands,
+                                   stock_upper_body_path,
+)
+from sarbot.victims.track import (
+                                   VictimReport,
+                                   VictimTracker,
+                                   box_disparity,
+                                   detection_in_robot_frame,
+                                   robot_to_map,
+)
 
-__all__ = ["KIND_COLOURS", "Detection", "SearchBand", "VictimDetector", "draw_detections", "merge_same_kind",
-           "search_bands", "stock_upper_body_path", "VictimReport", "VictimTracker", "box_disparity",
-           "detection_in_robot_frame", "robot_to_map"]
+__all__ = [
+                                   "KIND_COLOURS",
+                                   "Detection",
+                                   "SearchBand",
+                                   "VictimDetector",
+                                   "VictimReport",
+                                   "VictimTracker",
+                                   "box_disparity",
+                                   "detection_in_robot_frame",
+                                   "draw_detections",
+                                   "merge_same_kind",
+                                   "robot_to_map",
+                                   "search_bands",
+                                   "stock_upper_body_path",
+]

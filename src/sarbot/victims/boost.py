@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sarbot.victims.features import FeatureSet, rect_values
+from sarbot.victims.features import FeatureSet
 
 BOOST_TYPES = ("GAB", "DAB")
 
@@ -102,7 +102,7 @@ class SortedValues:
     order: np.ndarray
 
     @classmethod
-    def from_values(cls, values: np.ndarray, jobs: int = 1) -> "SortedValues":
+    def from_values(cls, values: np.ndarray, jobs: int = 1) -> SortedValues:
         if values.ndim != 2 or values.shape[1] < 2:
             raise ValueError(f"values must be (F, N) with N >= 2 samples, got shape {values.shape}")
         order = np.empty(values.shape, np.int32)
@@ -244,7 +244,7 @@ class BinnedValues:
 
     @classmethod
     def from_values(cls, values: np.ndarray, n_bins: int = 256, sample: int = 2048, jobs: int = 1,
-                    rng: np.random.Generator | None = None) -> "BinnedValues":
+                    rng: np.random.Generator | None = None) -> BinnedValues:
         if values.ndim != 2 or values.shape[1] < 2:
             raise ValueError(f"values must be (F, N) with N >= 2 samples, got shape {values.shape}")
         if not 2 <= n_bins <= 256:
@@ -335,7 +335,7 @@ class BoostState:
     score: np.ndarray
 
     @classmethod
-    def start(cls, y: np.ndarray) -> "BoostState":
+    def start(cls, y: np.ndarray) -> BoostState:
         y = np.asarray(y, np.float64)
         npos, nneg = int((y > 0).sum()), int((y < 0).sum())
         if npos == 0 or nneg == 0:

@@ -79,11 +79,11 @@ class Cascade:
     def weak_count(self) -> int:
         return sum(len(s) for s in self.stages)
 
-    def truncated(self, n_stages: int) -> "Cascade":
+    def truncated(self, n_stages: int) -> Cascade:
         """The first ``n_stages`` stages (same features)."""
         return Cascade(self.width, self.height, self.features, list(self.stages[:n_stages]), self.mode, dict(self.params))
 
-    def compact(self) -> "Cascade":
+    def compact(self) -> Cascade:
         """The same cascade keeping only used features, renumbered in order of first use (as traincascade writes)."""
         order: list[int] = []
         seen: dict[int, int] = {}

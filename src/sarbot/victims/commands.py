@@ -51,7 +51,7 @@ def _train(args: argparse.Namespace) -> int:
     res = train_cascade(positives, bgs, params, out=args.out, restart=args.restart)
     total = time.perf_counter() - t0
     report = {"out": str(args.out), "stages": len(res.cascade.stages), "weak": res.cascade.weak_count,
-              "positives": int(len(positives)), "negatives_per_stage": params.num_neg, "seconds": round(total, 1),
+              "positives": len(positives), "negatives_per_stage": params.num_neg, "seconds": round(total, 1),
               "resumed_from": res.resumed_from, "stopped": res.stopped,
               "per_stage": [{"stage": r.stage, "weak": r.weak, "seconds": r.seconds, "positives": r.positives,
                              "false_alarm": r.false_alarm, "acceptance": r.acceptance} for r in res.reports]}
@@ -120,7 +120,6 @@ def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, window: tuple[int, int], uppe
 
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.detect import search_bands
 
     calib = ds_root / "calib.yaml"
     if not calib.is_file() or not (ds_root / "right").is_dir():
@@ -201,7 +200,12 @@ def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
     distractors; 24 x 8 window, BASIC, 5,000 features per stage, 2,000 negatives, 6 stages) and time each stage."""
     import tempfile
 
-    from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
+    from sarbot.victims.data import (
+        PositiveSpec,
+        backgrounds,
+        positive_windows,
+        read_yolo_dataset,
+    )
     from sarbot.victims.synthetic import make_yolo_dataset
     from sarbot.victims.train import TrainParams, train_cascade
 
@@ -330,8 +334,12 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     from sarbot.navigation.geodesy import LocalFrame
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.detect import search_bands
-    from sarbot.victims.track import VictimTracker, box_disparity, detection_in_robot_frame, robot_to_map
+    from sarbot.victims.track import (
+        VictimTracker,
+        box_disparity,
+        detection_in_robot_frame,
+        robot_to_map,
+    )
 
     cfg = full_cfg.victims
     tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}

@@ -218,7 +218,7 @@ class VictimDetector:
     def upper_window(self) -> tuple[int, int]:
         return tuple(self._classifiers["upper_body"].getOriginalWindowSize()) if "upper_body" in self._classifiers else (0, 0)
 
-    def _raw(self, key: str, grey: np.ndarray, prior: "GroundPrior | None", mirror: bool = False) -> np.ndarray:
+    def _raw(self, key: str, grey: np.ndarray, prior: GroundPrior | None, mirror: bool = False) -> np.ndarray:
         """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
 
         The upper-body cascade searches the image shrunk by ``upper_downscale``;
@@ -254,8 +254,8 @@ class VictimDetector:
         bh = min(h, max(1, int(round(w / self.lying_box_aspect))))
         return x, y + (h - bh) // 2, w, bh
 
-    def detect(self, image: np.ndarray, bands: "GroundPrior | None" = None,
-               upper_bands: "GroundPrior | None" = None) -> list[Detection]:
+    def detect(self, image: np.ndarray, bands: GroundPrior | None = None,
+               upper_bands: GroundPrior | None = None) -> list[Detection]:
         """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
         lying-body search and ``upper_bands`` the upper-body search (stereo-guided)."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):

@@ -19,7 +19,7 @@ import cv2
 import numpy as np
 
 from sarbot.victims.data import YoloDataset
-from sarbot.victims.detect import Detection, VictimDetector
+from sarbot.victims.detect import VictimDetector
 
 KIND_FOR_CLASS = {"head-left": "head-left", "head-right": "head-right", "standing": "upper-body", "other-pose": None}
 

@@ -36,12 +36,12 @@ class FeatureSet:
     def __len__(self) -> int:
         return len(self.tilted)
 
-    def subset(self, idx) -> "FeatureSet":
+    def subset(self, idx) -> FeatureSet:
         idx = np.asarray(idx)
         return FeatureSet(self.rects[idx], self.weights[idx], self.tilted[idx])
 
     @staticmethod
-    def concat(sets: list["FeatureSet"]) -> "FeatureSet":
+    def concat(sets: list[FeatureSet]) -> FeatureSet:
         if not sets:
             return FeatureSet(np.zeros((0, 3, 4), np.int32), np.zeros((0, 3), np.float32), np.zeros(0, bool))
         return FeatureSet(np.concatenate([s.rects for s in sets]), np.concatenate([s.weights for s in sets]),

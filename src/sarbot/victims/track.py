@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sarbot.navigation.geodesy import LocalFrame
-from sarbot.victims.detect import Detection
 
 
 def box_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_valid: int = 5) -> float | None:

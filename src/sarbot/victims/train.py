@@ -22,7 +22,6 @@ dropped: the detector never evaluates them.
 from __future__ import annotations
 
 import json
-import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -32,11 +31,32 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from sarbot.victims.boost import (BOOST_TYPES, BinnedValues, BoostState, SortedValues, boost_round, feature_values,
-                                  stage_threshold)
-from sarbot.victims.cascade import Cascade, Stage, evaluate_windows, pyramid_scales, scan, window_buffers
+from sarbot.victims.boost import (
+    BOOST_TYPES,
+    BinnedValues,
+    BoostState,
+    SortedValues,
+    boost_round,
+    feature_values,
+    stage_threshold,
+)
+from sarbot.victims.cascade import (
+    Cascade,
+    Stage,
+    evaluate_windows,
+    pyramid_scales,
+    scan,
+    window_buffers,
+)
 from sarbot.victims.data import Background, read_grey
-from sarbot.victims.features import MODES, FeatureSet, generate_features, inverse_norm, norm_factors, variance_ok
+from sarbot.victims.features import (
+    MODES,
+    FeatureSet,
+    generate_features,
+    inverse_norm,
+    norm_factors,
+    variance_ok,
+)
 from sarbot.victims.integral import integral
 from sarbot.victims.xml import atomic_write_text, read_cascade, write_cascade
 
@@ -277,7 +297,7 @@ def train_stage(positives: np.ndarray, negatives: np.ndarray, features: FeatureS
     values = feature_values(buf, inv, features, params.window, params.jobs)
     if params.bins:
         table = BinnedValues.from_values(values, params.bins, jobs=params.jobs, rng=np.random.default_rng(params.seed))
-        row = lambda k: feature_values(buf, inv, features.subset([k]), params.window)[0]  # noqa: E731
+        row = lambda k: feature_values(buf, inv, features.subset([k]), params.window)[0]
     else:
         table, row = SortedValues.from_values(values, params.jobs), None
     del values
