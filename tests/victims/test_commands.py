@@ -43,3 +43,17 @@ def test_negatives_dir_adds_backgrounds(synth_dataset, tmp_path, capsys):
     assert "27 backgrounds" in capsys.readouterr().err  # 24 dataset images + 3 from --negatives
     rc = main(["victims", "train", str(synth_dataset), "--negatives", str(tmp_path / "missing"), "--out", str(tmp_path / "m.xml")])
     assert rc == 2
+
+
+def test_eval_accepts_a_single_unnamed_class(synth_dataset, tmp_path, capsys, tiny_cascade_path):
+    import shutil
+
+    ds = tmp_path / "one"
+    shutil.copytree(synth_dataset, ds)
+    (ds / "classes.txt").unlink()
+    for lab in (ds / "labels").glob("*.txt"):  # every body is class 0 = lying person
+        lab.write_text("".join("0" + line[1:] + "\n" for line in lab.read_text().splitlines()))
+    rc = main(["victims", "eval", str(ds), "--cascade", str(tiny_cascade_path), "--no-upper-body", "--json"])
+    assert rc == 0
+    r = json.loads(capsys.readouterr().out)
+    assert list(r["per_class"]) == ["0"] and r["per_class"]["0"]["ground_truth"] > 0
