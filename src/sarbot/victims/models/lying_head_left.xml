@@ -16,3305 +16,4542 @@
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>BASIC</mode></featureParams>
-  <stageNum>17</stageNum>
+  <stageNum>20</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>4</maxWeakCount>
-      <stageThreshold>-1.58227217</stageThreshold>
+      <maxWeakCount>3</maxWeakCount>
+      <stageThreshold>-1.20024514</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 0 -0.0536726564</internalNodes>
-          <leafValues>-0.930350006 0.465771675</leafValues></_>
+          <internalNodes>0 -1 0 -0.18385902</internalNodes>
+          <leafValues>-0.941098034 0.469423413</leafValues></_>
         <_>
-          <internalNodes>0 -1 1 0.0293650534</internalNodes>
-          <leafValues>-0.440088958 0.550686121</leafValues></_>
+          <internalNodes>0 -1 1 0.0843176842</internalNodes>
+          <leafValues>-0.446875662 0.72525996</leafValues></_>
         <_>
-          <internalNodes>0 -1 2 -0.0573570952</internalNodes>
-          <leafValues>0.51081723 -0.377306879</leafValues></_>
-        <_>
-          <internalNodes>0 -1 3 -0.225365192</internalNodes>
-          <leafValues>-0.994275749 0.166463703</leafValues></_>
+          <internalNodes>0 -1 2 -0.475047529</internalNodes>
+          <leafValues>-0.941379011 0.188718572</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 1 -->
     <_>
       <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.32858872</stageThreshold>
+      <stageThreshold>-1.37926435</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 4 -0.00996241719</internalNodes>
-          <leafValues>0.449754536 -0.447723091</leafValues></_>
+          <internalNodes>0 -1 3 -0.0218441747</internalNodes>
+          <leafValues>0.492275715 -0.443044722</leafValues></_>
         <_>
-          <internalNodes>0 -1 5 -0.646248937</internalNodes>
-          <leafValues>-0.774877429 0.222101167</leafValues></_>
+          <internalNodes>0 -1 4 -0.886678755</internalNodes>
+          <leafValues>-0.843006074 0.240027562</leafValues></_>
         <_>
-          <internalNodes>0 -1 6 0.0268129315</internalNodes>
-          <leafValues>-0.353662372 0.459770769</leafValues></_>
+          <internalNodes>0 -1 5 0.0292432103</internalNodes>
+          <leafValues>-0.390753269 0.486714661</leafValues></_>
         <_>
-          <internalNodes>0 -1 7 0.369461775</internalNodes>
-          <leafValues>0.128096879 -0.817849874</leafValues></_>
+          <internalNodes>0 -1 6 -0.0536759384</internalNodes>
+          <leafValues>-0.947178721 0.119670562</leafValues></_>
         <_>
-          <internalNodes>0 -1 8 -0.0795294344</internalNodes>
-          <leafValues>-0.946628392 0.0895972624</leafValues></_>
+          <internalNodes>0 -1 7 0.0198934898</internalNodes>
+          <leafValues>-0.282772779 0.479498386</leafValues></_>
         <_>
-          <internalNodes>0 -1 9 -0.000911949901</internalNodes>
-          <leafValues>0.310761273 -0.317615926</leafValues></_>
+          <internalNodes>0 -1 8 -0.00475110579</internalNodes>
+          <leafValues>0.496839434 -0.183080822</leafValues></_>
         <_>
-          <internalNodes>0 -1 10 0.0102222934</internalNodes>
-          <leafValues>-0.163922995 0.669508219</leafValues></_>
+          <internalNodes>0 -1 9 0.00840533897</internalNodes>
+          <leafValues>-0.193888947 0.559353173</leafValues></_>
         <_>
-          <internalNodes>0 -1 11 -0.00422280375</internalNodes>
-          <leafValues>0.35436067 -0.244018033</leafValues></_>
+          <internalNodes>0 -1 10 -0.00301091745</internalNodes>
+          <leafValues>0.351436675 -0.255617857</leafValues></_>
         <_>
-          <internalNodes>0 -1 12 0.00888565462</internalNodes>
-          <leafValues>-0.149107903 0.527097523</leafValues></_>
+          <internalNodes>0 -1 11 -0.0144985765</internalNodes>
+          <leafValues>0.272300363 -0.312665313</leafValues></_>
         <_>
-          <internalNodes>0 -1 13 -0.292981207</internalNodes>
-          <leafValues>-0.953257382 0.0904650092</leafValues></_>
+          <internalNodes>0 -1 12 -0.0108299488</internalNodes>
+          <leafValues>0.591781557 -0.144850075</leafValues></_>
         <_>
-          <internalNodes>0 -1 14 -0.00533211417</internalNodes>
-          <leafValues>0.480786771 -0.186169967</leafValues></_>
+          <internalNodes>0 -1 13 -0.557783544</internalNodes>
+          <leafValues>-0.904931784 0.100957468</leafValues></_>
         <_>
-          <internalNodes>0 -1 15 0.0151571808</internalNodes>
-          <leafValues>-0.233088255 0.474210501</leafValues></_>
+          <internalNodes>0 -1 14 0.0144316982</internalNodes>
+          <leafValues>-0.229266241 0.446309388</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 2 -->
     <_>
       <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.28498435</stageThreshold>
+      <stageThreshold>-1.36219215</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 16 0.0632264838</internalNodes>
-          <leafValues>-0.308025092 0.49016118</leafValues></_>
+          <internalNodes>0 -1 15 0.015485038</internalNodes>
+          <leafValues>-0.339937031 0.462078333</leafValues></_>
         <_>
-          <internalNodes>0 -1 17 0.167009443</internalNodes>
-          <leafValues>0.129067257 -0.815489352</leafValues></_>
+          <internalNodes>0 -1 16 -0.0253392383</internalNodes>
+          <leafValues>-0.868548691 0.129996777</leafValues></_>
         <_>
-          <internalNodes>0 -1 18 -0.298149526</internalNodes>
-          <leafValues>-0.573859274 0.142508835</leafValues></_>
+          <internalNodes>0 -1 17 -0.00155706983</internalNodes>
+          <leafValues>0.353999972 -0.342932194</leafValues></_>
         <_>
-          <internalNodes>0 -1 19 -0.00489159394</internalNodes>
-          <leafValues>0.405347168 -0.23486881</leafValues></_>
+          <internalNodes>0 -1 18 -0.00150410726</internalNodes>
+          <leafValues>0.451072574 -0.218469441</leafValues></_>
         <_>
-          <internalNodes>0 -1 20 0.00646574702</internalNodes>
-          <leafValues>-0.24645482 0.45334956</leafValues></_>
+          <internalNodes>0 -1 19 -0.000912680815</internalNodes>
+          <leafValues>0.339489222 -0.291790187</leafValues></_>
         <_>
-          <internalNodes>0 -1 21 0.0423368625</internalNodes>
-          <leafValues>-0.103545077 0.70273608</leafValues></_>
+          <internalNodes>0 -1 20 -0.287458181</internalNodes>
+          <leafValues>-0.699354291 0.114378348</leafValues></_>
         <_>
-          <internalNodes>0 -1 22 -0.0415044427</internalNodes>
-          <leafValues>0.35618645 -0.275527477</leafValues></_>
+          <internalNodes>0 -1 21 0.210954264</internalNodes>
+          <leafValues>0.105674908 -0.680131018</leafValues></_>
         <_>
-          <internalNodes>0 -1 23 -0.0102691147</internalNodes>
-          <leafValues>0.487840921 -0.1719217</leafValues></_>
+          <internalNodes>0 -1 22 -0.0125730354</internalNodes>
+          <leafValues>-0.759277523 0.0933584943</leafValues></_>
         <_>
-          <internalNodes>0 -1 24 -0.506500006</internalNodes>
-          <leafValues>-0.924400747 0.0884114802</leafValues></_>
+          <internalNodes>0 -1 23 -0.0102436775</internalNodes>
+          <leafValues>0.349302202 -0.2335262</leafValues></_>
         <_>
-          <internalNodes>0 -1 25 -0.00519483117</internalNodes>
-          <leafValues>0.292456537 -0.266920745</leafValues></_>
+          <internalNodes>0 -1 24 0.0116272261</internalNodes>
+          <leafValues>-0.158891737 0.410294414</leafValues></_>
         <_>
-          <internalNodes>0 -1 26 0.000858828484</internalNodes>
-          <leafValues>-0.167757541 0.423332483</leafValues></_>
+          <internalNodes>0 -1 25 -0.0025379234</internalNodes>
+          <leafValues>0.417991638 -0.142482281</leafValues></_>
         <_>
-          <internalNodes>0 -1 27 -0.00685419329</internalNodes>
-          <leafValues>0.427922279 -0.128300369</leafValues></_>
+          <internalNodes>0 -1 26 -0.00940994546</internalNodes>
+          <leafValues>0.313967526 -0.241796121</leafValues></_>
         <_>
-          <internalNodes>0 -1 28 0.00809394009</internalNodes>
-          <leafValues>-0.13245225 0.422991782</leafValues></_>
+          <internalNodes>0 -1 27 0.0266493671</internalNodes>
+          <leafValues>-0.10252668 0.585991502</leafValues></_>
         <_>
-          <internalNodes>0 -1 29 0.0307802428</internalNodes>
-          <leafValues>-0.202349335 0.385227144</leafValues></_>
+          <internalNodes>0 -1 28 -0.135986954</internalNodes>
+          <leafValues>-0.394169301 0.166337565</leafValues></_>
         <_>
-          <internalNodes>0 -1 30 0.0174671803</internalNodes>
-          <leafValues>0.0944511816 -0.669326186</leafValues></_>
+          <internalNodes>0 -1 29 0.00058150792</internalNodes>
+          <leafValues>-0.184542418 0.347657681</leafValues></_>
         <_>
-          <internalNodes>0 -1 31 -0.00155825622</internalNodes>
-          <leafValues>0.283225894 -0.225431934</leafValues></_>
+          <internalNodes>0 -1 30 -0.553220868</internalNodes>
+          <leafValues>-0.795722604 0.069001548</leafValues></_>
         <_>
-          <internalNodes>0 -1 32 -0.0312073715</internalNodes>
-          <leafValues>0.369630307 -0.173916563</leafValues></_>
+          <internalNodes>0 -1 31 -0.00669873226</internalNodes>
+          <leafValues>0.303472191 -0.189051405</leafValues></_>
         <_>
-          <internalNodes>0 -1 33 -0.0516663119</internalNodes>
-          <leafValues>-0.797786057 0.0697740316</leafValues></_>
+          <internalNodes>0 -1 32 -0.00441734726</internalNodes>
+          <leafValues>0.360674679 -0.168060645</leafValues></_>
         <_>
-          <internalNodes>0 -1 34 -0.00208998378</internalNodes>
-          <leafValues>0.304696649 -0.189296976</leafValues></_>
+          <internalNodes>0 -1 33 -0.740284145</internalNodes>
+          <leafValues>-0.93606478 0.0659605265</leafValues></_>
         <_>
-          <internalNodes>0 -1 35 -0.0231147818</internalNodes>
-          <leafValues>0.316043824 -0.181124717</leafValues></_>
+          <internalNodes>0 -1 34 0.00053823716</internalNodes>
+          <leafValues>-0.16594252 0.343159109</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>22</maxWeakCount>
-      <stageThreshold>-1.16258633</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.14525497</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 36 0.0153419692</internalNodes>
-          <leafValues>-0.272170544 0.468591392</leafValues></_>
+          <internalNodes>0 -1 35 0.00735227019</internalNodes>
+          <leafValues>-0.330698073 0.397939533</leafValues></_>
         <_>
-          <internalNodes>0 -1 37 -0.000614220509</internalNodes>
-          <leafValues>0.358407825 -0.2373247</leafValues></_>
+          <internalNodes>0 -1 36 0.138720036</internalNodes>
+          <leafValues>0.137370735 -0.766630232</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 -0.00401770137</internalNodes>
-          <leafValues>0.446125269 -0.199624255</leafValues></_>
+          <internalNodes>0 -1 37 0.0668512508</internalNodes>
+          <leafValues>-0.244203791 0.378421456</leafValues></_>
         <_>
-          <internalNodes>0 -1 39 -0.00204893108</internalNodes>
-          <leafValues>0.275384277 -0.287611365</leafValues></_>
+          <internalNodes>0 -1 38 -0.0126102995</internalNodes>
+          <leafValues>-0.806188107 0.111047037</leafValues></_>
         <_>
-          <internalNodes>0 -1 40 -0.292413354</internalNodes>
-          <leafValues>-0.948299825 0.0803025141</leafValues></_>
+          <internalNodes>0 -1 39 -0.0188999176</internalNodes>
+          <leafValues>0.316836953 -0.245388657</leafValues></_>
         <_>
-          <internalNodes>0 -1 41 0.00802256353</internalNodes>
-          <leafValues>-0.249751821 0.375116676</leafValues></_>
+          <internalNodes>0 -1 40 -0.0104007032</internalNodes>
+          <leafValues>0.516127706 -0.128157839</leafValues></_>
         <_>
-          <internalNodes>0 -1 42 -0.109290786</internalNodes>
-          <leafValues>-0.848613858 0.0783168301</leafValues></_>
+          <internalNodes>0 -1 41 -0.00911850855</internalNodes>
+          <leafValues>0.320368856 -0.213556692</leafValues></_>
         <_>
-          <internalNodes>0 -1 43 -0.00569585245</internalNodes>
-          <leafValues>0.48201257 -0.14809832</leafValues></_>
+          <internalNodes>0 -1 42 -0.013827106</internalNodes>
+          <leafValues>0.293817043 -0.189030066</leafValues></_>
         <_>
-          <internalNodes>0 -1 44 -0.00679863803</internalNodes>
-          <leafValues>0.26839602 -0.19997327</leafValues></_>
+          <internalNodes>0 -1 43 -0.0058549447</internalNodes>
+          <leafValues>0.413773537 -0.152896166</leafValues></_>
         <_>
-          <internalNodes>0 -1 45 0.294044197</internalNodes>
-          <leafValues>0.0898374021 -0.619324923</leafValues></_>
+          <internalNodes>0 -1 44 -0.0544246137</internalNodes>
+          <leafValues>-0.821330369 0.0681122392</leafValues></_>
         <_>
-          <internalNodes>0 -1 45 -0.546894908</internalNodes>
-          <leafValues>-0.704245448 0.0664822832</leafValues></_>
+          <internalNodes>0 -1 45 0.00609672349</internalNodes>
+          <leafValues>-0.165457368 0.342446566</leafValues></_>
         <_>
-          <internalNodes>0 -1 46 -0.490932554</internalNodes>
-          <leafValues>-0.585853994 0.0837458074</leafValues></_>
+          <internalNodes>0 -1 46 -0.00225746399</internalNodes>
+          <leafValues>0.43924433 -0.129147679</leafValues></_>
         <_>
-          <internalNodes>0 -1 47 -0.0123483324</internalNodes>
-          <leafValues>-0.837373674 0.0678719357</leafValues></_>
+          <internalNodes>0 -1 47 0.018502634</internalNodes>
+          <leafValues>-0.112949565 0.466114253</leafValues></_>
         <_>
-          <internalNodes>0 -1 46 0.240221053</internalNodes>
-          <leafValues>0.0488095917 -0.844457686</leafValues></_>
+          <internalNodes>0 -1 48 -0.000655862328</internalNodes>
+          <leafValues>0.403593481 -0.176728055</leafValues></_>
         <_>
-          <internalNodes>0 -1 48 -0.0547251552</internalNodes>
-          <leafValues>0.489595115 -0.116688892</leafValues></_>
+          <internalNodes>0 -1 49 -0.0157741886</internalNodes>
+          <leafValues>0.361457914 -0.144564867</leafValues></_>
         <_>
-          <internalNodes>0 -1 49 -0.00728347898</internalNodes>
-          <leafValues>0.364455909 -0.153170764</leafValues></_>
+          <internalNodes>0 -1 50 0.025809478</internalNodes>
+          <leafValues>-0.120208248 0.470295131</leafValues></_>
         <_>
-          <internalNodes>0 -1 50 -0.016700983</internalNodes>
-          <leafValues>0.323653251 -0.14042981</leafValues></_>
+          <internalNodes>0 -1 51 -0.00193187874</internalNodes>
+          <leafValues>0.248418823 -0.213735417</leafValues></_>
         <_>
-          <internalNodes>0 -1 51 0.0248127803</internalNodes>
-          <leafValues>-0.0935391858 0.517181695</leafValues></_>
+          <internalNodes>0 -1 52 -0.0166663192</internalNodes>
+          <leafValues>-0.509864569 0.0911821574</leafValues></_>
         <_>
-          <internalNodes>0 -1 52 -0.319574058</internalNodes>
-          <leafValues>-0.339393139 0.151607886</leafValues></_>
+          <internalNodes>0 -1 53 -0.216422379</internalNodes>
+          <leafValues>-0.843905807 0.0505251251</leafValues></_>
         <_>
-          <internalNodes>0 -1 53 -0.00389214256</internalNodes>
-          <leafValues>0.0857806578 -0.546474397</leafValues></_>
+          <internalNodes>0 -1 54 -0.0266543683</internalNodes>
+          <leafValues>0.357570827 -0.128694132</leafValues></_>
         <_>
-          <internalNodes>0 -1 54 0.00369914435</internalNodes>
-          <leafValues>-0.144526526 0.321498513</leafValues></_>
+          <internalNodes>0 -1 55 0.101244345</internalNodes>
+          <leafValues>0.0949841142 -0.481480658</leafValues></_>
         <_>
-          <internalNodes>0 -1 55 -0.00490894262</internalNodes>
-          <leafValues>0.345240653 -0.134643227</leafValues></_>
+          <internalNodes>0 -1 56 -0.274649262</internalNodes>
+          <leafValues>-0.412527353 0.106019668</leafValues></_>
+        <_>
+          <internalNodes>0 -1 57 -0.0163983516</internalNodes>
+          <leafValues>0.558627248 -0.0913921967</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>34</maxWeakCount>
-      <stageThreshold>-1.37079918</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.21337032</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 56 0.0967313275</internalNodes>
-          <leafValues>-0.244014785 0.44274506</leafValues></_>
+          <internalNodes>0 -1 58 0.136540383</internalNodes>
+          <leafValues>-0.274933934 0.476560712</leafValues></_>
         <_>
-          <internalNodes>0 -1 57 -0.0384769849</internalNodes>
-          <leafValues>-0.803733885 0.101088949</leafValues></_>
+          <internalNodes>0 -1 59 -0.0375973694</internalNodes>
+          <leafValues>-0.719533145 0.0941813961</leafValues></_>
         <_>
-          <internalNodes>0 -1 58 0.0415556729</internalNodes>
-          <leafValues>-0.139336035 0.596442878</leafValues></_>
+          <internalNodes>0 -1 60 -0.000534614082</internalNodes>
+          <leafValues>0.279900491 -0.251990348</leafValues></_>
         <_>
-          <internalNodes>0 -1 59 -0.179068089</internalNodes>
-          <leafValues>0.354834974 -0.152327195</leafValues></_>
+          <internalNodes>0 -1 61 -0.00587996887</internalNodes>
+          <leafValues>0.37438789 -0.171618804</leafValues></_>
         <_>
-          <internalNodes>0 -1 60 -0.00223361002</internalNodes>
-          <leafValues>0.366874456 -0.170214549</leafValues></_>
+          <internalNodes>0 -1 62 0.179840863</internalNodes>
+          <leafValues>0.0809994563 -0.744889677</leafValues></_>
         <_>
-          <internalNodes>0 -1 61 -0.0033579967</internalNodes>
-          <leafValues>0.41045934 -0.130334884</leafValues></_>
+          <internalNodes>0 -1 63 -0.3568362</internalNodes>
+          <leafValues>-0.609178722 0.101998299</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 -0.00262346887</internalNodes>
-          <leafValues>0.293869525 -0.180526271</leafValues></_>
+          <internalNodes>0 -1 64 -0.00281518279</internalNodes>
+          <leafValues>0.276949674 -0.189285114</leafValues></_>
         <_>
-          <internalNodes>0 -1 63 -0.0109345019</internalNodes>
-          <leafValues>0.390175462 -0.127883583</leafValues></_>
+          <internalNodes>0 -1 65 -0.784804285</internalNodes>
+          <leafValues>-0.723958611 0.0788177401</leafValues></_>
         <_>
-          <internalNodes>0 -1 64 -0.0733286217</internalNodes>
-          <leafValues>-0.761936009 0.0677194595</leafValues></_>
+          <internalNodes>0 -1 66 -0.00391333364</internalNodes>
+          <leafValues>0.363516927 -0.180777654</leafValues></_>
         <_>
-          <internalNodes>0 -1 65 0.0229268447</internalNodes>
-          <leafValues>-0.184183151 0.272243321</leafValues></_>
+          <internalNodes>0 -1 67 0.383646816</internalNodes>
+          <leafValues>0.0643947944 -0.778363168</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 0.010885546</internalNodes>
-          <leafValues>-0.0854654387 0.549054444</leafValues></_>
+          <internalNodes>0 -1 68 -0.19061926</internalNodes>
+          <leafValues>-0.56677264 0.084184356</leafValues></_>
         <_>
-          <internalNodes>0 -1 67 -0.00121174706</internalNodes>
-          <leafValues>0.273253888 -0.186276466</leafValues></_>
+          <internalNodes>0 -1 69 -0.0090198135</internalNodes>
+          <leafValues>0.203385025 -0.217679933</leafValues></_>
         <_>
-          <internalNodes>0 -1 68 0.0202710442</internalNodes>
-          <leafValues>-0.0872375444 0.555783629</leafValues></_>
+          <internalNodes>0 -1 70 0.0111055812</internalNodes>
+          <leafValues>-0.0844827443 0.564883888</leafValues></_>
         <_>
-          <internalNodes>0 -1 69 -0.00292025879</internalNodes>
-          <leafValues>0.292541474 -0.166605368</leafValues></_>
+          <internalNodes>0 -1 71 0.0316455141</internalNodes>
+          <leafValues>0.0694939792 -0.674304366</leafValues></_>
         <_>
-          <internalNodes>0 -1 70 -0.0316087753</internalNodes>
-          <leafValues>-0.319075048 0.144208372</leafValues></_>
+          <internalNodes>0 -1 72 0.00630959589</internalNodes>
+          <leafValues>-0.195698291 0.211977035</leafValues></_>
         <_>
-          <internalNodes>0 -1 71 -0.0034232114</internalNodes>
-          <leafValues>0.192638025 -0.225181267</leafValues></_>
+          <internalNodes>0 -1 73 -0.122780085</internalNodes>
+          <leafValues>0.701702893 -0.0624692626</leafValues></_>
         <_>
-          <internalNodes>0 -1 72 -0.0111297425</internalNodes>
-          <leafValues>0.575751424 -0.0835837498</leafValues></_>
+          <internalNodes>0 -1 74 0.00550684612</internalNodes>
+          <leafValues>-0.122200623 0.298012048</leafValues></_>
         <_>
-          <internalNodes>0 -1 73 0.00301777013</internalNodes>
-          <leafValues>-0.0905841738 0.435671985</leafValues></_>
+          <internalNodes>0 -1 75 0.119713537</internalNodes>
+          <leafValues>0.0686119646 -0.643034697</leafValues></_>
         <_>
-          <internalNodes>0 -1 74 -0.00646218657</internalNodes>
-          <leafValues>0.356643438 -0.106887773</leafValues></_>
+          <internalNodes>0 -1 76 -0.026935786</internalNodes>
+          <leafValues>-0.295331568 0.146452829</leafValues></_>
         <_>
-          <internalNodes>0 -1 75 -0.00814899243</internalNodes>
-          <leafValues>-0.401778191 0.0984123424</leafValues></_>
+          <internalNodes>0 -1 77 -0.00186840515</internalNodes>
+          <leafValues>0.27514565 -0.145331785</leafValues></_>
         <_>
-          <internalNodes>0 -1 76 0.00589809101</internalNodes>
-          <leafValues>-0.139535517 0.288954616</leafValues></_>
+          <internalNodes>0 -1 78 -0.00708398223</internalNodes>
+          <leafValues>0.347182631 -0.111082986</leafValues></_>
         <_>
-          <internalNodes>0 -1 77 -0.0266976841</internalNodes>
-          <leafValues>-0.95795238 0.0410720147</leafValues></_>
+          <internalNodes>0 -1 79 0.00038519688</internalNodes>
+          <leafValues>-0.0987433121 0.350663006</leafValues></_>
         <_>
-          <internalNodes>0 -1 78 -0.0049573388</internalNodes>
-          <leafValues>0.350727916 -0.116141759</leafValues></_>
+          <internalNodes>0 -1 80 -0.0256656259</internalNodes>
+          <leafValues>-0.703067422 0.0565314777</leafValues></_>
         <_>
-          <internalNodes>0 -1 79 -0.0089478232</internalNodes>
-          <leafValues>0.197581455 -0.223801255</leafValues></_>
+          <internalNodes>0 -1 81 0.00272852904</internalNodes>
+          <leafValues>-0.116980091 0.350574285</leafValues></_>
         <_>
-          <internalNodes>0 -1 80 0.0405844525</internalNodes>
-          <leafValues>-0.0834578499 0.544804156</leafValues></_>
+          <internalNodes>0 -1 82 0.0346868932</internalNodes>
+          <leafValues>-0.088759765 0.392305166</leafValues></_>
         <_>
-          <internalNodes>0 -1 81 -0.000604464265</internalNodes>
-          <leafValues>0.260594279 -0.139998615</leafValues></_>
+          <internalNodes>0 -1 83 -0.000287184725</internalNodes>
+          <leafValues>0.173677638 -0.203629658</leafValues></_>
         <_>
-          <internalNodes>0 -1 82 -0.0682924688</internalNodes>
-          <leafValues>0.359294593 -0.111125328</leafValues></_>
+          <internalNodes>0 -1 84 -0.0194225721</internalNodes>
+          <leafValues>0.567792356 -0.0615944378</leafValues></_>
         <_>
-          <internalNodes>0 -1 83 -0.00178400648</internalNodes>
-          <leafValues>0.22455515 -0.183061391</leafValues></_>
-        <_>
-          <internalNodes>0 -1 84 -0.363113642</internalNodes>
-          <leafValues>-0.297983438 0.140748724</leafValues></_>
-        <_>
-          <internalNodes>0 -1 85 0.000812822662</internalNodes>
-          <leafValues>0.0877004862 -0.459818393</leafValues></_>
-        <_>
-          <internalNodes>0 -1 86 0.00403343514</internalNodes>
-          <leafValues>0.06479121 -0.558561623</leafValues></_>
-        <_>
-          <internalNodes>0 -1 87 -0.0152309081</internalNodes>
-          <leafValues>-0.0962863639 0.37071079</leafValues></_>
-        <_>
-          <internalNodes>0 -1 88 0.0666610226</internalNodes>
-          <leafValues>-0.0492542349 0.665550113</leafValues></_>
-        <_>
-          <internalNodes>0 -1 89 0.0493940078</internalNodes>
-          <leafValues>-0.0894493461 0.380402774</leafValues></_>
+          <internalNodes>0 -1 85 -0.0654876903</internalNodes>
+          <leafValues>0.36369729 -0.0975192264</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>37</maxWeakCount>
-      <stageThreshold>-1.21697032</stageThreshold>
+      <maxWeakCount>38</maxWeakCount>
+      <stageThreshold>-1.21203065</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 90 0.0181136336</internalNodes>
-          <leafValues>-0.263352841 0.305764407</leafValues></_>
+          <internalNodes>0 -1 86 0.20926781</internalNodes>
+          <leafValues>-0.17991583 0.511194706</leafValues></_>
         <_>
-          <internalNodes>0 -1 91 -0.00971416943</internalNodes>
-          <leafValues>0.194249645 -0.275577486</leafValues></_>
+          <internalNodes>0 -1 87 -0.0130014624</internalNodes>
+          <leafValues>-0.814263046 0.0753785595</leafValues></_>
         <_>
-          <internalNodes>0 -1 92 -0.000236187479</internalNodes>
-          <leafValues>0.298965901 -0.174783602</leafValues></_>
+          <internalNodes>0 -1 88 -0.00807890855</internalNodes>
+          <leafValues>0.240560487 -0.240131646</leafValues></_>
         <_>
-          <internalNodes>0 -1 93 -0.0122311972</internalNodes>
-          <leafValues>-0.818493843 0.0612057857</leafValues></_>
+          <internalNodes>0 -1 89 0.00402985653</internalNodes>
+          <leafValues>-0.20998998 0.245742932</leafValues></_>
         <_>
-          <internalNodes>0 -1 94 0.00123533444</internalNodes>
-          <leafValues>-0.12172056 0.424162149</leafValues></_>
+          <internalNodes>0 -1 90 0.032154344</internalNodes>
+          <leafValues>-0.114426635 0.488760382</leafValues></_>
         <_>
-          <internalNodes>0 -1 95 -0.0193429589</internalNodes>
-          <leafValues>0.614690781 -0.0775029138</leafValues></_>
+          <internalNodes>0 -1 91 -0.00318007357</internalNodes>
+          <leafValues>0.282715082 -0.17389068</leafValues></_>
         <_>
-          <internalNodes>0 -1 96 0.00234812964</internalNodes>
-          <leafValues>-0.107592613 0.36100322</leafValues></_>
+          <internalNodes>0 -1 92 0.000291490956</internalNodes>
+          <leafValues>0.0824419409 -0.53543061</leafValues></_>
         <_>
-          <internalNodes>0 -1 97 0.00144687563</internalNodes>
-          <leafValues>-0.154048294 0.24760443</leafValues></_>
+          <internalNodes>0 -1 93 -0.00208242284</internalNodes>
+          <leafValues>0.228998661 -0.171704829</leafValues></_>
         <_>
-          <internalNodes>0 -1 98 -0.016603075</internalNodes>
-          <leafValues>0.358243823 -0.123954788</leafValues></_>
+          <internalNodes>0 -1 94 -0.0501169115</internalNodes>
+          <leafValues>-0.638121247 0.0635504499</leafValues></_>
         <_>
-          <internalNodes>0 -1 99 -0.0103177689</internalNodes>
-          <leafValues>-0.679319203 0.0610123165</leafValues></_>
+          <internalNodes>0 -1 95 0.026648391</internalNodes>
+          <leafValues>-0.165358961 0.246698603</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 -0.0144949425</internalNodes>
-          <leafValues>0.239943534 -0.1679423</leafValues></_>
+          <internalNodes>0 -1 96 -0.00337882107</internalNodes>
+          <leafValues>0.324807882 -0.143823877</leafValues></_>
         <_>
-          <internalNodes>0 -1 101 -0.0169084147</internalNodes>
-          <leafValues>-0.32634148 0.119645402</leafValues></_>
+          <internalNodes>0 -1 97 -0.000800406735</internalNodes>
+          <leafValues>0.314758003 -0.129857466</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 0.00285313232</internalNodes>
-          <leafValues>-0.0741268545 0.558609724</leafValues></_>
+          <internalNodes>0 -1 98 -0.0293172393</internalNodes>
+          <leafValues>-0.608310938 0.0652847886</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 -0.00166004873</internalNodes>
-          <leafValues>0.180225968 -0.215140164</leafValues></_>
+          <internalNodes>0 -1 99 -0.328263104</internalNodes>
+          <leafValues>-0.447058678 0.0827798098</leafValues></_>
         <_>
-          <internalNodes>0 -1 104 -0.0190031715</internalNodes>
-          <leafValues>0.450469732 -0.0903659239</leafValues></_>
+          <internalNodes>0 -1 100 0.158202767</internalNodes>
+          <leafValues>0.0460696369 -0.706571937</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 0.00263119489</internalNodes>
-          <leafValues>-0.161432102 0.255557507</leafValues></_>
+          <internalNodes>0 -1 101 0.143028378</internalNodes>
+          <leafValues>0.0456220731 -0.649497449</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 -0.000719541917</internalNodes>
-          <leafValues>0.276420474 -0.145251542</leafValues></_>
+          <internalNodes>0 -1 102 -0.0344816037</internalNodes>
+          <leafValues>-0.25854975 0.122455843</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 0.0010761217</internalNodes>
-          <leafValues>-0.137011871 0.270178765</leafValues></_>
+          <internalNodes>0 -1 103 -0.00829010829</internalNodes>
+          <leafValues>0.238342717 -0.166953221</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 -0.000808866112</internalNodes>
-          <leafValues>0.332252622 -0.124925993</leafValues></_>
+          <internalNodes>0 -1 104 0.0126449903</internalNodes>
+          <leafValues>-0.0891463608 0.560746014</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 0.000184795252</internalNodes>
-          <leafValues>0.0844961256 -0.403225452</leafValues></_>
+          <internalNodes>0 -1 105 0.0198259056</internalNodes>
+          <leafValues>-0.0606889203 0.502316356</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 -0.00125236763</internalNodes>
-          <leafValues>0.235345498 -0.147843808</leafValues></_>
+          <internalNodes>0 -1 106 -0.00127732777</internalNodes>
+          <leafValues>0.286765516 -0.153384715</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 -0.000618058373</internalNodes>
-          <leafValues>0.24953565 -0.137003228</leafValues></_>
+          <internalNodes>0 -1 107 0.00454288907</internalNodes>
+          <leafValues>-0.129066646 0.302296638</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 -0.123031318</internalNodes>
-          <leafValues>-0.112162776 0.28799966</leafValues></_>
+          <internalNodes>0 -1 108 -0.012850197</internalNodes>
+          <leafValues>0.354655027 -0.096293591</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 0.0444307402</internalNodes>
-          <leafValues>-0.0732004344 0.531569839</leafValues></_>
+          <internalNodes>0 -1 92 -0.000226965465</internalNodes>
+          <leafValues>-0.381690949 0.0866569281</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 -0.00214545592</internalNodes>
-          <leafValues>0.302240103 -0.125035897</leafValues></_>
+          <internalNodes>0 -1 109 0.0503895506</internalNodes>
+          <leafValues>-0.0806139633 0.448495805</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 -0.17112501</internalNodes>
-          <leafValues>0.628816128 -0.0615865849</leafValues></_>
+          <internalNodes>0 -1 110 -0.0293355286</internalNodes>
+          <leafValues>0.243883163 -0.129430011</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 -0.000379277451</internalNodes>
-          <leafValues>0.21358034 -0.15869686</leafValues></_>
+          <internalNodes>0 -1 111 0.00169156631</internalNodes>
+          <leafValues>-0.107550599 0.338316321</leafValues></_>
         <_>
-          <internalNodes>0 -1 117 0.20571962</internalNodes>
-          <leafValues>0.0389945805 -0.856639266</leafValues></_>
+          <internalNodes>0 -1 112 -0.500303566</internalNodes>
+          <leafValues>-0.880525768 0.0400887951</leafValues></_>
         <_>
-          <internalNodes>0 -1 118 0.00686535286</internalNodes>
-          <leafValues>-0.1093226 0.360319793</leafValues></_>
+          <internalNodes>0 -1 113 -0.00228812825</internalNodes>
+          <leafValues>0.273699522 -0.134413883</leafValues></_>
         <_>
-          <internalNodes>0 -1 119 -0.00432040449</internalNodes>
-          <leafValues>0.267234892 -0.140261441</leafValues></_>
+          <internalNodes>0 -1 114 -0.0459429584</internalNodes>
+          <leafValues>-0.182869211 0.180054501</leafValues></_>
         <_>
-          <internalNodes>0 -1 120 0.0530368239</internalNodes>
-          <leafValues>-0.0653700829 0.520607471</leafValues></_>
+          <internalNodes>0 -1 115 0.00831186958</internalNodes>
+          <leafValues>-0.0866990462 0.41509071</leafValues></_>
         <_>
-          <internalNodes>0 -1 121 -0.0505252294</internalNodes>
-          <leafValues>-0.470478207 0.0759105235</leafValues></_>
+          <internalNodes>0 -1 116 -0.00905796327</internalNodes>
+          <leafValues>0.0552054532 -0.575093925</leafValues></_>
         <_>
-          <internalNodes>0 -1 122 -0.000262937159</internalNodes>
-          <leafValues>0.254262686 -0.135648265</leafValues></_>
+          <internalNodes>0 -1 117 -0.25697881</internalNodes>
+          <leafValues>-0.805629253 0.0338096395</leafValues></_>
         <_>
-          <internalNodes>0 -1 123 0.0538687296</internalNodes>
-          <leafValues>0.0776099488 -0.447679698</leafValues></_>
+          <internalNodes>0 -1 118 -0.0115149627</internalNodes>
+          <leafValues>0.412894368 -0.0734604001</leafValues></_>
         <_>
-          <internalNodes>0 -1 124 -0.34766975</internalNodes>
-          <leafValues>-0.396933377 0.104929887</leafValues></_>
+          <internalNodes>0 -1 119 -0.00120371021</internalNodes>
+          <leafValues>-0.563573062 0.0497495607</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 -0.000178917428</internalNodes>
-          <leafValues>-0.354040504 0.0871264488</leafValues></_>
+          <internalNodes>0 -1 120 0.00345291221</internalNodes>
+          <leafValues>-0.138453141 0.194457203</leafValues></_>
         <_>
-          <internalNodes>0 -1 125 -0.000258000713</internalNodes>
-          <leafValues>0.251054674 -0.116667435</leafValues></_>
+          <internalNodes>0 -1 121 0.0153352972</internalNodes>
+          <leafValues>-0.0552382134 0.463458747</leafValues></_>
+        <_>
+          <internalNodes>0 -1 122 -0.00291670603</internalNodes>
+          <leafValues>0.169659197 -0.196552962</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>40</maxWeakCount>
-      <stageThreshold>-1.08156455</stageThreshold>
+      <maxWeakCount>48</maxWeakCount>
+      <stageThreshold>-1.30353391</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 126 0.0244595259</internalNodes>
-          <leafValues>-0.255072087 0.295390815</leafValues></_>
+          <internalNodes>0 -1 123 0.0541284941</internalNodes>
+          <leafValues>-0.224490747 0.362572312</leafValues></_>
         <_>
-          <internalNodes>0 -1 127 -0.105715707</internalNodes>
-          <leafValues>0.277755469 -0.178727806</leafValues></_>
+          <internalNodes>0 -1 124 -0.00698132534</internalNodes>
+          <leafValues>0.220419288 -0.227591693</leafValues></_>
         <_>
-          <internalNodes>0 -1 128 0.0127549488</internalNodes>
-          <leafValues>-0.0694878176 0.622969449</leafValues></_>
+          <internalNodes>0 -1 125 -0.00241085794</internalNodes>
+          <leafValues>0.34803015 -0.122439057</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 -0.0368152969</internalNodes>
-          <leafValues>-0.57819438 0.0841429681</leafValues></_>
+          <internalNodes>0 -1 126 -0.0127228973</internalNodes>
+          <leafValues>-0.636384487 0.0712524876</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 0.00603506528</internalNodes>
-          <leafValues>-0.148569733 0.307321906</leafValues></_>
+          <internalNodes>0 -1 127 0.0127210133</internalNodes>
+          <leafValues>-0.159243107 0.30238235</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 -0.2387155</internalNodes>
-          <leafValues>-0.859273255 0.0512578413</leafValues></_>
+          <internalNodes>0 -1 128 0.000666135107</internalNodes>
+          <leafValues>-0.13789767 0.276494026</leafValues></_>
         <_>
-          <internalNodes>0 -1 132 -0.00796472654</internalNodes>
-          <leafValues>0.387413859 -0.101986423</leafValues></_>
+          <internalNodes>0 -1 129 0.00680052023</internalNodes>
+          <leafValues>-0.127423018 0.300621361</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 0.00291620125</internalNodes>
-          <leafValues>-0.17823264 0.248081952</leafValues></_>
+          <internalNodes>0 -1 130 -0.00910554361</internalNodes>
+          <leafValues>0.417950422 -0.0903515741</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 0.00785050914</internalNodes>
-          <leafValues>-0.178663805 0.205985233</leafValues></_>
+          <internalNodes>0 -1 131 -0.0396164134</internalNodes>
+          <leafValues>0.15226905 -0.251977146</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 0.0388470814</internalNodes>
-          <leafValues>-0.0962262973 0.431829721</leafValues></_>
+          <internalNodes>0 -1 132 0.00944217946</internalNodes>
+          <leafValues>-0.101835601 0.41822052</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 -0.128844023</internalNodes>
-          <leafValues>-0.499473542 0.0885963291</leafValues></_>
+          <internalNodes>0 -1 133 -0.00354667101</internalNodes>
+          <leafValues>0.22846061 -0.155568644</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 0.0281859953</internalNodes>
-          <leafValues>0.0705915317 -0.473085701</leafValues></_>
+          <internalNodes>0 -1 134 0.027794281</internalNodes>
+          <leafValues>-0.0919566974 0.412710577</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 0.0180005245</internalNodes>
-          <leafValues>-0.0684725344 0.631583154</leafValues></_>
+          <internalNodes>0 -1 135 0.0680047721</internalNodes>
+          <leafValues>0.07810729 -0.510555267</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 -0.375018299</internalNodes>
-          <leafValues>-0.449635565 0.0890240446</leafValues></_>
+          <internalNodes>0 -1 136 0.0108858831</internalNodes>
+          <leafValues>-0.13294214 0.320342958</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 0.0374373719</internalNodes>
-          <leafValues>-0.0657810569 0.598766863</leafValues></_>
+          <internalNodes>0 -1 137 -0.010248458</internalNodes>
+          <leafValues>-0.373591006 0.0994120613</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 0.128053963</internalNodes>
-          <leafValues>0.066076152 -0.607283831</leafValues></_>
+          <internalNodes>0 -1 138 0.00428314786</internalNodes>
+          <leafValues>-0.163598984 0.213045448</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 0.0962447077</internalNodes>
-          <leafValues>0.0390381962 -0.736558676</leafValues></_>
+          <internalNodes>0 -1 139 -0.516912937</internalNodes>
+          <leafValues>-0.626729906 0.0544388816</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 0.0325368419</internalNodes>
-          <leafValues>-0.0696634948 0.518907309</leafValues></_>
+          <internalNodes>0 -1 140 -0.0196637996</internalNodes>
+          <leafValues>0.228807345 -0.165261388</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 -0.0731656253</internalNodes>
-          <leafValues>-0.270299405 0.126705796</leafValues></_>
+          <internalNodes>0 -1 141 0.0196750872</internalNodes>
+          <leafValues>0.0505274497 -0.682543099</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 0.00671094563</internalNodes>
-          <leafValues>-0.121375017 0.25740853</leafValues></_>
+          <internalNodes>0 -1 142 -0.0161220282</internalNodes>
+          <leafValues>0.344456732 -0.095084779</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 -0.0114764087</internalNodes>
-          <leafValues>0.373418063 -0.0739900917</leafValues></_>
+          <internalNodes>0 -1 143 -0.001819622</internalNodes>
+          <leafValues>0.176348284 -0.184728399</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 0.00412715413</internalNodes>
-          <leafValues>-0.115965419 0.270379215</leafValues></_>
+          <internalNodes>0 -1 144 0.000620251172</internalNodes>
+          <leafValues>0.0771564618 -0.38591224</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 -0.0506856181</internalNodes>
-          <leafValues>0.525415659 -0.0622159503</leafValues></_>
+          <internalNodes>0 -1 145 0.00646883016</internalNodes>
+          <leafValues>-0.101451829 0.29274261</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 0.0231333748</internalNodes>
-          <leafValues>0.0764375255 -0.437059164</leafValues></_>
+          <internalNodes>0 -1 146 -0.00384492194</internalNodes>
+          <leafValues>0.268233538 -0.112294361</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 0.0326341242</internalNodes>
-          <leafValues>0.0344917253 -0.73080647</leafValues></_>
+          <internalNodes>0 -1 147 0.0622660927</internalNodes>
+          <leafValues>0.0515056401 -0.567823231</leafValues></_>
         <_>
-          <internalNodes>0 -1 151 0.0156364199</internalNodes>
-          <leafValues>-0.143758029 0.186510473</leafValues></_>
+          <internalNodes>0 -1 148 0.00706053339</internalNodes>
+          <leafValues>-0.209117383 0.151147217</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 0.000489549537</internalNodes>
-          <leafValues>0.0697460994 -0.395320535</leafValues></_>
+          <internalNodes>0 -1 149 -0.0156788323</internalNodes>
+          <leafValues>0.410737962 -0.0719516426</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 -0.00941739045</internalNodes>
-          <leafValues>0.253121972 -0.116067685</leafValues></_>
+          <internalNodes>0 -1 150 -0.0769465715</internalNodes>
+          <leafValues>-0.644519329 0.0463114828</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 -0.00030772094</internalNodes>
-          <leafValues>0.190257102 -0.151697412</leafValues></_>
+          <internalNodes>0 -1 151 0.000565413618</internalNodes>
+          <leafValues>-0.085450016 0.347981602</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 -0.00502550788</internalNodes>
-          <leafValues>-0.0816068575 0.330426127</leafValues></_>
+          <internalNodes>0 -1 152 0.0113017391</internalNodes>
+          <leafValues>-0.0708008558 0.358271122</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.0104977284</internalNodes>
-          <leafValues>0.374678195 -0.086923182</leafValues></_>
+          <internalNodes>0 -1 153 -0.0128731951</internalNodes>
+          <leafValues>0.284787893 -0.0862396657</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 -0.0270370543</internalNodes>
-          <leafValues>0.506964386 -0.0573206991</leafValues></_>
+          <internalNodes>0 -1 154 -0.00945627503</internalNodes>
+          <leafValues>0.298664451 -0.0851718336</leafValues></_>
         <_>
-          <internalNodes>0 -1 158 -0.00512792077</internalNodes>
-          <leafValues>0.0331676379 -0.981498718</leafValues></_>
+          <internalNodes>0 -1 155 0.00333128404</internalNodes>
+          <leafValues>-0.101861611 0.280128509</leafValues></_>
         <_>
-          <internalNodes>0 -1 159 -0.00121453323</internalNodes>
-          <leafValues>0.1417339 -0.175095871</leafValues></_>
+          <internalNodes>0 -1 156 0.000285791524</internalNodes>
+          <leafValues>0.0588002391 -0.440910399</leafValues></_>
         <_>
-          <internalNodes>0 -1 160 -0.0041491827</internalNodes>
-          <leafValues>0.287046969 -0.0904166624</leafValues></_>
+          <internalNodes>0 -1 157 -0.000540348992</internalNodes>
+          <leafValues>0.286129355 -0.0886233896</leafValues></_>
         <_>
-          <internalNodes>0 -1 161 -0.0130508654</internalNodes>
-          <leafValues>-0.743686438 0.0409615301</leafValues></_>
+          <internalNodes>0 -1 158 0.0892328471</internalNodes>
+          <leafValues>0.0448317528 -0.55378741</leafValues></_>
         <_>
-          <internalNodes>0 -1 162 -0.00669168495</internalNodes>
-          <leafValues>0.238206819 -0.115056157</leafValues></_>
+          <internalNodes>0 -1 159 0.0321984589</internalNodes>
+          <leafValues>-0.0385372713 0.676352501</leafValues></_>
         <_>
-          <internalNodes>0 -1 163 -0.0496925302</internalNodes>
-          <leafValues>0.265569896 -0.115057774</leafValues></_>
+          <internalNodes>0 -1 160 -0.0631855875</internalNodes>
+          <leafValues>-0.100340053 0.255425155</leafValues></_>
         <_>
-          <internalNodes>0 -1 164 0.00497935992</internalNodes>
-          <leafValues>-0.0861187801 0.320482045</leafValues></_>
+          <internalNodes>0 -1 161 -0.0198830999</internalNodes>
+          <leafValues>0.17358242 -0.18415831</leafValues></_>
         <_>
-          <internalNodes>0 -1 165 -0.0090459194</internalNodes>
-          <leafValues>-0.0369423851 0.642377973</leafValues></_>
+          <internalNodes>0 -1 162 -0.000925423461</internalNodes>
+          <leafValues>0.229303345 -0.127472281</leafValues></_>
+        <_>
+          <internalNodes>0 -1 163 -0.00472530955</internalNodes>
+          <leafValues>0.273396671 -0.114470385</leafValues></_>
+        <_>
+          <internalNodes>0 -1 164 -0.372056663</internalNodes>
+          <leafValues>-0.497068852 0.0544086508</leafValues></_>
+        <_>
+          <internalNodes>0 -1 165 -0.00817653816</internalNodes>
+          <leafValues>0.320287108 -0.0928401425</leafValues></_>
+        <_>
+          <internalNodes>0 -1 166 -0.0600770451</internalNodes>
+          <leafValues>0.329872459 -0.0855633765</leafValues></_>
+        <_>
+          <internalNodes>0 -1 167 0.00119475927</internalNodes>
+          <leafValues>-0.0797521845 0.29016456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 168 -0.0133616496</internalNodes>
+          <leafValues>0.247124434 -0.10873317</leafValues></_>
+        <_>
+          <internalNodes>0 -1 169 -0.0363746658</internalNodes>
+          <leafValues>0.460508436 -0.0521156602</leafValues></_>
+        <_>
+          <internalNodes>0 -1 170 -0.00673409831</internalNodes>
+          <leafValues>0.48580575 -0.045051422</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>47</maxWeakCount>
-      <stageThreshold>-1.12725782</stageThreshold>
+      <maxWeakCount>49</maxWeakCount>
+      <stageThreshold>-1.19528687</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 166 0.00855244696</internalNodes>
-          <leafValues>-0.323626131 0.194420025</leafValues></_>
+          <internalNodes>0 -1 171 -0.403794229</internalNodes>
+          <leafValues>-0.539724648 0.10737969</leafValues></_>
         <_>
-          <internalNodes>0 -1 167 0.272434503</internalNodes>
-          <leafValues>0.0511911735 -0.730809033</leafValues></_>
+          <internalNodes>0 -1 172 0.00467365142</internalNodes>
+          <leafValues>-0.24332273 0.240924791</leafValues></_>
         <_>
-          <internalNodes>0 -1 168 0.000338897167</internalNodes>
-          <leafValues>-0.271010846 0.128555015</leafValues></_>
+          <internalNodes>0 -1 173 -0.00332379062</internalNodes>
+          <leafValues>0.0680467486 -0.658660471</leafValues></_>
         <_>
-          <internalNodes>0 -1 169 0.134950235</internalNodes>
-          <leafValues>0.0773508176 -0.50935185</leafValues></_>
+          <internalNodes>0 -1 174 -0.0105355233</internalNodes>
+          <leafValues>0.330818713 -0.140178815</leafValues></_>
         <_>
-          <internalNodes>0 -1 170 -0.0111054443</internalNodes>
-          <leafValues>0.303030103 -0.111329891</leafValues></_>
+          <internalNodes>0 -1 175 0.0158412177</internalNodes>
+          <leafValues>-0.070556283 0.450066149</leafValues></_>
         <_>
-          <internalNodes>0 -1 171 0.00949697383</internalNodes>
-          <leafValues>-0.166994482 0.202042431</leafValues></_>
+          <internalNodes>0 -1 176 -0.00871335436</internalNodes>
+          <leafValues>0.259522825 -0.14026168</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 0.00787017867</internalNodes>
-          <leafValues>0.0653424114 -0.485347182</leafValues></_>
+          <internalNodes>0 -1 177 -0.116395488</internalNodes>
+          <leafValues>-0.770879209 0.0439762436</leafValues></_>
         <_>
-          <internalNodes>0 -1 173 0.000659012119</internalNodes>
-          <leafValues>-0.121886916 0.256969929</leafValues></_>
+          <internalNodes>0 -1 178 0.170965165</internalNodes>
+          <leafValues>0.0459638946 -0.631612182</leafValues></_>
         <_>
-          <internalNodes>0 -1 174 0.106983125</internalNodes>
-          <leafValues>-0.0682917014 0.424940467</leafValues></_>
+          <internalNodes>0 -1 179 0.0289080832</internalNodes>
+          <leafValues>0.0697287396 -0.39316678</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.13574326</internalNodes>
-          <leafValues>-0.794906914 0.0428335182</leafValues></_>
+          <internalNodes>0 -1 180 -0.404032469</internalNodes>
+          <leafValues>-0.39190805 0.0850065574</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 -0.00273130741</internalNodes>
-          <leafValues>0.215885729 -0.145933881</leafValues></_>
+          <internalNodes>0 -1 181 -0.0592017844</internalNodes>
+          <leafValues>0.429906726 -0.0775892884</leafValues></_>
         <_>
-          <internalNodes>0 -1 177 0.0238956455</internalNodes>
-          <leafValues>-0.0580401346 0.497012764</leafValues></_>
+          <internalNodes>0 -1 182 0.021472156</internalNodes>
+          <leafValues>-0.156699985 0.21803923</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 -0.0020735336</internalNodes>
-          <leafValues>0.267250657 -0.112630643</leafValues></_>
+          <internalNodes>0 -1 183 -0.000180115254</internalNodes>
+          <leafValues>-0.385755986 0.0832285807</leafValues></_>
         <_>
-          <internalNodes>0 -1 179 -0.108803615</internalNodes>
-          <leafValues>-0.165980756 0.169546515</leafValues></_>
+          <internalNodes>0 -1 184 -0.012025007</internalNodes>
+          <leafValues>0.402370572 -0.079671517</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 0.0140718007</internalNodes>
-          <leafValues>-0.0816473737 0.420645416</leafValues></_>
+          <internalNodes>0 -1 185 -0.00358566921</internalNodes>
+          <leafValues>0.162745327 -0.198389277</leafValues></_>
         <_>
-          <internalNodes>0 -1 181 -0.0102915671</internalNodes>
-          <leafValues>0.0790800676 -0.416012228</leafValues></_>
+          <internalNodes>0 -1 186 -0.00208141329</internalNodes>
+          <leafValues>0.308855176 -0.113989487</leafValues></_>
         <_>
-          <internalNodes>0 -1 182 -0.00350107811</internalNodes>
-          <leafValues>0.188521057 -0.144091919</leafValues></_>
+          <internalNodes>0 -1 183 0.000177315349</internalNodes>
+          <leafValues>0.0924035832 -0.344118536</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 0.0139281135</internalNodes>
-          <leafValues>-0.0680029169 0.409184813</leafValues></_>
+          <internalNodes>0 -1 187 -0.00343217282</internalNodes>
+          <leafValues>0.365716934 -0.0855423287</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 0.0135616884</internalNodes>
-          <leafValues>-0.0725432187 0.352610737</leafValues></_>
+          <internalNodes>0 -1 188 0.0073775975</internalNodes>
+          <leafValues>-0.0789795145 0.330708534</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 -0.130464256</internalNodes>
-          <leafValues>-0.210940272 0.145864502</leafValues></_>
+          <internalNodes>0 -1 189 0.00223659677</internalNodes>
+          <leafValues>-0.114194311 0.254267454</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 -0.008258068</internalNodes>
-          <leafValues>-0.293796629 0.0963374823</leafValues></_>
+          <internalNodes>0 -1 190 0.00380469835</internalNodes>
+          <leafValues>0.0699564368 -0.374118149</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 -0.0267911181</internalNodes>
-          <leafValues>0.0393043943 -0.72267276</leafValues></_>
+          <internalNodes>0 -1 191 0.00236587483</internalNodes>
+          <leafValues>-0.123833925 0.206858516</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 -0.00246966211</internalNodes>
-          <leafValues>0.299028963 -0.0963892639</leafValues></_>
+          <internalNodes>0 -1 192 -0.219580799</internalNodes>
+          <leafValues>-0.468208075 0.0554140583</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 0.0150373001</internalNodes>
-          <leafValues>-0.0665262043 0.423063606</leafValues></_>
+          <internalNodes>0 -1 193 -0.0351402722</internalNodes>
+          <leafValues>-0.253050327 0.113315225</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 0.0480860397</internalNodes>
-          <leafValues>0.0969333351 -0.359907746</leafValues></_>
+          <internalNodes>0 -1 194 -0.0539664701</internalNodes>
+          <leafValues>-0.55007726 0.045972418</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 -0.00166072056</internalNodes>
-          <leafValues>0.218921006 -0.139984474</leafValues></_>
+          <internalNodes>0 -1 195 -0.145330667</internalNodes>
+          <leafValues>-0.528222263 0.0488793924</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 0.0270205867</internalNodes>
-          <leafValues>-0.0695577711 0.39381209</leafValues></_>
+          <internalNodes>0 -1 196 -0.0174461715</internalNodes>
+          <leafValues>0.410486847 -0.0867201611</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 0.0129104052</internalNodes>
-          <leafValues>-0.170014232 0.174077913</leafValues></_>
+          <internalNodes>0 -1 197 0.217772394</internalNodes>
+          <leafValues>0.0496811047 -0.571857572</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 0.000931621995</internalNodes>
-          <leafValues>0.0807991847 -0.384274751</leafValues></_>
+          <internalNodes>0 -1 198 -0.00350409234</internalNodes>
+          <leafValues>0.146494821 -0.156090274</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 -0.0274789371</internalNodes>
-          <leafValues>-0.364274919 0.066504918</leafValues></_>
+          <internalNodes>0 -1 199 -0.000722578145</internalNodes>
+          <leafValues>0.235146105 -0.1195978</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 -0.00721909944</internalNodes>
-          <leafValues>-0.0589478165 0.459717929</leafValues></_>
+          <internalNodes>0 -1 200 -0.00168866757</internalNodes>
+          <leafValues>0.194683343 -0.120160736</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 0.000395581039</internalNodes>
-          <leafValues>-0.125608131 0.203014642</leafValues></_>
+          <internalNodes>0 -1 201 0.0185102895</internalNodes>
+          <leafValues>-0.0635636151 0.358241081</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 -0.00023911387</internalNodes>
-          <leafValues>0.258442968 -0.122983314</leafValues></_>
+          <internalNodes>0 -1 202 0.105171248</internalNodes>
+          <leafValues>0.055546511 -0.503905833</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 0.00128381839</internalNodes>
-          <leafValues>0.0801382512 -0.299174279</leafValues></_>
+          <internalNodes>0 -1 203 0</internalNodes>
+          <leafValues>-0.190655828 0.128931656</leafValues></_>
         <_>
-          <internalNodes>0 -1 200 -0.0264643878</internalNodes>
-          <leafValues>0.413116395 -0.0590951554</leafValues></_>
+          <internalNodes>0 -1 204 -0.00882654265</internalNodes>
+          <leafValues>-0.0393405035 0.681216598</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 -0.00356934499</internalNodes>
-          <leafValues>-0.340329379 0.0794718042</leafValues></_>
+          <internalNodes>0 -1 205 -0.251852274</internalNodes>
+          <leafValues>-0.344765693 0.068739824</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 -0.000983592472</internalNodes>
-          <leafValues>0.188160002 -0.129218608</leafValues></_>
+          <internalNodes>0 -1 206 0.000168640632</internalNodes>
+          <leafValues>0.0865172967 -0.277251482</leafValues></_>
         <_>
-          <internalNodes>0 -1 203 -0.0267535243</internalNodes>
-          <leafValues>0.444087446 -0.058305718</leafValues></_>
+          <internalNodes>0 -1 207 -0.000743955956</internalNodes>
+          <leafValues>0.198209211 -0.112298153</leafValues></_>
         <_>
-          <internalNodes>0 -1 204 -0.000663603307</internalNodes>
-          <leafValues>0.185900375 -0.140650287</leafValues></_>
+          <internalNodes>0 -1 207 0.001414406</internalNodes>
+          <leafValues>-0.0825646296 0.26368323</leafValues></_>
         <_>
-          <internalNodes>0 -1 205 0.0019328437</internalNodes>
-          <leafValues>-0.111473553 0.270461261</leafValues></_>
+          <internalNodes>0 -1 208 -0.0943316817</internalNodes>
+          <leafValues>-0.215824634 0.100715175</leafValues></_>
         <_>
-          <internalNodes>0 -1 206 -0.010781182</internalNodes>
-          <leafValues>0.24220182 -0.0972330943</leafValues></_>
+          <internalNodes>0 -1 209 -0.000525018433</internalNodes>
+          <leafValues>0.150207788 -0.161888108</leafValues></_>
         <_>
-          <internalNodes>0 -1 207 0.000796515495</internalNodes>
-          <leafValues>0.0806057975 -0.292690486</leafValues></_>
+          <internalNodes>0 -1 210 0.00175841595</internalNodes>
+          <leafValues>-0.0796968713 0.314452678</leafValues></_>
         <_>
-          <internalNodes>0 -1 208 -0.492248774</internalNodes>
-          <leafValues>-0.444428593 0.0547269173</leafValues></_>
+          <internalNodes>0 -1 211 -0.000532637292</internalNodes>
+          <leafValues>0.199555412 -0.103266418</leafValues></_>
         <_>
-          <internalNodes>0 -1 209 -0.000856012921</internalNodes>
-          <leafValues>-0.345495701 0.071619831</leafValues></_>
+          <internalNodes>0 -1 212 0.00357689383</internalNodes>
+          <leafValues>-0.090017356 0.221284404</leafValues></_>
         <_>
-          <internalNodes>0 -1 210 -0.0270523466</internalNodes>
-          <leafValues>0.224060655 -0.104905985</leafValues></_>
+          <internalNodes>0 -1 212 -0.00724868244</internalNodes>
+          <leafValues>0.305115491 -0.0816760212</leafValues></_>
         <_>
-          <internalNodes>0 -1 211 0.00192861725</internalNodes>
-          <leafValues>0.0428650081 -0.546382666</leafValues></_>
+          <internalNodes>0 -1 213 -0.00177370245</internalNodes>
+          <leafValues>-0.0606487207 0.361162573</leafValues></_>
         <_>
-          <internalNodes>0 -1 212 -0.00093685952</internalNodes>
-          <leafValues>0.162927955 -0.14368175</leafValues></_>
+          <internalNodes>0 -1 214 0.0018809333</internalNodes>
+          <leafValues>-0.10643512 0.218197629</leafValues></_>
+        <_>
+          <internalNodes>0 -1 215 0.0332478173</internalNodes>
+          <leafValues>-0.0374891646 0.595796645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 216 -0.00528591685</internalNodes>
+          <leafValues>0.0500564389 -0.463330001</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>57</maxWeakCount>
-      <stageThreshold>-1.18171692</stageThreshold>
+      <maxWeakCount>64</maxWeakCount>
+      <stageThreshold>-1.23183727</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 213 -0.00867838226</internalNodes>
-          <leafValues>0.235579729 -0.227450684</leafValues></_>
+          <internalNodes>0 -1 217 0.008492806</internalNodes>
+          <leafValues>-0.265534103 0.237497792</leafValues></_>
         <_>
-          <internalNodes>0 -1 214 -0.00331494492</internalNodes>
-          <leafValues>0.0859001279 -0.460226953</leafValues></_>
+          <internalNodes>0 -1 218 -0.00654381933</internalNodes>
+          <leafValues>-0.14421466 0.318609864</leafValues></_>
         <_>
-          <internalNodes>0 -1 215 -0.00260669668</internalNodes>
-          <leafValues>0.329724282 -0.112831764</leafValues></_>
+          <internalNodes>0 -1 219 0.000366765104</internalNodes>
+          <leafValues>0.0667389035 -0.548268378</leafValues></_>
         <_>
-          <internalNodes>0 -1 216 -0.0345246121</internalNodes>
-          <leafValues>0.330833882 -0.0887201875</leafValues></_>
+          <internalNodes>0 -1 220 -0.00960168708</internalNodes>
+          <leafValues>0.343136638 -0.0982656255</leafValues></_>
         <_>
-          <internalNodes>0 -1 217 -0.0202317871</internalNodes>
-          <leafValues>0.2232963 -0.146773636</leafValues></_>
+          <internalNodes>0 -1 219 -0.000174809131</internalNodes>
+          <leafValues>-0.38060987 0.0910726264</leafValues></_>
         <_>
-          <internalNodes>0 -1 218 -0.0605372377</internalNodes>
-          <leafValues>0.295141906 -0.106543154</leafValues></_>
+          <internalNodes>0 -1 221 -0.533187091</internalNodes>
+          <leafValues>-0.36528942 0.0890865922</leafValues></_>
         <_>
-          <internalNodes>0 -1 219 0.0287477449</internalNodes>
-          <leafValues>-0.0803853646 0.37648803</leafValues></_>
+          <internalNodes>0 -1 222 -0.0139490459</internalNodes>
+          <leafValues>0.290756732 -0.134148344</leafValues></_>
         <_>
-          <internalNodes>0 -1 220 -0.0043499181</internalNodes>
-          <leafValues>0.234781355 -0.141452953</leafValues></_>
+          <internalNodes>0 -1 223 0.0141067151</internalNodes>
+          <leafValues>-0.0828501731 0.381075084</leafValues></_>
         <_>
-          <internalNodes>0 -1 221 -0.0476269349</internalNodes>
-          <leafValues>-0.316533536 0.0932615846</leafValues></_>
+          <internalNodes>0 -1 224 -0.110555783</internalNodes>
+          <leafValues>-0.375314802 0.0866580904</leafValues></_>
         <_>
-          <internalNodes>0 -1 222 0.00807622634</internalNodes>
-          <leafValues>-0.109890535 0.305925161</leafValues></_>
+          <internalNodes>0 -1 225 0.00808089972</internalNodes>
+          <leafValues>-0.0820317417 0.345862985</leafValues></_>
         <_>
-          <internalNodes>0 -1 223 -0.00163983391</internalNodes>
-          <leafValues>0.198197871 -0.156454176</leafValues></_>
+          <internalNodes>0 -1 226 -0.00552028511</internalNodes>
+          <leafValues>0.255887002 -0.149376139</leafValues></_>
         <_>
-          <internalNodes>0 -1 224 -0.00715863379</internalNodes>
-          <leafValues>0.288899392 -0.110184744</leafValues></_>
+          <internalNodes>0 -1 227 0.0246526338</internalNodes>
+          <leafValues>0.0909579396 -0.340851545</leafValues></_>
         <_>
-          <internalNodes>0 -1 225 -0.00269113039</internalNodes>
-          <leafValues>0.165926248 -0.18659316</leafValues></_>
+          <internalNodes>0 -1 228 -0.00542075932</internalNodes>
+          <leafValues>0.298690885 -0.108471096</leafValues></_>
         <_>
-          <internalNodes>0 -1 226 -0.00577456038</internalNodes>
-          <leafValues>-0.320817173 0.0824925974</leafValues></_>
+          <internalNodes>0 -1 229 -0.300126433</internalNodes>
+          <leafValues>-0.238324583 0.129884273</leafValues></_>
         <_>
-          <internalNodes>0 -1 227 -0.000263355381</internalNodes>
-          <leafValues>0.149917856 -0.17372568</leafValues></_>
+          <internalNodes>0 -1 230 -0.00632426282</internalNodes>
+          <leafValues>0.278759658 -0.100642607</leafValues></_>
         <_>
-          <internalNodes>0 -1 228 0.0865544379</internalNodes>
-          <leafValues>0.0355088226 -0.692348897</leafValues></_>
+          <internalNodes>0 -1 231 -0.265224546</internalNodes>
+          <leafValues>-0.46137628 0.0692009032</leafValues></_>
         <_>
-          <internalNodes>0 -1 229 0.0745694488</internalNodes>
-          <leafValues>-0.0486882925 0.645652235</leafValues></_>
+          <internalNodes>0 -1 232 0.141794503</internalNodes>
+          <leafValues>0.0407469086 -0.617655635</leafValues></_>
         <_>
-          <internalNodes>0 -1 230 0.000532909587</internalNodes>
-          <leafValues>-0.0863176435 0.276775539</leafValues></_>
+          <internalNodes>0 -1 233 -0.218574375</internalNodes>
+          <leafValues>0.674378514 -0.0433289669</leafValues></_>
         <_>
-          <internalNodes>0 -1 231 -0.0317652151</internalNodes>
-          <leafValues>-0.162999153 0.146956608</leafValues></_>
+          <internalNodes>0 -1 234 -0.00136374729</internalNodes>
+          <leafValues>0.178845078 -0.173874602</leafValues></_>
         <_>
-          <internalNodes>0 -1 232 0.0996628702</internalNodes>
-          <leafValues>0.0447581932 -0.60104543</leafValues></_>
+          <internalNodes>0 -1 235 -0.0373008437</internalNodes>
+          <leafValues>0.24500078 -0.10318549</leafValues></_>
         <_>
-          <internalNodes>0 -1 233 0.11446251</internalNodes>
-          <leafValues>0.0334851295 -0.725839317</leafValues></_>
+          <internalNodes>0 -1 236 -0.000155695132</internalNodes>
+          <leafValues>-0.319463342 0.0840479434</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 -0.000595378631</internalNodes>
-          <leafValues>-0.384368926 0.0614510998</leafValues></_>
+          <internalNodes>0 -1 237 0.00025041576</internalNodes>
+          <leafValues>-0.0998405516 0.254713446</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 0.00621208828</internalNodes>
-          <leafValues>-0.120452225 0.206424952</leafValues></_>
+          <internalNodes>0 -1 237 -0.000230298814</internalNodes>
+          <leafValues>0.234568954 -0.116704136</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 0.0030604694</internalNodes>
-          <leafValues>0.0535039231 -0.449474603</leafValues></_>
+          <internalNodes>0 -1 236 0.000151426153</internalNodes>
+          <leafValues>0.0851249471 -0.303214341</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 -0.475298405</internalNodes>
-          <leafValues>-0.579895675 0.0391547605</leafValues></_>
+          <internalNodes>0 -1 238 -0.201556459</internalNodes>
+          <leafValues>-0.605902612 0.0368572772</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 -0.234577715</internalNodes>
-          <leafValues>0.808567464 -0.0391969085</leafValues></_>
+          <internalNodes>0 -1 239 -0.000896988437</internalNodes>
+          <leafValues>-0.2964966 0.0702011585</leafValues></_>
         <_>
-          <internalNodes>0 -1 239 0.0411398672</internalNodes>
-          <leafValues>-0.042939499 0.498536825</leafValues></_>
+          <internalNodes>0 -1 240 0.0126478411</internalNodes>
+          <leafValues>-0.0642263815 0.356864452</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 -0.000249591016</internalNodes>
-          <leafValues>0.212172136 -0.111893736</leafValues></_>
+          <internalNodes>0 -1 241 -0.0660992265</internalNodes>
+          <leafValues>-0.417444497 0.0597995073</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 0.000194539476</internalNodes>
-          <leafValues>0.0614454672 -0.404450685</leafValues></_>
+          <internalNodes>0 -1 242 0.00930979103</internalNodes>
+          <leafValues>0.0912269577 -0.256271273</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 -0.0991701335</internalNodes>
-          <leafValues>-0.0716527402 0.31370607</leafValues></_>
+          <internalNodes>0 -1 243 -0.00989655778</internalNodes>
+          <leafValues>0.338525206 -0.0738811642</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 0.0215444695</internalNodes>
-          <leafValues>-0.0467297807 0.482655585</leafValues></_>
+          <internalNodes>0 -1 244 -0.00128447358</internalNodes>
+          <leafValues>0.182873175 -0.150949955</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 0.00662437687</internalNodes>
-          <leafValues>-0.0905185863 0.260129511</leafValues></_>
+          <internalNodes>0 -1 245 -0.0104506649</internalNodes>
+          <leafValues>0.290384352 -0.0930460095</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 -0.127377376</internalNodes>
-          <leafValues>0.0272294134 -0.910966337</leafValues></_>
+          <internalNodes>0 -1 246 0.018370185</internalNodes>
+          <leafValues>0.0439947695 -0.594208896</leafValues></_>
         <_>
-          <internalNodes>0 -1 246 -0.00584474672</internalNodes>
-          <leafValues>0.237205014 -0.0982371792</leafValues></_>
+          <internalNodes>0 -1 247 0.0271429475</internalNodes>
+          <leafValues>-0.0727715492 0.374908805</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 -0.142987311</internalNodes>
-          <leafValues>-0.901293933 0.0241648704</leafValues></_>
+          <internalNodes>0 -1 248 -0.540945411</internalNodes>
+          <leafValues>-0.962194264 0.0262767412</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 0.0110615008</internalNodes>
-          <leafValues>-0.0609692708 0.3856121</leafValues></_>
+          <internalNodes>0 -1 249 -0.00172344688</internalNodes>
+          <leafValues>-0.0593960397 0.37464869</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 0.00182986609</internalNodes>
-          <leafValues>0.0848887712 -0.261888474</leafValues></_>
+          <internalNodes>0 -1 250 -0.038812615</internalNodes>
+          <leafValues>0.046977073 -0.560383141</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 0.0214054305</internalNodes>
-          <leafValues>-0.0668030232 0.360954553</leafValues></_>
+          <internalNodes>0 -1 251 0.109376892</internalNodes>
+          <leafValues>0.0302709788 -0.582118094</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 0.000858691754</internalNodes>
-          <leafValues>0.0693286583 -0.339333028</leafValues></_>
+          <internalNodes>0 -1 252 0.00467377761</internalNodes>
+          <leafValues>-0.087386243 0.237614498</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 -0.00650250493</internalNodes>
-          <leafValues>0.242746308 -0.0890818462</leafValues></_>
+          <internalNodes>0 -1 253 0.0028390619</internalNodes>
+          <leafValues>-0.0981715769 0.206577584</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.228712201</internalNodes>
-          <leafValues>-0.755375743 0.0331697203</leafValues></_>
+          <internalNodes>0 -1 254 -0.744749606</internalNodes>
+          <leafValues>-0.166342497 0.132637426</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 -0.00517207244</internalNodes>
-          <leafValues>-0.457660913 0.0379480906</leafValues></_>
+          <internalNodes>0 -1 255 0.00512463134</internalNodes>
+          <leafValues>-0.131853119 0.181449294</leafValues></_>
         <_>
-          <internalNodes>0 -1 254 -0.000423371937</internalNodes>
-          <leafValues>0.19992888 -0.104561068</leafValues></_>
+          <internalNodes>0 -1 256 0.000618640799</internalNodes>
+          <leafValues>-0.0916643664 0.233384341</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 0.00126033253</internalNodes>
-          <leafValues>-0.102014378 0.195044205</leafValues></_>
+          <internalNodes>0 -1 257 0.00279493723</internalNodes>
+          <leafValues>0.0655808225 -0.331795335</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 0.182664484</internalNodes>
-          <leafValues>0.0364751257 -0.580981493</leafValues></_>
+          <internalNodes>0 -1 258 0.0192354806</internalNodes>
+          <leafValues>-0.0410936661 0.533996046</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.000314185309</internalNodes>
-          <leafValues>0.177462056 -0.108710662</leafValues></_>
+          <internalNodes>0 -1 259 0.0572612658</internalNodes>
+          <leafValues>-0.0410824493 0.484425753</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 -0.0417869985</internalNodes>
-          <leafValues>-0.054678347 0.351747632</leafValues></_>
+          <internalNodes>0 -1 260 0.00417626649</internalNodes>
+          <leafValues>-0.145023704 0.147031486</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 0.0132616609</internalNodes>
-          <leafValues>-0.0682896078 0.301909477</leafValues></_>
+          <internalNodes>0 -1 261 -0.0219761003</internalNodes>
+          <leafValues>-0.035890054 0.569738865</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 0.0015165417</internalNodes>
-          <leafValues>-0.0797701254 0.283402085</leafValues></_>
+          <internalNodes>0 -1 262 -0.000493245956</internalNodes>
+          <leafValues>0.227430135 -0.082516782</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 -0.00181639241</internalNodes>
-          <leafValues>0.209545642 -0.108161733</leafValues></_>
+          <internalNodes>0 -1 262 0.000260328874</internalNodes>
+          <leafValues>-0.113337003 0.258303702</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 0.019709643</internalNodes>
-          <leafValues>-0.0614816882 0.346788287</leafValues></_>
+          <internalNodes>0 -1 263 -0.00265619508</internalNodes>
+          <leafValues>-0.320699692 0.0647610277</leafValues></_>
         <_>
-          <internalNodes>0 -1 263 -0.0264769234</internalNodes>
-          <leafValues>-0.132731572 0.18144387</leafValues></_>
+          <internalNodes>0 -1 264 0.121589839</internalNodes>
+          <leafValues>0.0484383628 -0.42860356</leafValues></_>
         <_>
-          <internalNodes>0 -1 264 -0.00132679776</internalNodes>
-          <leafValues>0.209873617 -0.126984611</leafValues></_>
+          <internalNodes>0 -1 265 0.301099122</internalNodes>
+          <leafValues>0.0389522798 -0.480987042</leafValues></_>
         <_>
-          <internalNodes>0 -1 265 -0.00633098744</internalNodes>
-          <leafValues>0.203482419 -0.117731743</leafValues></_>
+          <internalNodes>0 -1 266 0.00825003907</internalNodes>
+          <leafValues>-0.070692122 0.362350285</leafValues></_>
         <_>
-          <internalNodes>0 -1 266 -0.000268595468</internalNodes>
-          <leafValues>0.22818616 -0.0852433592</leafValues></_>
+          <internalNodes>0 -1 267 -0.0106414929</internalNodes>
+          <leafValues>-0.374894917 0.0614071675</leafValues></_>
         <_>
-          <internalNodes>0 -1 267 0.0009899016</internalNodes>
-          <leafValues>-0.157251835 0.167430893</leafValues></_>
+          <internalNodes>0 -1 268 0.00530449394</internalNodes>
+          <leafValues>-0.0878906921 0.238461658</leafValues></_>
         <_>
-          <internalNodes>0 -1 268 -0.000337441888</internalNodes>
-          <leafValues>-0.20868437 0.0922074392</leafValues></_>
+          <internalNodes>0 -1 269 -0.000654685602</internalNodes>
+          <leafValues>0.139003962 -0.13926214</leafValues></_>
+        <_>
+          <internalNodes>0 -1 270 -0.00186042942</internalNodes>
+          <leafValues>0.195091933 -0.0956569985</leafValues></_>
+        <_>
+          <internalNodes>0 -1 271 -0.148346096</internalNodes>
+          <leafValues>-0.43322745 0.050579004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 272 0.028855348</internalNodes>
+          <leafValues>-0.0610031337 0.311629444</leafValues></_>
+        <_>
+          <internalNodes>0 -1 273 -0.0211801864</internalNodes>
+          <leafValues>0.0943517014 -0.273802429</leafValues></_>
+        <_>
+          <internalNodes>0 -1 274 -0.360413611</internalNodes>
+          <leafValues>-0.59169966 0.0348845907</leafValues></_>
+        <_>
+          <internalNodes>0 -1 275 -0.0261269603</internalNodes>
+          <leafValues>-0.0421719551 0.49637109</leafValues></_>
+        <_>
+          <internalNodes>0 -1 276 0.0122898854</internalNodes>
+          <leafValues>-0.0726632327 0.25978601</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>61</maxWeakCount>
-      <stageThreshold>-1.08598423</stageThreshold>
+      <maxWeakCount>75</maxWeakCount>
+      <stageThreshold>-1.21111131</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 269 0.019005442</internalNodes>
-          <leafValues>-0.190046102 0.274311632</leafValues></_>
+          <internalNodes>0 -1 277 -0.0833787024</internalNodes>
+          <leafValues>0.4057042 -0.109434061</leafValues></_>
         <_>
-          <internalNodes>0 -1 270 -0.0297332294</internalNodes>
-          <leafValues>0.41742447 -0.0956939012</leafValues></_>
+          <internalNodes>0 -1 278 0.0122114038</internalNodes>
+          <leafValues>-0.186281413 0.179201484</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 -0.000873388955</internalNodes>
-          <leafValues>0.236016348 -0.172929108</leafValues></_>
+          <internalNodes>0 -1 279 -0.00154107611</internalNodes>
+          <leafValues>0.194230169 -0.142201453</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 0.0258745197</internalNodes>
-          <leafValues>-0.140295878 0.2479489</leafValues></_>
+          <internalNodes>0 -1 280 0.0131914169</internalNodes>
+          <leafValues>-0.0755157918 0.510334611</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 -0.0939883068</internalNodes>
-          <leafValues>-0.257403851 0.120456643</leafValues></_>
+          <internalNodes>0 -1 281 0.0085456688</internalNodes>
+          <leafValues>-0.140360832 0.21349065</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 -0.0135024879</internalNodes>
-          <leafValues>0.375191808 -0.0868155733</leafValues></_>
+          <internalNodes>0 -1 282 0.0748990178</internalNodes>
+          <leafValues>0.0627519786 -0.447216988</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 -0.00546879089</internalNodes>
-          <leafValues>-0.285513252 0.109436907</leafValues></_>
+          <internalNodes>0 -1 283 0.00192374969</internalNodes>
+          <leafValues>0.0649664477 -0.418086052</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 -0.000408311957</internalNodes>
-          <leafValues>0.168779805 -0.15424028</leafValues></_>
+          <internalNodes>0 -1 284 0.000300109154</internalNodes>
+          <leafValues>0.0754509941 -0.32564202</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 -0.00984876882</internalNodes>
-          <leafValues>0.328343004 -0.101727463</leafValues></_>
+          <internalNodes>0 -1 285 -0.00169216259</internalNodes>
+          <leafValues>0.194055036 -0.127829015</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 -0.12418054</internalNodes>
-          <leafValues>0.579736948 -0.045694612</leafValues></_>
+          <internalNodes>0 -1 286 0.377759218</internalNodes>
+          <leafValues>0.0311081987 -0.817874014</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 -0.2954503</internalNodes>
-          <leafValues>-0.214622825 0.121008381</leafValues></_>
+          <internalNodes>0 -1 287 -0.00376858423</internalNodes>
+          <leafValues>-0.359077811 0.0609525107</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 0.0230017658</internalNodes>
-          <leafValues>-0.0610048436 0.463133395</leafValues></_>
+          <internalNodes>0 -1 288 -0.417188466</internalNodes>
+          <leafValues>-0.248084277 0.0921154395</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 -0.00092199957</internalNodes>
-          <leafValues>0.188619241 -0.13622418</leafValues></_>
+          <internalNodes>0 -1 289 -0.124906421</internalNodes>
+          <leafValues>-0.272464216 0.091223374</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 0.00798182003</internalNodes>
-          <leafValues>-0.0966814384 0.288406014</leafValues></_>
+          <internalNodes>0 -1 290 -0.0289663076</internalNodes>
+          <leafValues>-0.326080114 0.0756175742</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 -0.000294565631</internalNodes>
-          <leafValues>0.156934932 -0.151321009</leafValues></_>
+          <internalNodes>0 -1 291 -0.0694350451</internalNodes>
+          <leafValues>0.581743956 -0.0421770066</leafValues></_>
         <_>
-          <internalNodes>0 -1 284 -0.001579548</internalNodes>
-          <leafValues>0.246283159 -0.0916896164</leafValues></_>
+          <internalNodes>0 -1 292 -0.00877730828</internalNodes>
+          <leafValues>0.0540399589 -0.473021895</leafValues></_>
         <_>
-          <internalNodes>0 -1 285 -0.0115921292</internalNodes>
-          <leafValues>0.378512442 -0.0597065538</leafValues></_>
+          <internalNodes>0 -1 293 0.00536334282</internalNodes>
+          <leafValues>-0.101281114 0.237254918</leafValues></_>
         <_>
-          <internalNodes>0 -1 286 -0.0181484297</internalNodes>
-          <leafValues>-0.0658049658 0.351616561</leafValues></_>
+          <internalNodes>0 -1 294 0.000747720245</internalNodes>
+          <leafValues>-0.112297587 0.218940839</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 -0.0139076225</internalNodes>
-          <leafValues>-0.401317775 0.0615759827</leafValues></_>
+          <internalNodes>0 -1 295 -0.000544889481</internalNodes>
+          <leafValues>-0.314789474 0.0690982416</leafValues></_>
         <_>
-          <internalNodes>0 -1 288 7.23245757e-05</internalNodes>
-          <leafValues>-0.180467561 0.142236173</leafValues></_>
+          <internalNodes>0 -1 296 -0.000564162387</internalNodes>
+          <leafValues>0.22346738 -0.10174042</leafValues></_>
         <_>
-          <internalNodes>0 -1 289 0.00243714731</internalNodes>
-          <leafValues>-0.123180479 0.184059501</leafValues></_>
+          <internalNodes>0 -1 297 -0.0111024724</internalNodes>
+          <leafValues>0.147631273 -0.150890797</leafValues></_>
         <_>
-          <internalNodes>0 -1 290 -0.380069017</internalNodes>
-          <leafValues>-0.821350217 0.027425563</leafValues></_>
+          <internalNodes>0 -1 298 -0.0815214366</internalNodes>
+          <leafValues>-0.104623631 0.22940515</leafValues></_>
         <_>
-          <internalNodes>0 -1 291 0.006943502</internalNodes>
-          <leafValues>-0.0872473344 0.279914081</leafValues></_>
+          <internalNodes>0 -1 299 -0.000717036426</internalNodes>
+          <leafValues>0.230126858 -0.0978372991</leafValues></_>
         <_>
-          <internalNodes>0 -1 292 0.000558952917</internalNodes>
-          <leafValues>0.0619639829 -0.392708987</leafValues></_>
+          <internalNodes>0 -1 300 -0.000380920857</internalNodes>
+          <leafValues>0.129081294 -0.158432454</leafValues></_>
         <_>
-          <internalNodes>0 -1 293 -0.00176545198</internalNodes>
-          <leafValues>-0.339704275 0.0674877763</leafValues></_>
+          <internalNodes>0 -1 301 -0.0497522876</internalNodes>
+          <leafValues>-0.450096548 0.0426559262</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 0.0121584442</internalNodes>
-          <leafValues>0.0514945537 -0.436802894</leafValues></_>
+          <internalNodes>0 -1 302 0.000427136896</internalNodes>
+          <leafValues>0.0617784113 -0.298134536</leafValues></_>
         <_>
-          <internalNodes>0 -1 294 0.0339053571</internalNodes>
-          <leafValues>-0.0475240834 0.49592644</leafValues></_>
+          <internalNodes>0 -1 303 0.00263663661</internalNodes>
+          <leafValues>-0.0736227185 0.265227497</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 0.000129865453</internalNodes>
-          <leafValues>-0.118973978 0.173735559</leafValues></_>
+          <internalNodes>0 -1 304 -0.0687840283</internalNodes>
+          <leafValues>0.275210708 -0.0647662356</leafValues></_>
         <_>
-          <internalNodes>0 -1 296 -0.298716009</internalNodes>
-          <leafValues>0.694341123 -0.0323780589</leafValues></_>
+          <internalNodes>0 -1 305 0.0315387696</internalNodes>
+          <leafValues>-0.0630232245 0.337292969</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 0.051857017</internalNodes>
-          <leafValues>0.0768563673 -0.350049555</leafValues></_>
+          <internalNodes>0 -1 306 0.000394013827</internalNodes>
+          <leafValues>-0.0788565874 0.21877715</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 0.00587826408</internalNodes>
-          <leafValues>-0.0928192884 0.256312877</leafValues></_>
+          <internalNodes>0 -1 306 -0.000262683112</internalNodes>
+          <leafValues>0.270581394 -0.10343422</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 0.0191452354</internalNodes>
-          <leafValues>0.0616741925 -0.31951803</leafValues></_>
+          <internalNodes>0 -1 307 0.000656882243</internalNodes>
+          <leafValues>0.071064353 -0.260647446</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 0.00107781356</internalNodes>
-          <leafValues>-0.131019831 0.185580164</leafValues></_>
+          <internalNodes>0 -1 308 0.0716831014</internalNodes>
+          <leafValues>0.0360263586 -0.515317559</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 -0.0448306575</internalNodes>
-          <leafValues>-0.134037897 0.174256936</leafValues></_>
+          <internalNodes>0 -1 309 -0.00203674566</internalNodes>
+          <leafValues>-0.207591742 0.0922145098</leafValues></_>
         <_>
-          <internalNodes>0 -1 302 0.00604795013</internalNodes>
-          <leafValues>-0.0879315287 0.228706956</leafValues></_>
+          <internalNodes>0 -1 310 -0.367891818</internalNodes>
+          <leafValues>-0.344118416 0.0592593551</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 0.012849546</internalNodes>
-          <leafValues>0.0313163251 -0.640834212</leafValues></_>
+          <internalNodes>0 -1 311 -0.00465554558</internalNodes>
+          <leafValues>0.221739203 -0.108874843</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 0.0111175505</internalNodes>
-          <leafValues>-0.0666547716 0.309522778</leafValues></_>
+          <internalNodes>0 -1 312 -0.0255742781</internalNodes>
+          <leafValues>-0.61310178 0.0352374651</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 0.0129942428</internalNodes>
-          <leafValues>0.030761065 -0.723099649</leafValues></_>
+          <internalNodes>0 -1 313 -0.000640184153</internalNodes>
+          <leafValues>0.142693058 -0.13590923</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 0.00120071252</internalNodes>
-          <leafValues>-0.160590082 0.117932074</leafValues></_>
+          <internalNodes>0 -1 314 0.000942908344</internalNodes>
+          <leafValues>-0.0713221803 0.25225693</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 -0.0975947529</internalNodes>
-          <leafValues>-0.487113386 0.0377853513</leafValues></_>
+          <internalNodes>0 -1 315 -0.000131941313</internalNodes>
+          <leafValues>0.165467903 -0.121892385</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 -0.0123176659</internalNodes>
-          <leafValues>0.242813036 -0.0737508386</leafValues></_>
+          <internalNodes>0 -1 316 0.0303847305</internalNodes>
+          <leafValues>0.0527137257 -0.367911279</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 0.00121567375</internalNodes>
-          <leafValues>0.0700469688 -0.285897583</leafValues></_>
+          <internalNodes>0 -1 317 -0.000186210978</internalNodes>
+          <leafValues>-0.20192273 0.0946228355</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 -0.0652813986</internalNodes>
-          <leafValues>0.565943539 -0.0342634209</leafValues></_>
+          <internalNodes>0 -1 318 0.0640662313</internalNodes>
+          <leafValues>-0.0578705557 0.318946362</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 0.00427133171</internalNodes>
-          <leafValues>-0.0885918736 0.191693127</leafValues></_>
+          <internalNodes>0 -1 319 -0.0114727616</internalNodes>
+          <leafValues>0.260847032 -0.0625141114</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.00183182966</internalNodes>
-          <leafValues>0.194897488 -0.125764847</leafValues></_>
+          <internalNodes>0 -1 320 -0.410424948</internalNodes>
+          <leafValues>0.554058254 -0.033792913</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 0.00572844176</internalNodes>
-          <leafValues>-0.0899290964 0.227597117</leafValues></_>
+          <internalNodes>0 -1 321 -0.105632119</internalNodes>
+          <leafValues>-0.179164693 0.10219983</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.063532114</internalNodes>
-          <leafValues>-0.224412948 0.0871156976</leafValues></_>
+          <internalNodes>0 -1 322 -0.0139551628</internalNodes>
+          <leafValues>0.250853866 -0.0899607986</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 0.295743287</internalNodes>
-          <leafValues>0.0202745534 -0.854683995</leafValues></_>
+          <internalNodes>0 -1 323 -0.0189140141</internalNodes>
+          <leafValues>0.471716613 -0.0348250754</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 -0.190666229</internalNodes>
-          <leafValues>0.0421688743 -0.391688913</leafValues></_>
+          <internalNodes>0 -1 324 -0.0262085944</internalNodes>
+          <leafValues>-0.103585325 0.154115662</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 -0.445214272</internalNodes>
-          <leafValues>-0.937157094 0.016738886</leafValues></_>
+          <internalNodes>0 -1 325 0.0170200542</internalNodes>
+          <leafValues>-0.0836309567 0.238304168</leafValues></_>
         <_>
-          <internalNodes>0 -1 318 -0.0163413659</internalNodes>
-          <leafValues>0.218076482 -0.0865097716</leafValues></_>
+          <internalNodes>0 -1 321 0.209345043</internalNodes>
+          <leafValues>0.0389755443 -0.514676273</leafValues></_>
         <_>
-          <internalNodes>0 -1 319 0.0150118731</internalNodes>
-          <leafValues>-0.0569653176 0.300569326</leafValues></_>
+          <internalNodes>0 -1 326 -0.016586205</internalNodes>
+          <leafValues>0.261443526 -0.064894706</leafValues></_>
         <_>
-          <internalNodes>0 -1 320 0.0088303443</internalNodes>
-          <leafValues>-0.112114929 0.161850303</leafValues></_>
+          <internalNodes>0 -1 327 0.0119971717</internalNodes>
+          <leafValues>-0.0420944132 0.37139985</leafValues></_>
         <_>
-          <internalNodes>0 -1 321 0.00221364293</internalNodes>
-          <leafValues>0.0407529324 -0.421120495</leafValues></_>
+          <internalNodes>0 -1 328 -0.000500885246</internalNodes>
+          <leafValues>0.139665693 -0.120101236</leafValues></_>
         <_>
-          <internalNodes>0 -1 322 -0.0142237283</internalNodes>
-          <leafValues>-0.0303332154 0.625556946</leafValues></_>
+          <internalNodes>0 -1 329 0.0199001767</internalNodes>
+          <leafValues>-0.050233312 0.355912149</leafValues></_>
         <_>
-          <internalNodes>0 -1 323 0.00245560776</internalNodes>
-          <leafValues>-0.0583207123 0.300699025</leafValues></_>
+          <internalNodes>0 -1 330 0.0147177689</internalNodes>
+          <leafValues>-0.0393294208 0.402086049</leafValues></_>
         <_>
-          <internalNodes>0 -1 324 0.000244186464</internalNodes>
-          <leafValues>-0.115415417 0.142120868</leafValues></_>
+          <internalNodes>0 -1 331 -0.000856565312</internalNodes>
+          <leafValues>-0.272494107 0.0635690689</leafValues></_>
         <_>
-          <internalNodes>0 -1 325 -0.00549343787</internalNodes>
-          <leafValues>0.232150972 -0.07163883</leafValues></_>
+          <internalNodes>0 -1 332 0.00275234086</internalNodes>
+          <leafValues>-0.0866236985 0.190467566</leafValues></_>
         <_>
-          <internalNodes>0 -1 326 -0.000566290517</internalNodes>
-          <leafValues>0.121729985 -0.183114618</leafValues></_>
+          <internalNodes>0 -1 333 -0.00025672483</internalNodes>
+          <leafValues>0.183403686 -0.0904774517</leafValues></_>
         <_>
-          <internalNodes>0 -1 327 -0.0400210619</internalNodes>
-          <leafValues>0.154450402 -0.108073287</leafValues></_>
+          <internalNodes>0 -1 334 -0.026716169</internalNodes>
+          <leafValues>0.386063039 -0.0407316461</leafValues></_>
         <_>
-          <internalNodes>0 -1 328 -0.0447937474</internalNodes>
-          <leafValues>0.0448563583 -0.421578228</leafValues></_>
+          <internalNodes>0 -1 335 -0.000971629401</internalNodes>
+          <leafValues>-0.392242789 0.0465501621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 336 -0.105860651</internalNodes>
+          <leafValues>-0.528630435 0.027400462</leafValues></_>
+        <_>
+          <internalNodes>0 -1 337 -0.0187825058</internalNodes>
+          <leafValues>0.220305711 -0.0764543191</leafValues></_>
+        <_>
+          <internalNodes>0 -1 338 -0.0616239421</internalNodes>
+          <leafValues>-0.0403243899 0.399597257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 339 -0.343560874</internalNodes>
+          <leafValues>-0.553514957 0.0360056683</leafValues></_>
+        <_>
+          <internalNodes>0 -1 340 -0.140297621</internalNodes>
+          <leafValues>0.0138624189 -0.965120792</leafValues></_>
+        <_>
+          <internalNodes>0 -1 341 0.0010083582</internalNodes>
+          <leafValues>-0.122358263 0.125115961</leafValues></_>
+        <_>
+          <internalNodes>0 -1 342 -0.00752736116</internalNodes>
+          <leafValues>0.33400771 -0.0628246143</leafValues></_>
+        <_>
+          <internalNodes>0 -1 343 -0.0405282266</internalNodes>
+          <leafValues>-0.471450955 0.0365329385</leafValues></_>
+        <_>
+          <internalNodes>0 -1 344 0.0275744069</internalNodes>
+          <leafValues>-0.0528712459 0.318607122</leafValues></_>
+        <_>
+          <internalNodes>0 -1 345 -0.000489201862</internalNodes>
+          <leafValues>0.122640856 -0.148103982</leafValues></_>
+        <_>
+          <internalNodes>0 -1 346 0.125075415</internalNodes>
+          <leafValues>0.0271007009 -0.57847178</leafValues></_>
+        <_>
+          <internalNodes>0 -1 347 0.0929315686</internalNodes>
+          <leafValues>-0.0760473832 0.234914526</leafValues></_>
+        <_>
+          <internalNodes>0 -1 348 -0.00415376527</internalNodes>
+          <leafValues>0.224185407 -0.0724745169</leafValues></_>
+        <_>
+          <internalNodes>0 -1 349 -0.000386398111</internalNodes>
+          <leafValues>-0.229928255 0.0742636248</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>63</maxWeakCount>
-      <stageThreshold>-1.02611899</stageThreshold>
+      <maxWeakCount>83</maxWeakCount>
+      <stageThreshold>-1.17208815</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 329 9.76047304e-05</internalNodes>
-          <leafValues>-0.195910379 0.187444404</leafValues></_>
+          <internalNodes>0 -1 350 0.0473846272</internalNodes>
+          <leafValues>-0.097124137 0.418581516</leafValues></_>
         <_>
-          <internalNodes>0 -1 330 -0.0483959243</internalNodes>
-          <leafValues>-0.361278862 0.0859733</leafValues></_>
+          <internalNodes>0 -1 351 0.0159211103</internalNodes>
+          <leafValues>-0.176306054 0.202736035</leafValues></_>
         <_>
-          <internalNodes>0 -1 331 -0.00527025852</internalNodes>
-          <leafValues>-0.480528057 0.0549070053</leafValues></_>
+          <internalNodes>0 -1 352 7.98489928e-05</internalNodes>
+          <leafValues>-0.16669099 0.17203635</leafValues></_>
         <_>
-          <internalNodes>0 -1 332 0.00464222673</internalNodes>
-          <leafValues>-0.163065627 0.164615333</leafValues></_>
+          <internalNodes>0 -1 353 0.019682657</internalNodes>
+          <leafValues>-0.0573836379 0.395709604</leafValues></_>
         <_>
-          <internalNodes>0 -1 333 -0.0525386557</internalNodes>
-          <leafValues>0.341036588 -0.0729221329</leafValues></_>
+          <internalNodes>0 -1 354 -0.0112186428</internalNodes>
+          <leafValues>0.156894565 -0.146865085</leafValues></_>
         <_>
-          <internalNodes>0 -1 334 -0.0354226753</internalNodes>
-          <leafValues>0.217798963 -0.130278692</leafValues></_>
+          <internalNodes>0 -1 355 0.0506527722</internalNodes>
+          <leafValues>0.0685363188 -0.350740969</leafValues></_>
         <_>
-          <internalNodes>0 -1 335 0.000310007425</internalNodes>
-          <leafValues>-0.134501845 0.192593902</leafValues></_>
+          <internalNodes>0 -1 356 0.009820804</internalNodes>
+          <leafValues>-0.146293238 0.149175853</leafValues></_>
         <_>
-          <internalNodes>0 -1 336 0.00182617642</internalNodes>
-          <leafValues>0.0617213435 -0.407587767</leafValues></_>
+          <internalNodes>0 -1 357 0.00123994215</internalNodes>
+          <leafValues>-0.0801489949 0.285766095</leafValues></_>
         <_>
-          <internalNodes>0 -1 337 -0.00566122029</internalNodes>
-          <leafValues>0.192573026 -0.11130511</leafValues></_>
+          <internalNodes>0 -1 358 0.000169402963</internalNodes>
+          <leafValues>0.069728151 -0.315754145</leafValues></_>
         <_>
-          <internalNodes>0 -1 338 0.00374249369</internalNodes>
-          <leafValues>0.0783996135 -0.274965465</leafValues></_>
+          <internalNodes>0 -1 359 -0.00170955318</internalNodes>
+          <leafValues>-0.193437502 0.112033628</leafValues></_>
         <_>
-          <internalNodes>0 -1 339 -0.0228305794</internalNodes>
-          <leafValues>-0.0516460463 0.537643909</leafValues></_>
+          <internalNodes>0 -1 360 -0.00305214408</internalNodes>
+          <leafValues>0.0396613218 -0.517901599</leafValues></_>
         <_>
-          <internalNodes>0 -1 340 0.0400739014</internalNodes>
-          <leafValues>-0.0615888536 0.358004868</leafValues></_>
+          <internalNodes>0 -1 361 -0.109743372</internalNodes>
+          <leafValues>-0.27912429 0.0755058527</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 0.00717451889</internalNodes>
-          <leafValues>-0.10148482 0.224465907</leafValues></_>
+          <internalNodes>0 -1 362 -0.0023098106</internalNodes>
+          <leafValues>0.217483446 -0.0950565487</leafValues></_>
         <_>
-          <internalNodes>0 -1 342 -0.0589704812</internalNodes>
-          <leafValues>0.315513641 -0.0708556399</leafValues></_>
+          <internalNodes>0 -1 363 0.0356959403</internalNodes>
+          <leafValues>-0.055274304 0.404582024</leafValues></_>
         <_>
-          <internalNodes>0 -1 343 0.00125368871</internalNodes>
-          <leafValues>0.0698262826 -0.308426708</leafValues></_>
+          <internalNodes>0 -1 364 -0.000362372433</internalNodes>
+          <leafValues>0.125155255 -0.166273266</leafValues></_>
         <_>
-          <internalNodes>0 -1 344 -0.0019819336</internalNodes>
-          <leafValues>-0.281179398 0.0755544826</leafValues></_>
+          <internalNodes>0 -1 365 0.0123887956</internalNodes>
+          <leafValues>-0.0690235794 0.37250039</leafValues></_>
         <_>
-          <internalNodes>0 -1 345 0.00649239961</internalNodes>
-          <leafValues>-0.120026909 0.171830878</leafValues></_>
+          <internalNodes>0 -1 366 -0.0470651463</internalNodes>
+          <leafValues>0.297207326 -0.0796232596</leafValues></_>
         <_>
-          <internalNodes>0 -1 346 0.00381211564</internalNodes>
-          <leafValues>-0.109603509 0.192869067</leafValues></_>
+          <internalNodes>0 -1 367 0.00041075208</internalNodes>
+          <leafValues>-0.134437829 0.201614767</leafValues></_>
         <_>
-          <internalNodes>0 -1 347 0.0994738042</internalNodes>
-          <leafValues>-0.0432242043 0.4764736</leafValues></_>
+          <internalNodes>0 -1 368 -0.00624781335</internalNodes>
+          <leafValues>-0.0560607277 0.339871258</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 -0.00163897441</internalNodes>
-          <leafValues>0.185804412 -0.123097643</leafValues></_>
+          <internalNodes>0 -1 369 0.0102055948</internalNodes>
+          <leafValues>-0.071332477 0.267844677</leafValues></_>
         <_>
-          <internalNodes>0 -1 349 -0.0126628494</internalNodes>
-          <leafValues>-0.840567946 0.0259926431</leafValues></_>
+          <internalNodes>0 -1 370 0.0124945473</internalNodes>
+          <leafValues>-0.0695575178 0.293204814</leafValues></_>
         <_>
-          <internalNodes>0 -1 350 -0.0076196068</internalNodes>
-          <leafValues>0.177128866 -0.116693228</leafValues></_>
+          <internalNodes>0 -1 371 -0.015993312</internalNodes>
+          <leafValues>0.412876427 -0.0437832996</leafValues></_>
         <_>
-          <internalNodes>0 -1 351 -0.000399021665</internalNodes>
-          <leafValues>0.131477296 -0.148722947</leafValues></_>
+          <internalNodes>0 -1 372 -0.136888728</internalNodes>
+          <leafValues>-0.60281837 0.0321866684</leafValues></_>
         <_>
-          <internalNodes>0 -1 352 0.000740340794</internalNodes>
-          <leafValues>-0.0818995535 0.240529791</leafValues></_>
+          <internalNodes>0 -1 373 -0.273609877</internalNodes>
+          <leafValues>0.688676715 -0.028696429</leafValues></_>
         <_>
-          <internalNodes>0 -1 353 -0.00140509359</internalNodes>
-          <leafValues>-0.367277473 0.0547882169</leafValues></_>
+          <internalNodes>0 -1 374 -0.0059271208</internalNodes>
+          <leafValues>0.210200056 -0.0927241221</leafValues></_>
         <_>
-          <internalNodes>0 -1 354 -0.0111249546</internalNodes>
-          <leafValues>-0.341588557 0.0608781055</leafValues></_>
+          <internalNodes>0 -1 375 0.00688042538</internalNodes>
+          <leafValues>-0.0555431657 0.330008209</leafValues></_>
         <_>
-          <internalNodes>0 -1 355 0.0320872962</internalNodes>
-          <leafValues>-0.0456985161 0.447093606</leafValues></_>
+          <internalNodes>0 -1 376 0.00705374358</internalNodes>
+          <leafValues>0.0379281268 -0.463414848</leafValues></_>
         <_>
-          <internalNodes>0 -1 356 0.000170201529</internalNodes>
-          <leafValues>0.0671960786 -0.299928308</leafValues></_>
+          <internalNodes>0 -1 377 -0.00670148619</internalNodes>
+          <leafValues>0.200077325 -0.0806465745</leafValues></_>
         <_>
-          <internalNodes>0 -1 357 -0.00815906469</internalNodes>
-          <leafValues>0.221480697 -0.0886584446</leafValues></_>
+          <internalNodes>0 -1 378 -0.14010264</internalNodes>
+          <leafValues>0.307396472 -0.0522754453</leafValues></_>
         <_>
-          <internalNodes>0 -1 358 -0.00873812474</internalNodes>
-          <leafValues>-0.2410786 0.0811851323</leafValues></_>
+          <internalNodes>0 -1 379 -0.01937286</internalNodes>
+          <leafValues>-0.228831798 0.0833058506</leafValues></_>
         <_>
-          <internalNodes>0 -1 359 0.119209483</internalNodes>
-          <leafValues>-0.0650251806 0.343300581</leafValues></_>
+          <internalNodes>0 -1 380 -0.000302657892</internalNodes>
+          <leafValues>0.158991292 -0.120935842</leafValues></_>
         <_>
-          <internalNodes>0 -1 360 -0.000676651136</internalNodes>
-          <leafValues>0.211904243 -0.0841680318</leafValues></_>
+          <internalNodes>0 -1 381 -0.0466455147</internalNodes>
+          <leafValues>0.62104255 -0.0290256664</leafValues></_>
         <_>
-          <internalNodes>0 -1 361 0.00197912031</internalNodes>
-          <leafValues>-0.0942000523 0.220593974</leafValues></_>
+          <internalNodes>0 -1 382 -0.000723109348</internalNodes>
+          <leafValues>0.219687074 -0.0838763118</leafValues></_>
         <_>
-          <internalNodes>0 -1 362 -0.234385431</internalNodes>
-          <leafValues>0.661129057 -0.0256018415</leafValues></_>
+          <internalNodes>0 -1 383 0.00154666905</internalNodes>
+          <leafValues>-0.0900359675 0.215409115</leafValues></_>
         <_>
-          <internalNodes>0 -1 363 -0.0074424278</internalNodes>
-          <leafValues>0.0354310386 -0.574640393</leafValues></_>
+          <internalNodes>0 -1 384 -0.00542911422</internalNodes>
+          <leafValues>0.364567369 -0.0547602661</leafValues></_>
         <_>
-          <internalNodes>0 -1 364 -0.263240725</internalNodes>
-          <leafValues>-0.148781002 0.136356741</leafValues></_>
+          <internalNodes>0 -1 385 0.00122699863</internalNodes>
+          <leafValues>0.0538375154 -0.355404437</leafValues></_>
         <_>
-          <internalNodes>0 -1 365 -0.00161964749</internalNodes>
-          <leafValues>0.218740106 -0.0900639743</leafValues></_>
+          <internalNodes>0 -1 386 -0.0128623517</internalNodes>
+          <leafValues>0.641413987 -0.0270756073</leafValues></_>
         <_>
-          <internalNodes>0 -1 366 0.239740223</internalNodes>
-          <leafValues>0.0332481675 -0.515448749</leafValues></_>
+          <internalNodes>0 -1 387 -0.510177314</internalNodes>
+          <leafValues>-0.54670018 0.0315358415</leafValues></_>
         <_>
-          <internalNodes>0 -1 367 0.00536546763</internalNodes>
-          <leafValues>-0.116765909 0.187872097</leafValues></_>
+          <internalNodes>0 -1 388 0.061487034</internalNodes>
+          <leafValues>0.0294391401 -0.492423475</leafValues></_>
         <_>
-          <internalNodes>0 -1 368 -0.000280169828</internalNodes>
-          <leafValues>0.13320671 -0.161856934</leafValues></_>
+          <internalNodes>0 -1 389 0.000805775926</internalNodes>
+          <leafValues>-0.148816451 0.118295468</leafValues></_>
         <_>
-          <internalNodes>0 -1 369 5.93137884e-05</internalNodes>
-          <leafValues>-0.125127494 0.13927941</leafValues></_>
+          <internalNodes>0 -1 390 0.0190273561</internalNodes>
+          <leafValues>-0.0539368913 0.309315979</leafValues></_>
         <_>
-          <internalNodes>0 -1 370 -0.0001199014</internalNodes>
-          <leafValues>-0.184191361 0.0914568901</leafValues></_>
+          <internalNodes>0 -1 391 -0.00461796857</internalNodes>
+          <leafValues>0.0219254326 -0.861227155</leafValues></_>
         <_>
-          <internalNodes>0 -1 371 0.00838239118</internalNodes>
-          <leafValues>-0.0734646618 0.232785687</leafValues></_>
+          <internalNodes>0 -1 392 -0.0280562248</internalNodes>
+          <leafValues>-0.257342219 0.0590849034</leafValues></_>
         <_>
-          <internalNodes>0 -1 372 0.193795666</internalNodes>
-          <leafValues>0.017991256 -0.911208391</leafValues></_>
+          <internalNodes>0 -1 393 -0.00443137111</internalNodes>
+          <leafValues>-0.0411696881 0.435587227</leafValues></_>
         <_>
-          <internalNodes>0 -1 373 0.00590220839</internalNodes>
-          <leafValues>-0.106694564 0.153435126</leafValues></_>
+          <internalNodes>0 -1 394 -0.0108558284</internalNodes>
+          <leafValues>0.256518394 -0.0677613541</leafValues></_>
         <_>
-          <internalNodes>0 -1 374 -0.00620855577</internalNodes>
-          <leafValues>0.313058227 -0.0718105361</leafValues></_>
+          <internalNodes>0 -1 395 -0.010358721</internalNodes>
+          <leafValues>-0.2676332 0.0787168145</leafValues></_>
         <_>
-          <internalNodes>0 -1 375 -0.00546625536</internalNodes>
-          <leafValues>-0.275139481 0.0665861964</leafValues></_>
+          <internalNodes>0 -1 396 -0.000381545833</internalNodes>
+          <leafValues>0.201578081 -0.0837493241</leafValues></_>
         <_>
-          <internalNodes>0 -1 376 -0.00360147422</internalNodes>
-          <leafValues>-0.054758627 0.316011935</leafValues></_>
+          <internalNodes>0 -1 396 0.000205731281</internalNodes>
+          <leafValues>-0.085137181 0.222673431</leafValues></_>
         <_>
-          <internalNodes>0 -1 377 -0.00493908208</internalNodes>
-          <leafValues>0.0474654138 -0.456629753</leafValues></_>
+          <internalNodes>0 -1 397 -0.0523864888</internalNodes>
+          <leafValues>-0.543324828 0.0329642519</leafValues></_>
         <_>
-          <internalNodes>0 -1 378 0.00659746397</internalNodes>
-          <leafValues>-0.0791523829 0.253935963</leafValues></_>
+          <internalNodes>0 -1 398 -0.000501327449</internalNodes>
+          <leafValues>0.158264428 -0.0997247919</leafValues></_>
         <_>
-          <internalNodes>0 -1 379 0.00136376801</internalNodes>
-          <leafValues>-0.0893795416 0.224236399</leafValues></_>
+          <internalNodes>0 -1 399 -0.00028110866</internalNodes>
+          <leafValues>-0.28266415 0.0527856685</leafValues></_>
         <_>
-          <internalNodes>0 -1 380 -0.00772648025</internalNodes>
-          <leafValues>0.0818429738 -0.237693071</leafValues></_>
+          <internalNodes>0 -1 399 0.000219179696</internalNodes>
+          <leafValues>0.0517359339 -0.297620833</leafValues></_>
         <_>
-          <internalNodes>0 -1 381 0.00792099163</internalNodes>
-          <leafValues>-0.0730325878 0.284433722</leafValues></_>
+          <internalNodes>0 -1 400 0.00195940188</internalNodes>
+          <leafValues>-0.0798220709 0.200637653</leafValues></_>
         <_>
-          <internalNodes>0 -1 382 0.00453889742</internalNodes>
-          <leafValues>-0.0982616469 0.187776551</leafValues></_>
+          <internalNodes>0 -1 401 -0.000214102256</internalNodes>
+          <leafValues>0.150142163 -0.0970826522</leafValues></_>
         <_>
-          <internalNodes>0 -1 383 -0.0369227976</internalNodes>
-          <leafValues>-0.0720228627 0.302181691</leafValues></_>
+          <internalNodes>0 -1 402 0.00234933384</internalNodes>
+          <leafValues>0.0284631699 -0.534471333</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 0.00440640654</internalNodes>
-          <leafValues>-0.0551126078 0.32091853</leafValues></_>
+          <internalNodes>0 -1 403 -0.00488831056</internalNodes>
+          <leafValues>-0.0408874489 0.371127069</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 0.000576957129</internalNodes>
-          <leafValues>0.0583260469 -0.310092002</leafValues></_>
+          <internalNodes>0 -1 404 0.027625367</internalNodes>
+          <leafValues>-0.0463015437 0.334679008</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 -0.000977275777</internalNodes>
-          <leafValues>-0.330764115 0.052931916</leafValues></_>
+          <internalNodes>0 -1 405 0.00416027196</internalNodes>
+          <leafValues>0.0397905149 -0.371368825</leafValues></_>
         <_>
-          <internalNodes>0 -1 385 0.000442953256</internalNodes>
-          <leafValues>-0.167337313 0.101507895</leafValues></_>
+          <internalNodes>0 -1 406 -0.0198721681</internalNodes>
+          <leafValues>0.0229847264 -0.611554563</leafValues></_>
         <_>
-          <internalNodes>0 -1 386 0.0236444697</internalNodes>
-          <leafValues>-0.0356912501 0.479978025</leafValues></_>
+          <internalNodes>0 -1 407 -0.00353246648</internalNodes>
+          <leafValues>0.105948165 -0.137875319</leafValues></_>
         <_>
-          <internalNodes>0 -1 387 0.351841688</internalNodes>
-          <leafValues>0.0193941426 -0.973954618</leafValues></_>
+          <internalNodes>0 -1 408 -0.0369580016</internalNodes>
+          <leafValues>-0.383372784 0.0397223681</leafValues></_>
         <_>
-          <internalNodes>0 -1 388 -0.0337944999</internalNodes>
-          <leafValues>0.121149428 -0.128078341</leafValues></_>
+          <internalNodes>0 -1 409 -0.135569423</internalNodes>
+          <leafValues>-0.101769015 0.151734859</leafValues></_>
         <_>
-          <internalNodes>0 -1 389 0.0211767033</internalNodes>
-          <leafValues>0.0285075251 -0.568256199</leafValues></_>
+          <internalNodes>0 -1 410 -0.130348459</internalNodes>
+          <leafValues>0.0559656769 -0.318990797</leafValues></_>
+        <_>
+          <internalNodes>0 -1 411 -0.01574485</internalNodes>
+          <leafValues>0.218895659 -0.101602398</leafValues></_>
+        <_>
+          <internalNodes>0 -1 412 -0.00973895937</internalNodes>
+          <leafValues>0.214186937 -0.0700675696</leafValues></_>
+        <_>
+          <internalNodes>0 -1 413 -0.183606446</internalNodes>
+          <leafValues>-0.595820606 0.0260239951</leafValues></_>
+        <_>
+          <internalNodes>0 -1 414 -0.0307836048</internalNodes>
+          <leafValues>0.457006425 -0.0359930173</leafValues></_>
+        <_>
+          <internalNodes>0 -1 415 -0.33395505</internalNodes>
+          <leafValues>-0.696111679 0.0245842114</leafValues></_>
+        <_>
+          <internalNodes>0 -1 416 -0.00254580611</internalNodes>
+          <leafValues>-0.318187714 0.0449272171</leafValues></_>
+        <_>
+          <internalNodes>0 -1 417 0.000229194658</internalNodes>
+          <leafValues>-0.104229525 0.147718698</leafValues></_>
+        <_>
+          <internalNodes>0 -1 418 -0.000430306711</internalNodes>
+          <leafValues>0.173764169 -0.102001622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 419 -0.0512568615</internalNodes>
+          <leafValues>-0.0411558338 0.361111134</leafValues></_>
+        <_>
+          <internalNodes>0 -1 420 -0.00441079121</internalNodes>
+          <leafValues>0.0616532266 -0.267865449</leafValues></_>
+        <_>
+          <internalNodes>0 -1 421 -0.0265886672</internalNodes>
+          <leafValues>-0.0418055132 0.431319773</leafValues></_>
+        <_>
+          <internalNodes>0 -1 418 0.000969471876</internalNodes>
+          <leafValues>-0.0871010125 0.189581648</leafValues></_>
+        <_>
+          <internalNodes>0 -1 422 -0.0343370549</internalNodes>
+          <leafValues>0.187630817 -0.0840892866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 423 -0.00199281564</internalNodes>
+          <leafValues>0.0265836176 -0.629871428</leafValues></_>
+        <_>
+          <internalNodes>0 -1 424 -0.00124220434</internalNodes>
+          <leafValues>-0.256746083 0.063058272</leafValues></_>
+        <_>
+          <internalNodes>0 -1 425 0.000219339781</internalNodes>
+          <leafValues>-0.0921241194 0.166945502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 426 -0.0144524667</internalNodes>
+          <leafValues>-0.0736839324 0.214629591</leafValues></_>
+        <_>
+          <internalNodes>0 -1 427 0.233537719</internalNodes>
+          <leafValues>0.0251442678 -0.622619987</leafValues></_>
+        <_>
+          <internalNodes>0 -1 428 0.406961471</internalNodes>
+          <leafValues>0.0133203855 -0.857968807</leafValues></_>
+        <_>
+          <internalNodes>0 -1 429 -0.000542551687</internalNodes>
+          <leafValues>0.105860971 -0.136034086</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>74</maxWeakCount>
-      <stageThreshold>-1.08928764</stageThreshold>
+      <maxWeakCount>96</maxWeakCount>
+      <stageThreshold>-1.18494833</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 390 -0.00457450328</internalNodes>
-          <leafValues>0.227917656 -0.146822155</leafValues></_>
+          <internalNodes>0 -1 430 -0.0568301082</internalNodes>
+          <leafValues>0.228094712 -0.18336904</leafValues></_>
         <_>
-          <internalNodes>0 -1 391 0.312128901</internalNodes>
-          <leafValues>-0.0917786658 0.316892862</leafValues></_>
+          <internalNodes>0 -1 431 0.00813073665</internalNodes>
+          <leafValues>-0.179284945 0.188115045</leafValues></_>
         <_>
-          <internalNodes>0 -1 392 0.00774197374</internalNodes>
-          <leafValues>0.0920363367 -0.34583503</leafValues></_>
+          <internalNodes>0 -1 432 -0.000342545332</internalNodes>
+          <leafValues>0.147617802 -0.147129118</leafValues></_>
         <_>
-          <internalNodes>0 -1 393 0.0114603685</internalNodes>
-          <leafValues>-0.100736573 0.322878391</leafValues></_>
+          <internalNodes>0 -1 433 -0.00960115809</internalNodes>
+          <leafValues>-0.0715934485 0.332303017</leafValues></_>
         <_>
-          <internalNodes>0 -1 394 -0.00107217953</internalNodes>
-          <leafValues>0.225767553 -0.130431309</leafValues></_>
+          <internalNodes>0 -1 434 -0.0473005772</internalNodes>
+          <leafValues>0.046277348 -0.494499803</leafValues></_>
         <_>
-          <internalNodes>0 -1 395 0.00831679069</internalNodes>
-          <leafValues>-0.0667839274 0.352224767</leafValues></_>
+          <internalNodes>0 -1 435 0.109783471</internalNodes>
+          <leafValues>0.0230242107 -0.778953075</leafValues></_>
         <_>
-          <internalNodes>0 -1 396 -0.0337238759</internalNodes>
-          <leafValues>-0.111487992 0.196803182</leafValues></_>
+          <internalNodes>0 -1 436 0.0047549326</internalNodes>
+          <leafValues>-0.091882363 0.224545762</leafValues></_>
         <_>
-          <internalNodes>0 -1 397 0.000334435696</internalNodes>
-          <leafValues>-0.119985022 0.21051982</leafValues></_>
+          <internalNodes>0 -1 437 0.147360831</internalNodes>
+          <leafValues>0.0342966355 -0.560935199</leafValues></_>
         <_>
-          <internalNodes>0 -1 398 0.00780698936</internalNodes>
-          <leafValues>-0.108994141 0.198998019</leafValues></_>
+          <internalNodes>0 -1 438 0.0281694941</internalNodes>
+          <leafValues>-0.0810586363 0.268453866</leafValues></_>
         <_>
-          <internalNodes>0 -1 399 -0.00453937799</internalNodes>
-          <leafValues>0.0492351353 -0.436681211</leafValues></_>
+          <internalNodes>0 -1 439 -0.0190348942</internalNodes>
+          <leafValues>-0.11543151 0.196625113</leafValues></_>
         <_>
-          <internalNodes>0 -1 400 0.00894691423</internalNodes>
-          <leafValues>-0.0699943453 0.330773532</leafValues></_>
+          <internalNodes>0 -1 440 0.00107268244</internalNodes>
+          <leafValues>-0.0751019642 0.257852823</leafValues></_>
         <_>
-          <internalNodes>0 -1 401 0.0326911286</internalNodes>
-          <leafValues>-0.030845385 0.64873755</leafValues></_>
+          <internalNodes>0 -1 441 -0.0016090495</internalNodes>
+          <leafValues>-0.292124838 0.0655872449</leafValues></_>
         <_>
-          <internalNodes>0 -1 402 -0.0305488948</internalNodes>
-          <leafValues>0.593795121 -0.0276735183</leafValues></_>
+          <internalNodes>0 -1 442 0.000617226004</internalNodes>
+          <leafValues>-0.0733201802 0.292942256</leafValues></_>
         <_>
-          <internalNodes>0 -1 403 -0.00740675628</internalNodes>
-          <leafValues>0.199170023 -0.0967219099</leafValues></_>
+          <internalNodes>0 -1 443 0.0232347678</internalNodes>
+          <leafValues>-0.0567338355 0.320759952</leafValues></_>
         <_>
-          <internalNodes>0 -1 404 0.125779867</internalNodes>
-          <leafValues>-0.0663561374 0.311964273</leafValues></_>
+          <internalNodes>0 -1 444 0.00646956125</internalNodes>
+          <leafValues>-0.0573704466 0.321099073</leafValues></_>
         <_>
-          <internalNodes>0 -1 405 0.00234014331</internalNodes>
-          <leafValues>-0.0891493708 0.248799548</leafValues></_>
+          <internalNodes>0 -1 445 -0.00886370707</internalNodes>
+          <leafValues>0.150076389 -0.121948689</leafValues></_>
         <_>
-          <internalNodes>0 -1 406 -0.00162383704</internalNodes>
-          <leafValues>0.160448134 -0.122668162</leafValues></_>
+          <internalNodes>0 -1 446 -0.00534937717</internalNodes>
+          <leafValues>-0.255274385 0.0722195804</leafValues></_>
         <_>
-          <internalNodes>0 -1 407 -0.00161312555</internalNodes>
-          <leafValues>-0.058256302 0.34002462</leafValues></_>
+          <internalNodes>0 -1 447 -0.000189017883</internalNodes>
+          <leafValues>-0.2839683 0.0609899722</leafValues></_>
         <_>
-          <internalNodes>0 -1 408 0.0267226286</internalNodes>
-          <leafValues>-0.0642906874 0.343070954</leafValues></_>
+          <internalNodes>0 -1 447 0.000140715129</internalNodes>
+          <leafValues>0.0628825426 -0.271527946</leafValues></_>
         <_>
-          <internalNodes>0 -1 409 -0.0449111015</internalNodes>
-          <leafValues>0.142654166 -0.147984445</leafValues></_>
+          <internalNodes>0 -1 448 0.00135266385</internalNodes>
+          <leafValues>-0.0788306892 0.245005593</leafValues></_>
         <_>
-          <internalNodes>0 -1 410 0.00124990381</internalNodes>
-          <leafValues>-0.0942971781 0.238719583</leafValues></_>
+          <internalNodes>0 -1 449 -0.0402602963</internalNodes>
+          <leafValues>0.211142108 -0.085353896</leafValues></_>
         <_>
-          <internalNodes>0 -1 411 -0.00232256041</internalNodes>
-          <leafValues>-0.0228269864 0.729186058</leafValues></_>
+          <internalNodes>0 -1 450 8.37083062e-05</internalNodes>
+          <leafValues>-0.110679209 0.144535333</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 0.0116699776</internalNodes>
-          <leafValues>-0.0529784597 0.326765031</leafValues></_>
+          <internalNodes>0 -1 451 0.0867408663</internalNodes>
+          <leafValues>-0.0211230777 0.7108199</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 -0.0167863052</internalNodes>
-          <leafValues>0.157116458 -0.140139699</leafValues></_>
+          <internalNodes>0 -1 452 -0.00288321869</internalNodes>
+          <leafValues>0.176289186 -0.0922062248</leafValues></_>
         <_>
-          <internalNodes>0 -1 413 -0.00101470971</internalNodes>
-          <leafValues>0.157093003 -0.113411441</leafValues></_>
+          <internalNodes>0 -1 453 -0.0380697548</internalNodes>
+          <leafValues>0.243552938 -0.0757959336</leafValues></_>
         <_>
-          <internalNodes>0 -1 414 -0.00511267688</internalNodes>
-          <leafValues>0.0291822013 -0.602391124</leafValues></_>
+          <internalNodes>0 -1 454 0.000627555361</internalNodes>
+          <leafValues>-0.0914429873 0.174240217</leafValues></_>
         <_>
-          <internalNodes>0 -1 415 -0.0265716873</internalNodes>
-          <leafValues>-0.875180066 0.0166937225</leafValues></_>
+          <internalNodes>0 -1 455 0.00577900559</internalNodes>
+          <leafValues>-0.0897788033 0.177856252</leafValues></_>
         <_>
-          <internalNodes>0 -1 416 0.0177689157</internalNodes>
-          <leafValues>0.0614244863 -0.253489763</leafValues></_>
+          <internalNodes>0 -1 456 -0.190202609</internalNodes>
+          <leafValues>-0.179524764 0.104709275</leafValues></_>
         <_>
-          <internalNodes>0 -1 417 -0.13227205</internalNodes>
-          <leafValues>0.598537862 -0.0325229615</leafValues></_>
+          <internalNodes>0 -1 457 0.00146301347</internalNodes>
+          <leafValues>-0.0748735592 0.217417479</leafValues></_>
         <_>
-          <internalNodes>0 -1 418 0.00203463458</internalNodes>
-          <leafValues>-0.0922596976 0.181030974</leafValues></_>
+          <internalNodes>0 -1 458 0.00243722717</internalNodes>
+          <leafValues>-0.0817756578 0.196028441</leafValues></_>
         <_>
-          <internalNodes>0 -1 419 -0.0136507554</internalNodes>
-          <leafValues>0.314379692 -0.0600153841</leafValues></_>
+          <internalNodes>0 -1 459 -0.00156250026</internalNodes>
+          <leafValues>0.167199835 -0.0919594318</leafValues></_>
         <_>
-          <internalNodes>0 -1 420 -0.00419793744</internalNodes>
-          <leafValues>-0.274891764 0.0600907542</leafValues></_>
+          <internalNodes>0 -1 460 -0.000267300755</internalNodes>
+          <leafValues>0.173993573 -0.0929191262</leafValues></_>
         <_>
-          <internalNodes>0 -1 421 0.0109059941</internalNodes>
-          <leafValues>-0.115107052 0.147920206</leafValues></_>
+          <internalNodes>0 -1 461 -0.0234844144</internalNodes>
+          <leafValues>-0.0360039361 0.418219388</leafValues></_>
         <_>
-          <internalNodes>0 -1 422 -0.0445846282</internalNodes>
-          <leafValues>-0.295289218 0.0540033057</leafValues></_>
+          <internalNodes>0 -1 462 0.0949983895</internalNodes>
+          <leafValues>0.0262404699 -0.692522407</leafValues></_>
         <_>
-          <internalNodes>0 -1 423 0.0197104383</internalNodes>
-          <leafValues>-0.0468053408 0.368936628</leafValues></_>
+          <internalNodes>0 -1 463 -0.000227585435</internalNodes>
+          <leafValues>0.111769721 -0.140749305</leafValues></_>
         <_>
-          <internalNodes>0 -1 424 -0.104813293</internalNodes>
-          <leafValues>-0.0909009576 0.187744692</leafValues></_>
+          <internalNodes>0 -1 464 -0.000375441508</internalNodes>
+          <leafValues>-0.309968114 0.0486001372</leafValues></_>
         <_>
-          <internalNodes>0 -1 425 -0.01987179</internalNodes>
-          <leafValues>-0.372338951 0.044324737</leafValues></_>
+          <internalNodes>0 -1 464 0.000181192299</internalNodes>
+          <leafValues>0.0618233085 -0.27336514</leafValues></_>
         <_>
-          <internalNodes>0 -1 426 -0.0146348216</internalNodes>
-          <leafValues>0.293319255 -0.0626440048</leafValues></_>
+          <internalNodes>0 -1 465 0.0060137473</internalNodes>
+          <leafValues>-0.113415629 0.150033578</leafValues></_>
         <_>
-          <internalNodes>0 -1 427 0.00453541521</internalNodes>
-          <leafValues>0.031640403 -0.556966364</leafValues></_>
+          <internalNodes>0 -1 466 -0.000489382888</internalNodes>
+          <leafValues>0.235478431 -0.0704052523</leafValues></_>
         <_>
-          <internalNodes>0 -1 428 0.00185538398</internalNodes>
-          <leafValues>-0.0898389369 0.199051619</leafValues></_>
+          <internalNodes>0 -1 467 -0.000213050283</internalNodes>
+          <leafValues>0.157090515 -0.104073353</leafValues></_>
         <_>
-          <internalNodes>0 -1 429 -0.000986275496</internalNodes>
-          <leafValues>0.185026675 -0.111311883</leafValues></_>
+          <internalNodes>0 -1 468 0.00150736561</internalNodes>
+          <leafValues>0.0475296602 -0.321561307</leafValues></_>
         <_>
-          <internalNodes>0 -1 430 -0.00388407568</internalNodes>
-          <leafValues>0.1966241 -0.0809071884</leafValues></_>
+          <internalNodes>0 -1 442 -0.00106412999</internalNodes>
+          <leafValues>0.287764102 -0.0548225343</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 -0.00466926256</internalNodes>
-          <leafValues>-0.0574415214 0.289757252</leafValues></_>
+          <internalNodes>0 -1 469 -0.0746213794</internalNodes>
+          <leafValues>0.207898751 -0.0699810237</leafValues></_>
         <_>
-          <internalNodes>0 -1 405 -0.00410359539</internalNodes>
-          <leafValues>0.278154314 -0.0643443912</leafValues></_>
+          <internalNodes>0 -1 470 0.00265628239</internalNodes>
+          <leafValues>-0.104802005 0.186181396</leafValues></_>
         <_>
-          <internalNodes>0 -1 432 -0.00952546112</internalNodes>
-          <leafValues>0.0450487137 -0.400083572</leafValues></_>
+          <internalNodes>0 -1 471 -0.031166466</internalNodes>
+          <leafValues>0.454559267 -0.0358850174</leafValues></_>
         <_>
-          <internalNodes>0 -1 433 -0.00131819735</internalNodes>
-          <leafValues>0.190029889 -0.083754085</leafValues></_>
+          <internalNodes>0 -1 472 0.0746015161</internalNodes>
+          <leafValues>0.0318129025 -0.475089908</leafValues></_>
         <_>
-          <internalNodes>0 -1 434 -0.000490775798</internalNodes>
-          <leafValues>0.143061563 -0.117498636</leafValues></_>
+          <internalNodes>0 -1 473 -0.0295966342</internalNodes>
+          <leafValues>-0.0427514873 0.348583877</leafValues></_>
         <_>
-          <internalNodes>0 -1 435 -0.0704788268</internalNodes>
-          <leafValues>0.658218801 -0.0245244261</leafValues></_>
+          <internalNodes>0 -1 474 -0.00137745752</internalNodes>
+          <leafValues>0.151452854 -0.095680885</leafValues></_>
         <_>
-          <internalNodes>0 -1 436 -0.00269269571</internalNodes>
-          <leafValues>-0.39127484 0.0457992926</leafValues></_>
+          <internalNodes>0 -1 475 0.0021949783</internalNodes>
+          <leafValues>-0.097029008 0.161816463</leafValues></_>
         <_>
-          <internalNodes>0 -1 437 0.079405807</internalNodes>
-          <leafValues>0.0231458191 -0.619648457</leafValues></_>
+          <internalNodes>0 -1 476 -0.436712146</internalNodes>
+          <leafValues>-0.198396668 0.0709383413</leafValues></_>
         <_>
-          <internalNodes>0 -1 438 0.000715422095</internalNodes>
-          <leafValues>-0.106674962 0.150978759</leafValues></_>
+          <internalNodes>0 -1 477 -0.0364269987</internalNodes>
+          <leafValues>0.289251 -0.0525692664</leafValues></_>
         <_>
-          <internalNodes>0 -1 439 0.0195493512</internalNodes>
-          <leafValues>-0.0442569777 0.414734483</leafValues></_>
+          <internalNodes>0 -1 478 -0.0234586708</internalNodes>
+          <leafValues>0.0766978487 -0.194720462</leafValues></_>
         <_>
-          <internalNodes>0 -1 440 -0.0738022625</internalNodes>
-          <leafValues>0.266898334 -0.058014527</leafValues></_>
+          <internalNodes>0 -1 479 -0.32749185</internalNodes>
+          <leafValues>-0.536513984 0.0298313349</leafValues></_>
         <_>
-          <internalNodes>0 -1 441 -0.000781603449</internalNodes>
-          <leafValues>-0.368599713 0.0450283401</leafValues></_>
+          <internalNodes>0 -1 480 0.106485382</internalNodes>
+          <leafValues>0.0427115187 -0.320552707</leafValues></_>
         <_>
-          <internalNodes>0 -1 442 0.0119601302</internalNodes>
-          <leafValues>-0.0627346337 0.263020903</leafValues></_>
+          <internalNodes>0 -1 481 0.00385784893</internalNodes>
+          <leafValues>-0.0779489204 0.246266633</leafValues></_>
         <_>
-          <internalNodes>0 -1 443 -0.00423489558</internalNodes>
-          <leafValues>0.178822666 -0.0838453472</leafValues></_>
+          <internalNodes>0 -1 482 -0.000566924457</internalNodes>
+          <leafValues>-0.214892417 0.0708022565</leafValues></_>
         <_>
-          <internalNodes>0 -1 444 -0.00166562363</internalNodes>
-          <leafValues>0.117681459 -0.180137262</leafValues></_>
+          <internalNodes>0 -1 483 0.0399843305</internalNodes>
+          <leafValues>-0.0549238138 0.279810786</leafValues></_>
         <_>
-          <internalNodes>0 -1 445 7.43894925e-05</internalNodes>
-          <leafValues>-0.127847597 0.122652195</leafValues></_>
+          <internalNodes>0 -1 484 0.000814300554</internalNodes>
+          <leafValues>-0.168833494 0.10023506</leafValues></_>
         <_>
-          <internalNodes>0 -1 446 -0.0693508536</internalNodes>
-          <leafValues>0.409492105 -0.0380892605</leafValues></_>
+          <internalNodes>0 -1 485 -0.228979886</internalNodes>
+          <leafValues>0.65910393 -0.0214445107</leafValues></_>
         <_>
-          <internalNodes>0 -1 447 -0.114571683</internalNodes>
-          <leafValues>-0.168217048 0.114784054</leafValues></_>
+          <internalNodes>0 -1 486 -0.03552524</internalNodes>
+          <leafValues>-0.730818927 0.0215089861</leafValues></_>
         <_>
-          <internalNodes>0 -1 448 -0.00862057693</internalNodes>
-          <leafValues>0.216862515 -0.0813876912</leafValues></_>
+          <internalNodes>0 -1 487 0.0112042036</internalNodes>
+          <leafValues>-0.0595979318 0.228662446</leafValues></_>
         <_>
-          <internalNodes>0 -1 449 -0.00159999251</internalNodes>
-          <leafValues>0.182587311 -0.0955980867</leafValues></_>
+          <internalNodes>0 -1 488 -0.000426397426</internalNodes>
+          <leafValues>0.129199669 -0.111458004</leafValues></_>
         <_>
-          <internalNodes>0 -1 450 0.00600697938</internalNodes>
-          <leafValues>-0.10714417 0.183315262</leafValues></_>
+          <internalNodes>0 -1 489 0.00244452106</internalNodes>
+          <leafValues>0.0297443643 -0.441286653</leafValues></_>
         <_>
-          <internalNodes>0 -1 451 -0.00344655383</internalNodes>
-          <leafValues>0.149934649 -0.109048106</leafValues></_>
+          <internalNodes>0 -1 490 -0.0214053765</internalNodes>
+          <leafValues>0.217987984 -0.0615285262</leafValues></_>
         <_>
-          <internalNodes>0 -1 452 0.00282973959</internalNodes>
-          <leafValues>0.0497955307 -0.326712847</leafValues></_>
+          <internalNodes>0 -1 491 0.001227236</internalNodes>
+          <leafValues>-0.0705530792 0.182998359</leafValues></_>
         <_>
-          <internalNodes>0 -1 453 0.000184143108</internalNodes>
-          <leafValues>0.0547001176 -0.262456536</leafValues></_>
+          <internalNodes>0 -1 492 -0.00684861466</internalNodes>
+          <leafValues>0.172829866 -0.0759954453</leafValues></_>
         <_>
-          <internalNodes>0 -1 454 0.0119273979</internalNodes>
-          <leafValues>-0.0530731715 0.304503083</leafValues></_>
+          <internalNodes>0 -1 493 -0.0224025734</internalNodes>
+          <leafValues>0.0789650083 -0.182791427</leafValues></_>
         <_>
-          <internalNodes>0 -1 455 -0.174578294</internalNodes>
-          <leafValues>0.0176391359 -0.873744845</leafValues></_>
+          <internalNodes>0 -1 494 0.0193658955</internalNodes>
+          <leafValues>-0.0534648225 0.283929318</leafValues></_>
         <_>
-          <internalNodes>0 -1 456 0.0130731007</internalNodes>
-          <leafValues>-0.0565209426 0.27464667</leafValues></_>
+          <internalNodes>0 -1 495 -0.0143707022</internalNodes>
+          <leafValues>-0.0433373637 0.318202317</leafValues></_>
         <_>
-          <internalNodes>0 -1 457 -0.0837614015</internalNodes>
-          <leafValues>-0.116958603 0.152329281</leafValues></_>
+          <internalNodes>0 -1 496 -0.0234744847</internalNodes>
+          <leafValues>0.424673557 -0.0330296457</leafValues></_>
         <_>
-          <internalNodes>0 -1 458 -0.00128598977</internalNodes>
-          <leafValues>0.151532218 -0.100685909</leafValues></_>
+          <internalNodes>0 -1 497 0.0186673123</internalNodes>
+          <leafValues>-0.0395286828 0.340913385</leafValues></_>
         <_>
-          <internalNodes>0 -1 459 0.00331456959</internalNodes>
-          <leafValues>-0.0830205157 0.224819839</leafValues></_>
+          <internalNodes>0 -1 498 -0.0582238846</internalNodes>
+          <leafValues>0.246088758 -0.0712285191</leafValues></_>
         <_>
-          <internalNodes>0 -1 460 0.00124411238</internalNodes>
-          <leafValues>0.036218226 -0.437201053</leafValues></_>
+          <internalNodes>0 -1 499 -0.000715269067</internalNodes>
+          <leafValues>0.171475247 -0.114186212</leafValues></_>
         <_>
-          <internalNodes>0 -1 461 -0.0121456059</internalNodes>
-          <leafValues>0.162581593 -0.0887970328</leafValues></_>
+          <internalNodes>0 -1 500 0.00300259795</internalNodes>
+          <leafValues>0.0339876488 -0.377710521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 501 -0.00201166375</internalNodes>
+          <leafValues>0.226727948 -0.0568647124</leafValues></_>
+        <_>
+          <internalNodes>0 -1 494 -0.0270568896</internalNodes>
+          <leafValues>0.151675314 -0.085049212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 502 -0.210657805</internalNodes>
+          <leafValues>-0.403798491 0.0332369991</leafValues></_>
+        <_>
+          <internalNodes>0 -1 503 0.0696315765</internalNodes>
+          <leafValues>-0.0695831403 0.191662952</leafValues></_>
+        <_>
+          <internalNodes>0 -1 504 -0.10008651</internalNodes>
+          <leafValues>-0.206118226 0.0641848892</leafValues></_>
+        <_>
+          <internalNodes>0 -1 505 0.10374888</internalNodes>
+          <leafValues>0.0154400282 -0.813331664</leafValues></_>
+        <_>
+          <internalNodes>0 -1 506 -0.207631558</internalNodes>
+          <leafValues>-0.19095163 0.0701776966</leafValues></_>
+        <_>
+          <internalNodes>0 -1 507 -0.00209299987</internalNodes>
+          <leafValues>-0.295691162 0.0466346778</leafValues></_>
+        <_>
+          <internalNodes>0 -1 508 0.0332861952</internalNodes>
+          <leafValues>0.0523660108 -0.259477645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 509 -0.0487570167</internalNodes>
+          <leafValues>0.415342122 -0.0345107578</leafValues></_>
+        <_>
+          <internalNodes>0 -1 510 -0.000173310895</internalNodes>
+          <leafValues>-0.22195594 0.0621517189</leafValues></_>
+        <_>
+          <internalNodes>0 -1 511 -0.0320034847</internalNodes>
+          <leafValues>0.141867146 -0.0925036892</leafValues></_>
+        <_>
+          <internalNodes>0 -1 512 -0.176661462</internalNodes>
+          <leafValues>-0.688634753 0.0191522036</leafValues></_>
+        <_>
+          <internalNodes>0 -1 513 0.007178667</internalNodes>
+          <leafValues>-0.0548761152 0.243097723</leafValues></_>
+        <_>
+          <internalNodes>0 -1 441 0.00173593173</internalNodes>
+          <leafValues>0.0481908694 -0.264869034</leafValues></_>
+        <_>
+          <internalNodes>0 -1 514 0.00341130234</internalNodes>
+          <leafValues>-0.0783493817 0.201245785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 515 0.000401772035</internalNodes>
+          <leafValues>-0.0997299328 0.135355249</leafValues></_>
+        <_>
+          <internalNodes>0 -1 516 0.0132709825</internalNodes>
+          <leafValues>-0.0659317523 0.196086422</leafValues></_>
+        <_>
+          <internalNodes>0 -1 517 -0.393370509</internalNodes>
+          <leafValues>0.505700171 -0.0272645783</leafValues></_>
+        <_>
+          <internalNodes>0 -1 518 0.0085672196</internalNodes>
+          <leafValues>-0.066219151 0.212146014</leafValues></_>
+        <_>
+          <internalNodes>0 -1 519 0.0200666338</internalNodes>
+          <leafValues>-0.05992347 0.23974961</leafValues></_>
+        <_>
+          <internalNodes>0 -1 520 0.204466477</internalNodes>
+          <leafValues>0.0242167823 -0.639925778</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-0.997071683</stageThreshold>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.20282328</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 462 -0.0157990865</internalNodes>
-          <leafValues>0.222605675 -0.119128779</leafValues></_>
+          <internalNodes>0 -1 521 0.0282606781</internalNodes>
+          <leafValues>-0.161059156 0.229695484</leafValues></_>
         <_>
-          <internalNodes>0 -1 463 -0.00891149696</internalNodes>
-          <leafValues>0.065741241 -0.404075116</leafValues></_>
+          <internalNodes>0 -1 522 -0.0447108671</internalNodes>
+          <leafValues>0.0528034121 -0.557856083</leafValues></_>
         <_>
-          <internalNodes>0 -1 464 -0.00013336321</internalNodes>
-          <leafValues>0.161646247 -0.136518702</leafValues></_>
+          <internalNodes>0 -1 523 0.0107457712</internalNodes>
+          <leafValues>-0.137678102 0.167809442</leafValues></_>
         <_>
-          <internalNodes>0 -1 465 -0.000227589844</internalNodes>
-          <leafValues>0.145891741 -0.168677479</leafValues></_>
+          <internalNodes>0 -1 524 -0.0226862561</internalNodes>
+          <leafValues>-0.512598693 0.043108739</leafValues></_>
         <_>
-          <internalNodes>0 -1 466 -0.00687602861</internalNodes>
-          <leafValues>-0.0712337196 0.297161251</leafValues></_>
+          <internalNodes>0 -1 525 -0.0343501754</internalNodes>
+          <leafValues>0.0346731432 -0.551155984</leafValues></_>
         <_>
-          <internalNodes>0 -1 467 0.0338601395</internalNodes>
-          <leafValues>-0.0510016829 0.422995567</leafValues></_>
+          <internalNodes>0 -1 526 0.00587680796</internalNodes>
+          <leafValues>-0.104377806 0.18283838</leafValues></_>
         <_>
-          <internalNodes>0 -1 468 -0.000371164293</internalNodes>
-          <leafValues>0.219394982 -0.105903126</leafValues></_>
+          <internalNodes>0 -1 527 -0.00502540637</internalNodes>
+          <leafValues>0.145461187 -0.153523847</leafValues></_>
         <_>
-          <internalNodes>0 -1 469 0.00591466762</internalNodes>
-          <leafValues>-0.0725242868 0.283917755</leafValues></_>
+          <internalNodes>0 -1 528 0.00249413215</internalNodes>
+          <leafValues>0.0423140898 -0.421225846</leafValues></_>
         <_>
-          <internalNodes>0 -1 470 -0.00550501514</internalNodes>
-          <leafValues>-0.432456791 0.0426905528</leafValues></_>
+          <internalNodes>0 -1 529 0.000285491231</internalNodes>
+          <leafValues>-0.128626555 0.135772526</leafValues></_>
         <_>
-          <internalNodes>0 -1 471 0.00576795638</internalNodes>
-          <leafValues>-0.15913476 0.1247091</leafValues></_>
+          <internalNodes>0 -1 530 0.0245859995</internalNodes>
+          <leafValues>-0.0544064716 0.322534382</leafValues></_>
         <_>
-          <internalNodes>0 -1 472 0.0343359336</internalNodes>
-          <leafValues>0.0373743288 -0.566637993</leafValues></_>
+          <internalNodes>0 -1 531 0.0549364164</internalNodes>
+          <leafValues>0.0383219458 -0.496506184</leafValues></_>
         <_>
-          <internalNodes>0 -1 473 -0.00169986836</internalNodes>
-          <leafValues>0.18304348 -0.108056352</leafValues></_>
+          <internalNodes>0 -1 532 -0.00300775818</internalNodes>
+          <leafValues>0.217735499 -0.0748202801</leafValues></_>
         <_>
-          <internalNodes>0 -1 474 0.219763577</internalNodes>
-          <leafValues>0.0197622534 -0.944447279</leafValues></_>
+          <internalNodes>0 -1 533 -0.000720806886</internalNodes>
+          <leafValues>-0.318363696 0.053646449</leafValues></_>
         <_>
-          <internalNodes>0 -1 475 -0.0923912451</internalNodes>
-          <leafValues>-0.187040836 0.104029633</leafValues></_>
+          <internalNodes>0 -1 534 -0.00368716754</internalNodes>
+          <leafValues>0.162344366 -0.0998029113</leafValues></_>
         <_>
-          <internalNodes>0 -1 476 -0.00334185502</internalNodes>
-          <leafValues>0.0286702327 -0.61887759</leafValues></_>
+          <internalNodes>0 -1 535 0.00128890376</internalNodes>
+          <leafValues>-0.144331723 0.115757987</leafValues></_>
         <_>
-          <internalNodes>0 -1 477 -0.0165395811</internalNodes>
-          <leafValues>-0.323941588 0.0496488214</leafValues></_>
+          <internalNodes>0 -1 536 -0.0784822255</internalNodes>
+          <leafValues>-0.548419535 0.0286834519</leafValues></_>
         <_>
-          <internalNodes>0 -1 478 -0.0559119917</internalNodes>
-          <leafValues>0.351833075 -0.0511899963</leafValues></_>
+          <internalNodes>0 -1 537 0.000319765182</internalNodes>
+          <leafValues>-0.0926258489 0.179320008</leafValues></_>
         <_>
-          <internalNodes>0 -1 479 -0.0913808197</internalNodes>
-          <leafValues>0.511766016 -0.0339605324</leafValues></_>
+          <internalNodes>0 -1 538 0.000578803476</internalNodes>
+          <leafValues>-0.0648685172 0.21584107</leafValues></_>
         <_>
-          <internalNodes>0 -1 468 0.00055910612</internalNodes>
-          <leafValues>-0.0912245438 0.203079909</leafValues></_>
+          <internalNodes>0 -1 538 -0.000262104702</internalNodes>
+          <leafValues>0.162591457 -0.0938723683</leafValues></_>
         <_>
-          <internalNodes>0 -1 480 0.000825306866</internalNodes>
-          <leafValues>-0.0900204554 0.201535895</leafValues></_>
+          <internalNodes>0 -1 539 -0.123121984</internalNodes>
+          <leafValues>-0.0343902037 0.434544444</leafValues></_>
         <_>
-          <internalNodes>0 -1 481 -0.463273406</internalNodes>
-          <leafValues>-0.622466147 0.0280889571</leafValues></_>
+          <internalNodes>0 -1 540 -0.126034319</internalNodes>
+          <leafValues>-0.225895971 0.0766969025</leafValues></_>
         <_>
-          <internalNodes>0 -1 482 0.00221662014</internalNodes>
-          <leafValues>0.034680333 -0.456302404</leafValues></_>
+          <internalNodes>0 -1 541 0.00356740318</internalNodes>
+          <leafValues>0.0395179987 -0.381136775</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 -0.133496612</internalNodes>
-          <leafValues>0.363410592 -0.0463058427</leafValues></_>
+          <internalNodes>0 -1 542 -0.000374884636</internalNodes>
+          <leafValues>0.144728661 -0.109471954</leafValues></_>
         <_>
-          <internalNodes>0 -1 484 -0.0063023679</internalNodes>
-          <leafValues>-0.183743641 0.0930232257</leafValues></_>
+          <internalNodes>0 -1 543 -0.00800090283</internalNodes>
+          <leafValues>0.159715608 -0.126975372</leafValues></_>
         <_>
-          <internalNodes>0 -1 485 0.00133503566</internalNodes>
-          <leafValues>-0.12065661 0.132746041</leafValues></_>
+          <internalNodes>0 -1 544 -0.00107814861</internalNodes>
+          <leafValues>0.15979667 -0.0912757069</leafValues></_>
         <_>
-          <internalNodes>0 -1 486 0.0267561935</internalNodes>
-          <leafValues>0.0269050207 -0.631280839</leafValues></_>
+          <internalNodes>0 -1 545 0.0032713227</internalNodes>
+          <leafValues>0.0284474082 -0.520365536</leafValues></_>
         <_>
-          <internalNodes>0 -1 487 0.0146294553</internalNodes>
-          <leafValues>-0.0419847704 0.416775852</leafValues></_>
+          <internalNodes>0 -1 546 0.0715599358</internalNodes>
+          <leafValues>-0.0250242241 0.600044429</leafValues></_>
         <_>
-          <internalNodes>0 -1 488 0.0609642118</internalNodes>
-          <leafValues>-0.0505083017 0.30680424</leafValues></_>
+          <internalNodes>0 -1 547 0.0750500485</internalNodes>
+          <leafValues>0.0257796608 -0.553459167</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 0.00230628438</internalNodes>
-          <leafValues>-0.102243304 0.180230409</leafValues></_>
+          <internalNodes>0 -1 548 0.00669517834</internalNodes>
+          <leafValues>-0.104097314 0.170616031</leafValues></_>
         <_>
-          <internalNodes>0 -1 490 0.0417925045</internalNodes>
-          <leafValues>0.0628318712 -0.302726507</leafValues></_>
+          <internalNodes>0 -1 549 -0.0122742234</internalNodes>
+          <leafValues>0.264552623 -0.0556359775</leafValues></_>
         <_>
-          <internalNodes>0 -1 491 -0.000174792498</internalNodes>
-          <leafValues>-0.292240143 0.0518562123</leafValues></_>
+          <internalNodes>0 -1 550 0.00185788493</internalNodes>
+          <leafValues>-0.0865022987 0.161808565</leafValues></_>
         <_>
-          <internalNodes>0 -1 492 0.0184769742</internalNodes>
-          <leafValues>-0.0597504936 0.2464028</leafValues></_>
+          <internalNodes>0 -1 551 -0.000265308539</internalNodes>
+          <leafValues>0.181659296 -0.0799259171</leafValues></_>
         <_>
-          <internalNodes>0 -1 493 -0.0105249956</internalNodes>
-          <leafValues>0.24005349 -0.0702049881</leafValues></_>
+          <internalNodes>0 -1 552 -0.00268130866</internalNodes>
+          <leafValues>-0.291545808 0.0518204756</leafValues></_>
         <_>
-          <internalNodes>0 -1 494 0.0592053942</internalNodes>
-          <leafValues>-0.0483381078 0.356552005</leafValues></_>
+          <internalNodes>0 -1 553 0.000676175521</internalNodes>
+          <leafValues>0.0557166934 -0.250707418</leafValues></_>
         <_>
-          <internalNodes>0 -1 495 0.00761274016</internalNodes>
-          <leafValues>-0.0610645898 0.254696012</leafValues></_>
+          <internalNodes>0 -1 554 -0.0034733885</internalNodes>
+          <leafValues>0.227110475 -0.0589143895</leafValues></_>
         <_>
-          <internalNodes>0 -1 496 -0.100677997</internalNodes>
-          <leafValues>-0.0798138529 0.220183179</leafValues></_>
+          <internalNodes>0 -1 555 0.0107573057</internalNodes>
+          <leafValues>0.033758156 -0.397309124</leafValues></_>
         <_>
-          <internalNodes>0 -1 497 0.00267475145</internalNodes>
-          <leafValues>-0.0575420484 0.285942316</leafValues></_>
+          <internalNodes>0 -1 556 0.00777571835</internalNodes>
+          <leafValues>-0.0655653253 0.198569879</leafValues></_>
         <_>
-          <internalNodes>0 -1 498 0.00505375536</internalNodes>
-          <leafValues>-0.0907213092 0.183215871</leafValues></_>
+          <internalNodes>0 -1 557 0.0263558906</internalNodes>
+          <leafValues>-0.119721673 0.127758697</leafValues></_>
         <_>
-          <internalNodes>0 -1 499 -0.00189995836</internalNodes>
-          <leafValues>0.273842305 -0.0645743608</leafValues></_>
+          <internalNodes>0 -1 558 0.000498640584</internalNodes>
+          <leafValues>-0.0912960693 0.152952671</leafValues></_>
         <_>
-          <internalNodes>0 -1 500 -0.310940623</internalNodes>
-          <leafValues>0.463937998 -0.0343864448</leafValues></_>
+          <internalNodes>0 -1 559 -0.195961833</internalNodes>
+          <leafValues>0.527931035 -0.0264850911</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 -0.000508150435</internalNodes>
-          <leafValues>0.147068352 -0.10859105</leafValues></_>
+          <internalNodes>0 -1 560 -0.00357244979</internalNodes>
+          <leafValues>-0.0475841686 0.295210451</leafValues></_>
         <_>
-          <internalNodes>0 -1 502 -0.000747702201</internalNodes>
-          <leafValues>0.179888695 -0.0848565176</leafValues></_>
+          <internalNodes>0 -1 561 -0.0651737079</internalNodes>
+          <leafValues>0.0496580116 -0.330426127</leafValues></_>
         <_>
-          <internalNodes>0 -1 503 -0.00241321232</internalNodes>
-          <leafValues>-0.0301322937 0.45840162</leafValues></_>
+          <internalNodes>0 -1 562 -0.108671382</internalNodes>
+          <leafValues>-0.684833348 0.019951351</leafValues></_>
         <_>
-          <internalNodes>0 -1 504 -0.036958918</internalNodes>
-          <leafValues>0.0352836438 -0.457520097</leafValues></_>
+          <internalNodes>0 -1 563 -0.124642357</internalNodes>
+          <leafValues>0.481091321 -0.032670144</leafValues></_>
         <_>
-          <internalNodes>0 -1 505 -0.0135903768</internalNodes>
-          <leafValues>-0.985412538 0.011765697</leafValues></_>
+          <internalNodes>0 -1 564 4.82945907e-05</internalNodes>
+          <leafValues>-0.110669293 0.142468438</leafValues></_>
         <_>
-          <internalNodes>0 -1 506 -0.00827913173</internalNodes>
-          <leafValues>-0.557196379 0.019873146</leafValues></_>
+          <internalNodes>0 -1 565 -0.00100253685</internalNodes>
+          <leafValues>-0.349907845 0.038783323</leafValues></_>
         <_>
-          <internalNodes>0 -1 507 0.000357030076</internalNodes>
-          <leafValues>0.0528509766 -0.256942123</leafValues></_>
+          <internalNodes>0 -1 566 0.0251998454</internalNodes>
+          <leafValues>-0.0523587093 0.269507259</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 0.000739001669</internalNodes>
-          <leafValues>-0.0732876733 0.201600298</leafValues></_>
+          <internalNodes>0 -1 565 0.000471076171</internalNodes>
+          <leafValues>0.0648610741 -0.220033392</leafValues></_>
         <_>
-          <internalNodes>0 -1 509 -0.000124555052</internalNodes>
-          <leafValues>0.103808738 -0.137315303</leafValues></_>
+          <internalNodes>0 -1 567 0.00107890181</internalNodes>
+          <leafValues>-0.0696280524 0.190237343</leafValues></_>
         <_>
-          <internalNodes>0 -1 510 0.0225890651</internalNodes>
-          <leafValues>-0.0613158084 0.280693829</leafValues></_>
+          <internalNodes>0 -1 568 0.00130374625</internalNodes>
+          <leafValues>-0.0857601464 0.158210844</leafValues></_>
         <_>
-          <internalNodes>0 -1 511 -0.0885701776</internalNodes>
-          <leafValues>-0.0310990326 0.458092064</leafValues></_>
+          <internalNodes>0 -1 569 -0.00272105914</internalNodes>
+          <leafValues>0.0300292317 -0.477439344</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 -0.0333940797</internalNodes>
-          <leafValues>-0.674121916 0.0251460876</leafValues></_>
+          <internalNodes>0 -1 570 -0.0284357239</internalNodes>
+          <leafValues>-0.0476160087 0.319416076</leafValues></_>
         <_>
-          <internalNodes>0 -1 513 -0.0102597065</internalNodes>
-          <leafValues>0.15204142 -0.0974338949</leafValues></_>
+          <internalNodes>0 -1 571 0.00101794954</internalNodes>
+          <leafValues>-0.110384695 0.128311142</leafValues></_>
         <_>
-          <internalNodes>0 -1 514 0.0159425624</internalNodes>
-          <leafValues>-0.0486647785 0.311258256</leafValues></_>
+          <internalNodes>0 -1 572 -0.00201334246</internalNodes>
+          <leafValues>0.141598985 -0.0927320793</leafValues></_>
         <_>
-          <internalNodes>0 -1 515 0.000718898606</internalNodes>
-          <leafValues>0.0547993705 -0.297753274</leafValues></_>
+          <internalNodes>0 -1 573 0.00363229401</internalNodes>
+          <leafValues>0.0283588637 -0.443122327</leafValues></_>
         <_>
-          <internalNodes>0 -1 516 -0.0758170784</internalNodes>
-          <leafValues>0.610725343 -0.0243073199</leafValues></_>
+          <internalNodes>0 -1 574 0.00129671046</internalNodes>
+          <leafValues>-0.0893599838 0.144616947</leafValues></_>
         <_>
-          <internalNodes>0 -1 517 -0.000711865607</internalNodes>
-          <leafValues>0.16579327 -0.0803192705</leafValues></_>
+          <internalNodes>0 -1 575 -0.00899008289</internalNodes>
+          <leafValues>-0.171401381 0.0736109093</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 -0.0123106791</internalNodes>
-          <leafValues>0.201785535 -0.0863938779</leafValues></_>
+          <internalNodes>0 -1 576 -0.00222445698</internalNodes>
+          <leafValues>0.0177884717 -0.724480987</leafValues></_>
         <_>
-          <internalNodes>0 -1 518 -0.14233546</internalNodes>
-          <leafValues>-0.729761243 0.0198550951</leafValues></_>
+          <internalNodes>0 -1 577 0.01615436</internalNodes>
+          <leafValues>0.0230033975 -0.486176401</leafValues></_>
         <_>
-          <internalNodes>0 -1 519 -0.0014499363</internalNodes>
-          <leafValues>0.157876119 -0.0855931714</leafValues></_>
+          <internalNodes>0 -1 578 -0.000462402793</internalNodes>
+          <leafValues>-0.24728924 0.0484444797</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 -0.0400383696</internalNodes>
-          <leafValues>-0.0510824509 0.329288125</leafValues></_>
+          <internalNodes>0 -1 579 -0.00484941946</internalNodes>
+          <leafValues>0.0148653844 -0.769871593</leafValues></_>
         <_>
-          <internalNodes>0 -1 520 -0.100262903</internalNodes>
-          <leafValues>0.406613857 -0.0345395468</leafValues></_>
+          <internalNodes>0 -1 580 -0.00579887582</internalNodes>
+          <leafValues>-0.0344028026 0.412894666</leafValues></_>
         <_>
-          <internalNodes>0 -1 521 -0.0629136413</internalNodes>
-          <leafValues>0.320382178 -0.0419201665</leafValues></_>
+          <internalNodes>0 -1 581 -0.0156603009</internalNodes>
+          <leafValues>0.484448701 -0.0250832085</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 0.00357447565</internalNodes>
-          <leafValues>-0.0949160457 0.18346253</leafValues></_>
+          <internalNodes>0 -1 582 0.000510306214</internalNodes>
+          <leafValues>-0.0551060885 0.223839551</leafValues></_>
         <_>
-          <internalNodes>0 -1 523 -0.000690955552</internalNodes>
-          <leafValues>0.202629015 -0.0690092072</leafValues></_>
+          <internalNodes>0 -1 582 -0.000345501641</internalNodes>
+          <leafValues>0.167430133 -0.0762019083</leafValues></_>
         <_>
-          <internalNodes>0 -1 524 -0.369388521</internalNodes>
-          <leafValues>-0.212783873 0.0652184859</leafValues></_>
+          <internalNodes>0 -1 553 -0.000595737656</internalNodes>
+          <leafValues>-0.220401213 0.0568316318</leafValues></_>
         <_>
-          <internalNodes>0 -1 525 -0.0116293477</internalNodes>
-          <leafValues>0.020151766 -0.711328983</leafValues></_>
+          <internalNodes>0 -1 583 -0.0015515507</internalNodes>
+          <leafValues>0.14423494 -0.079043135</leafValues></_>
         <_>
-          <internalNodes>0 -1 526 -0.190669894</internalNodes>
-          <leafValues>0.507533431 -0.0295486599</leafValues></_>
+          <internalNodes>0 -1 584 -0.0275072232</internalNodes>
+          <leafValues>0.391832709 -0.030381402</leafValues></_>
         <_>
-          <internalNodes>0 -1 527 -0.00173479517</internalNodes>
-          <leafValues>0.190657362 -0.0714334622</leafValues></_>
+          <internalNodes>0 -1 585 -0.00185826432</internalNodes>
+          <leafValues>-0.253804892 0.050796032</leafValues></_>
         <_>
-          <internalNodes>0 -1 528 0.0318534151</internalNodes>
-          <leafValues>0.0526693352 -0.25932005</leafValues></_>
+          <internalNodes>0 -1 586 0.048019588</internalNodes>
+          <leafValues>0.0161847994 -0.718938589</leafValues></_>
         <_>
-          <internalNodes>0 -1 529 -0.0796019286</internalNodes>
-          <leafValues>-0.479560375 0.028241029</leafValues></_>
+          <internalNodes>0 -1 587 -0.44621703</internalNodes>
+          <leafValues>0.0183294229 -0.53682059</leafValues></_>
         <_>
-          <internalNodes>0 -1 530 -0.00236885343</internalNodes>
-          <leafValues>0.0999607965 -0.13246882</leafValues></_>
+          <internalNodes>0 -1 588 -0.00158628402</internalNodes>
+          <leafValues>0.149842381 -0.0842974335</leafValues></_>
         <_>
-          <internalNodes>0 -1 531 -0.0217746496</internalNodes>
-          <leafValues>0.234308735 -0.0644774139</leafValues></_>
+          <internalNodes>0 -1 589 0.00163620699</internalNodes>
+          <leafValues>-0.0998488441 0.154848546</leafValues></_>
         <_>
-          <internalNodes>0 -1 532 -0.010940209</internalNodes>
-          <leafValues>0.122338153 -0.114315473</leafValues></_>
+          <internalNodes>0 -1 590 0.00148877781</internalNodes>
+          <leafValues>0.0429122224 -0.302664965</leafValues></_>
         <_>
-          <internalNodes>0 -1 533 -0.00103342801</internalNodes>
-          <leafValues>0.157388702 -0.092681475</leafValues></_>
+          <internalNodes>0 -1 591 0.00115843024</internalNodes>
+          <leafValues>-0.0578303821 0.209192619</leafValues></_>
         <_>
-          <internalNodes>0 -1 534 -0.00272137718</internalNodes>
-          <leafValues>-0.628136396 0.022201417</leafValues></_>
+          <internalNodes>0 -1 592 0.293206096</internalNodes>
+          <leafValues>0.0329588093 -0.347693443</leafValues></_>
         <_>
-          <internalNodes>0 -1 535 0.00156119</internalNodes>
-          <leafValues>-0.0953444391 0.154529124</leafValues></_>
+          <internalNodes>0 -1 593 0.0286609046</internalNodes>
+          <leafValues>-0.0619290732 0.247766852</leafValues></_>
         <_>
-          <internalNodes>0 -1 536 0.0406900235</internalNodes>
-          <leafValues>0.0403427742 -0.36768502</leafValues></_>
+          <internalNodes>0 -1 594 0.0035242564</internalNodes>
+          <leafValues>0.0321665965 -0.372282326</leafValues></_>
         <_>
-          <internalNodes>0 -1 537 0.0300010741</internalNodes>
-          <leafValues>-0.0594392903 0.253444046</leafValues></_>
+          <internalNodes>0 -1 595 -0.00288086082</internalNodes>
+          <leafValues>0.137693226 -0.0843314305</leafValues></_>
         <_>
-          <internalNodes>0 -1 538 0.00613980042</internalNodes>
-          <leafValues>-0.0982155502 0.155569509</leafValues></_>
+          <internalNodes>0 -1 596 -0.0267235469</internalNodes>
+          <leafValues>-0.064766787 0.214399576</leafValues></_>
+        <_>
+          <internalNodes>0 -1 597 -0.0886238962</internalNodes>
+          <leafValues>0.216019988 -0.062045373</leafValues></_>
+        <_>
+          <internalNodes>0 -1 598 -0.0100889849</internalNodes>
+          <leafValues>-0.178491935 0.0695101693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 599 0.00154815044</internalNodes>
+          <leafValues>0.0632647797 -0.214478418</leafValues></_>
+        <_>
+          <internalNodes>0 -1 600 -0.00259653269</internalNodes>
+          <leafValues>0.13121973 -0.0861941501</leafValues></_>
+        <_>
+          <internalNodes>0 -1 601 -0.00069982768</internalNodes>
+          <leafValues>0.120887905 -0.106335253</leafValues></_>
+        <_>
+          <internalNodes>0 -1 602 -0.189269751</internalNodes>
+          <leafValues>-0.360409468 0.0336654447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 603 -0.000177716865</internalNodes>
+          <leafValues>-0.224703431 0.0560965091</leafValues></_>
+        <_>
+          <internalNodes>0 -1 604 -0.0115770958</internalNodes>
+          <leafValues>0.202012911 -0.0592840537</leafValues></_>
+        <_>
+          <internalNodes>0 -1 605 0.0787757859</internalNodes>
+          <leafValues>0.0208952464 -0.611464143</leafValues></_>
+        <_>
+          <internalNodes>0 -1 606 0.00459567271</internalNodes>
+          <leafValues>0.0193168912 -0.525643706</leafValues></_>
+        <_>
+          <internalNodes>0 -1 607 -0.000256783562</internalNodes>
+          <leafValues>0.16217874 -0.0721939728</leafValues></_>
+        <_>
+          <internalNodes>0 -1 608 0.00967347808</internalNodes>
+          <leafValues>-0.0500343777 0.249813765</leafValues></_>
+        <_>
+          <internalNodes>0 -1 609 -0.0136096478</internalNodes>
+          <leafValues>-0.173562497 0.0794191137</leafValues></_>
+        <_>
+          <internalNodes>0 -1 610 -0.000236862194</internalNodes>
+          <leafValues>0.113513656 -0.121363759</leafValues></_>
+        <_>
+          <internalNodes>0 -1 611 0.0104880538</internalNodes>
+          <leafValues>-0.0841385648 0.149950922</leafValues></_>
+        <_>
+          <internalNodes>0 -1 612 -0.00224930933</internalNodes>
+          <leafValues>0.142939776 -0.0848282725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 613 0.00320358202</internalNodes>
+          <leafValues>-0.0447993726 0.271428883</leafValues></_>
+        <_>
+          <internalNodes>0 -1 614 -0.0751988888</internalNodes>
+          <leafValues>0.273087323 -0.0422247387</leafValues></_>
+        <_>
+          <internalNodes>0 -1 615 -0.00655432791</internalNodes>
+          <leafValues>0.0289616939 -0.43781352</leafValues></_>
+        <_>
+          <internalNodes>0 -1 616 0.0323767439</internalNodes>
+          <leafValues>-0.0452897251 0.251694947</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>87</maxWeakCount>
-      <stageThreshold>-0.978352904</stageThreshold>
+      <maxWeakCount>91</maxWeakCount>
+      <stageThreshold>-1.02300489</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 539 -0.00845410116</internalNodes>
-          <leafValues>0.293261796 -0.0847842991</leafValues></_>
+          <internalNodes>0 -1 617 -0.000302793342</internalNodes>
+          <leafValues>0.153423429 -0.194022924</leafValues></_>
         <_>
-          <internalNodes>0 -1 540 -0.00832084566</internalNodes>
-          <leafValues>0.253641188 -0.0945952684</leafValues></_>
+          <internalNodes>0 -1 618 -0.0137468474</internalNodes>
+          <leafValues>-0.0379356891 0.572006166</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 -0.000146906328</internalNodes>
-          <leafValues>0.165653944 -0.139787659</leafValues></_>
+          <internalNodes>0 -1 619 -0.000278010149</internalNodes>
+          <leafValues>0.137304962 -0.152828351</leafValues></_>
         <_>
-          <internalNodes>0 -1 542 0.00126302778</internalNodes>
-          <leafValues>-0.15471977 0.153303772</leafValues></_>
+          <internalNodes>0 -1 620 -0.0122045502</internalNodes>
+          <leafValues>-0.26145795 0.0786961317</leafValues></_>
         <_>
-          <internalNodes>0 -1 543 0.00394663541</internalNodes>
-          <leafValues>0.0602437221 -0.324934036</leafValues></_>
+          <internalNodes>0 -1 621 -0.000165921912</internalNodes>
+          <leafValues>-0.253860027 0.0783777609</leafValues></_>
         <_>
-          <internalNodes>0 -1 544 0.0218445957</internalNodes>
-          <leafValues>-0.0757368654 0.272652894</leafValues></_>
+          <internalNodes>0 -1 622 -0.0173041411</internalNodes>
+          <leafValues>-0.104071878 0.182202011</leafValues></_>
         <_>
-          <internalNodes>0 -1 545 -0.058644861</internalNodes>
-          <leafValues>0.212792158 -0.101363882</leafValues></_>
+          <internalNodes>0 -1 623 -0.0211325847</internalNodes>
+          <leafValues>0.186058164 -0.0974817052</leafValues></_>
         <_>
-          <internalNodes>0 -1 546 -0.00407645293</internalNodes>
-          <leafValues>-0.0541507378 0.356274486</leafValues></_>
+          <internalNodes>0 -1 624 -0.00330990506</internalNodes>
+          <leafValues>0.185801119 -0.11442285</leafValues></_>
         <_>
-          <internalNodes>0 -1 547 -0.0150039867</internalNodes>
-          <leafValues>0.360397488 -0.0494143218</leafValues></_>
+          <internalNodes>0 -1 625 -0.00370578771</internalNodes>
+          <leafValues>0.308044344 -0.0517703928</leafValues></_>
         <_>
-          <internalNodes>0 -1 548 -0.0509866774</internalNodes>
-          <leafValues>0.116189018 -0.155438244</leafValues></_>
+          <internalNodes>0 -1 626 -0.0011805403</internalNodes>
+          <leafValues>-0.271018833 0.0631392077</leafValues></_>
         <_>
-          <internalNodes>0 -1 549 -0.291192502</internalNodes>
-          <leafValues>0.466513455 -0.046219673</leafValues></_>
+          <internalNodes>0 -1 627 -0.00678155851</internalNodes>
+          <leafValues>0.262059361 -0.0733805671</leafValues></_>
         <_>
-          <internalNodes>0 -1 550 0.00329783908</internalNodes>
-          <leafValues>0.0312999599 -0.630726337</leafValues></_>
+          <internalNodes>0 -1 628 -0.0605547279</internalNodes>
+          <leafValues>0.240151539 -0.0687952861</leafValues></_>
         <_>
-          <internalNodes>0 -1 551 -0.160153717</internalNodes>
-          <leafValues>0.608559608 -0.0317436643</leafValues></_>
+          <internalNodes>0 -1 629 -0.0118313264</internalNodes>
+          <leafValues>0.123126872 -0.140617922</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 0.000161645294</internalNodes>
-          <leafValues>-0.0769277811 0.211454093</leafValues></_>
+          <internalNodes>0 -1 630 0.000304529618</internalNodes>
+          <leafValues>-0.0836199671 0.222382307</leafValues></_>
         <_>
-          <internalNodes>0 -1 552 -0.000320410327</internalNodes>
-          <leafValues>0.162571982 -0.118855834</leafValues></_>
+          <internalNodes>0 -1 631 -0.0138593409</internalNodes>
+          <leafValues>0.227688 -0.071966216</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 0.00010826053</internalNodes>
-          <leafValues>0.0670637563 -0.249031678</leafValues></_>
+          <internalNodes>0 -1 632 0.00573168416</internalNodes>
+          <leafValues>-0.050149709 0.351339906</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 0.000995472074</internalNodes>
-          <leafValues>0.0538449958 -0.263645738</leafValues></_>
+          <internalNodes>0 -1 633 -0.0505346656</internalNodes>
+          <leafValues>0.513462126 -0.0315470658</leafValues></_>
         <_>
-          <internalNodes>0 -1 555 0.141058356</internalNodes>
-          <leafValues>-0.0272642914 0.543571413</leafValues></_>
+          <internalNodes>0 -1 634 -0.0290184654</internalNodes>
+          <leafValues>-0.540425718 0.0326572917</leafValues></_>
         <_>
-          <internalNodes>0 -1 556 0.00757420482</internalNodes>
-          <leafValues>0.0603475571 -0.292328864</leafValues></_>
+          <internalNodes>0 -1 635 -0.000131478882</internalNodes>
+          <leafValues>0.127085522 -0.121950634</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 -0.000874539255</internalNodes>
-          <leafValues>-0.227652058 0.0622847416</leafValues></_>
+          <internalNodes>0 -1 636 0.000779227121</internalNodes>
+          <leafValues>0.0575420372 -0.268405199</leafValues></_>
         <_>
-          <internalNodes>0 -1 557 -0.0160303432</internalNodes>
-          <leafValues>0.435823709 -0.0318127498</leafValues></_>
+          <internalNodes>0 -1 636 -0.000911020034</internalNodes>
+          <leafValues>-0.280225575 0.0564595163</leafValues></_>
         <_>
-          <internalNodes>0 -1 558 -0.000324720022</internalNodes>
-          <leafValues>0.105758265 -0.136234537</leafValues></_>
+          <internalNodes>0 -1 637 0.139198035</internalNodes>
+          <leafValues>0.0391178429 -0.368178248</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 -0.465365767</internalNodes>
-          <leafValues>-0.222775996 0.0702460483</leafValues></_>
+          <internalNodes>0 -1 638 -0.0110926572</internalNodes>
+          <leafValues>0.0794621855 -0.228990287</leafValues></_>
         <_>
-          <internalNodes>0 -1 560 -0.00133424776</internalNodes>
-          <leafValues>0.0812777802 -0.225571692</leafValues></_>
+          <internalNodes>0 -1 639 -0.045374684</internalNodes>
+          <leafValues>-0.213816732 0.0824100748</leafValues></_>
         <_>
-          <internalNodes>0 -1 561 0.0244318023</internalNodes>
-          <leafValues>-0.0484672487 0.3057248</leafValues></_>
+          <internalNodes>0 -1 640 -0.000283848494</internalNodes>
+          <leafValues>0.124325618 -0.113678314</leafValues></_>
         <_>
-          <internalNodes>0 -1 562 -0.00294907624</internalNodes>
-          <leafValues>0.14421685 -0.103358418</leafValues></_>
+          <internalNodes>0 -1 641 -0.126517683</internalNodes>
+          <leafValues>0.182488948 -0.101774514</leafValues></_>
         <_>
-          <internalNodes>0 -1 563 -0.00209444948</internalNodes>
-          <leafValues>0.138820499 -0.0997942686</leafValues></_>
+          <internalNodes>0 -1 642 -0.350579262</internalNodes>
+          <leafValues>-0.526674032 0.0322760306</leafValues></_>
         <_>
-          <internalNodes>0 -1 564 0.255046964</internalNodes>
-          <leafValues>0.015286983 -0.909894824</leafValues></_>
+          <internalNodes>0 -1 643 -0.00352140097</internalNodes>
+          <leafValues>0.0555960126 -0.249868989</leafValues></_>
         <_>
-          <internalNodes>0 -1 565 0.00604560226</internalNodes>
-          <leafValues>0.0292621497 -0.401675701</leafValues></_>
+          <internalNodes>0 -1 644 -0.00040603755</internalNodes>
+          <leafValues>0.143825784 -0.0992342606</leafValues></_>
         <_>
-          <internalNodes>0 -1 566 0.00146905263</internalNodes>
-          <leafValues>-0.0626732036 0.211097509</leafValues></_>
+          <internalNodes>0 -1 645 0.0022110967</internalNodes>
+          <leafValues>-0.0592433587 0.251274705</leafValues></_>
         <_>
-          <internalNodes>0 -1 567 -0.0345017798</internalNodes>
-          <leafValues>-0.0334692076 0.41011253</leafValues></_>
+          <internalNodes>0 -1 646 0.00237254682</internalNodes>
+          <leafValues>0.0483395644 -0.293895513</leafValues></_>
         <_>
-          <internalNodes>0 -1 568 -0.0105012655</internalNodes>
-          <leafValues>-0.201378018 0.07083226</leafValues></_>
+          <internalNodes>0 -1 647 0.0561522096</internalNodes>
+          <leafValues>-0.0219774302 0.69969511</leafValues></_>
         <_>
-          <internalNodes>0 -1 569 -0.000830219768</internalNodes>
-          <leafValues>0.16981712 -0.0840927735</leafValues></_>
+          <internalNodes>0 -1 648 -0.00447096676</internalNodes>
+          <leafValues>-0.0336285457 0.400679797</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 -0.0118873166</internalNodes>
-          <leafValues>0.13577342 -0.0981489867</leafValues></_>
+          <internalNodes>0 -1 649 0.0366364047</internalNodes>
+          <leafValues>0.0231449977 -0.626489878</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 0.00885321759</internalNodes>
-          <leafValues>-0.0692320317 0.219403222</leafValues></_>
+          <internalNodes>0 -1 650 -0.0103327585</internalNodes>
+          <leafValues>0.227674469 -0.0615311749</leafValues></_>
         <_>
-          <internalNodes>0 -1 571 -0.00198007165</internalNodes>
-          <leafValues>-0.417378664 0.0350562669</leafValues></_>
+          <internalNodes>0 -1 651 -0.0534913354</internalNodes>
+          <leafValues>-0.566491485 0.0248036142</leafValues></_>
         <_>
-          <internalNodes>0 -1 572 -0.00170709053</internalNodes>
-          <leafValues>-0.231757149 0.0561000817</leafValues></_>
+          <internalNodes>0 -1 652 0.0319711119</internalNodes>
+          <leafValues>-0.0211975407 0.736147404</leafValues></_>
         <_>
-          <internalNodes>0 -1 573 -0.0212503374</internalNodes>
-          <leafValues>0.205340266 -0.064814955</leafValues></_>
+          <internalNodes>0 -1 653 -0.188668966</internalNodes>
+          <leafValues>0.369048208 -0.0342593566</leafValues></_>
         <_>
-          <internalNodes>0 -1 574 0.029205732</internalNodes>
-          <leafValues>-0.057623405 0.255441278</leafValues></_>
+          <internalNodes>0 -1 654 -0.0399307534</internalNodes>
+          <leafValues>0.339747369 -0.0361512899</leafValues></_>
         <_>
-          <internalNodes>0 -1 575 -0.248699501</internalNodes>
-          <leafValues>0.328706294 -0.0543218702</leafValues></_>
+          <internalNodes>0 -1 655 -0.00321696326</internalNodes>
+          <leafValues>0.168919802 -0.0736387074</leafValues></_>
         <_>
-          <internalNodes>0 -1 576 -0.0401609093</internalNodes>
-          <leafValues>-0.450788766 0.0321748294</leafValues></_>
+          <internalNodes>0 -1 656 0.133915856</internalNodes>
+          <leafValues>0.0177094713 -0.714510798</leafValues></_>
         <_>
-          <internalNodes>0 -1 577 -0.00165289897</internalNodes>
-          <leafValues>0.14207001 -0.101974629</leafValues></_>
+          <internalNodes>0 -1 657 -0.00224755704</internalNodes>
+          <leafValues>-0.351159334 0.0332329199</leafValues></_>
         <_>
-          <internalNodes>0 -1 578 0.0147299822</internalNodes>
-          <leafValues>-0.0752199218 0.209704846</leafValues></_>
+          <internalNodes>0 -1 658 -0.0578887835</internalNodes>
+          <leafValues>0.2293493 -0.057164263</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 0.000188163132</internalNodes>
-          <leafValues>0.0610219277 -0.218962014</leafValues></_>
+          <internalNodes>0 -1 659 0.0779519528</internalNodes>
+          <leafValues>-0.115805395 0.122287102</leafValues></_>
         <_>
-          <internalNodes>0 -1 580 0.0295887887</internalNodes>
-          <leafValues>-0.0975664109 0.140267909</leafValues></_>
+          <internalNodes>0 -1 660 -0.0490501374</internalNodes>
+          <leafValues>0.0439929701 -0.289688796</leafValues></_>
         <_>
-          <internalNodes>0 -1 581 0.0102290884</internalNodes>
-          <leafValues>-0.083742924 0.17551969</leafValues></_>
+          <internalNodes>0 -1 661 -0.0303725377</internalNodes>
+          <leafValues>0.581526101 -0.0233156476</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 -0.835897088</internalNodes>
-          <leafValues>0.749875665 -0.0187388584</leafValues></_>
+          <internalNodes>0 -1 662 -0.110119969</internalNodes>
+          <leafValues>-0.126249537 0.105844758</leafValues></_>
         <_>
-          <internalNodes>0 -1 582 0.0278290771</internalNodes>
-          <leafValues>-0.0307088923 0.359921873</leafValues></_>
+          <internalNodes>0 -1 663 0.000180785137</internalNodes>
+          <leafValues>0.0560558885 -0.230552226</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 -0.00017835098</internalNodes>
-          <leafValues>-0.232169762 0.0578683056</leafValues></_>
+          <internalNodes>0 -1 664 0.00429606158</internalNodes>
+          <leafValues>-0.0676365122 0.196635053</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 0.000308337621</internalNodes>
-          <leafValues>-0.070806019 0.198853448</leafValues></_>
+          <internalNodes>0 -1 665 0.00946176983</internalNodes>
+          <leafValues>0.068025209 -0.204542801</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 -0.000271562749</internalNodes>
-          <leafValues>0.159451097 -0.0877217799</leafValues></_>
+          <internalNodes>0 -1 666 -0.452820152</internalNodes>
+          <leafValues>-0.473820984 0.025695039</leafValues></_>
         <_>
-          <internalNodes>0 -1 584 -0.0523579381</internalNodes>
-          <leafValues>-0.129508227 0.104890384</leafValues></_>
+          <internalNodes>0 -1 667 0.00318943849</internalNodes>
+          <leafValues>-0.0946257338 0.130697414</leafValues></_>
         <_>
-          <internalNodes>0 -1 585 -0.592906713</internalNodes>
-          <leafValues>0.5109905 -0.0308586471</leafValues></_>
+          <internalNodes>0 -1 668 0.00342728896</internalNodes>
+          <leafValues>0.026228046 -0.492272288</leafValues></_>
         <_>
-          <internalNodes>0 -1 586 -0.366231918</internalNodes>
-          <leafValues>-0.312819362 0.0466157123</leafValues></_>
+          <internalNodes>0 -1 669 -0.00186984241</internalNodes>
+          <leafValues>0.137662336 -0.0942405239</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 0.138096958</internalNodes>
-          <leafValues>0.0460085943 -0.319099367</leafValues></_>
+          <internalNodes>0 -1 670 -0.0681980029</internalNodes>
+          <leafValues>0.187219739 -0.0670561343</leafValues></_>
         <_>
-          <internalNodes>0 -1 588 -0.00422709342</internalNodes>
-          <leafValues>0.0422019884 -0.339069813</leafValues></_>
+          <internalNodes>0 -1 671 -0.0151093034</internalNodes>
+          <leafValues>0.210229963 -0.0650207475</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 -0.000267005584</internalNodes>
-          <leafValues>0.148766771 -0.0856693909</leafValues></_>
+          <internalNodes>0 -1 672 0.297827899</internalNodes>
+          <leafValues>0.0155086098 -0.849804938</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 0.000157364062</internalNodes>
-          <leafValues>-0.0776654482 0.192741543</leafValues></_>
+          <internalNodes>0 -1 673 -0.00104817678</internalNodes>
+          <leafValues>0.172311068 -0.0735154524</leafValues></_>
         <_>
-          <internalNodes>0 -1 590 0.00237640366</internalNodes>
-          <leafValues>0.0488354117 -0.269857526</leafValues></_>
+          <internalNodes>0 -1 674 -0.189450756</internalNodes>
+          <leafValues>-0.0214828961 0.554496288</leafValues></_>
         <_>
-          <internalNodes>0 -1 591 0.124455303</internalNodes>
-          <leafValues>-0.0463888384 0.313359082</leafValues></_>
+          <internalNodes>0 -1 675 -0.014678508</internalNodes>
+          <leafValues>0.0482351929 -0.322492599</leafValues></_>
         <_>
-          <internalNodes>0 -1 592 -0.00276297261</internalNodes>
-          <leafValues>-0.788393974 0.0168828275</leafValues></_>
+          <internalNodes>0 -1 676 0.0154898986</internalNodes>
+          <leafValues>0.0159686599 -0.724629641</leafValues></_>
         <_>
-          <internalNodes>0 -1 593 0.00414142292</internalNodes>
-          <leafValues>-0.0736929402 0.168139532</leafValues></_>
+          <internalNodes>0 -1 677 0.000857215724</internalNodes>
+          <leafValues>-0.0665845275 0.205169544</leafValues></_>
         <_>
-          <internalNodes>0 -1 594 0.0140173938</internalNodes>
-          <leafValues>0.0557318404 -0.245502651</leafValues></_>
+          <internalNodes>0 -1 678 -0.000574655365</internalNodes>
+          <leafValues>-0.316777974 0.0421021618</leafValues></_>
         <_>
-          <internalNodes>0 -1 595 -0.0123008918</internalNodes>
-          <leafValues>0.107312985 -0.122074962</leafValues></_>
+          <internalNodes>0 -1 679 -0.00202928996</internalNodes>
+          <leafValues>0.121678613 -0.100885957</leafValues></_>
         <_>
-          <internalNodes>0 -1 596 -0.0547735803</internalNodes>
-          <leafValues>-0.0887311473 0.156855345</leafValues></_>
+          <internalNodes>0 -1 680 -0.000426254002</internalNodes>
+          <leafValues>0.14494741 -0.106064454</leafValues></_>
         <_>
-          <internalNodes>0 -1 597 0.00192093337</internalNodes>
-          <leafValues>-0.082208015 0.171755597</leafValues></_>
+          <internalNodes>0 -1 681 0.0108301379</internalNodes>
+          <leafValues>-0.0781239271 0.188304499</leafValues></_>
         <_>
-          <internalNodes>0 -1 598 0.0286710449</internalNodes>
-          <leafValues>-0.0327702351 0.426224172</leafValues></_>
+          <internalNodes>0 -1 682 -0.299133539</internalNodes>
+          <leafValues>-0.73165983 0.0185766388</leafValues></_>
         <_>
-          <internalNodes>0 -1 599 0.189745456</internalNodes>
-          <leafValues>0.0211213343 -0.734583497</leafValues></_>
+          <internalNodes>0 -1 683 0.0192951076</internalNodes>
+          <leafValues>-0.0277926475 0.510221779</leafValues></_>
         <_>
-          <internalNodes>0 -1 600 -0.00454700878</internalNodes>
-          <leafValues>-0.559279978 0.0203152578</leafValues></_>
+          <internalNodes>0 -1 684 -0.000897756894</internalNodes>
+          <leafValues>0.12796022 -0.0944821015</leafValues></_>
         <_>
-          <internalNodes>0 -1 601 -0.419887602</internalNodes>
-          <leafValues>-0.616110802 0.0174980499</leafValues></_>
+          <internalNodes>0 -1 685 -0.0722130984</internalNodes>
+          <leafValues>-0.0400325321 0.329737067</leafValues></_>
         <_>
-          <internalNodes>0 -1 602 -0.124677837</internalNodes>
-          <leafValues>-0.445981264 0.0245649889</leafValues></_>
+          <internalNodes>0 -1 686 -0.457291842</internalNodes>
+          <leafValues>-0.241347775 0.0650944486</leafValues></_>
         <_>
-          <internalNodes>0 -1 603 -0.0191193055</internalNodes>
-          <leafValues>-0.310608059 0.0392453559</leafValues></_>
+          <internalNodes>0 -1 687 -0.318660885</internalNodes>
+          <leafValues>0.479239732 -0.0282235965</leafValues></_>
         <_>
-          <internalNodes>0 -1 604 -0.0104467813</internalNodes>
-          <leafValues>0.249042228 -0.0533756204</leafValues></_>
+          <internalNodes>0 -1 688 -0.176564664</internalNodes>
+          <leafValues>-0.677399814 0.0199806206</leafValues></_>
         <_>
-          <internalNodes>0 -1 605 0.0177695379</internalNodes>
-          <leafValues>-0.028691154 0.433500051</leafValues></_>
+          <internalNodes>0 -1 689 -0.000531584781</internalNodes>
+          <leafValues>0.120165549 -0.100613348</leafValues></_>
         <_>
-          <internalNodes>0 -1 606 -0.140473455</internalNodes>
-          <leafValues>0.560312212 -0.0208284277</leafValues></_>
+          <internalNodes>0 -1 690 -0.00254936283</internalNodes>
+          <leafValues>0.209232703 -0.0636827275</leafValues></_>
         <_>
-          <internalNodes>0 -1 607 -0.135883123</internalNodes>
-          <leafValues>-0.714519143 0.0206982195</leafValues></_>
+          <internalNodes>0 -1 691 -0.407222778</internalNodes>
+          <leafValues>-0.244868621 0.0557580329</leafValues></_>
         <_>
-          <internalNodes>0 -1 608 0.00906522013</internalNodes>
-          <leafValues>0.0506091863 -0.231796041</leafValues></_>
+          <internalNodes>0 -1 692 0.00396824069</internalNodes>
+          <leafValues>-0.0632394999 0.203063279</leafValues></_>
         <_>
-          <internalNodes>0 -1 609 -0.00241689198</internalNodes>
-          <leafValues>-0.228750348 0.0502076</leafValues></_>
+          <internalNodes>0 -1 693 -0.0029382091</internalNodes>
+          <leafValues>0.12787208 -0.102793932</leafValues></_>
         <_>
-          <internalNodes>0 -1 610 0.00732504111</internalNodes>
-          <leafValues>-0.0714016706 0.187001392</leafValues></_>
+          <internalNodes>0 -1 694 -0.0543322116</internalNodes>
+          <leafValues>0.468185633 -0.0294130612</leafValues></_>
         <_>
-          <internalNodes>0 -1 611 0.00238472992</internalNodes>
-          <leafValues>0.0174460653 -0.684386432</leafValues></_>
+          <internalNodes>0 -1 695 -0.00151097146</internalNodes>
+          <leafValues>0.128743097 -0.0923283398</leafValues></_>
         <_>
-          <internalNodes>0 -1 612 0.000713740708</internalNodes>
-          <leafValues>-0.0742837042 0.16761446</leafValues></_>
+          <internalNodes>0 -1 696 0.0085499268</internalNodes>
+          <leafValues>0.0385853499 -0.288299739</leafValues></_>
         <_>
-          <internalNodes>0 -1 613 -0.259176999</internalNodes>
-          <leafValues>-0.0267950632 0.445713848</leafValues></_>
+          <internalNodes>0 -1 696 -0.00209006015</internalNodes>
+          <leafValues>-0.237475127 0.0611156486</leafValues></_>
         <_>
-          <internalNodes>0 -1 614 -0.041603256</internalNodes>
-          <leafValues>0.0259649288 -0.501134872</leafValues></_>
+          <internalNodes>0 -1 697 -0.0312681422</internalNodes>
+          <leafValues>0.277023792 -0.0465444922</leafValues></_>
         <_>
-          <internalNodes>0 -1 615 0.0770805627</internalNodes>
-          <leafValues>0.0226493087 -0.467680067</leafValues></_>
+          <internalNodes>0 -1 698 0.0112198982</internalNodes>
+          <leafValues>-0.0851803645 0.149807066</leafValues></_>
         <_>
-          <internalNodes>0 -1 616 0.000619171886</internalNodes>
-          <leafValues>-0.118283235 0.106319435</leafValues></_>
+          <internalNodes>0 -1 699 -0.00106434466</internalNodes>
+          <leafValues>0.0982852653 -0.126720279</leafValues></_>
         <_>
-          <internalNodes>0 -1 617 -0.00247599743</internalNodes>
-          <leafValues>0.220248029 -0.0585067645</leafValues></_>
+          <internalNodes>0 -1 700 -0.0259094462</internalNodes>
+          <leafValues>0.169212773 -0.0743695721</leafValues></_>
         <_>
-          <internalNodes>0 -1 618 -0.00294536306</internalNodes>
-          <leafValues>0.125722021 -0.0951943696</leafValues></_>
+          <internalNodes>0 -1 701 0.00320243835</internalNodes>
+          <leafValues>-0.0873641819 0.150479555</leafValues></_>
+        <_>
+          <internalNodes>0 -1 702 0.024352096</internalNodes>
+          <leafValues>0.045363728 -0.293644667</leafValues></_>
+        <_>
+          <internalNodes>0 -1 703 0.163436502</internalNodes>
+          <leafValues>-0.0201441944 0.77818203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 704 -0.0343958735</internalNodes>
+          <leafValues>0.176586926 -0.0640452057</leafValues></_>
+        <_>
+          <internalNodes>0 -1 705 -0.0319417119</internalNodes>
+          <leafValues>-0.0214286428 0.577044189</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 14 -->
     <_>
-      <maxWeakCount>94</maxWeakCount>
-      <stageThreshold>-0.936357796</stageThreshold>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.14810562</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 619 -0.00085829373</internalNodes>
-          <leafValues>0.20849058 -0.148693159</leafValues></_>
+          <internalNodes>0 -1 706 0.0137848947</internalNodes>
+          <leafValues>-0.126276866 0.224434078</leafValues></_>
         <_>
-          <internalNodes>0 -1 620 -0.0111340787</internalNodes>
-          <leafValues>-0.331171632 0.0752815008</leafValues></_>
+          <internalNodes>0 -1 707 0.000212758372</internalNodes>
+          <leafValues>0.0723003 -0.32454145</leafValues></_>
         <_>
-          <internalNodes>0 -1 621 0.00830524415</internalNodes>
-          <leafValues>-0.123450272 0.192027837</leafValues></_>
+          <internalNodes>0 -1 708 -0.00190715701</internalNodes>
+          <leafValues>-0.284191579 0.0719332621</leafValues></_>
         <_>
-          <internalNodes>0 -1 622 0.0781791508</internalNodes>
-          <leafValues>-0.0374625474 0.494850457</leafValues></_>
+          <internalNodes>0 -1 709 0.0111061158</internalNodes>
+          <leafValues>-0.147821754 0.136555359</leafValues></_>
         <_>
-          <internalNodes>0 -1 623 0.00291240192</internalNodes>
-          <leafValues>0.0663153082 -0.303350151</leafValues></_>
+          <internalNodes>0 -1 710 -0.0183083899</internalNodes>
+          <leafValues>0.17467241 -0.11453779</leafValues></_>
         <_>
-          <internalNodes>0 -1 624 -0.0182095319</internalNodes>
-          <leafValues>0.14294678 -0.129041463</leafValues></_>
+          <internalNodes>0 -1 707 -0.000183696204</internalNodes>
+          <leafValues>-0.249483913 0.068883881</leafValues></_>
         <_>
-          <internalNodes>0 -1 625 -0.00264631165</internalNodes>
-          <leafValues>0.132104024 -0.151817366</leafValues></_>
+          <internalNodes>0 -1 711 0.0157891531</internalNodes>
+          <leafValues>-0.0561460406 0.299193054</leafValues></_>
         <_>
-          <internalNodes>0 -1 626 -0.0193462409</internalNodes>
-          <leafValues>-0.575738251 0.0312290806</leafValues></_>
+          <internalNodes>0 -1 712 0.000566206407</internalNodes>
+          <leafValues>0.0452119522 -0.350344032</leafValues></_>
         <_>
-          <internalNodes>0 -1 627 0.0658892393</internalNodes>
-          <leafValues>0.0360507295 -0.41898489</leafValues></_>
+          <internalNodes>0 -1 713 -0.000122726953</internalNodes>
+          <leafValues>0.12907438 -0.115134232</leafValues></_>
         <_>
-          <internalNodes>0 -1 628 -0.0304154605</internalNodes>
-          <leafValues>-0.369936883 0.0394522138</leafValues></_>
+          <internalNodes>0 -1 714 -0.0155241638</internalNodes>
+          <leafValues>0.119091108 -0.125074089</leafValues></_>
         <_>
-          <internalNodes>0 -1 629 0.00110317813</internalNodes>
-          <leafValues>0.0488004349 -0.309460551</leafValues></_>
+          <internalNodes>0 -1 715 0.00264354725</internalNodes>
+          <leafValues>-0.0788771212 0.219237253</leafValues></_>
         <_>
-          <internalNodes>0 -1 630 -0.0376202092</internalNodes>
-          <leafValues>-0.442774892 0.0323267877</leafValues></_>
+          <internalNodes>0 -1 716 -0.073021546</internalNodes>
+          <leafValues>-0.0935782865 0.153597549</leafValues></_>
         <_>
-          <internalNodes>0 -1 631 -0.155467451</internalNodes>
-          <leafValues>-0.381287187 0.0392898545</leafValues></_>
+          <internalNodes>0 -1 717 0.0249610431</internalNodes>
+          <leafValues>-0.0387268737 0.389000922</leafValues></_>
         <_>
-          <internalNodes>0 -1 632 -0.000168755068</internalNodes>
-          <leafValues>-0.277557939 0.0550429709</leafValues></_>
+          <internalNodes>0 -1 718 -0.000335545279</internalNodes>
+          <leafValues>0.124458842 -0.108895846</leafValues></_>
         <_>
-          <internalNodes>0 -1 633 0.00285166991</internalNodes>
-          <leafValues>-0.0986168012 0.151086733</leafValues></_>
+          <internalNodes>0 -1 719 -0.0276920889</internalNodes>
+          <leafValues>-0.413707614 0.0342036746</leafValues></_>
         <_>
-          <internalNodes>0 -1 634 -0.000438926276</internalNodes>
-          <leafValues>0.10877642 -0.133977041</leafValues></_>
+          <internalNodes>0 -1 720 0.0190369375</internalNodes>
+          <leafValues>-0.0670560151 0.186952099</leafValues></_>
         <_>
-          <internalNodes>0 -1 635 -0.0452776365</internalNodes>
-          <leafValues>0.651151538 -0.0227915943</leafValues></_>
+          <internalNodes>0 -1 721 0.00843437947</internalNodes>
+          <leafValues>-0.0702442527 0.186308876</leafValues></_>
         <_>
-          <internalNodes>0 -1 636 -0.330750108</internalNodes>
-          <leafValues>-0.396349132 0.0418267511</leafValues></_>
+          <internalNodes>0 -1 722 -0.000715489208</internalNodes>
+          <leafValues>-0.263494462 0.0549624003</leafValues></_>
         <_>
-          <internalNodes>0 -1 637 -0.0435340181</internalNodes>
-          <leafValues>0.0299435593 -0.452218741</leafValues></_>
+          <internalNodes>0 -1 723 0.00281446334</internalNodes>
+          <leafValues>0.0416061878 -0.287815928</leafValues></_>
         <_>
-          <internalNodes>0 -1 638 0.0560743064</internalNodes>
-          <leafValues>0.017920332 -0.743972063</leafValues></_>
+          <internalNodes>0 -1 724 -0.00119543332</internalNodes>
+          <leafValues>0.1748375 -0.0778551325</leafValues></_>
         <_>
-          <internalNodes>0 -1 639 -0.00136890938</internalNodes>
-          <leafValues>0.136880204 -0.107956775</leafValues></_>
+          <internalNodes>0 -1 725 -0.101558954</internalNodes>
+          <leafValues>0.0447971299 -0.281359941</leafValues></_>
         <_>
-          <internalNodes>0 -1 640 0.000279972213</internalNodes>
-          <leafValues>-0.0895887613 0.171194866</leafValues></_>
+          <internalNodes>0 -1 726 0.00576704182</internalNodes>
+          <leafValues>0.0519481562 -0.251733124</leafValues></_>
         <_>
-          <internalNodes>0 -1 641 -0.0920697898</internalNodes>
-          <leafValues>-0.0546003431 0.25771755</leafValues></_>
+          <internalNodes>0 -1 727 -0.041579783</internalNodes>
+          <leafValues>0.546657145 -0.0246843006</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 -0.079935655</internalNodes>
-          <leafValues>0.25167191 -0.0642835423</leafValues></_>
+          <internalNodes>0 -1 728 -0.00497044856</internalNodes>
+          <leafValues>-0.237399533 0.0517883934</leafValues></_>
         <_>
-          <internalNodes>0 -1 643 -0.000149008818</internalNodes>
-          <leafValues>0.102967404 -0.14852342</leafValues></_>
+          <internalNodes>0 -1 729 0.00283827633</internalNodes>
+          <leafValues>-0.0332672074 0.343447328</leafValues></_>
         <_>
-          <internalNodes>0 -1 644 -0.00337204849</internalNodes>
-          <leafValues>-0.0203861333 0.62580055</leafValues></_>
+          <internalNodes>0 -1 730 0.126871124</internalNodes>
+          <leafValues>-0.0209367871 0.520759642</leafValues></_>
         <_>
-          <internalNodes>0 -1 645 -0.028402783</internalNodes>
-          <leafValues>-0.42731145 0.0364961848</leafValues></_>
+          <internalNodes>0 -1 731 0.000541980378</internalNodes>
+          <leafValues>-0.0895051286 0.128852829</leafValues></_>
         <_>
-          <internalNodes>0 -1 646 0.00233534817</internalNodes>
-          <leafValues>-0.0731021762 0.187017858</leafValues></_>
+          <internalNodes>0 -1 732 0.0431290902</internalNodes>
+          <leafValues>-0.0375234857 0.300088018</leafValues></_>
         <_>
-          <internalNodes>0 -1 647 0.0695029199</internalNodes>
-          <leafValues>-0.0715760961 0.209227607</leafValues></_>
+          <internalNodes>0 -1 733 0.379418612</internalNodes>
+          <leafValues>0.0176166482 -0.812748909</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 0.00018566224</internalNodes>
-          <leafValues>0.0529992133 -0.281319112</leafValues></_>
+          <internalNodes>0 -1 734 -0.0568193831</internalNodes>
+          <leafValues>-0.819569945 0.010218638</leafValues></_>
         <_>
-          <internalNodes>0 -1 649 0.211448744</internalNodes>
-          <leafValues>0.0260532815 -0.547461808</leafValues></_>
+          <internalNodes>0 -1 735 -0.00163187843</internalNodes>
+          <leafValues>-0.21930097 0.0508413315</leafValues></_>
         <_>
-          <internalNodes>0 -1 650 -0.14636299</internalNodes>
-          <leafValues>-0.180399626 0.0749756098</leafValues></_>
+          <internalNodes>0 -1 736 0.0392772183</internalNodes>
+          <leafValues>-0.0192153994 0.581971407</leafValues></_>
         <_>
-          <internalNodes>0 -1 651 0.0827690214</internalNodes>
-          <leafValues>0.0309143458 -0.431587249</leafValues></_>
+          <internalNodes>0 -1 737 0.0233686175</internalNodes>
+          <leafValues>0.0464982651 -0.323877573</leafValues></_>
         <_>
-          <internalNodes>0 -1 652 -0.0120417345</internalNodes>
-          <leafValues>0.265573889 -0.0524631478</leafValues></_>
+          <internalNodes>0 -1 738 0.00477265008</internalNodes>
+          <leafValues>-0.0624179244 0.178380534</leafValues></_>
         <_>
-          <internalNodes>0 -1 653 -0.011103319</internalNodes>
-          <leafValues>0.183594882 -0.0755595565</leafValues></_>
+          <internalNodes>0 -1 739 -0.000323611952</internalNodes>
+          <leafValues>0.111630917 -0.106365845</leafValues></_>
         <_>
-          <internalNodes>0 -1 654 0.123469561</internalNodes>
-          <leafValues>0.0280673485 -0.493338376</leafValues></_>
+          <internalNodes>0 -1 740 0.00405936129</internalNodes>
+          <leafValues>-0.0871874988 0.125174016</leafValues></_>
         <_>
-          <internalNodes>0 -1 655 -0.113951094</internalNodes>
-          <leafValues>-0.491230994 0.0258995909</leafValues></_>
+          <internalNodes>0 -1 741 -0.0633022487</internalNodes>
+          <leafValues>-0.0543208979 0.20758009</leafValues></_>
         <_>
-          <internalNodes>0 -1 656 0.0249679312</internalNodes>
-          <leafValues>0.0377420001 -0.335766882</leafValues></_>
+          <internalNodes>0 -1 742 0.00174207869</internalNodes>
+          <leafValues>0.0246745497 -0.439268053</leafValues></_>
         <_>
-          <internalNodes>0 -1 657 -0.224136144</internalNodes>
-          <leafValues>0.0126214782 -0.956056952</leafValues></_>
+          <internalNodes>0 -1 743 -0.0269802772</internalNodes>
+          <leafValues>0.31341961 -0.0353888012</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 -0.000216356828</internalNodes>
-          <leafValues>-0.282331526 0.0429632105</leafValues></_>
+          <internalNodes>0 -1 744 -0.0144711453</internalNodes>
+          <leafValues>0.166478977 -0.072764948</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 0.0286862683</internalNodes>
-          <leafValues>-0.0262037441 0.518758893</leafValues></_>
+          <internalNodes>0 -1 745 -0.785276294</internalNodes>
+          <leafValues>0.611074924 -0.0182430241</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 -0.0453074872</internalNodes>
-          <leafValues>-0.721811116 0.0208343379</leafValues></_>
+          <internalNodes>0 -1 746 -0.0226561837</internalNodes>
+          <leafValues>0.0187505446 -0.672306836</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 0.168067709</internalNodes>
-          <leafValues>0.0231266245 -0.507057846</leafValues></_>
+          <internalNodes>0 -1 747 0.00474986807</internalNodes>
+          <leafValues>-0.0437810346 0.2546978</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 -0.0571805574</internalNodes>
-          <leafValues>-0.850672603 0.0132490844</leafValues></_>
+          <internalNodes>0 -1 748 -7.7971119e-05</internalNodes>
+          <leafValues>0.109918758 -0.0945160016</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 -0.000286872848</internalNodes>
-          <leafValues>0.113098189 -0.11497201</leafValues></_>
+          <internalNodes>0 -1 748 8.17006658e-05</internalNodes>
+          <leafValues>-0.0828559324 0.13736099</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 -0.167668283</internalNodes>
-          <leafValues>-0.0246388968 0.588629007</leafValues></_>
+          <internalNodes>0 -1 749 -0.157834142</internalNodes>
+          <leafValues>-0.817434967 0.0128517831</leafValues></_>
         <_>
-          <internalNodes>0 -1 664 -0.00837583467</internalNodes>
-          <leafValues>-0.0500899106 0.255866319</leafValues></_>
+          <internalNodes>0 -1 750 0.0451245159</internalNodes>
+          <leafValues>-0.0341247767 0.327214986</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 -0.258809745</internalNodes>
-          <leafValues>-0.611002326 0.0238874536</leafValues></_>
+          <internalNodes>0 -1 751 -0.0031462987</internalNodes>
+          <leafValues>0.150472134 -0.0753235593</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 -0.0033042985</internalNodes>
-          <leafValues>0.0182472523 -0.603816688</leafValues></_>
+          <internalNodes>0 -1 752 -0.0203203596</internalNodes>
+          <leafValues>-0.453406274 0.0270791966</leafValues></_>
         <_>
-          <internalNodes>0 -1 667 0.00191158324</internalNodes>
-          <leafValues>-0.0769424364 0.162653357</leafValues></_>
+          <internalNodes>0 -1 753 0.193612084</internalNodes>
+          <leafValues>0.0103843836 -0.926443279</leafValues></_>
         <_>
-          <internalNodes>0 -1 668 -0.000220003902</internalNodes>
-          <leafValues>0.118488707 -0.116911195</leafValues></_>
+          <internalNodes>0 -1 754 -0.00127488561</internalNodes>
+          <leafValues>-0.273451746 0.0334106721</leafValues></_>
         <_>
-          <internalNodes>0 -1 669 -0.00370174367</internalNodes>
-          <leafValues>0.136182964 -0.0981196985</leafValues></_>
+          <internalNodes>0 -1 755 0.0210910589</internalNodes>
+          <leafValues>-0.0174129382 0.617262721</leafValues></_>
         <_>
-          <internalNodes>0 -1 670 -0.0020950227</internalNodes>
-          <leafValues>0.185188189 -0.071172595</leafValues></_>
+          <internalNodes>0 -1 756 -0.00447368668</internalNodes>
+          <leafValues>-0.0272350032 0.335982323</leafValues></_>
         <_>
-          <internalNodes>0 -1 671 -0.125883311</internalNodes>
-          <leafValues>-0.841305137 0.015978042</leafValues></_>
+          <internalNodes>0 -1 757 0.0233310424</internalNodes>
+          <leafValues>-0.0523212142 0.20539175</leafValues></_>
         <_>
-          <internalNodes>0 -1 672 0.0690277815</internalNodes>
-          <leafValues>-0.101826742 0.116000943</leafValues></_>
+          <internalNodes>0 -1 758 0.00121162646</internalNodes>
+          <leafValues>-0.134254813 0.075888522</leafValues></_>
         <_>
-          <internalNodes>0 -1 673 -0.0117336009</internalNodes>
-          <leafValues>-0.0399422124 0.329577208</leafValues></_>
+          <internalNodes>0 -1 759 -0.0387258455</internalNodes>
+          <leafValues>0.351594687 -0.0271490533</leafValues></_>
         <_>
-          <internalNodes>0 -1 674 -0.0115552275</internalNodes>
-          <leafValues>0.0431499369 -0.338752389</leafValues></_>
+          <internalNodes>0 -1 760 -0.245994464</internalNodes>
+          <leafValues>0.319189101 -0.0283492431</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 0.00246414659</internalNodes>
-          <leafValues>0.0326174907 -0.358541191</leafValues></_>
+          <internalNodes>0 -1 761 -0.0085604433</internalNodes>
+          <leafValues>-0.190152377 0.0661711022</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 9.75505245e-05</internalNodes>
-          <leafValues>-0.113780864 0.11417336</leafValues></_>
+          <internalNodes>0 -1 762 -0.0162413158</internalNodes>
+          <leafValues>-0.229366809 0.0443412662</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 0.008779319</internalNodes>
-          <leafValues>-0.0426585339 0.291858733</leafValues></_>
+          <internalNodes>0 -1 763 0.00177173153</internalNodes>
+          <leafValues>0.0626841858 -0.168800727</leafValues></_>
         <_>
-          <internalNodes>0 -1 677 -0.000897684426</internalNodes>
-          <leafValues>-0.238891035 0.0489839576</leafValues></_>
+          <internalNodes>0 -1 731 -0.000910016359</internalNodes>
+          <leafValues>0.241390601 -0.0440781824</leafValues></_>
         <_>
-          <internalNodes>0 -1 678 0.0133420583</internalNodes>
-          <leafValues>0.0865171254 -0.141643569</leafValues></_>
+          <internalNodes>0 -1 764 0.00223197555</internalNodes>
+          <leafValues>0.0461338647 -0.211397946</leafValues></_>
         <_>
-          <internalNodes>0 -1 679 0.00182057335</internalNodes>
-          <leafValues>-0.10848958 0.137424693</leafValues></_>
+          <internalNodes>0 -1 765 -0.000353397307</internalNodes>
+          <leafValues>0.141549408 -0.0677892342</leafValues></_>
         <_>
-          <internalNodes>0 -1 680 0.2298107</internalNodes>
-          <leafValues>-0.0161547959 0.799108088</leafValues></_>
+          <internalNodes>0 -1 765 0.000229017751</internalNodes>
+          <leafValues>-0.0622938946 0.184782162</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 -0.000683026388</internalNodes>
-          <leafValues>0.178439036 -0.0623463094</leafValues></_>
+          <internalNodes>0 -1 766 -0.0855441391</internalNodes>
+          <leafValues>-0.470017344 0.0221308116</leafValues></_>
         <_>
-          <internalNodes>0 -1 682 0.00127225497</internalNodes>
-          <leafValues>0.0619534291 -0.178455606</leafValues></_>
+          <internalNodes>0 -1 767 -0.131560683</internalNodes>
+          <leafValues>0.252241701 -0.0427919589</leafValues></_>
         <_>
-          <internalNodes>0 -1 683 0.00169010425</internalNodes>
-          <leafValues>-0.0508395843 0.246367007</leafValues></_>
+          <internalNodes>0 -1 768 -0.0772184581</internalNodes>
+          <leafValues>-0.25354898 0.039231807</leafValues></_>
         <_>
-          <internalNodes>0 -1 684 0.0277256817</internalNodes>
-          <leafValues>-0.0702727661 0.168879241</leafValues></_>
+          <internalNodes>0 -1 769 -0.00813317485</internalNodes>
+          <leafValues>-0.367943287 0.0262025539</leafValues></_>
         <_>
-          <internalNodes>0 -1 685 0.00093903282</internalNodes>
-          <leafValues>0.0602479018 -0.188081235</leafValues></_>
+          <internalNodes>0 -1 770 0.034303505</internalNodes>
+          <leafValues>-0.0271565691 0.377417743</leafValues></_>
         <_>
-          <internalNodes>0 -1 686 -0.000139698386</internalNodes>
-          <leafValues>0.124731928 -0.0923345312</leafValues></_>
+          <internalNodes>0 -1 771 0.0493981801</internalNodes>
+          <leafValues>0.013699417 -0.803719044</leafValues></_>
         <_>
-          <internalNodes>0 -1 687 -0.0142627768</internalNodes>
-          <leafValues>-0.0307619832 0.383466214</leafValues></_>
+          <internalNodes>0 -1 772 -0.011684278</internalNodes>
+          <leafValues>-0.0214375239 0.535613239</leafValues></_>
         <_>
-          <internalNodes>0 -1 688 0.00751886517</internalNodes>
-          <leafValues>-0.0449540168 0.256809711</leafValues></_>
+          <internalNodes>0 -1 773 0.0831983387</internalNodes>
+          <leafValues>0.0127035165 -0.890817046</leafValues></_>
         <_>
-          <internalNodes>0 -1 689 -0.0037939325</internalNodes>
-          <leafValues>0.0415314957 -0.321560889</leafValues></_>
+          <internalNodes>0 -1 774 0.00773997046</internalNodes>
+          <leafValues>-0.0447505154 0.256877661</leafValues></_>
         <_>
-          <internalNodes>0 -1 690 0.143093467</internalNodes>
-          <leafValues>-0.0499273129 0.274339229</leafValues></_>
+          <internalNodes>0 -1 775 0.00836667418</internalNodes>
+          <leafValues>-0.0482756272 0.223013654</leafValues></_>
         <_>
-          <internalNodes>0 -1 691 -0.0039262264</internalNodes>
-          <leafValues>-0.0468742214 0.280988514</leafValues></_>
+          <internalNodes>0 -1 776 0.084201768</internalNodes>
+          <leafValues>0.0121181328 -0.926353216</leafValues></_>
         <_>
-          <internalNodes>0 -1 692 -0.00162895769</internalNodes>
-          <leafValues>0.171688154 -0.0923260748</leafValues></_>
+          <internalNodes>0 -1 722 0.000287416391</internalNodes>
+          <leafValues>0.0514685474 -0.190204069</leafValues></_>
         <_>
-          <internalNodes>0 -1 693 0.114469491</internalNodes>
-          <leafValues>-0.0506363809 0.265402406</leafValues></_>
+          <internalNodes>0 -1 777 -0.0496864393</internalNodes>
+          <leafValues>0.0155663807 -0.608283281</leafValues></_>
         <_>
-          <internalNodes>0 -1 694 0.000236594176</internalNodes>
-          <leafValues>-0.074388884 0.170136184</leafValues></_>
+          <internalNodes>0 -1 778 -0.000142923149</internalNodes>
+          <leafValues>0.112252817 -0.0848573521</leafValues></_>
         <_>
-          <internalNodes>0 -1 695 0.14043045</internalNodes>
-          <leafValues>0.0143998619 -0.817686021</leafValues></_>
+          <internalNodes>0 -1 779 0.028522443</internalNodes>
+          <leafValues>-0.129967153 0.0868920758</leafValues></_>
         <_>
-          <internalNodes>0 -1 696 0.00142297079</internalNodes>
-          <leafValues>0.0449994355 -0.232398868</leafValues></_>
+          <internalNodes>0 -1 780 -0.00465116836</internalNodes>
+          <leafValues>-0.274576038 0.0388419256</leafValues></_>
         <_>
-          <internalNodes>0 -1 697 -0.00146256993</internalNodes>
-          <leafValues>0.0102946693 -0.984210134</leafValues></_>
+          <internalNodes>0 -1 781 -0.000688288244</internalNodes>
+          <leafValues>-0.217328817 0.0463787019</leafValues></_>
         <_>
-          <internalNodes>0 -1 698 0.0277101416</internalNodes>
-          <leafValues>-0.0274416022 0.445373237</leafValues></_>
+          <internalNodes>0 -1 782 -0.0706809014</internalNodes>
+          <leafValues>-0.423580915 0.0243708175</leafValues></_>
         <_>
-          <internalNodes>0 -1 699 0.0653202161</internalNodes>
-          <leafValues>0.0332075357 -0.403786629</leafValues></_>
+          <internalNodes>0 -1 783 -0.000243330287</internalNodes>
+          <leafValues>0.126354635 -0.082667239</leafValues></_>
         <_>
-          <internalNodes>0 -1 700 0.0231977962</internalNodes>
-          <leafValues>-0.029005561 0.473068833</leafValues></_>
+          <internalNodes>0 -1 784 -0.141378522</internalNodes>
+          <leafValues>-0.227826625 0.0426085144</leafValues></_>
         <_>
-          <internalNodes>0 -1 701 -0.00331349857</internalNodes>
-          <leafValues>-0.691082895 0.0188596956</leafValues></_>
+          <internalNodes>0 -1 785 -0.0109816436</internalNodes>
+          <leafValues>0.224545643 -0.0451180302</leafValues></_>
         <_>
-          <internalNodes>0 -1 702 -0.00101030979</internalNodes>
-          <leafValues>-0.0210448895 0.639063478</leafValues></_>
+          <internalNodes>0 -1 786 -0.0195927024</internalNodes>
+          <leafValues>-0.0641015917 0.156800881</leafValues></_>
         <_>
-          <internalNodes>0 -1 703 -0.0160791762</internalNodes>
-          <leafValues>-0.66607064 0.0193571337</leafValues></_>
+          <internalNodes>0 -1 787 -0.113300256</internalNodes>
+          <leafValues>0.575248361 -0.0158287212</leafValues></_>
         <_>
-          <internalNodes>0 -1 704 0.00072299724</internalNodes>
-          <leafValues>-0.0790427923 0.147610486</leafValues></_>
+          <internalNodes>0 -1 788 0.0483740419</internalNodes>
+          <leafValues>-0.0329085886 0.269185334</leafValues></_>
         <_>
-          <internalNodes>0 -1 705 -0.0010119176</internalNodes>
-          <leafValues>0.131593823 -0.102286913</leafValues></_>
+          <internalNodes>0 -1 789 -0.0125099504</internalNodes>
+          <leafValues>0.116648756 -0.0815107226</leafValues></_>
         <_>
-          <internalNodes>0 -1 706 -0.0586163476</internalNodes>
-          <leafValues>-0.0905427709 0.118152179</leafValues></_>
+          <internalNodes>0 -1 790 0.000612488657</internalNodes>
+          <leafValues>-0.0785953552 0.123521253</leafValues></_>
         <_>
-          <internalNodes>0 -1 707 -0.164800704</internalNodes>
-          <leafValues>0.340411007 -0.0360853188</leafValues></_>
+          <internalNodes>0 -1 791 -0.00419683196</internalNodes>
+          <leafValues>0.122529402 -0.0818375275</leafValues></_>
         <_>
-          <internalNodes>0 -1 708 -0.0308566485</internalNodes>
-          <leafValues>-0.207763284 0.0595119409</leafValues></_>
+          <internalNodes>0 -1 792 0.084695816</internalNodes>
+          <leafValues>-0.0156334918 0.624184072</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 0.000171519496</internalNodes>
-          <leafValues>-0.0874925926 0.135643572</leafValues></_>
+          <internalNodes>0 -1 793 0.0388464779</internalNodes>
+          <leafValues>-0.0206336938 0.415864289</leafValues></_>
         <_>
-          <internalNodes>0 -1 709 0.00155098317</internalNodes>
-          <leafValues>-0.0402667262 0.274407774</leafValues></_>
+          <internalNodes>0 -1 794 0.0331427269</internalNodes>
+          <leafValues>0.046054773 -0.2284033</leafValues></_>
+        <_>
+          <internalNodes>0 -1 795 0.116006583</internalNodes>
+          <leafValues>0.0151510378 -0.613929451</leafValues></_>
+        <_>
+          <internalNodes>0 -1 796 0.00152960792</internalNodes>
+          <leafValues>0.0539238751 -0.179716423</leafValues></_>
+        <_>
+          <internalNodes>0 -1 797 -0.111810237</internalNodes>
+          <leafValues>-0.281121999 0.0343476422</leafValues></_>
+        <_>
+          <internalNodes>0 -1 798 -0.00288699009</internalNodes>
+          <leafValues>0.164409801 -0.063585341</leafValues></_>
+        <_>
+          <internalNodes>0 -1 799 0.00242875097</internalNodes>
+          <leafValues>0.0248885155 -0.385837585</leafValues></_>
+        <_>
+          <internalNodes>0 -1 800 -0.131299064</internalNodes>
+          <leafValues>0.0476538315 -0.200337797</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 15 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.03249454</stageThreshold>
+      <stageThreshold>-1.15642178</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 710 7.78451504e-05</internalNodes>
-          <leafValues>-0.156785905 0.135137215</leafValues></_>
+          <internalNodes>0 -1 801 -0.0193449836</internalNodes>
+          <leafValues>0.231604114 -0.110537685</leafValues></_>
         <_>
-          <internalNodes>0 -1 711 0.00194161222</internalNodes>
-          <leafValues>-0.098827377 0.20821178</leafValues></_>
+          <internalNodes>0 -1 802 0.0102414954</internalNodes>
+          <leafValues>-0.158331424 0.137446284</leafValues></_>
         <_>
-          <internalNodes>0 -1 712 -0.00156991929</internalNodes>
-          <leafValues>0.238142699 -0.0692782775</leafValues></_>
+          <internalNodes>0 -1 803 -0.000165565638</internalNodes>
+          <leafValues>-0.297427058 0.0627402887</leafValues></_>
         <_>
-          <internalNodes>0 -1 713 -0.259837329</internalNodes>
-          <leafValues>0.644148469 -0.0246383585</leafValues></_>
+          <internalNodes>0 -1 803 0.000177027046</internalNodes>
+          <leafValues>0.0571092106 -0.32358253</leafValues></_>
         <_>
-          <internalNodes>0 -1 714 -0.019666139</internalNodes>
-          <leafValues>-0.262076229 0.0705500543</leafValues></_>
+          <internalNodes>0 -1 804 0.0143381897</internalNodes>
+          <leafValues>-0.137528807 0.138591468</leafValues></_>
         <_>
-          <internalNodes>0 -1 715 -0.0291624144</internalNodes>
-          <leafValues>-0.258330226 0.070040606</leafValues></_>
+          <internalNodes>0 -1 805 0.0499058887</internalNodes>
+          <leafValues>-0.0862061828 0.20523423</leafValues></_>
         <_>
-          <internalNodes>0 -1 716 -0.0375775322</internalNodes>
-          <leafValues>-0.0949640051 0.184261546</leafValues></_>
+          <internalNodes>0 -1 806 -0.00215571187</internalNodes>
+          <leafValues>0.195873067 -0.0791888237</leafValues></_>
         <_>
-          <internalNodes>0 -1 717 0.0776559263</internalNodes>
-          <leafValues>0.0274630766 -0.611433446</leafValues></_>
+          <internalNodes>0 -1 807 -0.000267057971</internalNodes>
+          <leafValues>0.157790467 -0.0988722891</leafValues></_>
         <_>
-          <internalNodes>0 -1 718 0.00456650741</internalNodes>
-          <leafValues>-0.138642773 0.108112477</leafValues></_>
+          <internalNodes>0 -1 808 -0.00412445702</internalNodes>
+          <leafValues>0.248769164 -0.0580558293</leafValues></_>
         <_>
-          <internalNodes>0 -1 719 -0.0215122215</internalNodes>
-          <leafValues>0.298703641 -0.0564964376</leafValues></_>
+          <internalNodes>0 -1 809 0.033490885</internalNodes>
+          <leafValues>-0.0879571438 0.151878074</leafValues></_>
         <_>
-          <internalNodes>0 -1 720 0.00153787388</internalNodes>
-          <leafValues>0.0566826947 -0.279903978</leafValues></_>
+          <internalNodes>0 -1 810 -0.146500915</internalNodes>
+          <leafValues>-0.139015675 0.0967045054</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 -0.00592243578</internalNodes>
-          <leafValues>-0.342399389 0.0437406749</leafValues></_>
+          <internalNodes>0 -1 811 -0.000250392128</internalNodes>
+          <leafValues>0.097006768 -0.147536635</leafValues></_>
         <_>
-          <internalNodes>0 -1 722 -0.00730983913</internalNodes>
-          <leafValues>0.4062002 -0.0427964851</leafValues></_>
+          <internalNodes>0 -1 812 0.0244346298</internalNodes>
+          <leafValues>-0.0383302458 0.368775308</leafValues></_>
         <_>
-          <internalNodes>0 -1 723 0.06795948</internalNodes>
-          <leafValues>0.03481666 -0.415134013</leafValues></_>
+          <internalNodes>0 -1 813 -0.016420519</internalNodes>
+          <leafValues>-0.204671517 0.0665603578</leafValues></_>
         <_>
-          <internalNodes>0 -1 724 0.00345614785</internalNodes>
-          <leafValues>-0.0926379785 0.157160565</leafValues></_>
+          <internalNodes>0 -1 814 0.003557235</internalNodes>
+          <leafValues>0.0791585743 -0.200257733</leafValues></_>
         <_>
-          <internalNodes>0 -1 725 0.00248954748</internalNodes>
-          <leafValues>-0.078625612 0.182286829</leafValues></_>
+          <internalNodes>0 -1 815 -0.0452128872</internalNodes>
+          <leafValues>0.0335910432 -0.391784847</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 0.00416610297</internalNodes>
-          <leafValues>0.0567832366 -0.233828485</leafValues></_>
+          <internalNodes>0 -1 816 -0.0171256997</internalNodes>
+          <leafValues>-0.0663080961 0.211672381</leafValues></_>
         <_>
-          <internalNodes>0 -1 726 -0.00453758379</internalNodes>
-          <leafValues>0.178199783 -0.0760221928</leafValues></_>
+          <internalNodes>0 -1 817 -0.0165036023</internalNodes>
+          <leafValues>0.242655322 -0.0555089712</leafValues></_>
         <_>
-          <internalNodes>0 -1 727 -0.0118078766</internalNodes>
-          <leafValues>0.286091328 -0.0483305529</leafValues></_>
+          <internalNodes>0 -1 818 -0.0125745106</internalNodes>
+          <leafValues>0.300553501 -0.0424313173</leafValues></_>
         <_>
-          <internalNodes>0 -1 728 0.0209530108</internalNodes>
-          <leafValues>-0.0411714725 0.330658317</leafValues></_>
+          <internalNodes>0 -1 819 -0.0870846733</internalNodes>
+          <leafValues>0.580043912 -0.0219740216</leafValues></_>
         <_>
-          <internalNodes>0 -1 729 -0.0279389638</internalNodes>
-          <leafValues>-0.203991652 0.064264141</leafValues></_>
+          <internalNodes>0 -1 820 -0.12354666</internalNodes>
+          <leafValues>0.75416261 -0.0130409868</leafValues></_>
         <_>
-          <internalNodes>0 -1 730 0.138456702</internalNodes>
-          <leafValues>0.0122119505 -0.978744447</leafValues></_>
+          <internalNodes>0 -1 821 -0.000229619764</internalNodes>
+          <leafValues>0.114026763 -0.104619794</leafValues></_>
         <_>
-          <internalNodes>0 -1 731 -0.00205824384</internalNodes>
-          <leafValues>-0.864057004 0.00986296032</leafValues></_>
+          <internalNodes>0 -1 822 -0.000693740905</internalNodes>
+          <leafValues>0.120821476 -0.0912866518</leafValues></_>
         <_>
-          <internalNodes>0 -1 732 0.0228838362</internalNodes>
-          <leafValues>0.0114051756 -0.753569603</leafValues></_>
+          <internalNodes>0 -1 823 -0.0924948752</internalNodes>
+          <leafValues>0.243518263 -0.0583719127</leafValues></_>
         <_>
-          <internalNodes>0 -1 733 -0.00174817326</internalNodes>
-          <leafValues>-0.253103852 0.0433535948</leafValues></_>
+          <internalNodes>0 -1 824 -0.00191105367</internalNodes>
+          <leafValues>-0.213083297 0.0756099075</leafValues></_>
         <_>
-          <internalNodes>0 -1 734 -0.000335790799</internalNodes>
-          <leafValues>0.156739712 -0.0782163665</leafValues></_>
+          <internalNodes>0 -1 825 -0.00411680993</internalNodes>
+          <leafValues>0.193002343 -0.0643675849</leafValues></_>
         <_>
-          <internalNodes>0 -1 734 0.000771463499</internalNodes>
-          <leafValues>-0.0586508773 0.203442365</leafValues></_>
+          <internalNodes>0 -1 826 -0.284821749</internalNodes>
+          <leafValues>-0.251874119 0.048294995</leafValues></_>
         <_>
-          <internalNodes>0 -1 735 -0.00654865755</internalNodes>
-          <leafValues>0.176655829 -0.0714327097</leafValues></_>
+          <internalNodes>0 -1 827 -0.0180548541</internalNodes>
+          <leafValues>-0.405183703 0.0290090218</leafValues></_>
         <_>
-          <internalNodes>0 -1 736 -0.410126626</internalNodes>
-          <leafValues>-0.518647015 0.0223111399</leafValues></_>
+          <internalNodes>0 -1 828 -0.000120827855</internalNodes>
+          <leafValues>0.0866845623 -0.148499131</leafValues></_>
         <_>
-          <internalNodes>0 -1 737 0.11077638</internalNodes>
-          <leafValues>0.0125193549 -0.807294726</leafValues></_>
+          <internalNodes>0 -1 829 0.060967274</internalNodes>
+          <leafValues>0.0221785177 -0.538078666</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.00269305333</internalNodes>
-          <leafValues>-0.681578338 0.0134426774</leafValues></_>
+          <internalNodes>0 -1 830 0.000269684446</internalNodes>
+          <leafValues>-0.0766085833 0.149336457</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 0.000261351641</internalNodes>
-          <leafValues>-0.0816405863 0.149867833</leafValues></_>
+          <internalNodes>0 -1 830 -0.000703543425</internalNodes>
+          <leafValues>0.165031046 -0.0837406591</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 0.00162403542</internalNodes>
-          <leafValues>0.0502468534 -0.235322729</leafValues></_>
+          <internalNodes>0 -1 831 -0.000211524835</internalNodes>
+          <leafValues>0.108371869 -0.104458407</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 -0.284613669</internalNodes>
-          <leafValues>-0.167713046 0.0818681121</leafValues></_>
+          <internalNodes>0 -1 832 -0.00179675373</internalNodes>
+          <leafValues>-0.24031052 0.0474230386</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 -0.139500022</internalNodes>
-          <leafValues>-0.0359492265 0.403108597</leafValues></_>
+          <internalNodes>0 -1 828 -0.00890093856</internalNodes>
+          <leafValues>-0.622854829 0.0165967532</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 -0.000451122498</internalNodes>
-          <leafValues>0.156341359 -0.0838167965</leafValues></_>
+          <internalNodes>0 -1 833 0.000858539948</internalNodes>
+          <leafValues>0.0302679483 -0.320514321</leafValues></_>
         <_>
-          <internalNodes>0 -1 744 0.00419765804</internalNodes>
-          <leafValues>-0.0801781416 0.192236409</leafValues></_>
+          <internalNodes>0 -1 834 -0.150995523</internalNodes>
+          <leafValues>-0.49307999 0.0206188504</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.101777732</internalNodes>
-          <leafValues>-0.0165752787 0.758540571</leafValues></_>
+          <internalNodes>0 -1 835 0.000965016894</internalNodes>
+          <leafValues>-0.0830856413 0.129082948</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 -0.0289000534</internalNodes>
-          <leafValues>-0.155782595 0.0943144783</leafValues></_>
+          <internalNodes>0 -1 836 -0.0029991148</internalNodes>
+          <leafValues>-0.158809781 0.0672024935</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 0.0289828889</internalNodes>
-          <leafValues>0.0467382967 -0.273108095</leafValues></_>
+          <internalNodes>0 -1 837 -0.0459976569</internalNodes>
+          <leafValues>0.472014189 -0.025020754</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 -0.000865673181</internalNodes>
-          <leafValues>0.12423972 -0.101294212</leafValues></_>
+          <internalNodes>0 -1 838 -0.000508060446</internalNodes>
+          <leafValues>0.179766968 -0.0590188056</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 -0.0285190511</internalNodes>
-          <leafValues>-0.303339899 0.0405009203</leafValues></_>
+          <internalNodes>0 -1 839 0.000498778303</internalNodes>
+          <leafValues>-0.0605836548 0.167200968</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 -0.00757934153</internalNodes>
-          <leafValues>-0.493549287 0.0242079962</leafValues></_>
+          <internalNodes>0 -1 840 -0.000532796024</internalNodes>
+          <leafValues>0.172730491 -0.0722134858</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 0.0018681176</internalNodes>
-          <leafValues>-0.0692405775 0.178195477</leafValues></_>
+          <internalNodes>0 -1 841 -0.000184139717</internalNodes>
+          <leafValues>-0.204476148 0.0512466952</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 -0.0339035392</internalNodes>
-          <leafValues>0.119606718 -0.099658519</leafValues></_>
+          <internalNodes>0 -1 842 0.00526727736</internalNodes>
+          <leafValues>0.0128476834 -0.777333438</leafValues></_>
         <_>
-          <internalNodes>0 -1 753 0.00118397339</internalNodes>
-          <leafValues>-0.114671811 0.118492208</leafValues></_>
+          <internalNodes>0 -1 843 0.0144657325</internalNodes>
+          <leafValues>-0.0552018471 0.19199343</leafValues></_>
         <_>
-          <internalNodes>0 -1 754 0.0757336766</internalNodes>
-          <leafValues>-0.0487883724 0.3439731</leafValues></_>
+          <internalNodes>0 -1 844 0.0118230954</internalNodes>
+          <leafValues>0.0508370399 -0.292422622</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 -0.038792748</internalNodes>
-          <leafValues>-0.931188643 0.0146568259</leafValues></_>
+          <internalNodes>0 -1 845 -0.00514927786</internalNodes>
+          <leafValues>-0.182243615 0.0736257061</leafValues></_>
         <_>
-          <internalNodes>0 -1 756 0.00233652862</internalNodes>
-          <leafValues>-0.059551578 0.204386652</leafValues></_>
+          <internalNodes>0 -1 846 0.0105627086</internalNodes>
+          <leafValues>0.016603807 -0.614880681</leafValues></_>
         <_>
-          <internalNodes>0 -1 757 -0.0817416534</internalNodes>
-          <leafValues>-0.0428122133 0.293482512</leafValues></_>
+          <internalNodes>0 -1 847 -0.202898979</internalNodes>
+          <leafValues>-0.389105737 0.0256625563</leafValues></_>
         <_>
-          <internalNodes>0 -1 758 -0.00294088852</internalNodes>
-          <leafValues>0.0340473913 -0.463214785</leafValues></_>
+          <internalNodes>0 -1 848 -0.00140252907</internalNodes>
+          <leafValues>0.166573405 -0.0937048644</leafValues></_>
         <_>
-          <internalNodes>0 -1 759 -0.0553243309</internalNodes>
-          <leafValues>0.0128912944 -0.731598556</leafValues></_>
+          <internalNodes>0 -1 849 0.0280774683</internalNodes>
+          <leafValues>-0.036502257 0.315441221</leafValues></_>
         <_>
-          <internalNodes>0 -1 760 -0.000671480899</internalNodes>
-          <leafValues>-0.202947304 0.0553089194</leafValues></_>
+          <internalNodes>0 -1 841 0.000188406411</internalNodes>
+          <leafValues>0.0500046685 -0.232324332</leafValues></_>
         <_>
-          <internalNodes>0 -1 761 -0.00069593353</internalNodes>
-          <leafValues>0.103744805 -0.110797301</leafValues></_>
+          <internalNodes>0 -1 850 -0.00852073915</internalNodes>
+          <leafValues>-0.558281839 0.0193971377</leafValues></_>
         <_>
-          <internalNodes>0 -1 762 0.00719607249</internalNodes>
-          <leafValues>-0.0446201712 0.283629954</leafValues></_>
+          <internalNodes>0 -1 851 -0.337868243</internalNodes>
+          <leafValues>-0.438872159 0.0199487898</leafValues></_>
         <_>
-          <internalNodes>0 -1 763 -0.0322150961</internalNodes>
-          <leafValues>-0.410971642 0.0294250157</leafValues></_>
+          <internalNodes>0 -1 852 -0.269403875</internalNodes>
+          <leafValues>0.740345061 -0.0151786665</leafValues></_>
         <_>
-          <internalNodes>0 -1 764 -0.102581926</internalNodes>
-          <leafValues>-0.0381114855 0.3857508</leafValues></_>
+          <internalNodes>0 -1 853 -0.00819104165</internalNodes>
+          <leafValues>-0.160037503 0.0651075616</leafValues></_>
         <_>
-          <internalNodes>0 -1 765 0.000289423449</internalNodes>
-          <leafValues>-0.0878461897 0.135365367</leafValues></_>
+          <internalNodes>0 -1 854 -0.153282136</internalNodes>
+          <leafValues>0.33590278 -0.0348831229</leafValues></_>
         <_>
-          <internalNodes>0 -1 766 0.135290444</internalNodes>
-          <leafValues>-0.0384934507 0.314817429</leafValues></_>
+          <internalNodes>0 -1 855 -0.0275106318</internalNodes>
+          <leafValues>-0.192592472 0.0619241744</leafValues></_>
         <_>
-          <internalNodes>0 -1 767 -0.00078825216</internalNodes>
-          <leafValues>0.0930124298 -0.142286584</leafValues></_>
+          <internalNodes>0 -1 856 -0.0166807659</internalNodes>
+          <leafValues>-0.308757693 0.0343826525</leafValues></_>
         <_>
-          <internalNodes>0 -1 768 -0.171725452</internalNodes>
-          <leafValues>0.453818589 -0.0302445143</leafValues></_>
+          <internalNodes>0 -1 857 -0.0777354017</internalNodes>
+          <leafValues>0.550293446 -0.0211919919</leafValues></_>
         <_>
-          <internalNodes>0 -1 769 -0.0439784676</internalNodes>
-          <leafValues>0.506021917 -0.0213385299</leafValues></_>
+          <internalNodes>0 -1 858 0.0186511651</internalNodes>
+          <leafValues>-0.0475807451 0.240717098</leafValues></_>
         <_>
-          <internalNodes>0 -1 770 0.000570896256</internalNodes>
-          <leafValues>-0.0836031884 0.138148665</leafValues></_>
+          <internalNodes>0 -1 859 0.0237788688</internalNodes>
+          <leafValues>-0.0345556326 0.296329737</leafValues></_>
         <_>
-          <internalNodes>0 -1 771 0.00584158534</internalNodes>
-          <leafValues>0.0222171675 -0.520116568</leafValues></_>
+          <internalNodes>0 -1 860 -0.0407884717</internalNodes>
+          <leafValues>0.355784774 -0.0292016678</leafValues></_>
         <_>
-          <internalNodes>0 -1 772 -0.0374025255</internalNodes>
-          <leafValues>-0.830581129 0.0115837436</leafValues></_>
+          <internalNodes>0 -1 861 0.00248729531</internalNodes>
+          <leafValues>0.0352377705 -0.31130904</leafValues></_>
         <_>
-          <internalNodes>0 -1 773 0.0325255692</internalNodes>
-          <leafValues>-0.0561650507 0.205728576</leafValues></_>
+          <internalNodes>0 -1 862 0.000161287084</internalNodes>
+          <leafValues>-0.0912129954 0.1095623</leafValues></_>
         <_>
-          <internalNodes>0 -1 774 -0.0151547212</internalNodes>
-          <leafValues>-0.190232843 0.0651953295</leafValues></_>
+          <internalNodes>0 -1 863 0.00317252823</internalNodes>
+          <leafValues>0.0142312385 -0.658394039</leafValues></_>
         <_>
-          <internalNodes>0 -1 775 -0.00160604331</internalNodes>
-          <leafValues>0.129461542 -0.0859996229</leafValues></_>
+          <internalNodes>0 -1 864 -0.213060021</internalNodes>
+          <leafValues>0.00884798821 -0.844001412</leafValues></_>
         <_>
-          <internalNodes>0 -1 776 -0.00420420896</internalNodes>
-          <leafValues>0.154458091 -0.07925497</leafValues></_>
+          <internalNodes>0 -1 865 0.00210770126</internalNodes>
+          <leafValues>0.0311888698 -0.268216699</leafValues></_>
         <_>
-          <internalNodes>0 -1 777 -0.318592459</internalNodes>
-          <leafValues>0.646631658 -0.0176409781</leafValues></_>
+          <internalNodes>0 -1 866 0.0653679967</internalNodes>
+          <leafValues>0.0368167236 -0.251067847</leafValues></_>
         <_>
-          <internalNodes>0 -1 778 -7.94597072e-05</internalNodes>
-          <leafValues>0.115522578 -0.090285778</leafValues></_>
+          <internalNodes>0 -1 867 -0.000327009417</internalNodes>
+          <leafValues>0.14982447 -0.0628781766</leafValues></_>
         <_>
-          <internalNodes>0 -1 779 -0.0139847435</internalNodes>
-          <leafValues>0.14083977 -0.0812247619</leafValues></_>
+          <internalNodes>0 -1 868 -0.344319671</internalNodes>
+          <leafValues>-0.594757617 0.0155455861</leafValues></_>
         <_>
-          <internalNodes>0 -1 780 -0.000248346187</internalNodes>
-          <leafValues>0.100623161 -0.111403696</leafValues></_>
+          <internalNodes>0 -1 869 -0.0594379976</internalNodes>
+          <leafValues>0.605221987 -0.0214916766</leafValues></_>
         <_>
-          <internalNodes>0 -1 781 -0.0569249801</internalNodes>
-          <leafValues>0.553461492 -0.0191877913</leafValues></_>
+          <internalNodes>0 -1 870 0.10808444</internalNodes>
+          <leafValues>-0.0680468008 0.144500449</leafValues></_>
         <_>
-          <internalNodes>0 -1 782 -0.244849801</internalNodes>
-          <leafValues>-0.200503692 0.0773449019</leafValues></_>
+          <internalNodes>0 -1 871 -0.0029689027</internalNodes>
+          <leafValues>0.233909145 -0.0490452349</leafValues></_>
         <_>
-          <internalNodes>0 -1 783 -0.137407973</internalNodes>
-          <leafValues>-0.62971437 0.0166998114</leafValues></_>
+          <internalNodes>0 -1 872 0.000909235561</internalNodes>
+          <leafValues>-0.108434848 0.120347135</leafValues></_>
         <_>
-          <internalNodes>0 -1 784 -0.025478445</internalNodes>
-          <leafValues>0.289458424 -0.039170783</leafValues></_>
+          <internalNodes>0 -1 873 -0.00667789858</internalNodes>
+          <leafValues>0.183800474 -0.0649867728</leafValues></_>
         <_>
-          <internalNodes>0 -1 785 -0.00444402546</internalNodes>
-          <leafValues>-0.234963685 0.0494221337</leafValues></_>
+          <internalNodes>0 -1 874 -0.0106961075</internalNodes>
+          <leafValues>-0.247426614 0.0425491259</leafValues></_>
         <_>
-          <internalNodes>0 -1 785 -2.16692806e-05</internalNodes>
-          <leafValues>0.119442627 -0.0944622979</leafValues></_>
+          <internalNodes>0 -1 875 -0.0110672945</internalNodes>
+          <leafValues>0.198598787 -0.0494150855</leafValues></_>
         <_>
-          <internalNodes>0 -1 786 -0.0396826416</internalNodes>
-          <leafValues>-0.829814792 0.0134578021</leafValues></_>
+          <internalNodes>0 -1 876 8.16221291e-05</internalNodes>
+          <leafValues>-0.090733923 0.114745364</leafValues></_>
         <_>
-          <internalNodes>0 -1 787 0.00469593517</internalNodes>
-          <leafValues>-0.0856738612 0.139600664</leafValues></_>
+          <internalNodes>0 -1 877 0.00307111116</internalNodes>
+          <leafValues>-0.106791727 0.0916355848</leafValues></_>
         <_>
-          <internalNodes>0 -1 788 -0.0212442018</internalNodes>
-          <leafValues>0.341280401 -0.0367117599</leafValues></_>
+          <internalNodes>0 -1 878 0.00631443597</internalNodes>
+          <leafValues>0.0438648686 -0.216410935</leafValues></_>
         <_>
-          <internalNodes>0 -1 789 -0.00025626758</internalNodes>
-          <leafValues>0.106820635 -0.116888523</leafValues></_>
+          <internalNodes>0 -1 879 0.0561895147</internalNodes>
+          <leafValues>-0.0154524818 0.612894893</leafValues></_>
         <_>
-          <internalNodes>0 -1 790 -0.240854338</internalNodes>
-          <leafValues>-0.0843815655 0.146245271</leafValues></_>
+          <internalNodes>0 -1 880 -0.000263634895</internalNodes>
+          <leafValues>0.110304266 -0.0894653425</leafValues></_>
         <_>
-          <internalNodes>0 -1 791 -0.15413022</internalNodes>
-          <leafValues>0.36486432 -0.0360979661</leafValues></_>
+          <internalNodes>0 -1 881 -0.128482997</internalNodes>
+          <leafValues>-0.0573344603 0.159605771</leafValues></_>
         <_>
-          <internalNodes>0 -1 792 0.00581114646</internalNodes>
-          <leafValues>-0.0387575366 0.282309949</leafValues></_>
+          <internalNodes>0 -1 882 -0.112569153</internalNodes>
+          <leafValues>0.215247303 -0.0465323813</leafValues></_>
         <_>
-          <internalNodes>0 -1 793 0.0261434056</internalNodes>
-          <leafValues>0.0387330651 -0.313934892</leafValues></_>
+          <internalNodes>0 -1 883 0.000722828438</internalNodes>
+          <leafValues>0.05185562 -0.194174394</leafValues></_>
         <_>
-          <internalNodes>0 -1 794 -0.000275222032</internalNodes>
-          <leafValues>0.117018841 -0.0893416405</leafValues></_>
+          <internalNodes>0 -1 884 -0.0131392758</internalNodes>
+          <leafValues>-0.510388672 0.0180231724</leafValues></_>
         <_>
-          <internalNodes>0 -1 795 -0.0720486492</internalNodes>
-          <leafValues>0.553723693 -0.0185721964</leafValues></_>
+          <internalNodes>0 -1 885 0.00960012712</internalNodes>
+          <leafValues>-0.05633609 0.159755349</leafValues></_>
         <_>
-          <internalNodes>0 -1 796 -0.000507142919</internalNodes>
-          <leafValues>-0.2327829 0.0499892607</leafValues></_>
+          <internalNodes>0 -1 886 -0.00268092845</internalNodes>
+          <leafValues>0.132040218 -0.0774636716</leafValues></_>
         <_>
-          <internalNodes>0 -1 797 0.00772973336</internalNodes>
-          <leafValues>0.0454447269 -0.233737588</leafValues></_>
+          <internalNodes>0 -1 887 0.0245767087</internalNodes>
+          <leafValues>-0.0878972709 0.113263927</leafValues></_>
         <_>
-          <internalNodes>0 -1 798 0.0094648404</internalNodes>
-          <leafValues>-0.0583729409 0.19399409</leafValues></_>
+          <internalNodes>0 -1 888 -0.015528921</internalNodes>
+          <leafValues>0.522014797 -0.0173611864</leafValues></_>
         <_>
-          <internalNodes>0 -1 799 -0.125377849</internalNodes>
-          <leafValues>-0.476905942 0.0261646006</leafValues></_>
+          <internalNodes>0 -1 889 0.00108712236</internalNodes>
+          <leafValues>0.0409831628 -0.244163945</leafValues></_>
         <_>
-          <internalNodes>0 -1 800 0.0032591268</internalNodes>
-          <leafValues>-0.104630448 0.0995464623</leafValues></_>
+          <internalNodes>0 -1 890 -0.0003488863</internalNodes>
+          <leafValues>0.143845588 -0.0616519935</leafValues></_>
         <_>
-          <internalNodes>0 -1 801 -0.0278379731</internalNodes>
-          <leafValues>-0.0382193811 0.269170582</leafValues></_>
+          <internalNodes>0 -1 890 0.00048556854</internalNodes>
+          <leafValues>-0.0529955253 0.191453308</leafValues></_>
         <_>
-          <internalNodes>0 -1 802 0.00124289014</internalNodes>
-          <leafValues>-0.0458719954 0.247736573</leafValues></_>
+          <internalNodes>0 -1 891 -0.00651487987</internalNodes>
+          <leafValues>-0.0283095799 0.329899102</leafValues></_>
         <_>
-          <internalNodes>0 -1 803 -0.00243943557</internalNodes>
-          <leafValues>0.126927719 -0.0917083621</leafValues></_>
+          <internalNodes>0 -1 892 -0.204743862</internalNodes>
+          <leafValues>0.463844627 -0.0211028568</leafValues></_>
         <_>
-          <internalNodes>0 -1 804 -0.000756293884</internalNodes>
-          <leafValues>0.110579044 -0.100363679</leafValues></_>
+          <internalNodes>0 -1 893 -0.118350744</internalNodes>
+          <leafValues>-0.372106016 0.0269068647</leafValues></_>
         <_>
-          <internalNodes>0 -1 805 -0.0533966199</internalNodes>
-          <leafValues>0.174914271 -0.0684651583</leafValues></_>
+          <internalNodes>0 -1 894 0.0800395384</internalNodes>
+          <leafValues>-0.0613641329 0.185590252</leafValues></_>
         <_>
-          <internalNodes>0 -1 806 -0.00382587337</internalNodes>
-          <leafValues>0.105482288 -0.121289454</leafValues></_>
+          <internalNodes>0 -1 895 -0.00102571258</internalNodes>
+          <leafValues>0.0916494578 -0.107637867</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 16 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-0.968445718</stageThreshold>
+      <stageThreshold>-1.10353613</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 807 -0.00836307835</internalNodes>
-          <leafValues>-0.277838558 0.0640853941</leafValues></_>
+          <internalNodes>0 -1 896 0.000223982657</internalNodes>
+          <leafValues>-0.151860923 0.139138058</leafValues></_>
         <_>
-          <internalNodes>0 -1 808 -0.0300161131</internalNodes>
-          <leafValues>0.31207791 -0.0547011867</leafValues></_>
+          <internalNodes>0 -1 897 -0.00624944037</internalNodes>
+          <leafValues>0.235825479 -0.0925774053</leafValues></_>
         <_>
-          <internalNodes>0 -1 809 0.122189499</internalNodes>
-          <leafValues>-0.113970973 0.187750429</leafValues></_>
+          <internalNodes>0 -1 898 -0.000247864606</internalNodes>
+          <leafValues>0.121555343 -0.157062188</leafValues></_>
         <_>
-          <internalNodes>0 -1 810 -0.00347831473</internalNodes>
-          <leafValues>0.245293692 -0.0646165013</leafValues></_>
+          <internalNodes>0 -1 899 0.00645321328</internalNodes>
+          <leafValues>-0.0956819952 0.171029404</leafValues></_>
         <_>
-          <internalNodes>0 -1 811 0.00880424213</internalNodes>
-          <leafValues>-0.0456391685 0.315939665</leafValues></_>
+          <internalNodes>0 -1 900 0.0299750604</internalNodes>
+          <leafValues>0.0389285199 -0.374673963</leafValues></_>
         <_>
-          <internalNodes>0 -1 812 -0.0131839272</internalNodes>
-          <leafValues>-0.704101145 0.0200745482</leafValues></_>
+          <internalNodes>0 -1 901 0.000263249269</internalNodes>
+          <leafValues>-0.142477468 0.113391817</leafValues></_>
         <_>
-          <internalNodes>0 -1 813 -0.0156330187</internalNodes>
-          <leafValues>0.172706738 -0.0828481391</leafValues></_>
+          <internalNodes>0 -1 902 -0.147667289</internalNodes>
+          <leafValues>0.509135962 -0.0326066837</leafValues></_>
         <_>
-          <internalNodes>0 -1 814 0.0732512772</internalNodes>
-          <leafValues>0.0213596001 -0.600783646</leafValues></_>
+          <internalNodes>0 -1 903 -0.00990633294</internalNodes>
+          <leafValues>0.116279349 -0.148805171</leafValues></_>
         <_>
-          <internalNodes>0 -1 815 -0.000300673244</internalNodes>
-          <leafValues>0.12199571 -0.107767746</leafValues></_>
+          <internalNodes>0 -1 904 0.0282377396</internalNodes>
+          <leafValues>-0.0615570173 0.250351697</leafValues></_>
         <_>
-          <internalNodes>0 -1 816 -0.0728818998</internalNodes>
-          <leafValues>0.658849537 -0.0191569813</leafValues></_>
+          <internalNodes>0 -1 905 -0.00556875346</internalNodes>
+          <leafValues>0.171061844 -0.0838971958</leafValues></_>
         <_>
-          <internalNodes>0 -1 817 -0.00259552151</internalNodes>
-          <leafValues>0.0173070841 -0.849976063</leafValues></_>
+          <internalNodes>0 -1 906 0.000174660148</internalNodes>
+          <leafValues>0.047729075 -0.274290562</leafValues></_>
         <_>
-          <internalNodes>0 -1 818 -0.00773778418</internalNodes>
-          <leafValues>-0.204836056 0.0557486303</leafValues></_>
+          <internalNodes>0 -1 907 0.000325805973</internalNodes>
+          <leafValues>-0.0744651034 0.17368181</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 -0.0277162977</internalNodes>
-          <leafValues>0.442239583 -0.0283903517</leafValues></_>
+          <internalNodes>0 -1 908 -0.0195775852</internalNodes>
+          <leafValues>0.494259953 -0.0243550949</leafValues></_>
         <_>
-          <internalNodes>0 -1 820 0.00415519672</internalNodes>
-          <leafValues>0.0468856879 -0.26928401</leafValues></_>
+          <internalNodes>0 -1 909 -0.0884448066</internalNodes>
+          <leafValues>0.0577894412 -0.224281788</leafValues></_>
         <_>
-          <internalNodes>0 -1 821 0.000424772326</internalNodes>
-          <leafValues>-0.107702047 0.114566483</leafValues></_>
+          <internalNodes>0 -1 910 0.000161274802</internalNodes>
+          <leafValues>0.0471587777 -0.253866106</leafValues></_>
         <_>
-          <internalNodes>0 -1 822 -0.0270476639</internalNodes>
-          <leafValues>0.252020001 -0.0531114601</leafValues></_>
+          <internalNodes>0 -1 911 0.0141062066</internalNodes>
+          <leafValues>-0.0473675244 0.237443522</leafValues></_>
         <_>
-          <internalNodes>0 -1 823 0.000175162044</internalNodes>
-          <leafValues>-0.123499282 0.118420608</leafValues></_>
+          <internalNodes>0 -1 912 -0.222241148</internalNodes>
+          <leafValues>0.638874054 -0.0180010814</leafValues></_>
         <_>
-          <internalNodes>0 -1 824 -0.0980764925</internalNodes>
-          <leafValues>-0.227993399 0.0562662929</leafValues></_>
+          <internalNodes>0 -1 913 -0.000146660066</internalNodes>
+          <leafValues>0.0990755111 -0.128991827</leafValues></_>
         <_>
-          <internalNodes>0 -1 825 -0.0133052468</internalNodes>
-          <leafValues>0.0213910565 -0.569298029</leafValues></_>
+          <internalNodes>0 -1 914 -7.69446197e-05</internalNodes>
+          <leafValues>0.12585704 -0.11032676</leafValues></_>
         <_>
-          <internalNodes>0 -1 826 -0.00534240995</internalNodes>
-          <leafValues>0.212385997 -0.0608117208</leafValues></_>
+          <internalNodes>0 -1 915 -0.257218659</internalNodes>
+          <leafValues>-0.689017415 0.0165733248</leafValues></_>
         <_>
-          <internalNodes>0 -1 827 0.00396276452</internalNodes>
-          <leafValues>0.0267056152 -0.461281478</leafValues></_>
+          <internalNodes>0 -1 916 -0.145861</internalNodes>
+          <leafValues>0.297475398 -0.0487775095</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 0.00552767422</internalNodes>
-          <leafValues>0.0651388988 -0.175536171</leafValues></_>
+          <internalNodes>0 -1 917 -0.126687199</internalNodes>
+          <leafValues>0.424796522 -0.025568068</leafValues></_>
         <_>
-          <internalNodes>0 -1 829 -0.000508624711</internalNodes>
-          <leafValues>0.172918886 -0.073131755</leafValues></_>
+          <internalNodes>0 -1 918 0.0795903876</internalNodes>
+          <leafValues>-0.04485403 0.262007505</leafValues></_>
         <_>
-          <internalNodes>0 -1 830 -0.00371821504</internalNodes>
-          <leafValues>0.17132999 -0.0701859146</leafValues></_>
+          <internalNodes>0 -1 919 -0.0139602553</internalNodes>
+          <leafValues>0.312841445 -0.0431744494</leafValues></_>
         <_>
-          <internalNodes>0 -1 831 -0.00163360243</internalNodes>
-          <leafValues>0.143182322 -0.107642516</leafValues></_>
+          <internalNodes>0 -1 920 -0.0182963051</internalNodes>
+          <leafValues>-0.063657701 0.199258745</leafValues></_>
         <_>
-          <internalNodes>0 -1 832 0.002681782</internalNodes>
-          <leafValues>-0.0649806708 0.176407591</leafValues></_>
+          <internalNodes>0 -1 921 0.00220093317</internalNodes>
+          <leafValues>-0.0547884107 0.239061564</leafValues></_>
         <_>
-          <internalNodes>0 -1 833 -0.000855087885</internalNodes>
-          <leafValues>-0.273133934 0.0404622406</leafValues></_>
+          <internalNodes>0 -1 922 0.00242135394</internalNodes>
+          <leafValues>0.0165445991 -0.68995589</leafValues></_>
         <_>
-          <internalNodes>0 -1 834 -0.0423904508</internalNodes>
-          <leafValues>-0.777559102 0.0128280651</leafValues></_>
+          <internalNodes>0 -1 923 -0.170557886</internalNodes>
+          <leafValues>-0.823939085 0.00967275165</leafValues></_>
         <_>
-          <internalNodes>0 -1 835 -0.374220014</internalNodes>
-          <leafValues>-0.514161468 0.0178456325</leafValues></_>
+          <internalNodes>0 -1 924 -0.000304614543</internalNodes>
+          <leafValues>0.130728915 -0.0790340528</leafValues></_>
         <_>
-          <internalNodes>0 -1 836 -0.00602662144</internalNodes>
-          <leafValues>0.124623716 -0.0938046798</leafValues></_>
+          <internalNodes>0 -1 925 -0.00323435501</internalNodes>
+          <leafValues>0.127603799 -0.0804210454</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 0.00079993665</internalNodes>
-          <leafValues>-0.0628039017 0.177738562</leafValues></_>
+          <internalNodes>0 -1 925 0.00586554501</internalNodes>
+          <leafValues>-0.0485679582 0.23667106</leafValues></_>
         <_>
-          <internalNodes>0 -1 838 0.0175572671</internalNodes>
-          <leafValues>-0.0318144448 0.337834656</leafValues></_>
+          <internalNodes>0 -1 926 0.105366722</internalNodes>
+          <leafValues>0.0265336633 -0.431372136</leafValues></_>
         <_>
-          <internalNodes>0 -1 839 -0.00622890005</internalNodes>
-          <leafValues>-0.0354785435 0.328066647</leafValues></_>
+          <internalNodes>0 -1 927 0.00323818857</internalNodes>
+          <leafValues>0.020448938 -0.491888136</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 -0.0994031578</internalNodes>
-          <leafValues>0.0822107717 -0.163471118</leafValues></_>
+          <internalNodes>0 -1 928 -0.0105106048</internalNodes>
+          <leafValues>-0.275151551 0.0329203419</leafValues></_>
         <_>
-          <internalNodes>0 -1 841 0.073210597</internalNodes>
-          <leafValues>-0.054964859 0.225041106</leafValues></_>
+          <internalNodes>0 -1 929 -0.00753222965</internalNodes>
+          <leafValues>-0.421799034 0.0239064395</leafValues></_>
         <_>
-          <internalNodes>0 -1 842 -0.232175887</internalNodes>
-          <leafValues>0.0235786475 -0.473646104</leafValues></_>
+          <internalNodes>0 -1 930 0.327457428</internalNodes>
+          <leafValues>0.0122994184 -0.745792925</leafValues></_>
         <_>
-          <internalNodes>0 -1 843 -0.0491271988</internalNodes>
-          <leafValues>-0.0468479544 0.232503086</leafValues></_>
+          <internalNodes>0 -1 931 0.035794802</internalNodes>
+          <leafValues>-0.051425036 0.219039366</leafValues></_>
         <_>
-          <internalNodes>0 -1 844 0.000497219677</internalNodes>
-          <leafValues>-0.0936867595 0.129369661</leafValues></_>
+          <internalNodes>0 -1 932 -0.00013906596</internalNodes>
+          <leafValues>0.0910791084 -0.125249177</leafValues></_>
         <_>
-          <internalNodes>0 -1 845 -0.000228988327</internalNodes>
-          <leafValues>0.152871415 -0.0747097358</leafValues></_>
+          <internalNodes>0 -1 933 0.000345310196</internalNodes>
+          <leafValues>-0.0858311579 0.111383907</leafValues></_>
         <_>
-          <internalNodes>0 -1 846 -0.113606647</internalNodes>
-          <leafValues>-0.737413943 0.0146109127</leafValues></_>
+          <internalNodes>0 -1 934 -0.00431111176</internalNodes>
+          <leafValues>0.0232975725 -0.40820995</leafValues></_>
         <_>
-          <internalNodes>0 -1 847 0.00480739633</internalNodes>
-          <leafValues>0.0101454025 -0.814847827</leafValues></_>
+          <internalNodes>0 -1 935 -0.0574448593</internalNodes>
+          <leafValues>-0.0627894178 0.193222314</leafValues></_>
         <_>
-          <internalNodes>0 -1 848 -0.000876047532</internalNodes>
-          <leafValues>0.123393558 -0.08658842</leafValues></_>
+          <internalNodes>0 -1 936 0.0134755801</internalNodes>
+          <leafValues>-0.0486350358 0.210651875</leafValues></_>
         <_>
-          <internalNodes>0 -1 849 -0.0835418701</internalNodes>
-          <leafValues>0.18554619 -0.063233383</leafValues></_>
+          <internalNodes>0 -1 937 -0.185686529</internalNodes>
+          <leafValues>-0.498791754 0.0221270639</leafValues></_>
         <_>
-          <internalNodes>0 -1 850 -0.00243283343</internalNodes>
-          <leafValues>0.128047079 -0.0923506096</leafValues></_>
+          <internalNodes>0 -1 938 -0.230987996</internalNodes>
+          <leafValues>-0.688068807 0.0122379726</leafValues></_>
         <_>
-          <internalNodes>0 -1 851 -0.0151416212</internalNodes>
-          <leafValues>-0.0622067712 0.189135537</leafValues></_>
+          <internalNodes>0 -1 939 -0.0323205963</internalNodes>
+          <leafValues>0.0115458239 -0.712499499</leafValues></_>
         <_>
-          <internalNodes>0 -1 852 7.92573264e-05</internalNodes>
-          <leafValues>-0.0844233185 0.143951297</leafValues></_>
+          <internalNodes>0 -1 940 -0.357021809</internalNodes>
+          <leafValues>-0.823722422 0.00969709922</leafValues></_>
         <_>
-          <internalNodes>0 -1 853 0.00102868967</internalNodes>
-          <leafValues>0.0542360768 -0.203470781</leafValues></_>
+          <internalNodes>0 -1 941 -0.027704034</internalNodes>
+          <leafValues>0.398248196 -0.0264041536</leafValues></_>
         <_>
-          <internalNodes>0 -1 854 0.0107003115</internalNodes>
-          <leafValues>-0.0822033137 0.137605563</leafValues></_>
+          <internalNodes>0 -1 942 -0.0354072452</internalNodes>
+          <leafValues>-0.185001463 0.0623009019</leafValues></_>
         <_>
-          <internalNodes>0 -1 853 -0.00128236832</internalNodes>
-          <leafValues>-0.199959189 0.0555632152</leafValues></_>
+          <internalNodes>0 -1 943 0.00915579684</internalNodes>
+          <leafValues>-0.048844669 0.199377865</leafValues></_>
         <_>
-          <internalNodes>0 -1 855 0.00531320088</internalNodes>
-          <leafValues>-0.0451556742 0.290089428</leafValues></_>
+          <internalNodes>0 -1 944 -0.0011775723</internalNodes>
+          <leafValues>-0.193556622 0.0535608269</leafValues></_>
         <_>
-          <internalNodes>0 -1 856 0.002191626</internalNodes>
-          <leafValues>0.0157234538 -0.761187136</leafValues></_>
+          <internalNodes>0 -1 945 -0.0510789081</internalNodes>
+          <leafValues>0.0696789473 -0.162712812</leafValues></_>
         <_>
-          <internalNodes>0 -1 857 -0.129213154</internalNodes>
-          <leafValues>-0.343122035 0.0277985465</leafValues></_>
+          <internalNodes>0 -1 946 -0.0992124081</internalNodes>
+          <leafValues>-0.0253287945 0.434112042</leafValues></_>
         <_>
-          <internalNodes>0 -1 858 -0.00177716219</internalNodes>
-          <leafValues>0.106141157 -0.0994022563</leafValues></_>
+          <internalNodes>0 -1 947 0.00372917065</internalNodes>
+          <leafValues>-0.0484053195 0.188172922</leafValues></_>
         <_>
-          <internalNodes>0 -1 859 -0.00118798506</internalNodes>
-          <leafValues>0.145645723 -0.0698347911</leafValues></_>
+          <internalNodes>0 -1 910 -0.000224581017</internalNodes>
+          <leafValues>-0.243815631 0.0410135686</leafValues></_>
         <_>
-          <internalNodes>0 -1 860 0.134108245</internalNodes>
-          <leafValues>-0.0277466737 0.419937193</leafValues></_>
+          <internalNodes>0 -1 948 0.00311590265</internalNodes>
+          <leafValues>-0.0467937179 0.207141191</leafValues></_>
         <_>
-          <internalNodes>0 -1 861 -0.0356777906</internalNodes>
-          <leafValues>-0.0712484047 0.167292103</leafValues></_>
+          <internalNodes>0 -1 949 0.0236767195</internalNodes>
+          <leafValues>0.043628525 -0.244314313</leafValues></_>
         <_>
-          <internalNodes>0 -1 862 0.00276066433</internalNodes>
-          <leafValues>-0.0531580783 0.19323574</leafValues></_>
+          <internalNodes>0 -1 950 0.0194802918</internalNodes>
+          <leafValues>-0.0185236502 0.540772617</leafValues></_>
         <_>
-          <internalNodes>0 -1 863 0.312556475</internalNodes>
-          <leafValues>0.0209353156 -0.522994518</leafValues></_>
+          <internalNodes>0 -1 951 6.87325228e-05</internalNodes>
+          <leafValues>-0.0818906352 0.118335441</leafValues></_>
         <_>
-          <internalNodes>0 -1 864 -0.074289903</internalNodes>
-          <leafValues>0.823904514 -0.0143772578</leafValues></_>
+          <internalNodes>0 -1 952 0.00325901899</internalNodes>
+          <leafValues>0.0477686189 -0.243164688</leafValues></_>
         <_>
-          <internalNodes>0 -1 865 -0.0225571897</internalNodes>
-          <leafValues>0.214229152 -0.0424912833</leafValues></_>
+          <internalNodes>0 -1 953 -0.104592569</internalNodes>
+          <leafValues>-0.556165814 0.0163059626</leafValues></_>
         <_>
-          <internalNodes>0 -1 866 -0.245950371</internalNodes>
-          <leafValues>-0.344975889 0.03095649</leafValues></_>
+          <internalNodes>0 -1 954 0.00310138753</internalNodes>
+          <leafValues>-0.0498721823 0.195575193</leafValues></_>
         <_>
-          <internalNodes>0 -1 867 -0.0153771816</internalNodes>
-          <leafValues>-0.213830248 0.0458075926</leafValues></_>
+          <internalNodes>0 -1 955 -0.00535157882</internalNodes>
+          <leafValues>0.16324167 -0.0575555526</leafValues></_>
         <_>
-          <internalNodes>0 -1 868 -0.0135022923</internalNodes>
-          <leafValues>0.0886334479 -0.113769673</leafValues></_>
+          <internalNodes>0 -1 956 -0.000542984111</internalNodes>
+          <leafValues>0.198357701 -0.0478853136</leafValues></_>
         <_>
-          <internalNodes>0 -1 869 -0.000166013051</internalNodes>
-          <leafValues>0.125680029 -0.0849800408</leafValues></_>
+          <internalNodes>0 -1 957 0.0114655066</internalNodes>
+          <leafValues>0.0609475262 -0.172314152</leafValues></_>
         <_>
-          <internalNodes>0 -1 870 0.000518438523</internalNodes>
-          <leafValues>-0.0547176264 0.178824648</leafValues></_>
+          <internalNodes>0 -1 958 0.00801471435</internalNodes>
+          <leafValues>-0.0404600464 0.237695947</leafValues></_>
         <_>
-          <internalNodes>0 -1 871 -0.000461200369</internalNodes>
-          <leafValues>-0.209543243 0.0436721593</leafValues></_>
+          <internalNodes>0 -1 959 -0.00211616629</internalNodes>
+          <leafValues>0.131408051 -0.0810528174</leafValues></_>
         <_>
-          <internalNodes>0 -1 872 -0.00369316945</internalNodes>
-          <leafValues>0.102144182 -0.104178369</leafValues></_>
+          <internalNodes>0 -1 960 -0.0339182429</internalNodes>
+          <leafValues>0.128587723 -0.0815949515</leafValues></_>
         <_>
-          <internalNodes>0 -1 873 -0.00791571103</internalNodes>
-          <leafValues>-0.190481767 0.0525400527</leafValues></_>
+          <internalNodes>0 -1 961 -0.0144320168</internalNodes>
+          <leafValues>-0.042436976 0.255233318</leafValues></_>
         <_>
-          <internalNodes>0 -1 874 0.000321362517</internalNodes>
-          <leafValues>-0.0805749148 0.127583489</leafValues></_>
+          <internalNodes>0 -1 962 -0.00136803347</internalNodes>
+          <leafValues>0.0172666442 -0.610340297</leafValues></_>
         <_>
-          <internalNodes>0 -1 875 -0.000694947725</internalNodes>
-          <leafValues>-0.142903522 0.0639827475</leafValues></_>
+          <internalNodes>0 -1 963 0.00332955923</internalNodes>
+          <leafValues>-0.0718527958 0.140323281</leafValues></_>
         <_>
-          <internalNodes>0 -1 876 0.00386948697</internalNodes>
-          <leafValues>0.0668066517 -0.137158692</leafValues></_>
+          <internalNodes>0 -1 964 0.0160557814</internalNodes>
+          <leafValues>0.0498609357 -0.237324387</leafValues></_>
         <_>
-          <internalNodes>0 -1 877 -0.000138617805</internalNodes>
-          <leafValues>0.122018933 -0.104001723</leafValues></_>
+          <internalNodes>0 -1 965 -0.000272788224</internalNodes>
+          <leafValues>0.094603546 -0.102501281</leafValues></_>
         <_>
-          <internalNodes>0 -1 878 -0.0792912394</internalNodes>
-          <leafValues>0.431303382 -0.0231959168</leafValues></_>
+          <internalNodes>0 -1 966 -0.185540169</internalNodes>
+          <leafValues>0.560732007 -0.0198232271</leafValues></_>
         <_>
-          <internalNodes>0 -1 879 -0.04478769</internalNodes>
-          <leafValues>-0.7845698 0.0148816733</leafValues></_>
+          <internalNodes>0 -1 967 -0.00786565244</internalNodes>
+          <leafValues>0.298461735 -0.0308273211</leafValues></_>
         <_>
-          <internalNodes>0 -1 880 -0.174912721</internalNodes>
-          <leafValues>0.378393978 -0.0301000662</leafValues></_>
+          <internalNodes>0 -1 968 -0.0957274213</internalNodes>
+          <leafValues>0.805366397 -0.0118181976</leafValues></_>
         <_>
-          <internalNodes>0 -1 881 0.138910085</internalNodes>
-          <leafValues>-0.0312904641 0.312116385</leafValues></_>
+          <internalNodes>0 -1 969 -0.13930434</internalNodes>
+          <leafValues>-0.876595914 0.0137845827</leafValues></_>
         <_>
-          <internalNodes>0 -1 882 -0.00178134278</internalNodes>
-          <leafValues>-0.160983294 0.0695942715</leafValues></_>
+          <internalNodes>0 -1 970 -0.0720699653</internalNodes>
+          <leafValues>-0.468336046 0.0179506149</leafValues></_>
         <_>
-          <internalNodes>0 -1 883 0.00104921171</internalNodes>
-          <leafValues>-0.110228032 0.10605514</leafValues></_>
+          <internalNodes>0 -1 971 -0.00292299315</internalNodes>
+          <leafValues>0.238188744 -0.0490859859</leafValues></_>
         <_>
-          <internalNodes>0 -1 884 0.00626141252</internalNodes>
-          <leafValues>-0.0346128792 0.302552223</leafValues></_>
+          <internalNodes>0 -1 972 0.00986579992</internalNodes>
+          <leafValues>0.0174985994 -0.589009523</leafValues></_>
         <_>
-          <internalNodes>0 -1 885 -0.0588877462</internalNodes>
-          <leafValues>-0.0352615528 0.303783596</leafValues></_>
+          <internalNodes>0 -1 973 0.000138577365</internalNodes>
+          <leafValues>-0.06813173 0.135542214</leafValues></_>
         <_>
-          <internalNodes>0 -1 886 -0.00298682251</internalNodes>
-          <leafValues>0.172754407 -0.0604950972</leafValues></_>
+          <internalNodes>0 -1 974 0.149218649</internalNodes>
+          <leafValues>0.012218954 -0.767588735</leafValues></_>
         <_>
-          <internalNodes>0 -1 887 0.061007712</internalNodes>
-          <leafValues>0.0195655078 -0.56068182</leafValues></_>
+          <internalNodes>0 -1 975 -0.0205606595</internalNodes>
+          <leafValues>-0.0243228804 0.459902316</leafValues></_>
         <_>
-          <internalNodes>0 -1 888 0.000266755087</internalNodes>
-          <leafValues>-0.0902066007 0.118759543</leafValues></_>
+          <internalNodes>0 -1 976 -0.0536228381</internalNodes>
+          <leafValues>0.0369900316 -0.307384521</leafValues></_>
         <_>
-          <internalNodes>0 -1 889 0.025992956</internalNodes>
-          <leafValues>-0.0125898272 0.802091122</leafValues></_>
+          <internalNodes>0 -1 977 0.0210003871</internalNodes>
+          <leafValues>-0.0328125879 0.307622105</leafValues></_>
         <_>
-          <internalNodes>0 -1 890 0.00309275789</internalNodes>
-          <leafValues>0.0186375789 -0.626584053</leafValues></_>
+          <internalNodes>0 -1 978 0.000627897389</internalNodes>
+          <leafValues>0.0498891771 -0.202333167</leafValues></_>
         <_>
-          <internalNodes>0 -1 891 0.00278588012</internalNodes>
-          <leafValues>-0.0794438571 0.124702051</leafValues></_>
+          <internalNodes>0 -1 979 9.96666931e-05</internalNodes>
+          <leafValues>-0.0721557364 0.139899194</leafValues></_>
         <_>
-          <internalNodes>0 -1 892 0.126212478</internalNodes>
-          <leafValues>-0.0386276133 0.327784151</leafValues></_>
+          <internalNodes>0 -1 980 -0.292670429</internalNodes>
+          <leafValues>-0.160943836 0.071291931</leafValues></_>
         <_>
-          <internalNodes>0 -1 893 -0.0926285088</internalNodes>
-          <leafValues>0.020238746 -0.517076373</leafValues></_>
+          <internalNodes>0 -1 981 -0.00661967881</internalNodes>
+          <leafValues>0.203846723 -0.0518116914</leafValues></_>
         <_>
-          <internalNodes>0 -1 894 0.000843361835</internalNodes>
-          <leafValues>0.111200303 -0.0941092148</leafValues></_>
+          <internalNodes>0 -1 982 -0.000586927519</internalNodes>
+          <leafValues>0.124268815 -0.0920661241</leafValues></_>
         <_>
-          <internalNodes>0 -1 895 0.224185824</internalNodes>
-          <leafValues>0.0139137702 -0.699156582</leafValues></_>
+          <internalNodes>0 -1 983 0.00711561926</internalNodes>
+          <leafValues>-0.0645683929 0.151465043</leafValues></_>
         <_>
-          <internalNodes>0 -1 896 -0.0233712792</internalNodes>
-          <leafValues>-0.307595164 0.0275209546</leafValues></_>
+          <internalNodes>0 -1 984 -0.0627006292</internalNodes>
+          <leafValues>0.487907261 -0.0209172927</leafValues></_>
         <_>
-          <internalNodes>0 -1 897 0.00337916124</internalNodes>
-          <leafValues>-0.0649735555 0.140430704</leafValues></_>
+          <internalNodes>0 -1 985 0.00194948656</internalNodes>
+          <leafValues>-0.0805172399 0.119727552</leafValues></_>
         <_>
-          <internalNodes>0 -1 898 -0.0483141243</internalNodes>
-          <leafValues>-0.0283742975 0.36223945</leafValues></_>
+          <internalNodes>0 -1 986 -0.0269419365</internalNodes>
+          <leafValues>-0.478804439 0.0201398786</leafValues></_>
         <_>
-          <internalNodes>0 -1 899 -0.0101622222</internalNodes>
-          <leafValues>0.494641781 -0.0191893391</leafValues></_>
+          <internalNodes>0 -1 987 -0.0214763451</internalNodes>
+          <leafValues>0.123620756 -0.0834764764</leafValues></_>
         <_>
-          <internalNodes>0 -1 900 -0.000660088379</internalNodes>
-          <leafValues>0.0112096481 -0.95592171</leafValues></_>
+          <internalNodes>0 -1 988 -0.0642310753</internalNodes>
+          <leafValues>0.509649813 -0.0175951105</leafValues></_>
         <_>
-          <internalNodes>0 -1 901 0.000398174219</internalNodes>
-          <leafValues>-0.0728795826 0.125976756</leafValues></_>
+          <internalNodes>0 -1 989 -0.0321941823</internalNodes>
+          <leafValues>-0.144254088 0.0666091368</leafValues></_>
         <_>
-          <internalNodes>0 -1 902 -0.000381740276</internalNodes>
-          <leafValues>0.114916176 -0.0813860148</leafValues></_>
+          <internalNodes>0 -1 990 0.000151267712</internalNodes>
+          <leafValues>-0.0785520896 0.121593148</leafValues></_>
         <_>
-          <internalNodes>0 -1 903 0.00273342803</internalNodes>
-          <leafValues>0.0342209451 -0.264651179</leafValues></_>
+          <internalNodes>0 -1 991 0.00639615953</internalNodes>
+          <leafValues>-0.0613524653 0.162674189</leafValues></_>
         <_>
-          <internalNodes>0 -1 904 -0.0545594469</internalNodes>
-          <leafValues>-0.576766491 0.0139713408</leafValues></_>
+          <internalNodes>0 -1 992 -0.00261392677</internalNodes>
+          <leafValues>-0.676464319 0.0137267569</leafValues></_>
         <_>
-          <internalNodes>0 -1 905 -0.0520287156</internalNodes>
-          <leafValues>0.42893073 -0.0259627756</leafValues></_>
+          <internalNodes>0 -1 993 -0.00421483628</internalNodes>
+          <leafValues>0.138960391 -0.0636911541</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 17 -->
+    <_>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.00591671</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 994 -0.16162385</internalNodes>
+          <leafValues>0.381008685 -0.0623088293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 995 -0.00199967786</internalNodes>
+          <leafValues>0.203891769 -0.0785984769</leafValues></_>
+        <_>
+          <internalNodes>0 -1 996 -0.000155971487</internalNodes>
+          <leafValues>-0.294058353 0.0577173866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 997 -0.00787351839</internalNodes>
+          <leafValues>-0.237953186 0.0627323836</leafValues></_>
+        <_>
+          <internalNodes>0 -1 998 0.143455893</internalNodes>
+          <leafValues>-0.0592562743 0.282982856</leafValues></_>
+        <_>
+          <internalNodes>0 -1 999 0.00188279036</internalNodes>
+          <leafValues>-0.116959684 0.135854334</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1000 0.00220814161</internalNodes>
+          <leafValues>0.0445535779 -0.321879864</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1001 -0.0151472185</internalNodes>
+          <leafValues>0.0320308879 -0.371363252</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1002 -0.0343101174</internalNodes>
+          <leafValues>-0.0770788342 0.192085445</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1003 -0.0406940728</internalNodes>
+          <leafValues>0.240885988 -0.0585667491</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1000 -0.0019440446</internalNodes>
+          <leafValues>-0.248771161 0.0482584015</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1004 0.00347163249</internalNodes>
+          <leafValues>-0.112042896 0.102788791</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1005 -0.000334403216</internalNodes>
+          <leafValues>-0.213067368 0.059303645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1006 0.0336596668</internalNodes>
+          <leafValues>-0.0348756164 0.324335158</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1007 -0.000480571762</internalNodes>
+          <leafValues>0.153733075 -0.0684791207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1008 -0.00102905149</internalNodes>
+          <leafValues>0.143751293 -0.0840116069</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1009 -0.000481369789</internalNodes>
+          <leafValues>-0.241467744 0.0455429479</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1010 0.0388515368</internalNodes>
+          <leafValues>0.0155645292 -0.638641655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1011 -0.00507267332</internalNodes>
+          <leafValues>0.100777581 -0.104012631</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1012 -0.309657633</internalNodes>
+          <leafValues>0.606245816 -0.016958259</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1013 0.00139014982</internalNodes>
+          <leafValues>-0.0804271623 0.128768697</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1014 0.305739731</internalNodes>
+          <leafValues>0.0132070361 -0.798071325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1015 0.160014629</internalNodes>
+          <leafValues>-0.0156789795 0.782125652</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1016 -0.011229232</internalNodes>
+          <leafValues>-0.504903853 0.0223866627</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1017 0.158691466</internalNodes>
+          <leafValues>0.0220713057 -0.441487879</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1018 -0.000380560639</internalNodes>
+          <leafValues>0.0991457105 -0.102682531</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1019 -0.0577418208</internalNodes>
+          <leafValues>-0.0166140329 0.630212486</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1020 0.00226821494</internalNodes>
+          <leafValues>0.036468938 -0.295988023</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1021 0.000114130424</internalNodes>
+          <leafValues>-0.109785147 0.102095626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1022 -0.0049795825</internalNodes>
+          <leafValues>0.245623484 -0.0398893096</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1023 0.0178212561</internalNodes>
+          <leafValues>-0.0265606549 0.346887827</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1024 -0.165691316</internalNodes>
+          <leafValues>-0.566918254 0.0188609231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1025 0.00401497167</internalNodes>
+          <leafValues>0.0221765209 -0.392624855</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1026 -0.000471088802</internalNodes>
+          <leafValues>0.0895600244 -0.102843173</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1027 0.000280148757</internalNodes>
+          <leafValues>-0.0692463815 0.142308056</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1028 -0.761388063</internalNodes>
+          <leafValues>-0.0392272733 0.240442678</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1029 -0.0337263942</internalNodes>
+          <leafValues>0.02472963 -0.4728899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1030 0.0169034898</internalNodes>
+          <leafValues>0.0348242745 -0.287362605</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1031 -0.00941966847</internalNodes>
+          <leafValues>0.44822228 -0.0225195102</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1032 -0.0155435298</internalNodes>
+          <leafValues>-0.0617769957 0.164904505</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1033 0.0222750343</internalNodes>
+          <leafValues>-0.0513680875 0.198479578</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1034 0.000992224668</internalNodes>
+          <leafValues>-0.0598745644 0.179204419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1035 -0.0382766686</internalNodes>
+          <leafValues>0.473300338 -0.0189785399</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1009 0.000471066916</internalNodes>
+          <leafValues>0.0488521755 -0.192233041</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1036 0.000682233192</internalNodes>
+          <leafValues>-0.115678303 0.0817907378</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1037 0.029123392</internalNodes>
+          <leafValues>-0.0338667408 0.293512523</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1038 0.00763511658</internalNodes>
+          <leafValues>-0.0508870147 0.193939552</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1039 0.0185457394</internalNodes>
+          <leafValues>0.0432775021 -0.241036892</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1040 0.0282045491</internalNodes>
+          <leafValues>-0.0162332896 0.610186815</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1041 0.061325375</internalNodes>
+          <leafValues>0.0348033682 -0.275935203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1042 0.0163035393</internalNodes>
+          <leafValues>-0.0287096482 0.335638016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1043 -0.0827824622</internalNodes>
+          <leafValues>0.269148767 -0.0388064384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1044 -0.0652029067</internalNodes>
+          <leafValues>0.135396734 -0.0787272826</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1045 -0.0100145256</internalNodes>
+          <leafValues>-0.19388032 0.0594754219</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1046 0.0150517225</internalNodes>
+          <leafValues>-0.0636643693 0.192205906</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1047 0.0970616043</internalNodes>
+          <leafValues>0.0150344018 -0.680531681</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1048 -0.00233773096</internalNodes>
+          <leafValues>0.152735204 -0.0649407133</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1049 -0.109351471</internalNodes>
+          <leafValues>-0.0816435814 0.118855715</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1050 -0.162783459</internalNodes>
+          <leafValues>-0.571033418 0.0165712722</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1051 -0.0236477498</internalNodes>
+          <leafValues>0.100771137 -0.112036914</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1052 0.0517574847</internalNodes>
+          <leafValues>-0.0407535359 0.254021823</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1053 0.0198259503</internalNodes>
+          <leafValues>0.0221061744 -0.417744249</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1054 -0.00314124674</internalNodes>
+          <leafValues>0.119192556 -0.0797874928</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1055 0.016771432</internalNodes>
+          <leafValues>-0.0575906001 0.169029921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1056 -0.000597896636</internalNodes>
+          <leafValues>0.110163637 -0.0911912024</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1057 -0.00946875103</internalNodes>
+          <leafValues>0.158667192 -0.060548991</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1058 -0.00744934659</internalNodes>
+          <leafValues>0.163253576 -0.0566636734</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1059 0.00177158741</internalNodes>
+          <leafValues>0.0356806815 -0.249411032</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1060 -0.0184323639</internalNodes>
+          <leafValues>0.0118826004 -0.685032725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1061 0.0367431268</internalNodes>
+          <leafValues>0.00886632595 -0.785085678</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1062 -0.00840733573</internalNodes>
+          <leafValues>-0.0169668142 0.609342873</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1063 0.00654724939</internalNodes>
+          <leafValues>0.0547114722 -0.162663206</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1064 0.00388285122</internalNodes>
+          <leafValues>-0.0896313712 0.101154871</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1065 -0.00630015228</internalNodes>
+          <leafValues>0.218498647 -0.0469467603</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1066 0.006414962</internalNodes>
+          <leafValues>-0.0865820274 0.0986302868</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1067 -0.0602991804</internalNodes>
+          <leafValues>-0.597750723 0.0168009549</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1068 0.00435228506</internalNodes>
+          <leafValues>0.0179986898 -0.439174861</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1069 -0.00739126466</internalNodes>
+          <leafValues>0.173838973 -0.0508857332</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1070 -0.000881763175</internalNodes>
+          <leafValues>-0.266623527 0.0366663933</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1071 0.00227969792</internalNodes>
+          <leafValues>0.0500152409 -0.171710655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1072 0.0326857716</internalNodes>
+          <leafValues>-0.0393350385 0.219814762</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1073 -0.00400728825</internalNodes>
+          <leafValues>0.170678437 -0.0543384291</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1074 0.0125477742</internalNodes>
+          <leafValues>-0.0287887156 0.296347737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1075 -0.010692222</internalNodes>
+          <leafValues>0.294325799 -0.0289003402</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1076 -0.00331080286</internalNodes>
+          <leafValues>0.105011821 -0.0973671004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1077 0.00410093088</internalNodes>
+          <leafValues>-0.0747845322 0.123175584</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1078 -0.117649652</internalNodes>
+          <leafValues>0.357811153 -0.0312526897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1079 -0.0241997465</internalNodes>
+          <leafValues>0.250102192 -0.0359001383</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1080 0.00127066649</internalNodes>
+          <leafValues>0.0375401638 -0.270758122</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1081 0.00774638867</internalNodes>
+          <leafValues>-0.0658645257 0.142499745</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1082 -0.000519470312</internalNodes>
+          <leafValues>0.171040952 -0.0568109676</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1082 6.7203182e-05</internalNodes>
+          <leafValues>-0.0810958743 0.125325754</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1083 -0.627846956</internalNodes>
+          <leafValues>-0.0457152203 0.197464645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1084 -0.0779509395</internalNodes>
+          <leafValues>-0.194803819 0.0476185419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1085 0.0101189362</internalNodes>
+          <leafValues>0.0432882756 -0.219417468</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1086 -0.342728019</internalNodes>
+          <leafValues>-0.350582063 0.027748147</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1087 0.0780023336</internalNodes>
+          <leafValues>0.0266081467 -0.310711116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1088 -0.00558586558</internalNodes>
+          <leafValues>0.182039723 -0.0635131001</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1089 0.00324622868</internalNodes>
+          <leafValues>-0.0781223252 0.124866113</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1090 -0.013482796</internalNodes>
+          <leafValues>-0.491239369 0.0186219756</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 18 -->
+    <_>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.15008366</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1091 -0.0739205554</internalNodes>
+          <leafValues>0.258184642 -0.0839376897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1092 -0.00145802845</internalNodes>
+          <leafValues>0.183538094 -0.0683706626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1093 -0.273199499</internalNodes>
+          <leafValues>0.663820744 -0.0183647629</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1094 0.0025772152</internalNodes>
+          <leafValues>-0.0963299125 0.13172169</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1095 -0.0277447365</internalNodes>
+          <leafValues>0.184100538 -0.0644993857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1096 0.0233451463</internalNodes>
+          <leafValues>-0.11886628 0.119891137</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1097 -0.000643128995</internalNodes>
+          <leafValues>-0.179398134 0.0690034553</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1098 0.00903119799</internalNodes>
+          <leafValues>0.0335848182 -0.33560726</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1099 -0.0763667896</internalNodes>
+          <leafValues>-0.521206856 0.0196796246</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1100 -0.0101775331</internalNodes>
+          <leafValues>0.147041708 -0.0820012912</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1101 -0.00249735941</internalNodes>
+          <leafValues>0.156817406 -0.0858521536</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1102 0.0034255248</internalNodes>
+          <leafValues>-0.0891606063 0.171963871</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1103 -0.00318990136</internalNodes>
+          <leafValues>-0.191235244 0.0639545172</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1104 0.00626319321</internalNodes>
+          <leafValues>-0.100484751 0.109588802</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1105 0.000505850185</internalNodes>
+          <leafValues>-0.0541665964 0.191578269</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1105 -0.000445175858</internalNodes>
+          <leafValues>0.170152679 -0.069675386</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1106 -0.0041641593</internalNodes>
+          <leafValues>-0.0327946097 0.363814384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1107 -0.171265602</internalNodes>
+          <leafValues>-0.437534153 0.0262910351</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1108 -0.13847515</internalNodes>
+          <leafValues>-0.651296675 0.014441899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1109 -0.00177282293</internalNodes>
+          <leafValues>-0.288899869 0.0340032764</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1110 -0.000180315343</internalNodes>
+          <leafValues>-0.208784655 0.0469277315</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1111 0.0517198816</internalNodes>
+          <leafValues>0.0391446874 -0.276255786</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1112 0.0267729796</internalNodes>
+          <leafValues>-0.0476019271 0.217061475</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1113 -0.00727199716</internalNodes>
+          <leafValues>0.0298280008 -0.388834476</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1114 -0.0192495435</internalNodes>
+          <leafValues>-0.376050681 0.0256974604</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1115 -0.000299321982</internalNodes>
+          <leafValues>0.0908238739 -0.106449887</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1116 -0.154094741</internalNodes>
+          <leafValues>-0.826916754 0.0123987002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1117 0.118082345</internalNodes>
+          <leafValues>-0.0298129227 0.386397064</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1118 -0.000302384607</internalNodes>
+          <leafValues>0.089828074 -0.126145571</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1119 -0.0151412552</internalNodes>
+          <leafValues>-0.231916979 0.05051497</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1120 0.246700957</internalNodes>
+          <leafValues>0.0119625581 -0.754044414</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1121 -0.00616035331</internalNodes>
+          <leafValues>-0.252401441 0.0363171138</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1122 -0.000269204553</internalNodes>
+          <leafValues>0.157676905 -0.0597029664</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1123 -0.0464363769</internalNodes>
+          <leafValues>-0.0796762779 0.158050194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1124 -0.000210639366</internalNodes>
+          <leafValues>0.118486665 -0.10100539</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1122 0.000110509878</internalNodes>
+          <leafValues>-0.0893137828 0.117996216</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1125 0.00827305391</internalNodes>
+          <leafValues>-0.077184774 0.162343398</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1126 0.00104654452</internalNodes>
+          <leafValues>-0.0450469851 0.207228675</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1127 0.0172831938</internalNodes>
+          <leafValues>0.0232275166 -0.410709441</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1128 -0.00232783402</internalNodes>
+          <leafValues>-0.678349912 0.0125083281</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1129 -0.00321082119</internalNodes>
+          <leafValues>0.160911411 -0.0588064715</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1130 -0.000158356968</internalNodes>
+          <leafValues>0.0978291631 -0.113757253</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1131 -0.000278238673</internalNodes>
+          <leafValues>0.124695562 -0.0757457018</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1125 -0.041111812</internalNodes>
+          <leafValues>0.652246356 -0.0144378543</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1132 0.00570779573</internalNodes>
+          <leafValues>-0.0504075512 0.175974339</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1133 -0.0182921831</internalNodes>
+          <leafValues>0.0797140002 -0.118536152</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1134 -0.00220983569</internalNodes>
+          <leafValues>0.219150066 -0.0476686098</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1134 0.000527891796</internalNodes>
+          <leafValues>-0.0998207107 0.106730685</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1135 -0.000165517689</internalNodes>
+          <leafValues>-0.219042942 0.0419648662</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1136 -0.00277017243</internalNodes>
+          <leafValues>0.194073394 -0.0499797687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1137 -0.00502720242</internalNodes>
+          <leafValues>-0.594450891 0.016004255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1138 -0.02263695</internalNodes>
+          <leafValues>0.686079562 -0.0155901304</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1139 -0.000259591092</internalNodes>
+          <leafValues>0.159484476 -0.0579460934</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1110 0.000158703318</internalNodes>
+          <leafValues>0.0423880741 -0.229592711</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1140 -0.0157435574</internalNodes>
+          <leafValues>-0.0229548123 0.400709063</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1141 -0.0117879258</internalNodes>
+          <leafValues>-0.161582455 0.0606097803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1142 -0.00418743491</internalNodes>
+          <leafValues>0.0125172129 -0.755250752</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1143 -0.116925612</internalNodes>
+          <leafValues>-0.134755373 0.0694814697</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1144 -0.128512233</internalNodes>
+          <leafValues>0.637827158 -0.0191735961</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1145 0.141779914</internalNodes>
+          <leafValues>-0.040512681 0.2040447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1146 0.301058739</internalNodes>
+          <leafValues>0.0137390494 -0.756232381</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1147 -0.211001068</internalNodes>
+          <leafValues>0.0382332876 -0.226801902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1148 0.00496652164</internalNodes>
+          <leafValues>-0.0512660146 0.178046539</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1149 -0.531275034</internalNodes>
+          <leafValues>-0.524014056 0.0179155525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1150 0.000305927184</internalNodes>
+          <leafValues>-0.0574807897 0.167375863</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1150 -0.00044591364</internalNodes>
+          <leafValues>0.160884142 -0.0627365187</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1151 0.00212101964</internalNodes>
+          <leafValues>0.0322964564 -0.281357825</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1152 0.0245744232</internalNodes>
+          <leafValues>-0.01869178 0.497135371</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1152 0.00520675723</internalNodes>
+          <leafValues>0.0538295656 -0.167896658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1153 -0.000698555785</internalNodes>
+          <leafValues>0.142915189 -0.0602149777</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1154 -0.0687571913</internalNodes>
+          <leafValues>0.450429231 -0.0181503799</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1155 -0.0022150022</internalNodes>
+          <leafValues>-0.535235047 0.017693257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1156 -0.123413891</internalNodes>
+          <leafValues>-0.020341808 0.441119313</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1157 -0.0509017184</internalNodes>
+          <leafValues>0.0427581444 -0.237920135</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1158 -0.600319386</internalNodes>
+          <leafValues>-0.0432741158 0.235791698</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1159 0.084267363</internalNodes>
+          <leafValues>-0.0941097289 0.113031872</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1160 -0.00106719334</internalNodes>
+          <leafValues>0.13471666 -0.076943554</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1161 0.00525384862</internalNodes>
+          <leafValues>-0.0768596902 0.144283816</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1162 0.0719993263</internalNodes>
+          <leafValues>0.0132263089 -0.717415273</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1163 0.0134356916</internalNodes>
+          <leafValues>-0.0477103852 0.192550063</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1164 0.026316084</internalNodes>
+          <leafValues>0.0157568846 -0.576638281</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1109 0.000653018826</internalNodes>
+          <leafValues>0.0387265421 -0.197632208</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1165 -0.0655805469</internalNodes>
+          <leafValues>0.561631083 -0.0154695343</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1166 -0.0128654018</internalNodes>
+          <leafValues>-0.266809285 0.0396088138</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1167 -0.0772417113</internalNodes>
+          <leafValues>-0.426802248 0.0177644324</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1168 0.0232481044</internalNodes>
+          <leafValues>-0.0308514424 0.284436494</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1169 -0.00489123445</internalNodes>
+          <leafValues>-0.457769841 0.0185672026</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1170 -0.00151822413</internalNodes>
+          <leafValues>0.0883072391 -0.0975793079</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1171 0.00526018161</internalNodes>
+          <leafValues>0.0361451581 -0.231179923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1172 0.000879325438</internalNodes>
+          <leafValues>0.0927984938 -0.0903814137</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1173 0.000287904928</internalNodes>
+          <leafValues>-0.0999679342 0.0908179134</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1174 -0.0160855427</internalNodes>
+          <leafValues>-0.0558255054 0.14993766</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1175 -0.0283139329</internalNodes>
+          <leafValues>0.156683728 -0.0551090129</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1176 -0.132230997</internalNodes>
+          <leafValues>-0.137251362 0.0618258528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1177 -0.0673032179</internalNodes>
+          <leafValues>0.0934446231 -0.115973711</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1178 -0.0108082909</internalNodes>
+          <leafValues>-0.054928869 0.169780537</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1179 -0.000374557101</internalNodes>
+          <leafValues>0.125982448 -0.0675006509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1180 0.00116169942</internalNodes>
+          <leafValues>0.0455832705 -0.180110708</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1136 0.0378625095</internalNodes>
+          <leafValues>0.0182956289 -0.450272918</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1181 -0.000739842304</internalNodes>
+          <leafValues>0.00891238358 -0.829710186</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 19 -->
+    <_>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.04976344</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1182 -0.000510736019</internalNodes>
+          <leafValues>0.135125533 -0.133456528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1183 -0.100571617</internalNodes>
+          <leafValues>0.160169527 -0.11367508</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1184 -0.217656866</internalNodes>
+          <leafValues>-0.191498622 0.0662065372</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1185 -0.00174056529</internalNodes>
+          <leafValues>-0.273168117 0.0470053479</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1186 0.0137819443</internalNodes>
+          <leafValues>0.0254966207 -0.443990201</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1187 0.00322682969</internalNodes>
+          <leafValues>-0.0575730465 0.210122213</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1188 -0.0164481252</internalNodes>
+          <leafValues>0.0780940801 -0.142790452</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1189 0.0272349939</internalNodes>
+          <leafValues>-0.059424419 0.184747025</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1190 -0.00145626673</internalNodes>
+          <leafValues>0.118225694 -0.110524252</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1191 0.00729432423</internalNodes>
+          <leafValues>-0.0776979029 0.130519018</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1192 0.0320752449</internalNodes>
+          <leafValues>-0.0406715274 0.261792779</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1193 -0.0484344251</internalNodes>
+          <leafValues>0.0150320204 -0.722360373</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1194 -0.000184390752</internalNodes>
+          <leafValues>-0.219010279 0.0446581952</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1195 0.000309184194</internalNodes>
+          <leafValues>-0.0612997338 0.157843009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1196 -0.0207092278</internalNodes>
+          <leafValues>0.0984995663 -0.109916352</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1197 -0.00124052842</internalNodes>
+          <leafValues>0.139962316 -0.0732416883</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1198 -0.403414071</internalNodes>
+          <leafValues>-0.301815957 0.035162244</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1199 -0.000746843056</internalNodes>
+          <leafValues>0.164580539 -0.0681652948</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1200 -0.161144078</internalNodes>
+          <leafValues>-0.270663202 0.0359395891</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1185 0.00334970374</internalNodes>
+          <leafValues>0.0346556455 -0.293378174</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1201 -0.000631584728</internalNodes>
+          <leafValues>0.0089516826 -0.931088507</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1202 -0.0361881182</internalNodes>
+          <leafValues>-0.0250849687 0.433562458</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1203 0.000535509549</internalNodes>
+          <leafValues>-0.0472808778 0.202613935</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1204 -0.000407470681</internalNodes>
+          <leafValues>0.0930724069 -0.100127764</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1205 0.0181295779</internalNodes>
+          <leafValues>-0.0398585536 0.241149932</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1206 -0.000405340455</internalNodes>
+          <leafValues>0.17827557 -0.050373666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1207 0.000295539241</internalNodes>
+          <leafValues>-0.101045877 0.112241223</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1208 -0.000556472223</internalNodes>
+          <leafValues>0.122663997 -0.073977083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1209 -0.0814758241</internalNodes>
+          <leafValues>-0.0793171003 0.131169006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1210 0.0016007137</internalNodes>
+          <leafValues>-0.0723048225 0.135218635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1211 0.00403959071</internalNodes>
+          <leafValues>-0.0559937209 0.160832554</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1212 -0.377865314</internalNodes>
+          <leafValues>0.304170877 -0.0303648058</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1213 -0.00926659442</internalNodes>
+          <leafValues>0.0416540056 -0.211649254</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1214 0.0319063589</internalNodes>
+          <leafValues>-0.0393260419 0.251012117</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1203 -0.000252562226</internalNodes>
+          <leafValues>0.136496484 -0.0723837093</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1215 -0.00296252337</internalNodes>
+          <leafValues>0.20357272 -0.0434896648</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1216 -0.000208996469</internalNodes>
+          <leafValues>-0.203955755 0.0454336703</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1217 0.00343659241</internalNodes>
+          <leafValues>0.0379416645 -0.229599267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1218 0.00608421862</internalNodes>
+          <leafValues>-0.0585044175 0.15551801</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1219 0.000223930227</internalNodes>
+          <leafValues>-0.0988787711 0.0909812003</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1220 -0.00493358402</internalNodes>
+          <leafValues>0.190910444 -0.0440528989</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1221 -0.000370554859</internalNodes>
+          <leafValues>-0.130146623 0.0662073717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1222 -0.204879254</internalNodes>
+          <leafValues>-0.908970952 0.00899209455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1223 -0.0188692827</internalNodes>
+          <leafValues>0.14433524 -0.0585905574</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1224 0.180279344</internalNodes>
+          <leafValues>0.0109848278 -0.785423756</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1225 -0.0821518451</internalNodes>
+          <leafValues>-0.497281879 0.0147101171</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1226 -0.000102157057</internalNodes>
+          <leafValues>0.0748927295 -0.118175909</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1227 -0.000235431013</internalNodes>
+          <leafValues>0.105206117 -0.0817962736</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1228 -0.0971505865</internalNodes>
+          <leafValues>0.436626583 -0.0200232882</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1229 -0.00950897392</internalNodes>
+          <leafValues>0.232523546 -0.0375841297</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1230 -0.00832798891</internalNodes>
+          <leafValues>-0.15595302 0.059957847</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1231 -0.454534084</internalNodes>
+          <leafValues>0.308124393 -0.0320454314</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1232 -0.00169803796</internalNodes>
+          <leafValues>-0.267503709 0.0351314135</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1233 0.00169827382</internalNodes>
+          <leafValues>0.0314235948 -0.259740114</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1234 0.0278872568</internalNodes>
+          <leafValues>-0.0190437399 0.462358773</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1235 -0.000442051445</internalNodes>
+          <leafValues>0.139844358 -0.061474286</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1216 0.000188832666</internalNodes>
+          <leafValues>0.0367152095 -0.236228168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1236 0.00887567364</internalNodes>
+          <leafValues>0.0177411232 -0.466204107</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1237 -0.0102414172</internalNodes>
+          <leafValues>-0.029350996 0.292175233</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1238 -0.0315664858</internalNodes>
+          <leafValues>0.0158976391 -0.607578456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1239 0.00368592609</internalNodes>
+          <leafValues>0.0148294764 -0.485827029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1240 -0.357535958</internalNodes>
+          <leafValues>-0.538447499 0.0136521924</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1241 0.00345440465</internalNodes>
+          <leafValues>-0.0390002206 0.231975436</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1242 -0.00430871593</internalNodes>
+          <leafValues>0.0392228514 -0.206659883</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1243 -0.00642719818</internalNodes>
+          <leafValues>-0.253574699 0.0349491835</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1244 -0.0969874859</internalNodes>
+          <leafValues>-0.0662323833 0.128412798</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1245 0.00601745071</internalNodes>
+          <leafValues>0.0405166484 -0.216463447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1246 -0.00450555468</internalNodes>
+          <leafValues>0.025712315 -0.34231475</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1247 -0.00780512579</internalNodes>
+          <leafValues>0.189852476 -0.0454378836</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1248 0.360948086</internalNodes>
+          <leafValues>0.0104957903 -0.852905273</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1249 -0.0827967003</internalNodes>
+          <leafValues>0.170128003 -0.0540188737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1250 -0.0855369791</internalNodes>
+          <leafValues>-0.0151650161 0.561122417</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1251 -0.00086931081</internalNodes>
+          <leafValues>-0.275986135 0.0337148011</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1252 0.00128154433</internalNodes>
+          <leafValues>0.0410129093 -0.244961992</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1253 0.000283539004</internalNodes>
+          <leafValues>-0.0848119035 0.101713218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1254 -0.0101091694</internalNodes>
+          <leafValues>-0.195459396 0.043433845</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1255 -0.00869129039</internalNodes>
+          <leafValues>0.0308572408 -0.311384916</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1256 -0.00246157497</internalNodes>
+          <leafValues>-0.123111382 0.0673026666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1257 -0.0038405424</internalNodes>
+          <leafValues>0.17419292 -0.0529607832</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1258 -0.0142043196</internalNodes>
+          <leafValues>-0.0243897643 0.386767507</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1259 0.00123818743</internalNodes>
+          <leafValues>-0.0419918001 0.206296623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1260 -0.114679694</internalNodes>
+          <leafValues>0.0137458928 -0.677413702</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1261 -0.0569357425</internalNodes>
+          <leafValues>-0.0291117206 0.335967004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1262 -0.0170571432</internalNodes>
+          <leafValues>0.649921358 -0.0128401602</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1263 -0.148133397</internalNodes>
+          <leafValues>-0.311561942 0.0292756818</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1264 0.00557831116</internalNodes>
+          <leafValues>0.00894093886 -0.81785655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1265 -0.0438755676</internalNodes>
+          <leafValues>-0.720618129 0.00856458861</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1266 -0.0738805681</internalNodes>
+          <leafValues>0.424533546 -0.0203922521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1267 -0.0357544795</internalNodes>
+          <leafValues>-0.680935502 0.0124365194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1268 0.24754563</internalNodes>
+          <leafValues>0.00749106146 -0.826935112</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1269 -0.0846165121</internalNodes>
+          <leafValues>-0.384903252 0.0178682972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1270 0.00314116012</internalNodes>
+          <leafValues>-0.0480423421 0.156851605</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1271 -0.00245975237</internalNodes>
+          <leafValues>-0.29830724 0.0258382484</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1272 -0.042272564</internalNodes>
+          <leafValues>0.00885936338 -0.774292886</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1273 -0.00626210449</internalNodes>
+          <leafValues>-0.851868033 0.00655469671</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1274 -0.00577852549</internalNodes>
+          <leafValues>0.225740448 -0.0338033698</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1275 0.130436122</internalNodes>
+          <leafValues>-0.0122092012 0.580858946</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1276 -0.11926423</internalNodes>
+          <leafValues>0.421009332 -0.0166829247</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1277 -0.0448841006</internalNodes>
+          <leafValues>-0.650841177 0.0133663639</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1194 0.000168227678</internalNodes>
+          <leafValues>0.0387410671 -0.183956578</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
     <_>
       <rects>
-        <_>27 4 3 5 -1</_>
-        <_>28 4 1 5 2</_>
+        <_>20 5 12 4 -1</_>
+        <_>24 5 4 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 8 20 4 -1</_>
-        <_>11 10 20 2 2</_>
+        <_>9 6 22 6 -1</_>
+        <_>9 9 22 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 0 14 6 -1</_>
-        <_>15 3 14 3 2</_>
+        <_>6 6 18 6 -1</_>
+        <_>12 6 6 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>30 1 6 9 -1</_>
-        <_>32 1 2 9 2</_>
+        <_>16 2 13 4 -1</_>
+        <_>16 4 13 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 2 6 4 -1</_>
-        <_>19 4 6 2 2</_>
+        <_>0 0 25 9 -1</_>
+        <_>0 3 25 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 0 20 9 -1</_>
-        <_>4 3 20 3 2</_>
+        <_>7 8 31 4 -1</_>
+        <_>7 10 31 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 8 26 4 -1</_>
-        <_>9 10 26 2 2</_>
+        <_>29 6 3 4 -1</_>
+        <_>30 6 1 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 40 12 -1</_>
-        <_>20 0 20 12 2</_>
+        <_>9 4 12 6 -1</_>
+        <_>9 4 6 3 2</_>
+        <_>15 7 6 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 10 9 2 -1</_>
-        <_>3 10 3 2 2</_>
+        <_>10 2 6 2 -1</_>
+        <_>10 3 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 0 1 4 -1</_>
-        <_>17 2 1 2 2</_>
+        <_>9 1 8 4 -1</_>
+        <_>9 3 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 2 21 2 -1</_>
-        <_>3 3 21 1 2</_>
+        <_>1 4 11 2 -1</_>
+        <_>1 5 11 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 4 10 2 -1</_>
-        <_>17 5 10 1 2</_>
+        <_>2 6 24 3 -1</_>
+        <_>14 6 12 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 5 18 2 -1</_>
-        <_>22 6 18 1 2</_>
+        <_>13 7 13 2 -1</_>
+        <_>13 8 13 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 5 12 6 -1</_>
-        <_>22 5 4 6 2</_>
+        <_>18 1 21 6 -1</_>
+        <_>18 3 21 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 7 7 2 -1</_>
-        <_>9 8 7 1 2</_>
+        <_>9 6 5 6 -1</_>
+        <_>9 9 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 6 5 6 -1</_>
-        <_>7 9 5 3 2</_>
+        <_>21 6 5 6 -1</_>
+        <_>21 9 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 6 18 6 -1</_>
-        <_>16 9 18 3 2</_>
+        <_>12 10 3 2 -1</_>
+        <_>13 10 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 0 22 12 -1</_>
-        <_>1 6 22 6 2</_>
+        <_>17 1 1 4 -1</_>
+        <_>17 3 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 2 16 6 -1</_>
-        <_>4 4 16 2 2</_>
+        <_>11 6 2 2 -1</_>
+        <_>11 7 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 4 6 2 -1</_>
-        <_>16 4 3 2 2</_>
+        <_>10 4 3 2 -1</_>
+        <_>10 5 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 6 2 6 -1</_>
-        <_>9 9 2 3 2</_>
+        <_>6 0 13 12 -1</_>
+        <_>6 6 13 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 1 15 4 -1</_>
-        <_>4 3 15 2 2</_>
+        <_>2 0 32 11 -1</_>
+        <_>18 0 16 11 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 1 25 4 -1</_>
-        <_>2 3 25 2 2</_>
+        <_>0 9 3 1 -1</_>
+        <_>1 9 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 7 19 2 -1</_>
-        <_>13 8 19 1 2</_>
+        <_>15 4 16 2 -1</_>
+        <_>15 5 16 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 9 39 3 -1</_>
-        <_>14 9 13 3 2</_>
+        <_>6 8 6 4 -1</_>
+        <_>6 10 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 5 14 1 -1</_>
-        <_>11 5 7 1 2</_>
+        <_>13 7 3 2 -1</_>
+        <_>13 8 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 3 2 4 -1</_>
-        <_>10 3 1 4 2</_>
+        <_>4 3 10 4 -1</_>
+        <_>9 3 5 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>28 5 8 2 -1</_>
-        <_>28 6 8 1 2</_>
+        <_>9 1 8 4 -1</_>
+        <_>9 3 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 5 5 4 -1</_>
-        <_>11 7 5 2 2</_>
+        <_>2 1 7 6 -1</_>
+        <_>2 3 7 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 4 18 6 -1</_>
-        <_>12 4 9 3 2</_>
-        <_>21 7 9 3 2</_>
+        <_>18 5 4 1 -1</_>
+        <_>20 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 10 20 2 -1</_>
-        <_>10 10 10 2 2</_>
+        <_>1 1 38 11 -1</_>
+        <_>20 1 19 11 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 3 5 2 -1</_>
-        <_>6 4 5 1 2</_>
+        <_>13 5 14 1 -1</_>
+        <_>20 5 7 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 2 30 4 -1</_>
-        <_>7 2 15 2 2</_>
-        <_>22 4 15 2 2</_>
+        <_>9 2 6 2 -1</_>
+        <_>9 3 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 0 3 4 -1</_>
-        <_>24 0 1 4 2</_>
+        <_>18 1 18 9 -1</_>
+        <_>24 1 6 9 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 5 4 2 -1</_>
-        <_>19 6 4 1 2</_>
+        <_>8 4 2 3 -1</_>
+        <_>9 4 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 3 10 6 -1</_>
-        <_>7 3 5 6 2</_>
+        <_>29 6 3 6 -1</_>
+        <_>29 9 3 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 7 8 4 -1</_>
-        <_>13 9 8 2 2</_>
+        <_>0 0 21 12 -1</_>
+        <_>0 6 21 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 2 1 2 -1</_>
-        <_>17 3 1 1 2</_>
+        <_>1 6 22 6 -1</_>
+        <_>1 9 22 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 6 5 2 -1</_>
-        <_>10 7 5 1 2</_>
+        <_>35 11 3 1 -1</_>
+        <_>36 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 4 9 2 -1</_>
-        <_>4 5 9 1 2</_>
+        <_>11 3 10 4 -1</_>
+        <_>16 3 5 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 7 18 4 -1</_>
-        <_>9 7 6 4 2</_>
+        <_>23 7 16 2 -1</_>
+        <_>23 8 16 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>30 7 6 4 -1</_>
-        <_>30 9 6 2 2</_>
+        <_>19 3 17 2 -1</_>
+        <_>19 4 17 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 0 4 12 -1</_>
-        <_>8 6 4 6 2</_>
+        <_>4 4 10 3 -1</_>
+        <_>9 4 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 8 12 2 -1</_>
-        <_>13 9 12 1 2</_>
+        <_>3 6 12 2 -1</_>
+        <_>3 6 6 1 2</_>
+        <_>9 7 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 4 12 2 -1</_>
-        <_>16 5 12 1 2</_>
+        <_>2 8 3 4 -1</_>
+        <_>3 8 1 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 1 40 11 -1</_>
-        <_>20 1 20 11 2</_>
+        <_>34 5 6 3 -1</_>
+        <_>37 5 3 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 25 12 -1</_>
-        <_>0 6 25 6 2</_>
+        <_>14 7 2 2 -1</_>
+        <_>14 8 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 11 3 1 -1</_>
-        <_>9 11 1 1 2</_>
+        <_>25 4 9 4 -1</_>
+        <_>25 6 9 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 4 16 2 -1</_>
-        <_>19 4 8 2 2</_>
+        <_>25 5 1 2 -1</_>
+        <_>25 6 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 2 7 2 -1</_>
-        <_>10 3 7 1 2</_>
+        <_>14 0 5 4 -1</_>
+        <_>14 2 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 1 6 8 -1</_>
-        <_>7 1 3 8 2</_>
+        <_>3 1 17 4 -1</_>
+        <_>3 3 17 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 1 11 4 -1</_>
-        <_>8 3 11 2 2</_>
+        <_>10 3 6 2 -1</_>
+        <_>10 4 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 2 39 3 -1</_>
-        <_>1 3 39 1 2</_>
+        <_>16 10 20 2 -1</_>
+        <_>26 10 10 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 0 1 3 -1</_>
-        <_>24 1 1 1 2</_>
+        <_>3 0 8 12 -1</_>
+        <_>3 6 8 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 6 9 2 -1</_>
-        <_>13 7 9 1 2</_>
+        <_>11 5 20 4 -1</_>
+        <_>11 5 10 2 2</_>
+        <_>21 7 10 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 6 10 2 -1</_>
-        <_>18 7 10 1 2</_>
+        <_>1 2 32 5 -1</_>
+        <_>17 2 16 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 6 25 6 -1</_>
-        <_>2 9 25 3 2</_>
+        <_>3 2 14 6 -1</_>
+        <_>3 4 14 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 0 3 3 -1</_>
-        <_>5 0 1 3 2</_>
+        <_>22 7 6 4 -1</_>
+        <_>22 9 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 3 8 8 -1</_>
-        <_>12 3 4 4 2</_>
-        <_>16 7 4 4 2</_>
+        <_>1 6 36 6 -1</_>
+        <_>1 9 36 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 0 25 6 -1</_>
-        <_>7 3 25 3 2</_>
+        <_>37 1 3 3 -1</_>
+        <_>38 1 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 5 3 2 -1</_>
-        <_>9 6 3 1 2</_>
+        <_>13 4 4 1 -1</_>
+        <_>15 4 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 7 3 2 -1</_>
-        <_>12 8 3 1 2</_>
+        <_>29 5 10 2 -1</_>
+        <_>29 6 10 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 4 6 2 -1</_>
-        <_>9 4 3 2 2</_>
+        <_>3 0 21 12 -1</_>
+        <_>3 6 21 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 6 15 2 -1</_>
-        <_>23 7 15 1 2</_>
+        <_>6 0 18 12 -1</_>
+        <_>6 6 18 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>31 9 9 2 -1</_>
-        <_>34 9 3 2 2</_>
+        <_>4 6 8 1 -1</_>
+        <_>8 6 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>29 6 8 6 -1</_>
-        <_>29 9 8 3 2</_>
+        <_>1 7 39 5 -1</_>
+        <_>14 7 13 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 12 2 -1</_>
+        <_>3 7 6 1 2</_>
+        <_>9 8 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 36 12 -1</_>
+        <_>19 0 18 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 40 5 -1</_>
+        <_>20 7 20 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 3 5 4 -1</_>
+        <_>18 5 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -3325,533 +4562,162 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 4 2 2 -1</_>
-        <_>22 5 2 1 2</_>
+        <_>0 9 18 3 -1</_>
+        <_>9 9 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 2 6 4 -1</_>
-        <_>11 4 6 2 2</_>
+        <_>18 8 8 4 -1</_>
+        <_>18 10 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 3 5 2 -1</_>
-        <_>5 4 5 1 2</_>
+        <_>8 0 20 6 -1</_>
+        <_>8 0 10 3 2</_>
+        <_>18 3 10 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 8 3 4 -1</_>
-        <_>18 8 1 4 2</_>
+        <_>15 6 13 2 -1</_>
+        <_>15 7 13 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 6 14 1 -1</_>
-        <_>13 6 7 1 2</_>
+        <_>29 0 7 12 -1</_>
+        <_>29 6 7 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 8 13 2 -1</_>
-        <_>21 9 13 1 2</_>
+        <_>14 1 3 3 -1</_>
+        <_>15 1 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 6 3 2 -1</_>
-        <_>7 7 3 1 2</_>
+        <_>20 6 6 2 -1</_>
+        <_>20 7 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 6 12 2 -1</_>
-        <_>0 6 6 1 2</_>
-        <_>6 7 6 1 2</_>
+        <_>0 1 4 10 -1</_>
+        <_>0 1 2 5 2</_>
+        <_>2 6 2 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>28 2 8 5 -1</_>
-        <_>32 2 4 5 2</_>
+        <_>7 5 2 1 -1</_>
+        <_>8 5 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>36 1 4 8 -1</_>
-        <_>38 1 2 8 2</_>
+        <_>1 10 3 2 -1</_>
+        <_>2 10 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 10 3 2 -1</_>
-        <_>1 10 1 2 2</_>
+        <_>10 7 4 2 -1</_>
+        <_>10 8 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 7 6 2 -1</_>
-        <_>15 8 6 1 2</_>
+        <_>12 4 10 6 -1</_>
+        <_>12 4 5 3 2</_>
+        <_>17 7 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 3 22 2 -1</_>
-        <_>14 4 22 1 2</_>
+        <_>15 4 2 2 -1</_>
+        <_>15 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 1 13 6 -1</_>
-        <_>20 4 13 3 2</_>
+        <_>13 8 20 2 -1</_>
+        <_>13 9 20 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 5 1 2 -1</_>
-        <_>22 6 1 1 2</_>
+        <_>9 0 18 4 -1</_>
+        <_>9 2 18 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 0 17 4 -1</_>
-        <_>10 2 17 2 2</_>
+        <_>1 6 35 6 -1</_>
+        <_>1 9 35 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 4 4 2 -1</_>
-        <_>9 5 4 1 2</_>
+        <_>24 11 3 1 -1</_>
+        <_>25 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 29 12 -1</_>
-        <_>0 6 29 6 2</_>
+        <_>17 3 13 2 -1</_>
+        <_>17 4 13 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 11 4 1 -1</_>
-        <_>4 11 2 1 2</_>
+        <_>11 8 4 4 -1</_>
+        <_>11 10 4 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 11 12 1 -1</_>
-        <_>10 11 6 1 2</_>
+        <_>7 0 10 6 -1</_>
+        <_>7 3 10 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 7 9 2 -1</_>
-        <_>27 7 3 2 2</_>
+        <_>15 2 4 2 -1</_>
+        <_>15 3 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 3 14 3 -1</_>
-        <_>13 3 7 3 2</_>
+        <_>0 11 2 1 -1</_>
+        <_>1 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 5 22 4 -1</_>
-        <_>5 5 11 2 2</_>
-        <_>16 7 11 2 2</_>
+        <_>7 5 4 2 -1</_>
+        <_>7 6 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 8 14 4 -1</_>
-        <_>8 10 14 2 2</_>
+        <_>24 1 6 2 -1</_>
+        <_>26 1 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 2 5 4 -1</_>
-        <_>20 4 5 2 2</_>
+        <_>10 6 20 6 -1</_>
+        <_>10 6 10 3 2</_>
+        <_>20 9 10 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 3 2 1 -1</_>
-        <_>16 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 10 3 1 -1</_>
-        <_>3 10 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 7 1 2 -1</_>
-        <_>7 8 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 8 18 2 -1</_>
-        <_>2 9 18 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 4 4 3 -1</_>
-        <_>4 4 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 3 4 3 -1</_>
-        <_>19 3 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 2 6 6 -1</_>
-        <_>18 2 3 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 11 14 1 -1</_>
-        <_>26 11 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 3 8 5 -1</_>
-        <_>6 3 4 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 3 2 3 -1</_>
-        <_>30 4 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 2 2 2 -1</_>
-        <_>16 3 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 1 1 4 -1</_>
-        <_>16 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 7 19 2 -1</_>
-        <_>3 8 19 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 6 2 4 -1</_>
-        <_>17 8 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 5 1 2 -1</_>
-        <_>8 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 3 4 3 -1</_>
-        <_>17 3 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 6 1 2 -1</_>
-        <_>15 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 11 2 1 -1</_>
-        <_>2 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 2 2 2 -1</_>
-        <_>11 3 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 5 4 2 -1</_>
-        <_>8 5 2 1 2</_>
-        <_>10 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 4 21 4 -1</_>
-        <_>8 4 7 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 2 10 6 -1</_>
-        <_>21 5 10 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>33 5 3 2 -1</_>
-        <_>33 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 28 6 -1</_>
-        <_>4 0 14 3 2</_>
-        <_>18 3 14 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 4 1 2 -1</_>
-        <_>16 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 7 36 5 -1</_>
-        <_>18 7 18 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 6 7 2 -1</_>
-        <_>20 7 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 6 12 2 -1</_>
-        <_>19 7 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 4 12 6 -1</_>
-        <_>5 4 6 3 2</_>
-        <_>11 7 6 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 5 5 3 -1</_>
-        <_>32 6 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 6 2 2 -1</_>
-        <_>10 6 1 1 2</_>
-        <_>11 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 0 14 12 -1</_>
-        <_>5 6 14 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 20 12 -1</_>
-        <_>6 6 20 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 6 2 1 -1</_>
-        <_>12 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 8 18 4 -1</_>
-        <_>14 10 18 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 1 14 6 -1</_>
-        <_>19 4 14 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 2 7 2 -1</_>
-        <_>10 3 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 8 20 4 -1</_>
-        <_>29 8 10 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 6 14 2 -1</_>
-        <_>12 7 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 27 2 -1</_>
-        <_>9 1 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 7 6 2 -1</_>
-        <_>13 8 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 3 6 3 -1</_>
-        <_>20 3 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 7 8 4 -1</_>
-        <_>7 9 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 4 10 6 -1</_>
-        <_>13 4 5 3 2</_>
-        <_>18 7 5 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 8 21 2 -1</_>
-        <_>24 8 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 1 30 1 -1</_>
-        <_>16 1 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 3 14 2 -1</_>
-        <_>7 4 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 1 32 11 -1</_>
-        <_>17 1 16 11 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 5 12 4 -1</_>
-        <_>2 5 6 2 2</_>
-        <_>8 7 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 20 12 -1</_>
-        <_>1 6 20 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 8 32 3 -1</_>
-        <_>16 8 16 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 3 6 8 -1</_>
-        <_>11 3 3 4 2</_>
-        <_>14 7 3 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 0 6 4 -1</_>
-        <_>10 0 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 8 12 2 -1</_>
-        <_>27 9 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 7 15 2 -1</_>
-        <_>23 8 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 7 7 2 -1</_>
-        <_>26 8 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 0 6 4 -1</_>
-        <_>25 2 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 0 18 2 -1</_>
-        <_>28 0 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 4 2 8 -1</_>
-        <_>38 8 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 2 8 9 -1</_>
-        <_>36 2 4 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 9 2 3 -1</_>
-        <_>1 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 2 4 7 -1</_>
-        <_>16 2 2 7 2</_>
+        <_>7 3 4 2 -1</_>
+        <_>7 4 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -3862,139 +4728,44 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 5 6 1 -1</_>
-        <_>17 5 2 1 2</_>
+        <_>22 9 16 3 -1</_>
+        <_>30 9 8 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 8 21 2 -1</_>
-        <_>14 9 21 1 2</_>
+        <_>7 0 18 12 -1</_>
+        <_>7 6 18 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 0 14 2 -1</_>
-        <_>19 1 14 1 2</_>
+        <_>0 7 34 5 -1</_>
+        <_>17 7 17 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 10 6 2 -1</_>
-        <_>19 10 2 2 2</_>
+        <_>0 0 19 12 -1</_>
+        <_>0 6 19 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 4 4 2 -1</_>
-        <_>10 5 4 1 2</_>
+        <_>30 1 3 4 -1</_>
+        <_>31 1 1 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 6 4 6 -1</_>
-        <_>2 6 2 3 2</_>
-        <_>4 9 2 3 2</_>
+        <_>16 4 12 2 -1</_>
+        <_>16 5 12 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>37 2 3 1 -1</_>
-        <_>38 2 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 2 7 2 -1</_>
-        <_>8 3 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 26 6 -1</_>
-        <_>9 1 13 3 2</_>
-        <_>22 4 13 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 7 8 2 -1</_>
-        <_>2 7 4 1 2</_>
-        <_>6 8 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 3 2 9 -1</_>
-        <_>26 6 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 6 11 6 -1</_>
-        <_>21 9 11 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 34 10 -1</_>
-        <_>19 0 17 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 3 12 9 -1</_>
-        <_>29 3 6 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 1 16 11 -1</_>
-        <_>31 1 8 11 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 7 18 2 -1</_>
-        <_>14 8 18 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 8 8 4 -1</_>
-        <_>7 10 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 10 12 2 -1</_>
-        <_>8 10 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 7 1 2 -1</_>
-        <_>17 8 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 4 20 6 -1</_>
-        <_>9 4 10 3 2</_>
-        <_>19 7 10 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 10 33 1 -1</_>
-        <_>13 10 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 6 12 2 -1</_>
-        <_>18 6 6 1 2</_>
-        <_>24 7 6 1 2</_>
+        <_>21 3 5 4 -1</_>
+        <_>21 5 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -4006,268 +4777,423 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 6 6 2 -1</_>
+        <_>11 6 2 2 -1</_>
+        <_>11 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 6 13 2 -1</_>
+        <_>6 7 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 7 23 2 -1</_>
+        <_>17 8 23 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 5 12 6 -1</_>
+        <_>12 5 6 3 2</_>
+        <_>18 8 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 10 7 -1</_>
+        <_>6 3 5 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 6 1 -1</_>
         <_>6 6 3 1 2</_>
-        <_>9 7 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 3 15 4 -1</_>
-        <_>22 3 5 4 2</_>
+        <_>0 7 36 3 -1</_>
+        <_>12 7 12 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 2 36 2 -1</_>
-        <_>3 3 36 1 2</_>
+        <_>32 5 3 2 -1</_>
+        <_>32 6 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 0 3 2 -1</_>
-        <_>21 0 1 2 2</_>
+        <_>17 4 12 2 -1</_>
+        <_>21 4 4 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 3 8 2 -1</_>
-        <_>2 4 8 1 2</_>
+        <_>0 2 4 6 -1</_>
+        <_>2 2 2 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 26 2 -1</_>
-        <_>0 4 26 1 2</_>
+        <_>13 9 6 2 -1</_>
+        <_>15 9 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 6 14 2 -1</_>
-        <_>25 7 14 1 2</_>
+        <_>6 6 34 6 -1</_>
+        <_>23 6 17 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 4 10 6 -1</_>
-        <_>11 6 10 2 2</_>
+        <_>0 4 4 5 -1</_>
+        <_>2 4 2 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 2 1 10 -1</_>
-        <_>1 7 1 5 2</_>
+        <_>35 10 2 2 -1</_>
+        <_>36 10 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 0 3 7 -1</_>
-        <_>2 0 1 7 2</_>
+        <_>12 10 14 2 -1</_>
+        <_>12 11 14 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>30 5 2 2 -1</_>
-        <_>30 6 2 1 2</_>
+        <_>1 3 19 2 -1</_>
+        <_>1 4 19 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 5 10 2 -1</_>
-        <_>22 6 10 1 2</_>
+        <_>5 4 10 2 -1</_>
+        <_>5 5 10 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 0 36 12 -1</_>
-        <_>1 6 36 6 2</_>
+        <_>7 7 24 4 -1</_>
+        <_>7 9 24 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 6 4 2 -1</_>
-        <_>15 6 2 2 2</_>
+        <_>21 2 3 4 -1</_>
+        <_>21 4 3 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 1 8 8 -1</_>
-        <_>14 1 4 8 2</_>
+        <_>13 6 2 2 -1</_>
+        <_>13 7 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>32 1 8 11 -1</_>
-        <_>36 1 4 11 2</_>
+        <_>0 2 3 1 -1</_>
+        <_>1 2 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>34 1 4 1 -1</_>
-        <_>36 1 2 1 2</_>
+        <_>34 4 6 7 -1</_>
+        <_>37 4 3 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>36 4 4 8 -1</_>
-        <_>36 8 4 4 2</_>
+        <_>17 4 4 1 -1</_>
+        <_>19 4 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 6 4 3 -1</_>
-        <_>22 7 4 1 2</_>
+        <_>14 6 13 2 -1</_>
+        <_>14 7 13 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 3 2 6 -1</_>
-        <_>11 3 1 6 2</_>
+        <_>13 7 10 2 -1</_>
+        <_>13 8 10 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 4 2 1 -1</_>
-        <_>11 4 1 1 2</_>
+        <_>2 0 20 11 -1</_>
+        <_>12 0 10 11 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 0 6 1 -1</_>
-        <_>8 0 3 1 2</_>
+        <_>9 3 8 3 -1</_>
+        <_>13 3 4 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 0 14 2 -1</_>
-        <_>22 1 14 1 2</_>
+        <_>14 0 2 4 -1</_>
+        <_>14 2 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>29 0 10 1 -1</_>
-        <_>34 0 5 1 2</_>
+        <_>6 1 13 4 -1</_>
+        <_>6 3 13 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 5 2 2 -1</_>
-        <_>23 6 2 1 2</_>
+        <_>2 0 16 12 -1</_>
+        <_>2 6 16 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 7 8 4 -1</_>
-        <_>20 9 8 2 2</_>
+        <_>10 5 8 4 -1</_>
+        <_>10 7 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 4 4 1 -1</_>
-        <_>15 4 2 1 2</_>
+        <_>39 5 1 3 -1</_>
+        <_>39 6 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 6 6 2 -1</_>
-        <_>8 7 6 1 2</_>
+        <_>11 8 3 4 -1</_>
+        <_>11 10 3 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 5 8 6 -1</_>
-        <_>1 5 4 3 2</_>
-        <_>5 8 4 3 2</_>
+        <_>0 0 32 12 -1</_>
+        <_>16 0 16 12 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>33 0 2 4 -1</_>
-        <_>34 0 1 4 2</_>
+        <_>12 2 8 6 -1</_>
+        <_>16 2 4 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 0 25 12 -1</_>
-        <_>5 6 25 6 2</_>
+        <_>0 10 16 2 -1</_>
+        <_>8 10 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 0 4 1 -1</_>
-        <_>8 0 2 1 2</_>
+        <_>11 3 8 8 -1</_>
+        <_>11 3 4 4 2</_>
+        <_>15 7 4 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 10 5 -1</_>
-        <_>5 3 5 5 2</_>
+        <_>8 5 6 2 -1</_>
+        <_>8 6 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 1 2 3 -1</_>
-        <_>24 1 1 3 2</_>
+        <_>2 11 4 1 -1</_>
+        <_>4 11 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 5 2 2 -1</_>
+        <_>1 4 6 6 -1</_>
+        <_>4 4 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 2 4 2 -1</_>
+        <_>10 3 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 0 10 8 -1</_>
+        <_>27 0 5 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 1 12 11 -1</_>
+        <_>29 1 6 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 25 2 -1</_>
+        <_>0 9 25 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 0 3 6 -1</_>
+        <_>37 0 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 2 1 -1</_>
+        <_>7 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 7 8 2 -1</_>
+        <_>30 8 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 10 4 -1</_>
+        <_>15 5 5 2 2</_>
+        <_>20 7 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 7 13 2 -1</_>
+        <_>1 8 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 5 2 -1</_>
+        <_>6 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 2 1 -1</_>
+        <_>2 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 2 2 -1</_>
+        <_>7 4 1 1 2</_>
+        <_>8 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 7 12 -1</_>
+        <_>0 6 7 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 4 8 4 -1</_>
+        <_>19 4 4 2 2</_>
+        <_>23 6 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 21 2 -1</_>
+        <_>9 4 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 14 4 -1</_>
+        <_>8 4 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 5 2 2 -1</_>
+        <_>17 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 5 14 2 -1</_>
+        <_>17 5 7 1 2</_>
+        <_>24 6 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 28 10 -1</_>
+        <_>12 7 28 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 7 12 2 -1</_>
+        <_>27 8 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 2 36 4 -1</_>
+        <_>3 2 18 2 2</_>
+        <_>21 4 18 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 4 1 -1</_>
         <_>9 6 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 3 13 2 -1</_>
-        <_>17 4 13 1 2</_>
+        <_>1 3 16 2 -1</_>
+        <_>1 4 16 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 11 3 1 -1</_>
-        <_>26 11 1 1 2</_>
+        <_>16 0 23 2 -1</_>
+        <_>16 1 23 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 2 2 8 -1</_>
-        <_>1 2 1 8 2</_>
+        <_>27 8 5 2 -1</_>
+        <_>27 9 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 3 8 4 -1</_>
-        <_>17 3 4 4 2</_>
+        <_>1 1 20 6 -1</_>
+        <_>1 3 20 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 3 8 6 -1</_>
-        <_>7 3 4 6 2</_>
+        <_>31 7 4 4 -1</_>
+        <_>31 9 4 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 4 20 4 -1</_>
-        <_>19 6 20 2 2</_>
+        <_>1 11 3 1 -1</_>
+        <_>2 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 1 15 4 -1</_>
-        <_>4 3 15 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 3 6 2 -1</_>
-        <_>5 4 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 3 5 -1</_>
-        <_>1 2 1 5 2</_>
+        <_>27 4 11 2 -1</_>
+        <_>27 5 11 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -4278,44 +5204,793 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 5 4 2 -1</_>
-        <_>5 6 4 1 2</_>
+        <_>17 4 10 4 -1</_>
+        <_>17 4 5 2 2</_>
+        <_>22 6 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 7 9 2 -1</_>
-        <_>7 8 9 1 2</_>
+        <_>31 9 9 3 -1</_>
+        <_>31 10 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 0 2 4 -1</_>
-        <_>15 2 2 2 2</_>
+        <_>6 0 19 12 -1</_>
+        <_>6 6 19 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 1 8 -1</_>
-        <_>0 7 1 4 2</_>
+        <_>0 3 28 9 -1</_>
+        <_>14 3 14 9 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 4 1 2 -1</_>
-        <_>21 5 1 1 2</_>
+        <_>0 0 36 12 -1</_>
+        <_>18 0 18 12 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 6 12 -1</_>
-        <_>0 6 6 6 2</_>
+        <_>13 4 10 5 -1</_>
+        <_>18 4 5 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 4 22 2 -1</_>
-        <_>12 4 11 2 2</_>
+        <_>3 8 16 4 -1</_>
+        <_>3 10 16 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 11 2 1 -1</_>
+        <_>22 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 8 22 2 -1</_>
+        <_>13 9 22 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 5 14 1 -1</_>
+        <_>10 5 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 6 2 2 -1</_>
+        <_>14 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 2 8 -1</_>
+        <_>1 1 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 4 7 -1</_>
+        <_>2 3 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 6 8 2 -1</_>
+        <_>6 7 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 6 2 -1</_>
+        <_>4 0 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 1 4 4 -1</_>
+        <_>19 1 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 20 8 -1</_>
+        <_>10 0 10 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 1 3 4 -1</_>
+        <_>29 1 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 2 16 4 -1</_>
+        <_>31 2 8 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 2 9 10 -1</_>
+        <_>31 7 9 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 6 17 2 -1</_>
+        <_>23 7 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 18 12 -1</_>
+        <_>29 0 9 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 10 1 -1</_>
+        <_>15 5 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 1 2 -1</_>
+        <_>11 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 4 2 -1</_>
+        <_>16 6 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 14 2 -1</_>
+        <_>19 7 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 0 7 12 -1</_>
+        <_>32 6 7 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 11 30 1 -1</_>
+        <_>25 11 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 3 2 9 -1</_>
+        <_>26 6 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 18 10 -1</_>
+        <_>1 6 18 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 2 2 1 -1</_>
+        <_>33 2 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 4 2 -1</_>
+        <_>6 4 2 1 2</_>
+        <_>8 5 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 0 3 12 -1</_>
+        <_>29 0 1 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 2 2 -1</_>
+        <_>12 5 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 5 4 1 -1</_>
+        <_>11 5 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 6 1 2 -1</_>
+        <_>8 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 7 6 2 -1</_>
+        <_>12 8 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 6 3 1 -1</_>
+        <_>21 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 4 4 -1</_>
+        <_>18 3 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 3 8 3 -1</_>
+        <_>14 3 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 10 3 2 -1</_>
+        <_>14 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 3 8 6 -1</_>
+        <_>36 3 4 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 6 6 1 -1</_>
+        <_>22 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 11 2 1 -1</_>
+        <_>39 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 6 4 -1</_>
+        <_>0 4 3 2 2</_>
+        <_>3 6 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 35 12 -1</_>
+        <_>3 6 35 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 17 2 -1</_>
+        <_>22 6 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 24 2 -1</_>
+        <_>16 6 24 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 34 3 -1</_>
+        <_>17 0 17 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 26 2 -1</_>
+        <_>12 3 26 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 6 2 -1</_>
+        <_>16 3 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 20 3 -1</_>
+        <_>15 0 10 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 4 2 -1</_>
+        <_>11 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 37 3 -1</_>
+        <_>1 3 37 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 9 2 -1</_>
+        <_>25 7 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 2 21 10 -1</_>
+        <_>19 7 21 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 19 12 -1</_>
+        <_>1 6 19 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 32 6 -1</_>
+        <_>3 1 16 3 2</_>
+        <_>19 4 16 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 3 2 -1</_>
+        <_>15 4 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 12 4 -1</_>
+        <_>6 4 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 11 2 1 -1</_>
+        <_>14 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 2 1 -1</_>
+        <_>10 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 14 12 -1</_>
+        <_>7 0 7 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 2 4 1 -1</_>
+        <_>26 2 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 6 6 -1</_>
+        <_>1 3 3 3 2</_>
+        <_>4 6 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 4 10 -1</_>
+        <_>0 6 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 16 3 -1</_>
+        <_>11 0 8 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 7 11 2 -1</_>
+        <_>17 8 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 3 2 -1</_>
+        <_>24 5 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 10 2 -1</_>
+        <_>10 2 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 2 6 4 -1</_>
+        <_>25 2 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 8 6 -1</_>
+        <_>15 4 4 3 2</_>
+        <_>19 7 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 6 24 5 -1</_>
+        <_>9 6 8 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 6 3 1 -1</_>
+        <_>17 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 3 11 -1</_>
+        <_>21 0 1 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 40 2 -1</_>
+        <_>20 8 20 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 10 7 2 -1</_>
+        <_>15 11 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 7 5 2 -1</_>
+        <_>19 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 22 12 -1</_>
+        <_>3 4 22 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 8 13 2 -1</_>
+        <_>12 9 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 2 3 -1</_>
+        <_>5 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 8 1 -1</_>
+        <_>7 0 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 3 4 4 -1</_>
+        <_>22 5 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 5 16 4 -1</_>
+        <_>3 5 8 2 2</_>
+        <_>11 7 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 3 8 8 -1</_>
+        <_>27 3 4 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 7 36 1 -1</_>
+        <_>14 7 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 2 2 -1</_>
+        <_>6 5 1 1 2</_>
+        <_>7 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 2 4 3 -1</_>
+        <_>32 2 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 0 14 8 -1</_>
+        <_>33 0 7 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 32 12 -1</_>
+        <_>1 0 16 6 2</_>
+        <_>17 6 16 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 6 6 2 -1</_>
+        <_>29 7 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 8 3 1 -1</_>
+        <_>38 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 0 4 11 -1</_>
+        <_>10 0 2 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 2 2 -1</_>
+        <_>8 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 6 4 2 -1</_>
+        <_>33 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 2 10 10 -1</_>
+        <_>30 7 10 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 12 4 -1</_>
+        <_>18 4 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 30 8 -1</_>
+        <_>15 3 15 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 26 9 -1</_>
+        <_>13 2 13 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 15 3 -1</_>
+        <_>24 6 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 3 8 5 -1</_>
+        <_>13 3 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 3 15 4 -1</_>
+        <_>22 5 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 3 8 9 -1</_>
+        <_>36 3 4 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 2 2 -1</_>
+        <_>17 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 2 11 2 -1</_>
+        <_>8 3 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 9 17 2 -1</_>
+        <_>8 10 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 15 12 -1</_>
+        <_>0 6 15 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 11 8 1 -1</_>
+        <_>10 11 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 2 3 -1</_>
+        <_>1 9 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 8 2 -1</_>
+        <_>19 6 4 1 2</_>
+        <_>23 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 36 12 -1</_>
+        <_>18 0 18 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 10 8 2 -1</_>
+        <_>24 10 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 36 12 -1</_>
+        <_>0 6 36 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 8 15 3 -1</_>
+        <_>16 9 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 14 5 -1</_>
+        <_>28 1 7 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 1 10 6 -1</_>
+        <_>11 1 5 3 2</_>
+        <_>16 4 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 3 2 -1</_>
+        <_>12 0 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 10 2 -1</_>
+        <_>24 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 3 2 4 -1</_>
+        <_>19 3 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 1 2 2 -1</_>
+        <_>23 1 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 7 1 2 -1</_>
+        <_>15 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 10 3 -1</_>
+        <_>9 4 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 18 3 -1</_>
+        <_>10 4 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 2 2 -1</_>
+        <_>18 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 2 2 -1</_>
+        <_>15 5 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 20 2 -1</_>
+        <_>11 10 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 2 2 -1</_>
+        <_>3 0 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 4 2 7 -1</_>
+        <_>39 4 1 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 15 4 -1</_>
+        <_>11 2 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 21 4 -1</_>
+        <_>0 2 21 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -4327,472 +6002,118 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 0 3 4 -1</_>
-        <_>22 0 1 4 2</_>
+        <_>33 1 4 1 -1</_>
+        <_>35 1 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>33 1 7 10 -1</_>
-        <_>33 6 7 5 2</_>
+        <_>19 0 12 6 -1</_>
+        <_>25 0 6 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 0 14 8 -1</_>
-        <_>28 0 7 8 2</_>
+        <_>18 10 22 2 -1</_>
+        <_>29 10 11 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>35 11 4 1 -1</_>
-        <_>37 11 2 1 2</_>
+        <_>0 2 39 10 -1</_>
+        <_>0 7 39 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 8 10 2 -1</_>
-        <_>14 9 10 1 2</_>
+        <_>28 6 8 2 -1</_>
+        <_>28 7 8 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 11 10 1 -1</_>
-        <_>11 11 5 1 2</_>
+        <_>36 10 3 2 -1</_>
+        <_>37 10 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 32 11 -1</_>
-        <_>16 0 16 11 2</_>
+        <_>15 1 2 6 -1</_>
+        <_>16 1 1 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 4 28 3 -1</_>
-        <_>17 4 14 3 2</_>
+        <_>16 3 2 3 -1</_>
+        <_>17 3 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 5 12 4 -1</_>
-        <_>3 5 6 2 2</_>
-        <_>9 7 6 2 2</_>
+        <_>16 4 2 1 -1</_>
+        <_>17 4 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 5 2 1 -1</_>
-        <_>15 5 1 1 2</_>
+        <_>0 1 22 2 -1</_>
+        <_>11 1 11 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 10 2 1 -1</_>
-        <_>1 10 1 1 2</_>
+        <_>16 10 4 1 -1</_>
+        <_>18 10 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 3 15 5 -1</_>
-        <_>7 3 5 5 2</_>
+        <_>10 1 26 4 -1</_>
+        <_>10 1 13 2 2</_>
+        <_>23 3 13 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 2 3 6 -1</_>
-        <_>22 5 3 3 2</_>
+        <_>23 7 16 2 -1</_>
+        <_>23 8 16 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>34 6 6 2 -1</_>
-        <_>37 6 3 2 2</_>
+        <_>19 0 21 8 -1</_>
+        <_>19 4 21 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 3 22 6 -1</_>
-        <_>6 5 22 2 2</_>
+        <_>28 0 12 12 -1</_>
+        <_>28 6 12 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 5 12 2 -1</_>
-        <_>3 5 6 1 2</_>
-        <_>9 6 6 1 2</_>
+        <_>24 5 12 2 -1</_>
+        <_>24 6 12 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 10 33 1 -1</_>
-        <_>16 10 11 1 2</_>
+        <_>6 5 6 4 -1</_>
+        <_>6 5 3 2 2</_>
+        <_>9 7 3 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 10 8 2 -1</_>
-        <_>10 11 8 1 2</_>
+        <_>23 6 9 2 -1</_>
+        <_>26 6 3 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 32 9 -1</_>
-        <_>16 3 16 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 4 10 5 -1</_>
-        <_>16 4 5 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 1 4 6 -1</_>
-        <_>5 1 2 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 14 12 -1</_>
-        <_>7 0 7 12 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 11 12 1 -1</_>
-        <_>25 11 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>31 6 1 2 -1</_>
-        <_>31 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 7 2 2 -1</_>
-        <_>18 8 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 21 12 -1</_>
-        <_>4 6 21 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 7 2 2 -1</_>
-        <_>16 7 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 6 17 3 -1</_>
-        <_>14 7 17 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 6 13 2 -1</_>
-        <_>24 7 13 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 6 4 2 -1</_>
-        <_>7 6 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 6 8 2 -1</_>
-        <_>17 6 4 1 2</_>
-        <_>21 7 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 3 6 5 -1</_>
-        <_>11 3 3 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 3 3 5 -1</_>
-        <_>13 3 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 6 2 2 -1</_>
-        <_>12 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 6 10 1 -1</_>
-        <_>8 6 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 3 2 1 -1</_>
-        <_>19 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 1 4 5 -1</_>
-        <_>19 1 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 11 6 1 -1</_>
-        <_>18 11 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 7 10 4 -1</_>
-        <_>6 9 10 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 4 10 2 -1</_>
-        <_>18 4 5 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 2 1 2 -1</_>
-        <_>17 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 7 12 4 -1</_>
-        <_>27 9 12 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 1 6 6 -1</_>
-        <_>14 3 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 8 24 2 -1</_>
-        <_>1 9 24 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 2 10 10 -1</_>
-        <_>31 2 5 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 4 1 2 -1</_>
-        <_>25 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 7 15 2 -1</_>
-        <_>16 8 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 18 6 -1</_>
-        <_>6 0 9 3 2</_>
-        <_>15 3 9 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 2 18 7 -1</_>
-        <_>26 2 6 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 3 7 4 -1</_>
-        <_>20 5 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 5 3 2 -1</_>
-        <_>25 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 5 14 2 -1</_>
-        <_>26 6 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 3 1 2 -1</_>
-        <_>26 4 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 6 4 2 -1</_>
-        <_>6 6 2 1 2</_>
-        <_>8 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 8 16 2 -1</_>
-        <_>22 9 16 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 7 12 2 -1</_>
-        <_>26 7 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>39 2 1 10 -1</_>
-        <_>39 7 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 3 2 5 -1</_>
-        <_>39 3 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 0 4 5 -1</_>
-        <_>19 0 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 20 12 -1</_>
-        <_>10 0 10 12 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 4 6 4 -1</_>
-        <_>6 4 3 2 2</_>
-        <_>9 6 3 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>37 10 2 2 -1</_>
-        <_>38 10 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>34 10 6 2 -1</_>
-        <_>37 10 3 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 5 10 4 -1</_>
-        <_>17 5 5 2 2</_>
-        <_>22 7 5 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 3 2 2 -1</_>
-        <_>23 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 28 8 -1</_>
-        <_>4 0 14 4 2</_>
-        <_>18 4 14 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 32 3 -1</_>
-        <_>16 1 16 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 1 6 5 -1</_>
-        <_>16 1 3 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 5 20 7 -1</_>
-        <_>11 5 10 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 4 5 -1</_>
-        <_>12 3 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 4 12 2 -1</_>
-        <_>9 4 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 8 7 2 -1</_>
-        <_>27 9 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 3 4 4 -1</_>
-        <_>24 3 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 2 9 4 -1</_>
-        <_>23 4 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 2 4 5 -1</_>
-        <_>27 2 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 3 8 5 -1</_>
-        <_>28 3 4 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 10 10 -1</_>
-        <_>5 2 5 10 2</_>
+        <_>25 4 13 4 -1</_>
+        <_>25 6 13 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -4804,268 +6125,985 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 6 1 -1</_>
-        <_>3 0 3 1 2</_>
+        <_>13 1 4 8 -1</_>
+        <_>15 1 2 8 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 4 10 6 -1</_>
-        <_>5 4 5 3 2</_>
-        <_>10 7 5 3 2</_>
+        <_>15 3 1 2 -1</_>
+        <_>15 4 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 6 9 2 -1</_>
-        <_>13 7 9 1 2</_>
+        <_>8 3 6 5 -1</_>
+        <_>11 3 3 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 6 8 2 -1</_>
-        <_>20 7 8 1 2</_>
+        <_>1 3 12 2 -1</_>
+        <_>1 4 12 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 6 11 2 -1</_>
-        <_>26 7 11 1 2</_>
+        <_>26 0 4 1 -1</_>
+        <_>28 0 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 3 4 6 -1</_>
-        <_>13 5 4 2 2</_>
+        <_>24 8 3 2 -1</_>
+        <_>24 9 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 6 36 6 -1</_>
-        <_>22 6 18 6 2</_>
+        <_>13 3 2 1 -1</_>
+        <_>14 3 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 24 5 -1</_>
-        <_>8 0 8 5 2</_>
+        <_>24 7 8 4 -1</_>
+        <_>24 9 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 4 36 8 -1</_>
-        <_>0 8 36 4 2</_>
+        <_>31 5 2 2 -1</_>
+        <_>32 5 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 3 6 7 -1</_>
-        <_>18 3 3 7 2</_>
+        <_>9 1 5 10 -1</_>
+        <_>9 6 5 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 7 14 1 -1</_>
-        <_>20 7 7 1 2</_>
+        <_>2 3 8 8 -1</_>
+        <_>2 3 4 4 2</_>
+        <_>6 7 4 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>32 6 8 5 -1</_>
-        <_>36 6 4 5 2</_>
+        <_>29 6 11 6 -1</_>
+        <_>29 8 11 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>36 0 4 1 -1</_>
-        <_>38 0 2 1 2</_>
+        <_>7 1 28 10 -1</_>
+        <_>21 1 14 10 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 3 5 6 -1</_>
-        <_>25 5 5 2 2</_>
+        <_>3 3 25 6 -1</_>
+        <_>3 5 25 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 2 4 2 -1</_>
-        <_>18 3 4 1 2</_>
+        <_>5 8 5 2 -1</_>
+        <_>5 9 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 2 2 5 -1</_>
-        <_>26 2 1 5 2</_>
+        <_>6 8 9 2 -1</_>
+        <_>6 9 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 7 6 2 -1</_>
-        <_>6 8 6 1 2</_>
+        <_>0 0 1 9 -1</_>
+        <_>0 3 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 2 1 4 -1</_>
-        <_>12 4 1 2 2</_>
+        <_>9 0 10 6 -1</_>
+        <_>9 0 5 3 2</_>
+        <_>14 3 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 3 24 9 -1</_>
-        <_>21 3 12 9 2</_>
+        <_>21 4 2 2 -1</_>
+        <_>21 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 0 3 12 -1</_>
-        <_>26 0 1 12 2</_>
+        <_>0 7 30 5 -1</_>
+        <_>15 7 15 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 3 2 2 -1</_>
-        <_>21 3 1 2 2</_>
+        <_>4 4 26 6 -1</_>
+        <_>4 4 13 3 2</_>
+        <_>17 7 13 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 3 12 -1</_>
-        <_>0 6 3 6 2</_>
+        <_>14 4 4 8 -1</_>
+        <_>14 4 2 4 2</_>
+        <_>16 8 2 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>30 1 4 5 -1</_>
-        <_>32 1 2 5 2</_>
+        <_>14 11 4 1 -1</_>
+        <_>16 11 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>34 4 6 4 -1</_>
-        <_>37 4 3 4 2</_>
+        <_>29 6 9 4 -1</_>
+        <_>29 8 9 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 4 14 3 -1</_>
-        <_>20 4 7 3 2</_>
+        <_>32 1 8 9 -1</_>
+        <_>36 1 4 9 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 12 5 -1</_>
-        <_>6 3 6 5 2</_>
+        <_>21 3 2 2 -1</_>
+        <_>22 3 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 3 2 2 -1</_>
-        <_>19 3 1 2 2</_>
+        <_>11 2 5 4 -1</_>
+        <_>11 4 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 11 8 1 -1</_>
-        <_>9 11 4 1 2</_>
+        <_>15 3 16 2 -1</_>
+        <_>15 4 16 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 5 20 2 -1</_>
-        <_>19 5 10 1 2</_>
-        <_>29 6 10 1 2</_>
+        <_>0 1 32 3 -1</_>
+        <_>16 1 16 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 5 28 7 -1</_>
-        <_>14 5 14 7 2</_>
+        <_>11 8 7 4 -1</_>
+        <_>11 10 7 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 7 36 1 -1</_>
-        <_>13 7 12 1 2</_>
+        <_>4 6 4 1 -1</_>
+        <_>6 6 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 1 22 4 -1</_>
-        <_>1 3 22 2 2</_>
+        <_>36 11 2 1 -1</_>
+        <_>37 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 8 8 2 -1</_>
-        <_>18 9 8 1 2</_>
+        <_>22 0 6 7 -1</_>
+        <_>25 0 3 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 0 10 4 -1</_>
-        <_>13 2 10 2 2</_>
+        <_>1 9 3 1 -1</_>
+        <_>2 9 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 0 6 1 -1</_>
-        <_>10 0 3 1 2</_>
+        <_>8 1 6 6 -1</_>
+        <_>8 3 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 0 8 1 -1</_>
-        <_>9 0 4 1 2</_>
+        <_>6 6 6 2 -1</_>
+        <_>6 6 3 1 2</_>
+        <_>9 7 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 10 28 2 -1</_>
-        <_>2 11 28 1 2</_>
+        <_>3 5 12 4 -1</_>
+        <_>3 5 6 2 2</_>
+        <_>9 7 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 6 9 2 -1</_>
-        <_>18 7 9 1 2</_>
+        <_>18 4 2 2 -1</_>
+        <_>18 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 3 22 4 -1</_>
-        <_>12 3 11 4 2</_>
+        <_>21 3 6 4 -1</_>
+        <_>21 5 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 5 3 2 -1</_>
-        <_>23 6 3 1 2</_>
+        <_>14 4 12 6 -1</_>
+        <_>20 4 6 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>33 11 3 1 -1</_>
-        <_>34 11 1 1 2</_>
+        <_>19 2 2 3 -1</_>
+        <_>20 2 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 1 4 7 -1</_>
-        <_>15 1 2 7 2</_>
+        <_>17 7 9 1 -1</_>
+        <_>20 7 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 2 1 2 -1</_>
-        <_>16 3 1 1 2</_>
+        <_>25 5 14 2 -1</_>
+        <_>25 6 14 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 5 2 3 -1</_>
-        <_>4 5 1 3 2</_>
+        <_>29 8 8 2 -1</_>
+        <_>29 9 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 8 19 2 -1</_>
+        <_>18 9 19 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 20 4 -1</_>
+        <_>10 0 10 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 24 8 -1</_>
+        <_>6 0 12 4 2</_>
+        <_>18 4 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 2 6 2 -1</_>
+        <_>9 3 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 4 3 -1</_>
+        <_>3 4 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 14 1 -1</_>
+        <_>8 11 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 4 7 -1</_>
+        <_>2 3 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 37 4 -1</_>
+        <_>0 6 37 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 3 2 -1</_>
+        <_>2 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 2 4 -1</_>
+        <_>15 0 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 8 6 -1</_>
+        <_>14 3 4 3 2</_>
+        <_>18 6 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 7 1 2 -1</_>
+        <_>11 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 7 2 2 -1</_>
+        <_>7 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 7 3 2 -1</_>
+        <_>4 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 4 1 -1</_>
+        <_>5 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 6 4 3 -1</_>
+        <_>35 6 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 2 37 10 -1</_>
+        <_>3 7 37 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 0 10 8 -1</_>
+        <_>27 0 5 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 5 6 3 -1</_>
+        <_>28 5 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 6 8 -1</_>
+        <_>14 0 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 3 2 -1</_>
+        <_>10 0 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 32 1 -1</_>
+        <_>19 0 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 7 9 1 -1</_>
+        <_>23 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 7 17 2 -1</_>
+        <_>16 8 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 2 1 10 -1</_>
+        <_>22 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 2 1 -1</_>
+        <_>12 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 1 6 2 -1</_>
+        <_>36 1 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 5 1 2 -1</_>
+        <_>33 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 10 2 1 -1</_>
+        <_>3 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 2 2 7 -1</_>
+        <_>39 2 1 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 2 2 -1</_>
+        <_>13 2 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 2 2 -1</_>
+        <_>25 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 9 1 -1</_>
+        <_>19 5 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 1 15 4 -1</_>
+        <_>14 3 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 0 4 2 -1</_>
+        <_>36 0 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 3 9 -1</_>
+        <_>16 3 1 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 14 1 -1</_>
+        <_>9 6 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 2 8 -1</_>
+        <_>10 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 18 4 -1</_>
+        <_>8 3 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 18 4 -1</_>
+        <_>12 0 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 1 6 8 -1</_>
+        <_>18 1 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 2 4 7 -1</_>
+        <_>6 2 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 40 3 -1</_>
+        <_>20 8 20 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 2 4 9 -1</_>
+        <_>10 2 2 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 20 11 -1</_>
+        <_>10 1 10 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 0 2 6 -1</_>
+        <_>24 0 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 4 2 2 -1</_>
+        <_>19 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 4 4 1 -1</_>
+        <_>19 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 10 6 -1</_>
+        <_>15 8 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 11 3 1 -1</_>
+        <_>36 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 7 36 1 -1</_>
+        <_>14 7 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 6 6 -1</_>
+        <_>9 7 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 9 3 1 -1</_>
+        <_>7 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 2 2 9 -1</_>
+        <_>31 2 1 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 2 3 -1</_>
+        <_>17 4 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 3 3 4 -1</_>
+        <_>19 3 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 18 12 -1</_>
+        <_>24 0 9 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 30 12 -1</_>
+        <_>0 0 15 6 2</_>
+        <_>15 6 15 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 2 2 -1</_>
+        <_>9 5 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 19 4 -1</_>
+        <_>17 4 19 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 8 8 4 -1</_>
+        <_>5 10 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 3 4 1 -1</_>
+        <_>15 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 7 12 1 -1</_>
+        <_>27 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 0 3 12 -1</_>
+        <_>22 0 1 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 9 6 -1</_>
+        <_>0 8 9 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 10 2 -1</_>
+        <_>2 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 16 12 -1</_>
+        <_>0 6 16 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 14 4 -1</_>
+        <_>4 3 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 6 2 -1</_>
+        <_>16 4 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 7 1 2 -1</_>
+        <_>5 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 6 1 -1</_>
+        <_>6 0 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 2 1 -1</_>
+        <_>8 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 6 6 -1</_>
+        <_>14 4 3 3 2</_>
+        <_>17 7 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 3 18 2 -1</_>
+        <_>20 4 18 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 8 3 -1</_>
+        <_>9 4 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 10 22 2 -1</_>
+        <_>28 10 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 11 2 1 -1</_>
+        <_>11 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 9 1 2 -1</_>
+        <_>23 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 28 4 -1</_>
+        <_>7 2 14 2 2</_>
+        <_>21 4 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 2 1 -1</_>
+        <_>20 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 22 2 -1</_>
+        <_>12 4 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 2 3 2 -1</_>
+        <_>13 3 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 10 6 -1</_>
+        <_>19 4 5 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 2 4 -1</_>
+        <_>18 3 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 6 11 2 -1</_>
+        <_>17 7 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 8 26 3 -1</_>
+        <_>9 9 26 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 2 2 10 -1</_>
+        <_>9 2 1 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 7 3 2 -1</_>
+        <_>28 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 6 4 2 -1</_>
+        <_>26 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 2 1 -1</_>
+        <_>17 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 3 9 -1</_>
+        <_>25 6 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 1 12 6 -1</_>
+        <_>30 1 6 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 4 1 2 -1</_>
+        <_>17 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 0 2 1 -1</_>
+        <_>26 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 9 13 2 -1</_>
+        <_>13 10 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 2 1 -1</_>
+        <_>5 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 2 1 -1</_>
+        <_>15 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 4 2 -1</_>
+        <_>2 9 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 18 8 -1</_>
+        <_>9 8 18 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 7 7 2 -1</_>
+        <_>11 8 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 0 15 2 -1</_>
+        <_>21 1 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 16 4 -1</_>
+        <_>8 0 8 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 15 2 -1</_>
+        <_>5 4 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 6 2 2 -1</_>
+        <_>12 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 6 9 2 -1</_>
+        <_>10 7 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 27 5 -1</_>
+        <_>10 0 9 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 5 3 4 -1</_>
+        <_>24 5 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 30 8 -1</_>
+        <_>16 4 15 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 8 39 2 -1</_>
+        <_>14 8 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 0 9 12 -1</_>
+        <_>31 6 9 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 6 6 2 -1</_>
+        <_>32 7 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 11 6 1 -1</_>
+        <_>20 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 16 4 -1</_>
+        <_>19 6 8 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 5 10 3 -1</_>
+        <_>28 5 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 34 3 -1</_>
+        <_>22 5 17 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 11 2 -1</_>
+        <_>7 5 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 0 19 4 -1</_>
+        <_>18 2 19 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 3 1 2 -1</_>
+        <_>9 4 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -5076,47 +7114,603 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 4 6 8 -1</_>
-        <_>23 4 3 4 2</_>
-        <_>26 8 3 4 2</_>
+        <_>1 1 23 2 -1</_>
+        <_>1 2 23 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 4 10 4 -1</_>
-        <_>18 4 5 2 2</_>
+        <_>5 7 4 4 -1</_>
+        <_>7 7 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 9 2 -1</_>
+        <_>15 6 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 30 8 -1</_>
+        <_>17 3 15 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 8 7 -1</_>
+        <_>15 2 4 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 6 3 -1</_>
+        <_>18 4 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 8 3 -1</_>
+        <_>26 6 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 11 2 -1</_>
+        <_>24 6 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 36 4 -1</_>
+        <_>2 4 18 2 2</_>
+        <_>20 6 18 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 1 2 -1</_>
+        <_>8 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 4 2 4 -1</_>
+        <_>29 4 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 2 4 -1</_>
+        <_>1 5 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 22 6 -1</_>
+        <_>17 0 11 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 22 6 -1</_>
+        <_>9 4 11 3 2</_>
+        <_>20 7 11 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 11 3 -1</_>
+        <_>1 6 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 13 4 -1</_>
+        <_>0 10 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 17 12 -1</_>
+        <_>1 6 17 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 0 6 2 -1</_>
+        <_>21 0 3 1 2</_>
+        <_>24 1 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 11 12 -1</_>
+        <_>0 6 11 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 12 1 -1</_>
+        <_>19 5 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 10 2 2 -1</_>
+        <_>13 10 1 1 2</_>
+        <_>14 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 10 8 -1</_>
+        <_>6 3 5 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 14 7 -1</_>
+        <_>7 3 7 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 7 -1</_>
+        <_>2 4 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 4 11 -1</_>
+        <_>6 0 2 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 8 1 2 -1</_>
+        <_>22 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 10 21 2 -1</_>
+        <_>9 11 21 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 0 19 8 -1</_>
+        <_>18 4 19 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 13 4 -1</_>
+        <_>25 5 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 2 32 2 -1</_>
+        <_>6 2 16 1 2</_>
+        <_>22 3 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 0 15 10 -1</_>
+        <_>25 5 15 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 7 11 4 -1</_>
+        <_>25 9 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 0 3 12 -1</_>
+        <_>27 0 1 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 3 6 7 -1</_>
+        <_>37 3 3 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 9 18 2 -1</_>
+        <_>31 9 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 3 8 -1</_>
+        <_>1 0 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 6 10 2 -1</_>
+        <_>17 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 16 1 -1</_>
+        <_>8 8 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 11 8 1 -1</_>
+        <_>8 11 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 2 2 5 -1</_>
+        <_>21 2 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 4 6 -1</_>
+        <_>6 3 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 12 4 -1</_>
+        <_>21 0 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 2 10 -1</_>
+        <_>1 2 1 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 11 4 1 -1</_>
+        <_>37 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 5 16 2 -1</_>
+        <_>20 5 8 1 2</_>
+        <_>28 6 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 8 3 -1</_>
+        <_>29 6 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 6 3 -1</_>
+        <_>2 0 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 6 2 2 -1</_>
+        <_>11 6 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 5 2 2 -1</_>
+        <_>7 5 1 1 2</_>
+        <_>8 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 24 6 -1</_>
+        <_>15 7 24 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 8 12 -1</_>
+        <_>7 6 8 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 6 1 -1</_>
+        <_>9 0 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 6 1 2 -1</_>
+        <_>13 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 5 4 -1</_>
+        <_>11 2 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 6 8 2 -1</_>
+        <_>10 6 4 1 2</_>
+        <_>14 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 4 2 3 -1</_>
+        <_>28 4 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 14 4 -1</_>
+        <_>6 5 7 2 2</_>
+        <_>13 7 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 7 9 4 -1</_>
+        <_>8 9 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 8 11 2 -1</_>
+        <_>11 9 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 8 16 2 -1</_>
+        <_>3 9 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 4 2 -1</_>
+        <_>19 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 2 1 -1</_>
+        <_>18 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 1 4 -1</_>
+        <_>0 9 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 0 4 1 -1</_>
+        <_>32 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 7 3 2 -1</_>
+        <_>4 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 0 6 2 -1</_>
+        <_>37 0 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 4 5 4 -1</_>
         <_>23 6 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 11 2 1 -1</_>
-        <_>5 11 1 1 2</_>
+        <_>18 8 22 4 -1</_>
+        <_>18 10 22 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 2 4 10 -1</_>
-        <_>2 2 2 10 2</_>
+        <_>21 7 1 2 -1</_>
+        <_>21 8 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 0 20 1 -1</_>
-        <_>22 0 10 1 2</_>
+        <_>12 3 13 8 -1</_>
+        <_>12 7 13 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 1 26 6 -1</_>
-        <_>11 1 13 3 2</_>
-        <_>24 4 13 3 2</_>
+        <_>17 6 6 1 -1</_>
+        <_>19 6 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 7 1 2 -1</_>
-        <_>16 8 1 1 2</_>
+        <_>11 2 8 6 -1</_>
+        <_>11 4 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 28 4 -1</_>
+        <_>2 4 14 2 2</_>
+        <_>16 6 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 30 4 -1</_>
+        <_>4 1 15 2 2</_>
+        <_>19 3 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 5 2 1 -1</_>
+        <_>22 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 11 4 1 -1</_>
+        <_>35 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 10 28 2 -1</_>
+        <_>8 11 28 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 2 7 -1</_>
+        <_>7 4 1 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 4 2 -1</_>
+        <_>18 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 10 3 1 -1</_>
+        <_>7 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 3 9 -1</_>
+        <_>25 6 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 1 6 4 -1</_>
+        <_>23 1 3 2 2</_>
+        <_>26 3 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 4 2 -1</_>
+        <_>24 6 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 2 4 -1</_>
+        <_>26 3 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 6 4 -1</_>
+        <_>1 2 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 3 3 1 -1</_>
+        <_>34 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 1 3 -1</_>
+        <_>5 2 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>39 4 1 8 -1</_>
+        <_>39 8 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 11 4 1 -1</_>
+        <_>22 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 8 3 3 -1</_>
+        <_>15 8 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 8 12 1 -1</_>
+        <_>25 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 6 6 3 -1</_>
+        <_>36 6 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 5 2 1 -1</_>
+        <_>10 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 2 2 6 -1</_>
+        <_>7 2 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 6 6 -1</_>
+        <_>6 4 3 3 2</_>
+        <_>9 7 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 6 1 -1</_>
+        <_>7 0 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 8 5 4 -1</_>
+        <_>10 10 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 2 37 9 -1</_>
+        <_>2 5 37 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -5127,172 +7721,1237 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 0 20 8 -1</_>
-        <_>6 0 10 4 2</_>
-        <_>16 4 10 4 2</_>
+        <_>11 7 5 2 -1</_>
+        <_>11 8 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 0 3 2 -1</_>
-        <_>9 0 1 2 2</_>
+        <_>30 6 2 2 -1</_>
+        <_>31 6 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 1 21 6 -1</_>
-        <_>23 1 7 6 2</_>
+        <_>10 9 1 2 -1</_>
+        <_>10 10 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 6 4 2 -1</_>
-        <_>18 7 4 1 2</_>
+        <_>2 0 32 12 -1</_>
+        <_>2 0 16 6 2</_>
+        <_>18 6 16 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>27 0 13 12 -1</_>
-        <_>27 6 13 6 2</_>
+        <_>26 4 11 4 -1</_>
+        <_>26 6 11 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 4 18 4 -1</_>
-        <_>21 6 18 2 2</_>
+        <_>27 6 2 5 -1</_>
+        <_>28 6 1 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 4 1 2 -1</_>
-        <_>20 5 1 1 2</_>
+        <_>22 6 10 2 -1</_>
+        <_>22 7 10 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 2 2 3 -1</_>
-        <_>24 2 1 3 2</_>
+        <_>21 4 6 4 -1</_>
+        <_>23 4 2 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>36 11 4 1 -1</_>
-        <_>38 11 2 1 2</_>
+        <_>5 4 12 8 -1</_>
+        <_>5 8 12 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 11 4 -1</_>
-        <_>0 2 11 2 2</_>
+        <_>39 0 1 10 -1</_>
+        <_>39 5 1 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 4 11 8 -1</_>
-        <_>0 8 11 4 2</_>
+        <_>32 4 2 6 -1</_>
+        <_>33 4 1 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 9 13 2 -1</_>
-        <_>9 10 13 1 2</_>
+        <_>24 5 14 2 -1</_>
+        <_>24 5 7 1 2</_>
+        <_>31 6 7 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 8 5 4 -1</_>
-        <_>15 10 5 2 2</_>
+        <_>27 5 3 2 -1</_>
+        <_>27 6 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 0 12 1 -1</_>
-        <_>30 0 6 1 2</_>
+        <_>24 2 12 10 -1</_>
+        <_>24 7 12 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 6 3 2 -1</_>
-        <_>19 6 1 2 2</_>
+        <_>34 0 2 1 -1</_>
+        <_>35 0 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 8 3 2 -1</_>
-        <_>9 8 1 2 2</_>
+        <_>19 7 19 2 -1</_>
+        <_>19 8 19 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 3 8 3 -1</_>
-        <_>15 3 4 3 2</_>
+        <_>18 10 22 2 -1</_>
+        <_>29 10 11 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 1 2 9 -1</_>
-        <_>9 1 1 9 2</_>
+        <_>23 3 2 4 -1</_>
+        <_>24 3 1 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 5 22 4 -1</_>
-        <_>11 5 11 4 2</_>
+        <_>12 6 2 1 -1</_>
+        <_>13 6 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 3 4 6 -1</_>
-        <_>11 3 2 6 2</_>
+        <_>11 1 4 9 -1</_>
+        <_>13 1 2 9 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 7 9 2 -1</_>
-        <_>26 8 9 1 2</_>
+        <_>19 4 3 2 -1</_>
+        <_>20 4 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 8 33 1 -1</_>
-        <_>16 8 11 1 2</_>
+        <_>11 5 1 2 -1</_>
+        <_>11 6 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 11 4 1 -1</_>
-        <_>2 11 2 1 2</_>
+        <_>6 4 9 6 -1</_>
+        <_>6 7 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 5 8 3 -1</_>
-        <_>27 5 4 3 2</_>
+        <_>8 6 4 2 -1</_>
+        <_>8 7 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 0 4 10 -1</_>
-        <_>14 0 2 10 2</_>
+        <_>14 4 4 2 -1</_>
+        <_>16 4 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 0 26 12 -1</_>
-        <_>2 0 13 6 2</_>
-        <_>15 6 13 6 2</_>
+        <_>22 1 4 8 -1</_>
+        <_>22 5 4 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 0 12 11 -1</_>
-        <_>13 0 6 11 2</_>
+        <_>0 2 2 3 -1</_>
+        <_>0 3 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 0 6 5 -1</_>
-        <_>24 0 3 5 2</_>
+        <_>15 4 10 4 -1</_>
+        <_>15 6 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 4 1 2 -1</_>
+        <_>25 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 30 1 -1</_>
+        <_>13 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 1 2 -1</_>
+        <_>9 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 1 12 -1</_>
+        <_>0 6 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 10 2 2 -1</_>
+        <_>34 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 3 4 -1</_>
+        <_>18 3 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 4 6 -1</_>
+        <_>10 7 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 3 4 2 -1</_>
+        <_>9 4 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 8 3 2 -1</_>
+        <_>4 9 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 4 2 -1</_>
+        <_>3 10 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 4 4 -1</_>
+        <_>2 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 4 14 5 -1</_>
+        <_>20 4 7 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 10 4 -1</_>
+        <_>9 3 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 6 2 1 -1</_>
+        <_>9 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 19 2 -1</_>
+        <_>19 7 19 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 6 3 2 -1</_>
+        <_>36 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 7 13 4 -1</_>
+        <_>23 9 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 9 14 3 -1</_>
+        <_>26 9 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 2 1 -1</_>
+        <_>16 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 0 4 1 -1</_>
+        <_>10 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 0 10 12 -1</_>
+        <_>30 6 10 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 9 2 3 -1</_>
+        <_>37 10 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 0 3 5 -1</_>
+        <_>33 0 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 5 1 2 -1</_>
+        <_>25 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 0 5 9 -1</_>
+        <_>22 3 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 27 3 -1</_>
+        <_>14 0 9 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 28 9 -1</_>
+        <_>14 3 14 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 2 5 -1</_>
+        <_>7 0 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 1 2 6 -1</_>
+        <_>7 1 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 1 2 6 -1</_>
+        <_>26 1 1 3 2</_>
+        <_>27 4 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 4 10 4 -1</_>
+        <_>17 4 5 2 2</_>
+        <_>22 6 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 9 1 -1</_>
+        <_>27 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 1 8 5 -1</_>
+        <_>26 1 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 7 15 2 -1</_>
+        <_>25 8 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 10 18 2 -1</_>
+        <_>12 10 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 6 4 -1</_>
+        <_>10 4 3 2 2</_>
+        <_>13 6 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 0 9 8 -1</_>
+        <_>19 4 9 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 12 4 -1</_>
+        <_>3 1 6 2 2</_>
+        <_>9 3 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 4 6 -1</_>
+        <_>1 5 2 3 2</_>
+        <_>3 8 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 10 10 -1</_>
+        <_>15 5 10 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 2 2 6 -1</_>
+        <_>32 2 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 26 7 -1</_>
+        <_>27 4 13 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 24 7 -1</_>
+        <_>28 3 12 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 33 1 -1</_>
+        <_>12 11 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 9 34 2 -1</_>
+        <_>2 10 34 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 8 6 -1</_>
+        <_>10 6 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 10 2 1 -1</_>
+        <_>34 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 4 7 -1</_>
+        <_>10 3 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 18 3 -1</_>
+        <_>12 0 9 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 30 11 -1</_>
+        <_>15 0 15 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 8 6 2 -1</_>
+        <_>14 9 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 2 4 -1</_>
+        <_>21 1 1 2 2</_>
+        <_>22 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 8 2 -1</_>
+        <_>19 6 4 1 2</_>
+        <_>23 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 34 2 -1</_>
+        <_>23 4 17 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 6 6 -1</_>
+        <_>4 2 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 36 6 -1</_>
+        <_>2 3 18 3 2</_>
+        <_>20 6 18 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 6 1 2 -1</_>
+        <_>6 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 0 31 6 -1</_>
+        <_>8 2 31 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 0 3 3 -1</_>
+        <_>19 0 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 8 3 2 -1</_>
+        <_>13 9 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 1 2 -1</_>
+        <_>5 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 10 2 2 -1</_>
+        <_>39 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 16 2 -1</_>
+        <_>22 5 8 1 2</_>
+        <_>30 6 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 5 1 2 -1</_>
+        <_>26 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 4 10 4 -1</_>
+        <_>22 6 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 0 7 9 -1</_>
+        <_>26 3 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 2 4 6 -1</_>
+        <_>35 2 2 3 2</_>
+        <_>37 5 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 2 2 -1</_>
+        <_>22 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 5 13 6 -1</_>
+        <_>13 7 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 34 12 -1</_>
+        <_>2 6 34 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 0 15 8 -1</_>
+        <_>22 4 15 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 20 12 -1</_>
+        <_>20 0 10 6 2</_>
+        <_>30 6 10 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 1 2 -1</_>
+        <_>10 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 1 2 2 -1</_>
+        <_>12 2 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 24 5 -1</_>
+        <_>11 0 8 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 1 22 2 -1</_>
+        <_>12 2 22 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 8 1 -1</_>
+        <_>10 5 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 12 1 -1</_>
+        <_>7 6 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 7 14 2 -1</_>
+        <_>15 7 7 1 2</_>
+        <_>22 8 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 4 4 5 -1</_>
+        <_>30 4 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 11 6 -1</_>
+        <_>18 9 11 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 9 16 2 -1</_>
+        <_>12 10 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 3 3 2 -1</_>
+        <_>21 4 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 1 8 7 -1</_>
+        <_>18 1 4 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 4 6 -1</_>
+        <_>19 2 2 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 32 1 -1</_>
+        <_>16 2 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 30 2 -1</_>
+        <_>15 0 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 30 4 -1</_>
+        <_>0 4 15 2 2</_>
+        <_>15 6 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 4 6 7 -1</_>
+        <_>36 4 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 4 6 6 -1</_>
+        <_>37 4 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 0 2 1 -1</_>
+        <_>17 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 10 10 1 -1</_>
+        <_>21 10 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 9 4 -1</_>
+        <_>6 9 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 2 24 6 -1</_>
+        <_>13 2 12 3 2</_>
+        <_>25 5 12 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 1 4 4 -1</_>
+        <_>12 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 10 2 2 -1</_>
+        <_>39 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 2 1 -1</_>
+        <_>15 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 12 3 -1</_>
+        <_>8 4 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 5 4 4 -1</_>
+        <_>5 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 15 3 -1</_>
+        <_>10 4 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 6 6 -1</_>
+        <_>14 2 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 1 2 -1</_>
+        <_>24 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 8 14 4 -1</_>
+        <_>28 8 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 4 14 4 -1</_>
+        <_>21 6 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 10 15 2 -1</_>
+        <_>18 11 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 11 4 1 -1</_>
+        <_>9 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 6 1 -1</_>
+        <_>3 1 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 2 6 -1</_>
+        <_>0 3 1 3 2</_>
+        <_>1 6 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 1 11 6 -1</_>
+        <_>7 3 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 26 7 -1</_>
+        <_>13 5 13 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 10 3 -1</_>
+        <_>29 6 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 0 6 3 -1</_>
+        <_>36 0 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 2 2 -1</_>
+        <_>3 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 22 4 -1</_>
+        <_>12 3 11 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 8 1 2 -1</_>
+        <_>28 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 6 28 2 -1</_>
+        <_>12 7 28 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 4 20 8 -1</_>
+        <_>11 8 20 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 20 2 -1</_>
+        <_>6 6 20 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 6 1 -1</_>
+        <_>4 1 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 14 1 -1</_>
+        <_>13 0 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 18 2 -1</_>
+        <_>12 1 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 4 12 -1</_>
+        <_>9 0 2 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 6 2 5 -1</_>
+        <_>9 6 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 11 4 -1</_>
+        <_>5 7 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 0 3 12 -1</_>
+        <_>10 4 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 11 4 1 -1</_>
+        <_>12 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 8 4 -1</_>
+        <_>5 1 4 2 2</_>
+        <_>9 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 6 8 -1</_>
+        <_>4 3 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 36 10 -1</_>
+        <_>1 5 36 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 9 12 3 -1</_>
+        <_>13 10 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 3 2 8 -1</_>
+        <_>39 3 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 2 1 -1</_>
+        <_>13 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 26 6 -1</_>
+        <_>2 6 13 3 2</_>
+        <_>15 9 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 7 14 3 -1</_>
+        <_>19 7 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 3 2 2 -1</_>
+        <_>19 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 6 2 -1</_>
+        <_>14 4 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 7 34 3 -1</_>
+        <_>22 7 17 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 0 2 4 -1</_>
+        <_>26 0 1 2 2</_>
+        <_>27 2 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 7 4 4 -1</_>
+        <_>34 7 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 7 9 1 -1</_>
+        <_>30 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 29 4 -1</_>
+        <_>0 2 29 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 8 5 -1</_>
+        <_>28 4 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 0 4 4 -1</_>
+        <_>29 2 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 5 12 6 -1</_>
+        <_>27 5 4 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 5 1 3 -1</_>
+        <_>35 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>39 0 1 12 -1</_>
+        <_>39 6 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 4 4 8 -1</_>
+        <_>31 4 2 4 2</_>
+        <_>33 8 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 8 1 -1</_>
+        <_>8 0 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 2 1 -1</_>
+        <_>7 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 2 4 10 -1</_>
+        <_>6 7 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 32 4 -1</_>
+        <_>3 6 32 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 1 5 8 -1</_>
+        <_>11 5 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 8 1 -1</_>
+        <_>6 0 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 10 4 -1</_>
+        <_>18 6 5 2 2</_>
+        <_>23 8 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 9 22 1 -1</_>
+        <_>20 9 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 6 5 6 -1</_>
+        <_>16 8 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 2 13 4 -1</_>
+        <_>26 4 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 4 9 2 -1</_>
+        <_>27 5 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 4 4 -1</_>
+        <_>1 6 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 5 10 4 -1</_>
+        <_>2 7 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 21 3 -1</_>
+        <_>24 2 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 14 1 -1</_>
+        <_>32 3 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 0 16 12 -1</_>
+        <_>32 0 8 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 6 1 6 -1</_>
+        <_>38 9 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 0 2 3 -1</_>
+        <_>24 0 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 30 1 -1</_>
+        <_>15 7 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 1 2 -1</_>
+        <_>24 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 14 10 -1</_>
+        <_>18 7 14 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 8 23 2 -1</_>
+        <_>17 9 23 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 6 3 -1</_>
+        <_>21 5 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 1 12 6 -1</_>
+        <_>11 1 6 3 2</_>
+        <_>17 4 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 5 12 5 -1</_>
+        <_>20 5 6 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 6 10 -1</_>
+        <_>17 0 3 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 0 2 7 -1</_>
+        <_>18 0 1 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -5304,2376 +8963,46 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 4 38 8 -1</_>
-        <_>2 8 38 4 2</_>
+        <_>6 3 14 3 -1</_>
+        <_>13 3 7 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 0 5 12 -1</_>
-        <_>9 6 5 6 2</_>
+        <_>2 5 10 4 -1</_>
+        <_>2 5 5 2 2</_>
+        <_>7 7 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 3 6 5 -1</_>
-        <_>11 3 3 5 2</_>
+        <_>2 0 12 10 -1</_>
+        <_>2 0 6 5 2</_>
+        <_>8 5 6 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 5 4 1 -1</_>
-        <_>9 5 2 1 2</_>
+        <_>17 4 8 6 -1</_>
+        <_>17 7 8 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 6 7 2 -1</_>
-        <_>0 7 7 1 2</_>
+        <_>5 0 6 2 -1</_>
+        <_>8 0 3 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 3 6 4 -1</_>
-        <_>19 3 2 4 2</_>
+        <_>0 4 14 6 -1</_>
+        <_>7 4 7 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 4 2 4 -1</_>
-        <_>9 4 1 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 9 12 2 -1</_>
-        <_>11 10 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 2 3 1 -1</_>
-        <_>2 2 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 2 4 7 -1</_>
-        <_>3 2 2 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 5 8 4 -1</_>
-        <_>3 5 4 2 2</_>
-        <_>7 7 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 6 4 4 -1</_>
-        <_>25 8 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 10 2 -1</_>
-        <_>9 2 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 5 34 6 -1</_>
-        <_>5 5 17 3 2</_>
-        <_>22 8 17 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 7 3 2 -1</_>
-        <_>4 8 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 6 6 1 -1</_>
-        <_>9 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 7 3 1 -1</_>
-        <_>24 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 3 18 4 -1</_>
-        <_>21 5 18 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 2 17 4 -1</_>
-        <_>18 4 17 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 4 4 2 -1</_>
-        <_>7 4 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>39 4 1 6 -1</_>
-        <_>39 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 3 24 2 -1</_>
-        <_>2 4 24 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 5 2 2 -1</_>
-        <_>21 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 7 3 3 -1</_>
-        <_>15 7 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 11 6 1 -1</_>
-        <_>2 11 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 24 2 -1</_>
-        <_>12 1 12 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 1 28 4 -1</_>
-        <_>4 1 14 2 2</_>
-        <_>18 3 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 6 12 1 -1</_>
-        <_>19 6 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 0 4 10 -1</_>
-        <_>19 0 2 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 11 18 1 -1</_>
-        <_>27 11 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>34 2 6 9 -1</_>
-        <_>37 2 3 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 0 24 2 -1</_>
-        <_>15 0 12 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 1 12 4 -1</_>
-        <_>26 3 12 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 5 24 3 -1</_>
-        <_>9 5 8 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>37 4 2 8 -1</_>
-        <_>37 8 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 6 12 2 -1</_>
-        <_>28 7 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 2 2 6 -1</_>
-        <_>28 2 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 8 8 1 -1</_>
-        <_>20 8 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 7 6 2 -1</_>
-        <_>18 7 3 1 2</_>
-        <_>21 8 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 6 6 6 -1</_>
-        <_>3 6 3 3 2</_>
-        <_>6 9 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 4 3 2 -1</_>
-        <_>15 4 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 0 3 2 -1</_>
-        <_>12 0 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 2 2 4 -1</_>
-        <_>7 2 1 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 5 1 2 -1</_>
-        <_>9 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 2 8 8 -1</_>
-        <_>14 2 4 4 2</_>
-        <_>18 6 4 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 5 2 6 -1</_>
-        <_>22 5 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 0 10 6 -1</_>
-        <_>20 0 5 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 1 2 5 -1</_>
-        <_>20 1 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 2 6 5 -1</_>
-        <_>15 2 3 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 0 14 4 -1</_>
-        <_>20 2 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 10 1 2 -1</_>
-        <_>0 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 7 10 2 -1</_>
-        <_>30 8 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 7 7 2 -1</_>
-        <_>8 8 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 4 7 2 -1</_>
-        <_>8 5 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 3 2 2 -1</_>
-        <_>22 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 2 18 4 -1</_>
-        <_>9 2 9 2 2</_>
-        <_>18 4 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 3 24 2 -1</_>
-        <_>19 3 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 7 21 2 -1</_>
-        <_>17 8 21 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 6 2 2 -1</_>
-        <_>10 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 4 9 6 -1</_>
-        <_>6 7 9 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 5 8 1 -1</_>
-        <_>17 5 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 0 4 2 -1</_>
-        <_>9 0 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 11 2 1 -1</_>
-        <_>25 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 10 10 2 -1</_>
-        <_>9 11 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 19 9 -1</_>
-        <_>0 4 19 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 2 18 2 -1</_>
-        <_>3 3 18 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 3 16 3 -1</_>
-        <_>12 4 16 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 5 2 2 -1</_>
-        <_>12 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 4 8 2 -1</_>
-        <_>16 4 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 8 2 4 -1</_>
-        <_>38 8 1 2 2</_>
-        <_>39 10 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 4 14 4 -1</_>
-        <_>23 4 7 2 2</_>
-        <_>30 6 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 4 16 4 -1</_>
-        <_>18 4 8 2 2</_>
-        <_>26 6 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 9 3 3 -1</_>
-        <_>16 10 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 3 2 1 -1</_>
-        <_>15 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 4 1 2 -1</_>
-        <_>17 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 3 3 -1</_>
-        <_>23 5 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 6 19 2 -1</_>
-        <_>21 7 19 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 6 1 2 -1</_>
-        <_>18 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 4 3 4 -1</_>
-        <_>2 6 3 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>39 6 1 6 -1</_>
-        <_>39 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 0 12 11 -1</_>
-        <_>26 0 6 11 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 1 10 4 -1</_>
-        <_>28 1 5 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 7 6 2 -1</_>
-        <_>7 7 3 1 2</_>
-        <_>10 8 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 7 28 5 -1</_>
-        <_>24 7 14 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 9 13 3 -1</_>
-        <_>7 10 13 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 3 1 -1</_>
-        <_>1 2 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 3 2 8 -1</_>
-        <_>0 7 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 12 6 -1</_>
-        <_>1 0 6 3 2</_>
-        <_>7 3 6 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 4 5 8 -1</_>
-        <_>12 8 5 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 8 1 2 -1</_>
-        <_>8 9 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 8 39 3 -1</_>
-        <_>14 8 13 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 2 2 4 -1</_>
-        <_>25 2 1 2 2</_>
-        <_>26 4 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 3 9 4 -1</_>
-        <_>9 3 3 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 5 1 3 -1</_>
-        <_>25 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 2 4 3 -1</_>
-        <_>19 2 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 0 8 4 -1</_>
-        <_>17 0 4 2 2</_>
-        <_>21 2 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 3 20 2 -1</_>
-        <_>19 4 20 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 4 12 6 -1</_>
-        <_>12 4 6 3 2</_>
-        <_>18 7 6 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 7 5 2 -1</_>
-        <_>9 8 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 26 12 -1</_>
-        <_>1 6 26 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>34 11 2 1 -1</_>
-        <_>35 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 4 16 4 -1</_>
-        <_>9 6 16 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 5 8 2 -1</_>
-        <_>23 6 8 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 1 23 4 -1</_>
-        <_>2 3 23 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 5 9 2 -1</_>
-        <_>28 6 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 3 9 8 -1</_>
-        <_>16 3 3 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 4 4 1 -1</_>
-        <_>9 4 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 9 7 2 -1</_>
-        <_>17 10 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 8 2 2 -1</_>
-        <_>6 9 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 0 15 8 -1</_>
-        <_>21 4 15 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 5 1 2 -1</_>
-        <_>7 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 6 2 2 -1</_>
-        <_>9 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 6 1 6 -1</_>
-        <_>18 8 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 10 21 2 -1</_>
-        <_>19 10 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 2 3 1 -1</_>
-        <_>25 2 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 4 2 2 -1</_>
-        <_>16 5 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 2 2 -1</_>
-        <_>1 0 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 7 4 1 -1</_>
-        <_>8 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 1 2 -1</_>
-        <_>10 4 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 2 8 6 -1</_>
-        <_>13 2 4 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 18 6 -1</_>
-        <_>22 7 18 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 10 2 -1</_>
-        <_>10 4 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 4 10 2 -1</_>
-        <_>18 5 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 2 3 6 -1</_>
-        <_>22 5 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>33 0 4 1 -1</_>
-        <_>35 0 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 3 12 6 -1</_>
-        <_>13 3 6 3 2</_>
-        <_>19 6 6 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 6 1 2 -1</_>
-        <_>10 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 5 12 -1</_>
-        <_>6 6 5 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 4 4 1 -1</_>
-        <_>17 4 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 1 10 7 -1</_>
-        <_>13 1 5 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 4 7 8 -1</_>
-        <_>18 8 7 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 7 6 2 -1</_>
-        <_>19 8 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 7 1 2 -1</_>
-        <_>19 8 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 2 15 10 -1</_>
-        <_>23 2 5 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 2 4 3 -1</_>
-        <_>1 3 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 0 18 8 -1</_>
-        <_>8 0 9 4 2</_>
-        <_>17 4 9 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 8 6 2 -1</_>
-        <_>21 8 3 1 2</_>
-        <_>24 9 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 0 28 2 -1</_>
-        <_>26 0 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 8 30 4 -1</_>
-        <_>7 8 15 2 2</_>
-        <_>22 10 15 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 3 10 2 -1</_>
-        <_>0 4 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 8 8 -1</_>
-        <_>0 4 4 4 2</_>
-        <_>4 8 4 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 5 12 2 -1</_>
-        <_>8 5 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 6 2 2 -1</_>
-        <_>14 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 9 2 3 -1</_>
-        <_>24 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 6 8 2 -1</_>
-        <_>7 7 8 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>37 0 3 12 -1</_>
-        <_>37 6 3 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 4 8 6 -1</_>
-        <_>11 4 4 3 2</_>
-        <_>15 7 4 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 10 23 2 -1</_>
-        <_>15 11 23 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 4 6 -1</_>
-        <_>2 4 2 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 3 4 5 -1</_>
-        <_>6 3 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 4 2 1 -1</_>
-        <_>16 4 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 7 1 4 -1</_>
-        <_>32 9 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 10 1 -1</_>
-        <_>7 0 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 2 28 2 -1</_>
-        <_>9 2 14 1 2</_>
-        <_>23 3 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 4 28 2 -1</_>
-        <_>20 4 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 4 3 2 -1</_>
-        <_>14 4 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 7 13 2 -1</_>
-        <_>26 8 13 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 9 12 2 -1</_>
-        <_>32 9 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 0 12 10 -1</_>
-        <_>24 5 12 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 4 2 3 -1</_>
-        <_>27 4 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 0 14 8 -1</_>
-        <_>9 0 7 4 2</_>
-        <_>16 4 7 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 2 2 2 -1</_>
-        <_>15 2 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 11 2 1 -1</_>
-        <_>10 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 11 6 1 -1</_>
-        <_>14 11 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 3 26 4 -1</_>
-        <_>13 3 13 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 26 6 -1</_>
-        <_>13 4 13 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 8 11 2 -1</_>
-        <_>24 9 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 4 1 2 -1</_>
-        <_>24 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 34 12 -1</_>
-        <_>1 6 34 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 0 1 12 -1</_>
-        <_>9 6 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 1 6 8 -1</_>
-        <_>13 1 3 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 2 4 2 -1</_>
-        <_>11 3 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 6 10 2 -1</_>
-        <_>18 6 5 1 2</_>
-        <_>23 7 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 0 22 10 -1</_>
-        <_>7 0 11 5 2</_>
-        <_>18 5 11 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 4 2 -1</_>
-        <_>24 5 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 7 4 2 -1</_>
-        <_>1 7 2 1 2</_>
-        <_>3 8 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 3 5 9 -1</_>
-        <_>25 6 5 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 1 12 -1</_>
-        <_>0 6 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>34 5 1 2 -1</_>
-        <_>34 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 1 6 7 -1</_>
-        <_>16 1 3 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 1 2 4 -1</_>
-        <_>25 1 1 2 2</_>
-        <_>26 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 3 2 -1</_>
-        <_>0 1 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 1 21 2 -1</_>
-        <_>3 2 21 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 1 18 4 -1</_>
-        <_>1 3 18 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 1 21 6 -1</_>
-        <_>5 4 21 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 32 2 -1</_>
-        <_>0 4 16 1 2</_>
-        <_>16 5 16 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 3 2 -1</_>
-        <_>22 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 4 36 4 -1</_>
-        <_>1 6 36 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 10 2 2 -1</_>
-        <_>0 10 1 1 2</_>
-        <_>1 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 5 38 4 -1</_>
-        <_>2 5 19 2 2</_>
-        <_>21 7 19 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 9 12 2 -1</_>
-        <_>15 10 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 5 8 4 -1</_>
-        <_>4 5 4 2 2</_>
-        <_>8 7 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 6 2 1 -1</_>
-        <_>9 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 0 3 8 -1</_>
-        <_>15 0 1 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 0 15 11 -1</_>
-        <_>19 0 5 11 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 27 4 -1</_>
-        <_>9 1 9 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 0 12 12 -1</_>
-        <_>28 6 12 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 8 6 1 -1</_>
-        <_>15 8 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 7 2 1 -1</_>
-        <_>7 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 1 6 2 -1</_>
-        <_>22 1 3 1 2</_>
-        <_>25 2 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 1 28 6 -1</_>
-        <_>6 1 14 3 2</_>
-        <_>20 4 14 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 4 2 2 -1</_>
-        <_>25 4 1 1 2</_>
-        <_>26 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 0 4 12 -1</_>
-        <_>10 0 2 12 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 1 18 2 -1</_>
-        <_>12 1 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 3 20 2 -1</_>
-        <_>15 4 20 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 3 9 -1</_>
-        <_>9 4 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 8 2 2 -1</_>
-        <_>19 9 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 3 6 4 -1</_>
-        <_>20 5 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 0 19 10 -1</_>
-        <_>7 5 19 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 3 1 2 -1</_>
-        <_>26 4 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 1 28 9 -1</_>
-        <_>15 1 14 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 12 8 -1</_>
-        <_>6 1 6 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>36 5 2 3 -1</_>
-        <_>36 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 3 6 6 -1</_>
-        <_>32 3 3 3 2</_>
-        <_>35 6 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 8 6 3 -1</_>
-        <_>33 8 3 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 0 5 6 -1</_>
-        <_>14 2 5 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 30 1 -1</_>
-        <_>19 1 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>29 2 6 10 -1</_>
-        <_>29 2 3 5 2</_>
-        <_>32 7 3 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 11 14 1 -1</_>
-        <_>27 11 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 10 12 2 -1</_>
-        <_>18 11 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>29 2 2 2 -1</_>
-        <_>29 2 1 1 2</_>
-        <_>30 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 7 4 1 -1</_>
-        <_>20 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 36 6 -1</_>
-        <_>4 2 36 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 2 15 3 -1</_>
-        <_>19 3 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 0 10 8 -1</_>
-        <_>20 0 5 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 3 4 3 -1</_>
-        <_>19 3 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 4 4 1 -1</_>
-        <_>18 4 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 16 2 -1</_>
-        <_>14 0 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 5 2 7 -1</_>
-        <_>1 5 1 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 4 14 2 -1</_>
-        <_>28 4 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>34 5 6 4 -1</_>
-        <_>37 5 3 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 22 2 -1</_>
-        <_>11 4 11 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 6 2 -1</_>
-        <_>3 0 3 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 4 10 4 -1</_>
-        <_>7 4 5 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 6 12 1 -1</_>
-        <_>15 6 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 1 10 -1</_>
-        <_>0 6 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 1 10 9 -1</_>
-        <_>32 1 5 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 24 1 -1</_>
-        <_>16 0 12 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 11 6 1 -1</_>
-        <_>13 11 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 8 20 3 -1</_>
-        <_>29 8 10 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 2 10 10 -1</_>
-        <_>22 7 10 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 11 2 1 -1</_>
-        <_>14 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 1 4 4 -1</_>
-        <_>19 1 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 5 2 2 -1</_>
-        <_>7 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 6 9 1 -1</_>
-        <_>9 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 2 17 6 -1</_>
-        <_>2 4 17 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 0 3 12 -1</_>
-        <_>17 0 1 12 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 8 6 4 -1</_>
-        <_>8 10 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 5 3 2 -1</_>
-        <_>25 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 5 38 2 -1</_>
-        <_>2 6 38 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 2 9 8 -1</_>
-        <_>15 2 3 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 7 8 -1</_>
-        <_>10 7 7 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 4 1 2 -1</_>
-        <_>13 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>37 5 3 3 -1</_>
-        <_>37 6 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 1 10 6 -1</_>
-        <_>35 1 5 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 2 2 8 -1</_>
-        <_>39 2 1 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 3 18 9 -1</_>
-        <_>22 3 9 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 11 2 1 -1</_>
-        <_>23 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 0 30 10 -1</_>
-        <_>18 0 15 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 12 12 -1</_>
-        <_>2 6 12 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 8 28 4 -1</_>
-        <_>0 8 14 2 2</_>
-        <_>14 10 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 8 14 2 -1</_>
-        <_>2 9 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 4 10 -1</_>
-        <_>6 0 2 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>33 0 7 12 -1</_>
-        <_>33 6 7 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 5 12 7 -1</_>
-        <_>6 5 6 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 1 28 1 -1</_>
-        <_>16 1 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 2 26 9 -1</_>
-        <_>7 5 26 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 29 2 -1</_>
-        <_>6 1 29 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 4 15 2 -1</_>
-        <_>4 5 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 20 12 -1</_>
-        <_>2 6 20 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 5 22 2 -1</_>
-        <_>3 6 22 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 5 1 2 -1</_>
-        <_>13 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 0 29 6 -1</_>
-        <_>11 2 29 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 3 3 3 -1</_>
-        <_>14 3 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 18 9 -1</_>
-        <_>10 0 9 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 8 3 2 -1</_>
-        <_>13 8 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 6 12 1 -1</_>
-        <_>17 6 6 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 1 2 -1</_>
-        <_>22 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 1 1 4 -1</_>
-        <_>22 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 7 2 2 -1</_>
-        <_>12 8 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 10 15 2 -1</_>
-        <_>30 10 5 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 1 22 9 -1</_>
-        <_>28 1 11 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 5 2 6 -1</_>
-        <_>38 7 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 9 3 3 -1</_>
-        <_>2 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 1 2 5 -1</_>
-        <_>25 1 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 1 4 4 -1</_>
-        <_>19 3 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 0 4 1 -1</_>
-        <_>27 0 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 0 30 4 -1</_>
-        <_>22 0 15 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 1 4 4 -1</_>
-        <_>21 1 2 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 16 7 -1</_>
-        <_>10 0 8 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 3 2 2 -1</_>
-        <_>9 3 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 1 8 1 -1</_>
-        <_>6 1 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 7 4 1 -1</_>
-        <_>7 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>31 3 8 9 -1</_>
-        <_>35 3 4 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 9 2 2 -1</_>
-        <_>1 10 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 1 8 2 -1</_>
-        <_>36 1 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 7 30 1 -1</_>
-        <_>13 7 10 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 4 9 2 -1</_>
-        <_>27 5 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 0 1 3 -1</_>
-        <_>25 1 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 6 31 4 -1</_>
-        <_>9 8 31 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 8 6 1 -1</_>
-        <_>22 8 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 6 2 2 -1</_>
-        <_>11 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 26 6 -1</_>
-        <_>9 1 13 3 2</_>
-        <_>22 4 13 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 6 2 2 -1</_>
-        <_>3 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 7 34 2 -1</_>
-        <_>23 7 17 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 0 6 1 -1</_>
-        <_>12 0 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 6 3 2 -1</_>
-        <_>23 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 5 14 2 -1</_>
-        <_>14 5 7 1 2</_>
-        <_>21 6 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 0 11 8 -1</_>
-        <_>12 4 11 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 3 11 2 -1</_>
-        <_>9 4 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 4 2 2 -1</_>
-        <_>20 4 1 1 2</_>
-        <_>21 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 6 2 3 -1</_>
-        <_>22 7 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 4 2 -1</_>
-        <_>10 4 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 4 4 2 -1</_>
-        <_>17 4 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 4 4 1 -1</_>
-        <_>16 4 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 5 18 2 -1</_>
-        <_>17 5 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 5 15 3 -1</_>
-        <_>8 5 5 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 0 9 1 -1</_>
-        <_>5 0 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 10 1 2 -1</_>
-        <_>32 11 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 0 2 5 -1</_>
-        <_>23 0 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 1 2 8 -1</_>
-        <_>39 1 1 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 6 2 3 -1</_>
-        <_>1 6 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 0 22 8 -1</_>
-        <_>5 0 11 4 2</_>
-        <_>16 4 11 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 0 16 3 -1</_>
-        <_>31 0 8 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>38 0 2 12 -1</_>
-        <_>38 6 2 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 1 3 8 -1</_>
-        <_>21 1 1 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 0 12 7 -1</_>
-        <_>25 0 6 7 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 8 6 4 -1</_>
-        <_>6 10 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 8 17 4 -1</_>
-        <_>3 10 17 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>31 0 2 5 -1</_>
-        <_>32 0 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 6 1 6 -1</_>
-        <_>0 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 7 3 2 -1</_>
-        <_>2 8 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 7 9 4 -1</_>
-        <_>8 9 9 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 7 7 2 -1</_>
-        <_>3 8 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 8 8 1 -1</_>
-        <_>21 8 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>33 4 5 2 -1</_>
-        <_>33 5 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>32 6 7 2 -1</_>
-        <_>32 7 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 5 11 2 -1</_>
-        <_>22 6 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 4 12 8 -1</_>
-        <_>23 4 6 4 2</_>
-        <_>29 8 6 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 1 13 6 -1</_>
-        <_>27 4 13 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>35 0 2 2 -1</_>
-        <_>35 0 1 1 2</_>
-        <_>36 1 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 9 5 2 -1</_>
-        <_>26 10 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 4 4 3 -1</_>
-        <_>32 4 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 6 2 2 -1</_>
-        <_>7 6 1 1 2</_>
-        <_>8 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 5 14 2 -1</_>
-        <_>16 5 7 1 2</_>
-        <_>23 6 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 26 11 -1</_>
-        <_>13 1 13 11 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 5 15 4 -1</_>
-        <_>1 7 15 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 4 2 2 -1</_>
-        <_>22 4 1 1 2</_>
-        <_>23 5 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 7 2 2 -1</_>
-        <_>27 7 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>33 0 2 6 -1</_>
-        <_>34 0 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 26 12 -1</_>
-        <_>0 6 26 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 6 27 6 -1</_>
-        <_>13 8 27 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>29 6 1 2 -1</_>
-        <_>29 7 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 6 9 2 -1</_>
-        <_>28 7 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 30 1 -1</_>
-        <_>16 0 15 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 4 2 6 -1</_>
-        <_>13 6 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 24 2 -1</_>
-        <_>18 0 12 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 0 9 2 -1</_>
-        <_>7 1 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 28 1 -1</_>
-        <_>14 0 14 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>36 6 1 6 -1</_>
-        <_>36 9 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>31 0 8 4 -1</_>
-        <_>31 2 8 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 2 20 10 -1</_>
-        <_>20 2 10 10 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 2 4 3 -1</_>
-        <_>21 2 2 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 3 28 4 -1</_>
-        <_>6 3 14 2 2</_>
-        <_>20 5 14 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>31 11 9 1 -1</_>
-        <_>34 11 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 6 4 2 -1</_>
-        <_>5 6 2 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 6 29 3 -1</_>
-        <_>7 7 29 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 9 3 1 -1</_>
-        <_>3 9 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 21 5 -1</_>
-        <_>7 4 7 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 2 4 1 -1</_>
-        <_>25 2 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 5 2 2 -1</_>
-        <_>8 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 5 8 2 -1</_>
-        <_>4 5 4 1 2</_>
-        <_>8 6 4 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 6 10 6 -1</_>
-        <_>23 6 5 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 6 39 3 -1</_>
-        <_>13 6 13 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>28 6 2 3 -1</_>
-        <_>29 6 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 0 16 10 -1</_>
-        <_>20 5 16 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 4 3 2 -1</_>
-        <_>22 5 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 0 7 6 -1</_>
-        <_>14 2 7 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 6 10 3 -1</_>
-        <_>31 6 5 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>30 8 1 2 -1</_>
-        <_>30 9 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 4 4 2 -1</_>
-        <_>14 4 2 1 2</_>
-        <_>16 5 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 1 8 2 -1</_>
-        <_>19 1 4 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 4 8 6 -1</_>
-        <_>12 4 4 3 2</_>
-        <_>16 7 4 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 6 3 2 -1</_>
-        <_>9 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 7 6 1 -1</_>
-        <_>14 7 3 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 4 6 8 -1</_>
-        <_>11 4 3 4 2</_>
-        <_>14 8 3 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 4 34 4 -1</_>
-        <_>21 4 17 4 2</_>
+        <_>5 1 2 10 -1</_>
+        <_>6 1 1 10 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -7684,287 +9013,155 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 2 12 2 -1</_>
-        <_>13 3 12 1 2</_>
+        <_>7 2 13 6 -1</_>
+        <_>7 4 13 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 5 1 2 -1</_>
-        <_>11 6 1 1 2</_>
+        <_>22 4 18 2 -1</_>
+        <_>22 5 18 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 3 2 6 -1</_>
-        <_>13 5 2 2 2</_>
+        <_>8 8 9 4 -1</_>
+        <_>8 10 9 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 4 15 6 -1</_>
-        <_>1 6 15 2 2</_>
+        <_>12 11 2 1 -1</_>
+        <_>13 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 0 5 12 -1</_>
-        <_>9 6 5 6 2</_>
+        <_>32 1 8 8 -1</_>
+        <_>36 1 4 8 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 0 15 2 -1</_>
-        <_>12 1 15 1 2</_>
+        <_>10 4 18 6 -1</_>
+        <_>10 4 9 3 2</_>
+        <_>19 7 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 0 12 1 -1</_>
-        <_>32 0 6 1 2</_>
+        <_>30 6 3 2 -1</_>
+        <_>30 7 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 9 22 2 -1</_>
-        <_>17 9 11 1 2</_>
-        <_>28 10 11 1 2</_>
+        <_>14 3 2 1 -1</_>
+        <_>15 3 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 9 7 2 -1</_>
-        <_>18 10 7 1 2</_>
+        <_>6 9 12 2 -1</_>
+        <_>6 10 12 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 8 24 2 -1</_>
-        <_>13 9 24 1 2</_>
+        <_>7 5 9 6 -1</_>
+        <_>7 8 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 4 1 2 -1</_>
-        <_>15 5 1 1 2</_>
+        <_>11 2 6 9 -1</_>
+        <_>11 5 6 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 1 21 6 -1</_>
-        <_>7 1 7 6 2</_>
+        <_>16 4 2 2 -1</_>
+        <_>16 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 2 21 2 -1</_>
-        <_>24 2 7 2 2</_>
+        <_>16 2 9 4 -1</_>
+        <_>16 4 9 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 6 3 2 -1</_>
-        <_>5 7 3 1 2</_>
+        <_>0 1 26 1 -1</_>
+        <_>13 1 13 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 3 12 -1</_>
-        <_>0 6 3 6 2</_>
+        <_>5 0 18 5 -1</_>
+        <_>14 0 9 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 5 2 6 -1</_>
-        <_>4 5 1 3 2</_>
-        <_>5 8 1 3 2</_>
+        <_>14 10 21 2 -1</_>
+        <_>21 10 7 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 7 10 5 -1</_>
-        <_>19 7 5 5 2</_>
+        <_>22 5 6 3 -1</_>
+        <_>24 5 2 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 11 4 1 -1</_>
-        <_>21 11 2 1 2</_>
+        <_>14 7 24 2 -1</_>
+        <_>14 8 24 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 2 14 1 -1</_>
-        <_>10 2 7 1 2</_>
+        <_>28 6 12 2 -1</_>
+        <_>28 6 6 1 2</_>
+        <_>34 7 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 8 10 -1</_>
-        <_>0 5 8 5 2</_>
+        <_>11 1 10 6 -1</_>
+        <_>11 1 5 3 2</_>
+        <_>16 4 5 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 7 30 2 -1</_>
-        <_>15 7 15 2 2</_>
+        <_>5 3 20 2 -1</_>
+        <_>15 3 10 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 8 10 2 -1</_>
-        <_>11 9 10 1 2</_>
+        <_>30 5 1 2 -1</_>
+        <_>30 6 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 9 12 2 -1</_>
-        <_>6 9 4 2 2</_>
+        <_>14 2 1 2 -1</_>
+        <_>14 3 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>37 5 1 2 -1</_>
-        <_>37 6 1 1 2</_>
+        <_>13 3 26 7 -1</_>
+        <_>26 3 13 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 5 14 2 -1</_>
-        <_>21 5 7 1 2</_>
-        <_>28 6 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 5 2 2 -1</_>
-        <_>24 6 2 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 2 24 9 -1</_>
-        <_>25 2 12 9 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 4 14 1 -1</_>
-        <_>10 4 7 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 4 12 2 -1</_>
-        <_>27 4 6 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 4 3 3 -1</_>
-        <_>15 4 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 4 18 8 -1</_>
-        <_>9 8 18 4 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 2 6 -1</_>
-        <_>1 4 1 6 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 4 4 5 -1</_>
-        <_>2 4 2 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 1 3 -1</_>
-        <_>0 3 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 3 6 8 -1</_>
-        <_>4 3 3 8 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 6 5 6 -1</_>
-        <_>7 9 5 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 5 1 2 -1</_>
-        <_>21 6 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 4 22 1 -1</_>
-        <_>15 4 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 9 3 2 -1</_>
-        <_>19 9 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 8 3 1 -1</_>
-        <_>12 8 1 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 4 1 6 -1</_>
-        <_>14 6 1 2 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 0 10 1 -1</_>
-        <_>6 0 5 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 2 2 5 -1</_>
-        <_>19 2 1 5 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 4 18 1 -1</_>
-        <_>21 4 9 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 2 2 3 -1</_>
-        <_>22 2 1 3 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>29 2 11 3 -1</_>
-        <_>29 3 11 1 2</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 3 21 1 -1</_>
-        <_>21 3 7 1 2</_>
+        <_>25 3 4 7 -1</_>
+        <_>27 3 2 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -7976,33 +9173,746 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>28 2 2 5 -1</_>
-        <_>29 2 1 5 2</_>
+        <_>4 2 15 6 -1</_>
+        <_>4 4 15 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>22 6 6 4 -1</_>
-        <_>25 6 3 4 2</_>
+        <_>39 2 1 10 -1</_>
+        <_>39 7 1 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 5 2 1 -1</_>
-        <_>9 5 1 1 2</_>
+        <_>13 4 2 2 -1</_>
+        <_>13 5 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 7 4 2 -1</_>
-        <_>12 8 4 1 2</_>
+        <_>10 7 7 4 -1</_>
+        <_>10 9 7 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 7 14 2 -1</_>
-        <_>12 7 7 1 2</_>
-        <_>19 8 7 1 2</_>
+        <_>8 4 2 2 -1</_>
+        <_>9 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 5 1 2 -1</_>
+        <_>20 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 4 4 3 -1</_>
+        <_>32 4 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 2 2 2 -1</_>
+        <_>23 2 1 1 2</_>
+        <_>24 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 34 2 -1</_>
+        <_>17 7 17 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 0 2 8 -1</_>
+        <_>39 0 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 6 5 -1</_>
+        <_>24 1 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 12 3 -1</_>
+        <_>30 6 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 5 2 1 -1</_>
+        <_>18 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 2 3 -1</_>
+        <_>8 6 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 2 1 -1</_>
+        <_>8 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 2 1 -1</_>
+        <_>10 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 1 2 4 -1</_>
+        <_>31 1 1 2 2</_>
+        <_>32 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 7 4 -1</_>
+        <_>0 7 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 2 10 -1</_>
+        <_>0 6 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 1 8 -1</_>
+        <_>0 6 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 8 1 4 -1</_>
+        <_>14 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 13 10 -1</_>
+        <_>21 7 13 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 6 3 2 -1</_>
+        <_>27 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 14 2 -1</_>
+        <_>24 7 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 2 2 -1</_>
+        <_>10 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 26 9 -1</_>
+        <_>18 1 13 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 24 4 -1</_>
+        <_>17 4 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 8 3 1 -1</_>
+        <_>11 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 5 9 5 -1</_>
+        <_>28 5 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 2 3 3 -1</_>
+        <_>34 2 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 4 10 3 -1</_>
+        <_>30 4 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 5 6 -1</_>
+        <_>14 6 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 6 6 4 -1</_>
+        <_>36 6 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 3 8 4 -1</_>
+        <_>18 5 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 7 12 2 -1</_>
+        <_>19 7 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 10 4 2 -1</_>
+        <_>38 10 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 4 2 2 -1</_>
+        <_>19 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 1 2 2 -1</_>
+        <_>18 1 1 1 2</_>
+        <_>19 2 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 27 9 -1</_>
+        <_>6 6 27 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 11 6 1 -1</_>
+        <_>23 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 17 12 -1</_>
+        <_>2 6 17 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 6 2 2 -1</_>
+        <_>13 6 1 1 2</_>
+        <_>14 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 39 2 -1</_>
+        <_>13 7 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 6 2 -1</_>
+        <_>6 4 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 24 6 -1</_>
+        <_>4 8 24 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 8 3 2 -1</_>
+        <_>6 9 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 8 4 2 -1</_>
+        <_>6 9 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 36 6 -1</_>
+        <_>2 9 36 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 3 1 -1</_>
+        <_>1 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 7 -1</_>
+        <_>2 4 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 3 -1</_>
+        <_>2 4 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 9 14 2 -1</_>
+        <_>9 10 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 1 8 -1</_>
+        <_>0 8 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 18 1 -1</_>
+        <_>15 0 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 2 4 -1</_>
+        <_>22 5 1 2 2</_>
+        <_>23 7 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 2 15 5 -1</_>
+        <_>8 2 5 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 7 12 3 -1</_>
+        <_>8 7 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 4 2 -1</_>
+        <_>4 0 2 1 2</_>
+        <_>6 1 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 1 1 3 -1</_>
+        <_>29 2 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 8 6 2 -1</_>
+        <_>26 9 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 8 16 2 -1</_>
+        <_>13 8 8 1 2</_>
+        <_>21 9 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 6 20 6 -1</_>
+        <_>10 6 10 3 2</_>
+        <_>20 9 10 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 6 4 4 -1</_>
+        <_>34 6 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 0 4 1 -1</_>
+        <_>38 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 2 1 -1</_>
+        <_>6 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 2 6 -1</_>
+        <_>19 7 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 11 10 -1</_>
+        <_>14 7 11 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 4 12 8 -1</_>
+        <_>25 8 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 1 20 9 -1</_>
+        <_>22 1 10 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 40 1 -1</_>
+        <_>20 1 20 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 2 2 4 -1</_>
+        <_>21 2 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 6 4 -1</_>
+        <_>1 5 3 2 2</_>
+        <_>4 7 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 4 4 1 -1</_>
+        <_>15 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 3 4 7 -1</_>
+        <_>38 3 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 8 4 -1</_>
+        <_>22 2 4 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 4 3 -1</_>
+        <_>23 2 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 20 8 -1</_>
+        <_>1 3 10 4 2</_>
+        <_>11 7 10 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 14 2 -1</_>
+        <_>10 4 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 8 6 -1</_>
+        <_>14 4 4 3 2</_>
+        <_>18 7 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 4 7 -1</_>
+        <_>2 3 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 11 2 1 -1</_>
+        <_>7 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 6 2 2 -1</_>
+        <_>4 6 1 1 2</_>
+        <_>5 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 4 2 4 -1</_>
+        <_>36 6 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 10 27 2 -1</_>
+        <_>12 10 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 11 2 1 -1</_>
+        <_>4 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 6 7 -1</_>
+        <_>14 2 3 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 26 3 -1</_>
+        <_>17 4 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 1 2 -1</_>
+        <_>12 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 2 1 -1</_>
+        <_>13 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 1 14 8 -1</_>
+        <_>7 5 14 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 35 4 -1</_>
+        <_>3 6 35 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 32 4 -1</_>
+        <_>4 1 16 2 2</_>
+        <_>20 3 16 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 1 30 4 -1</_>
+        <_>8 1 15 2 2</_>
+        <_>23 3 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 3 6 -1</_>
+        <_>25 9 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 6 3 -1</_>
+        <_>26 5 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 4 1 -1</_>
+        <_>9 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 2 2 -1</_>
+        <_>21 1 1 1 2</_>
+        <_>22 2 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 14 7 -1</_>
+        <_>8 5 7 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 2 2 -1</_>
+        <_>6 5 1 1 2</_>
+        <_>7 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 7 6 2 -1</_>
+        <_>10 7 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 0 14 7 -1</_>
+        <_>30 0 7 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 2 2 4 -1</_>
+        <_>24 2 1 2 2</_>
+        <_>25 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 4 8 3 -1</_>
+        <_>30 4 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 2 2 -1</_>
+        <_>14 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 34 7 -1</_>
+        <_>22 5 17 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 8 18 3 -1</_>
+        <_>20 8 9 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 1 2 -1</_>
+        <_>16 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 1 2 4 -1</_>
+        <_>18 1 1 2 2</_>
+        <_>19 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 8 3 2 -1</_>
+        <_>14 8 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 6 7 -1</_>
+        <_>18 2 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 2 6 6 -1</_>
+        <_>12 2 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 16 7 -1</_>
+        <_>19 0 8 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 18 7 -1</_>
+        <_>9 1 9 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 3 9 -1</_>
+        <_>3 0 1 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 21 4 -1</_>
+        <_>23 5 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 6 1 -1</_>
+        <_>5 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 1 3 4 -1</_>
+        <_>32 1 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 0 6 8 -1</_>
+        <_>16 0 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 1 6 1 -1</_>
+        <_>29 1 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 10 3 -1</_>
+        <_>5 6 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 5 21 6 -1</_>
+        <_>18 7 21 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -8014,113 +9924,223 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>38 0 2 4 -1</_>
-        <_>38 0 1 2 2</_>
-        <_>39 2 1 2 2</_>
+        <_>29 4 5 2 -1</_>
+        <_>29 5 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>30 3 10 3 -1</_>
-        <_>35 3 5 3 2</_>
+        <_>38 0 2 12 -1</_>
+        <_>38 6 2 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 1 32 6 -1</_>
-        <_>16 1 16 6 2</_>
+        <_>33 4 4 6 -1</_>
+        <_>33 4 2 3 2</_>
+        <_>35 7 2 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 0 4 8 -1</_>
-        <_>15 0 2 8 2</_>
+        <_>2 0 12 1 -1</_>
+        <_>8 0 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 6 1 2 -1</_>
-        <_>4 7 1 1 2</_>
+        <_>1 0 10 1 -1</_>
+        <_>6 0 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 3 6 4 -1</_>
-        <_>16 3 3 4 2</_>
+        <_>6 8 34 4 -1</_>
+        <_>6 8 17 2 2</_>
+        <_>23 10 17 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 6 6 2 -1</_>
-        <_>21 6 2 2 2</_>
+        <_>11 9 2 2 -1</_>
+        <_>11 10 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 3 17 3 -1</_>
-        <_>0 4 17 1 2</_>
+        <_>18 2 3 2 -1</_>
+        <_>18 3 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 1 30 4 -1</_>
-        <_>9 1 15 2 2</_>
-        <_>24 3 15 2 2</_>
+        <_>7 3 2 1 -1</_>
+        <_>8 3 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 0 18 11 -1</_>
-        <_>18 0 6 11 2</_>
+        <_>26 4 10 2 -1</_>
+        <_>31 4 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 4 15 3 -1</_>
-        <_>6 4 5 3 2</_>
+        <_>25 5 6 2 -1</_>
+        <_>25 6 6 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 5 4 2 -1</_>
-        <_>11 5 2 2 2</_>
+        <_>28 5 3 2 -1</_>
+        <_>28 6 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 5 2 1 -1</_>
-        <_>11 5 1 1 2</_>
+        <_>13 2 14 7 -1</_>
+        <_>20 2 7 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 11 27 1 -1</_>
-        <_>13 11 9 1 2</_>
+        <_>13 4 6 3 -1</_>
+        <_>15 4 2 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 4 2 3 -1</_>
-        <_>26 4 1 3 2</_>
+        <_>15 3 1 3 -1</_>
+        <_>15 4 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 3 1 2 -1</_>
-        <_>8 4 1 1 2</_>
+        <_>17 0 4 5 -1</_>
+        <_>19 0 2 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 0 3 9 -1</_>
-        <_>25 3 3 3 2</_>
+        <_>6 0 16 3 -1</_>
+        <_>14 0 8 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 6 10 2 -1</_>
-        <_>18 6 5 1 2</_>
-        <_>23 7 5 1 2</_>
+        <_>15 4 1 2 -1</_>
+        <_>15 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 16 8 -1</_>
+        <_>9 0 8 4 2</_>
+        <_>17 4 8 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 8 9 2 -1</_>
+        <_>30 9 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 3 14 2 -1</_>
+        <_>14 3 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 28 4 -1</_>
+        <_>3 4 14 2 2</_>
+        <_>17 6 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 4 6 8 -1</_>
+        <_>29 8 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 7 3 2 -1</_>
+        <_>34 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 9 2 2 -1</_>
+        <_>27 10 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 8 2 1 -1</_>
+        <_>28 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 32 4 -1</_>
+        <_>5 2 32 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 1 5 6 -1</_>
+        <_>17 3 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 11 3 -1</_>
+        <_>15 1 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 8 4 -1</_>
+        <_>18 6 4 2 2</_>
+        <_>22 8 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 4 1 -1</_>
+        <_>6 1 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 2 12 2 -1</_>
+        <_>24 3 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 0 12 10 -1</_>
+        <_>25 0 4 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 1 4 2 -1</_>
+        <_>15 2 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 2 2 -1</_>
+        <_>16 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 6 9 2 -1</_>
+        <_>20 7 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -8131,210 +10151,1080 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 1 1 2 -1</_>
-        <_>2 2 1 1 2</_>
+        <_>29 8 3 2 -1</_>
+        <_>29 9 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 1 6 1 -1</_>
-        <_>8 1 3 1 2</_>
+        <_>4 3 9 2 -1</_>
+        <_>4 4 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 9 15 2 -1</_>
-        <_>14 10 15 1 2</_>
+        <_>2 3 24 2 -1</_>
+        <_>2 4 24 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 3 4 2 -1</_>
-        <_>9 4 4 1 2</_>
+        <_>13 7 10 4 -1</_>
+        <_>18 7 5 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 4 2 1 -1</_>
-        <_>24 4 1 1 2</_>
+        <_>12 3 2 6 -1</_>
+        <_>12 5 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 2 10 8 -1</_>
-        <_>0 6 10 4 2</_>
+        <_>1 4 2 3 -1</_>
+        <_>2 4 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 4 4 2 -1</_>
-        <_>5 5 4 1 2</_>
+        <_>9 5 29 2 -1</_>
+        <_>9 6 29 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 6 2 2 -1</_>
-        <_>4 7 2 1 2</_>
+        <_>29 2 2 2 -1</_>
+        <_>29 2 1 1 2</_>
+        <_>30 3 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 2 22 5 -1</_>
-        <_>12 2 11 5 2</_>
+        <_>19 6 9 2 -1</_>
+        <_>19 7 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 1 3 8 -1</_>
-        <_>20 1 1 8 2</_>
+        <_>4 3 31 4 -1</_>
+        <_>4 5 31 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>34 5 4 2 -1</_>
-        <_>34 6 4 1 2</_>
+        <_>0 5 2 6 -1</_>
+        <_>1 5 1 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 1 38 8 -1</_>
-        <_>1 1 19 4 2</_>
-        <_>20 5 19 4 2</_>
+        <_>20 11 2 1 -1</_>
+        <_>21 11 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 8 10 4 -1</_>
-        <_>19 8 5 4 2</_>
+        <_>0 2 1 10 -1</_>
+        <_>0 7 1 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 1 14 2 -1</_>
-        <_>9 2 14 1 2</_>
+        <_>0 4 30 6 -1</_>
+        <_>0 4 15 3 2</_>
+        <_>15 7 15 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 0 17 6 -1</_>
-        <_>11 3 17 3 2</_>
+        <_>18 0 4 6 -1</_>
+        <_>20 0 2 6 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 8 10 4 -1</_>
-        <_>18 8 5 4 2</_>
+        <_>0 0 6 1 -1</_>
+        <_>3 0 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 5 12 3 -1</_>
-        <_>7 5 6 3 2</_>
+        <_>14 9 5 3 -1</_>
+        <_>14 10 5 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 6 2 4 -1</_>
-        <_>22 6 1 4 2</_>
+        <_>19 2 3 8 -1</_>
+        <_>20 2 1 8 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 6 2 2 -1</_>
-        <_>7 6 1 2 2</_>
+        <_>4 5 12 1 -1</_>
+        <_>8 5 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 1 2 2 -1</_>
-        <_>26 1 1 2 2</_>
+        <_>3 8 12 4 -1</_>
+        <_>3 8 6 2 2</_>
+        <_>9 10 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 0 30 2 -1</_>
-        <_>19 0 15 2 2</_>
+        <_>13 11 4 1 -1</_>
+        <_>15 11 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 0 18 1 -1</_>
-        <_>20 0 9 1 2</_>
+        <_>4 5 10 4 -1</_>
+        <_>4 5 5 2 2</_>
+        <_>9 7 5 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 6 4 2 -1</_>
-        <_>4 6 2 2 2</_>
+        <_>5 3 2 2 -1</_>
+        <_>6 3 1 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>32 10 8 2 -1</_>
-        <_>36 10 4 2 2</_>
+        <_>5 3 2 8 -1</_>
+        <_>5 3 1 4 2</_>
+        <_>6 7 1 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>27 2 8 10 -1</_>
-        <_>27 2 4 5 2</_>
-        <_>31 7 4 5 2</_>
+        <_>33 11 4 1 -1</_>
+        <_>35 11 2 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 2 14 1 -1</_>
-        <_>30 2 7 1 2</_>
+        <_>11 8 4 4 -1</_>
+        <_>11 10 4 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 3 14 6 -1</_>
-        <_>11 3 7 3 2</_>
-        <_>18 6 7 3 2</_>
+        <_>2 9 16 2 -1</_>
+        <_>10 9 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 5 30 2 -1</_>
-        <_>1 5 15 1 2</_>
-        <_>16 6 15 1 2</_>
+        <_>4 4 32 4 -1</_>
+        <_>20 4 16 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 4 32 4 -1</_>
-        <_>7 6 32 2 2</_>
+        <_>7 7 3 2 -1</_>
+        <_>7 8 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>21 0 14 10 -1</_>
-        <_>21 5 14 5 2</_>
+        <_>4 0 30 9 -1</_>
+        <_>19 0 15 9 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 11 20 1 -1</_>
-        <_>27 11 10 1 2</_>
+        <_>0 4 18 3 -1</_>
+        <_>9 4 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 8 6 2 -1</_>
-        <_>4 9 6 1 2</_>
+        <_>14 1 6 1 -1</_>
+        <_>17 1 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 10 3 2 -1</_>
-        <_>16 11 3 1 2</_>
+        <_>0 1 23 10 -1</_>
+        <_>0 6 23 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>28 6 11 6 -1</_>
-        <_>28 8 11 2 2</_>
+        <_>15 1 2 2 -1</_>
+        <_>15 2 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 13 6 -1</_>
+        <_>9 2 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 0 2 6 -1</_>
+        <_>24 0 1 3 2</_>
+        <_>25 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 2 4 -1</_>
+        <_>25 4 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 7 3 2 -1</_>
+        <_>2 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 2 2 6 -1</_>
+        <_>22 5 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 14 8 -1</_>
+        <_>7 0 7 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 0 2 6 -1</_>
+        <_>21 0 1 3 2</_>
+        <_>22 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 4 1 2 -1</_>
+        <_>22 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 2 2 -1</_>
+        <_>5 6 1 1 2</_>
+        <_>6 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 39 11 -1</_>
+        <_>13 1 13 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 10 18 2 -1</_>
+        <_>16 10 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 26 1 -1</_>
+        <_>13 2 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 5 1 4 -1</_>
+        <_>37 7 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 1 1 9 -1</_>
+        <_>12 4 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 2 30 2 -1</_>
+        <_>9 2 15 1 2</_>
+        <_>24 3 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 7 1 2 -1</_>
+        <_>36 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 2 6 6 -1</_>
+        <_>13 2 3 3 2</_>
+        <_>16 5 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 11 26 1 -1</_>
+        <_>26 11 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 6 6 5 -1</_>
+        <_>37 6 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 5 10 2 -1</_>
+        <_>27 6 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 11 30 1 -1</_>
+        <_>25 11 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 6 4 6 -1</_>
+        <_>34 6 2 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 7 9 4 -1</_>
+        <_>11 9 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 5 2 4 -1</_>
+        <_>35 7 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 34 4 -1</_>
+        <_>4 5 17 2 2</_>
+        <_>21 7 17 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 34 3 -1</_>
+        <_>23 3 17 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 4 12 3 -1</_>
+        <_>26 4 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 16 3 -1</_>
+        <_>18 5 8 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 8 6 -1</_>
+        <_>0 8 8 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 4 4 -1</_>
+        <_>5 6 2 2 2</_>
+        <_>7 8 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 21 3 -1</_>
+        <_>15 5 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 16 9 -1</_>
+        <_>22 3 8 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 16 10 -1</_>
+        <_>19 2 8 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 5 14 5 -1</_>
+        <_>20 5 7 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 1 6 5 -1</_>
+        <_>25 1 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 5 5 2 -1</_>
+        <_>30 6 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 1 18 4 -1</_>
+        <_>2 3 18 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 1 2 -1</_>
+        <_>14 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 3 20 2 -1</_>
+        <_>13 3 10 1 2</_>
+        <_>23 4 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 7 2 -1</_>
+        <_>10 2 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 4 3 -1</_>
+        <_>2 9 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 5 6 -1</_>
+        <_>8 5 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 2 19 2 -1</_>
+        <_>19 3 19 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 1 4 6 -1</_>
+        <_>19 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>39 2 1 10 -1</_>
+        <_>39 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 8 4 4 -1</_>
+        <_>6 10 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 9 14 2 -1</_>
+        <_>2 10 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 8 14 2 -1</_>
+        <_>11 9 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 5 25 2 -1</_>
+        <_>9 6 25 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 3 2 5 -1</_>
+        <_>28 3 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 8 13 2 -1</_>
+        <_>3 9 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 1 2 -1</_>
+        <_>0 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 4 4 2 -1</_>
+        <_>33 4 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 5 6 4 -1</_>
+        <_>28 7 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 7 7 2 -1</_>
+        <_>29 8 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 3 4 6 -1</_>
+        <_>36 3 2 3 2</_>
+        <_>38 6 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 4 2 -1</_>
+        <_>10 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 0 4 6 -1</_>
+        <_>15 0 2 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 8 2 -1</_>
+        <_>24 8 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 18 8 -1</_>
+        <_>2 3 9 4 2</_>
+        <_>11 7 9 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 21 2 -1</_>
+        <_>4 1 21 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 1 2 3 -1</_>
+        <_>31 1 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 16 2 -1</_>
+        <_>17 3 8 1 2</_>
+        <_>25 4 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 2 1 -1</_>
+        <_>7 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 39 9 -1</_>
+        <_>13 3 13 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 7 8 -1</_>
+        <_>0 4 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 1 24 1 -1</_>
+        <_>14 1 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 30 7 -1</_>
+        <_>15 0 15 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 13 8 -1</_>
+        <_>11 4 13 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 7 5 2 -1</_>
+        <_>11 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 7 7 2 -1</_>
+        <_>8 8 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 4 3 2 -1</_>
+        <_>26 5 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 15 4 -1</_>
+        <_>25 5 15 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 1 2 -1</_>
+        <_>6 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 22 8 -1</_>
+        <_>6 0 11 4 2</_>
+        <_>17 4 11 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 1 4 5 -1</_>
+        <_>20 1 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 22 1 -1</_>
+        <_>20 4 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 7 6 -1</_>
+        <_>7 9 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 2 4 2 -1</_>
+        <_>24 2 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 2 4 5 -1</_>
+        <_>24 2 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 11 18 1 -1</_>
+        <_>28 11 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 24 2 -1</_>
+        <_>15 6 12 1 2</_>
+        <_>27 7 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 3 2 -1</_>
+        <_>11 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 10 2 -1</_>
+        <_>5 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 10 20 2 -1</_>
+        <_>27 10 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 9 14 2 -1</_>
+        <_>13 10 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 2 1 -1</_>
+        <_>7 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 9 1 -1</_>
+        <_>27 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 2 10 10 -1</_>
+        <_>30 7 10 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 20 3 -1</_>
+        <_>12 6 10 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 0 4 1 -1</_>
+        <_>14 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 2 1 -1</_>
+        <_>2 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 9 4 -1</_>
+        <_>7 8 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 32 2 -1</_>
+        <_>7 2 16 1 2</_>
+        <_>23 3 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 2 3 -1</_>
+        <_>0 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 1 10 -1</_>
+        <_>0 6 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 5 1 2 -1</_>
+        <_>9 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 6 26 6 -1</_>
+        <_>1 6 13 3 2</_>
+        <_>14 9 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 24 6 -1</_>
+        <_>12 1 12 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 1 2 -1</_>
+        <_>17 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 1 1 8 -1</_>
+        <_>15 5 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 12 8 -1</_>
+        <_>15 8 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 10 1 -1</_>
+        <_>5 1 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 4 2 1 -1</_>
+        <_>19 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 6 5 -1</_>
+        <_>19 2 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 1 2 -1</_>
+        <_>19 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 4 8 4 -1</_>
+        <_>13 4 4 2 2</_>
+        <_>17 6 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 5 1 2 -1</_>
+        <_>36 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 14 1 -1</_>
+        <_>7 0 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 2 2 2 -1</_>
+        <_>25 2 1 1 2</_>
+        <_>26 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 3 4 6 -1</_>
+        <_>34 3 2 3 2</_>
+        <_>36 6 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 5 1 2 -1</_>
+        <_>32 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 2 1 -1</_>
+        <_>9 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 0 4 12 -1</_>
+        <_>8 0 2 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 14 4 -1</_>
+        <_>8 4 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 8 2 2 -1</_>
+        <_>7 9 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 11 2 1 -1</_>
+        <_>14 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 8 4 4 -1</_>
+        <_>15 10 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 5 1 2 -1</_>
+        <_>30 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 5 2 4 -1</_>
+        <_>36 7 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 8 2 2 -1</_>
+        <_>21 8 1 1 2</_>
+        <_>22 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 1 4 6 -1</_>
+        <_>18 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 26 1 -1</_>
+        <_>16 0 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 9 3 3 -1</_>
+        <_>30 9 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 12 4 -1</_>
+        <_>25 2 4 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 12 2 -1</_>
+        <_>6 4 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 36 5 -1</_>
+        <_>22 3 18 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 30 9 -1</_>
+        <_>20 0 15 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 20 6 -1</_>
+        <_>1 4 20 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 2 4 6 -1</_>
+        <_>3 2 2 3 2</_>
+        <_>5 5 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 7 33 4 -1</_>
+        <_>16 7 11 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 7 2 1 -1</_>
+        <_>9 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 3 2 4 -1</_>
+        <_>25 3 1 2 2</_>
+        <_>26 5 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 5 4 7 -1</_>
+        <_>33 5 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 6 1 2 -1</_>
+        <_>32 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 12 6 -1</_>
+        <_>8 3 6 3 2</_>
+        <_>14 6 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 0 2 2 -1</_>
+        <_>17 0 1 1 2</_>
+        <_>18 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 6 27 6 -1</_>
+        <_>12 8 27 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 33 1 -1</_>
+        <_>12 11 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 39 9 -1</_>
+        <_>13 2 13 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 24 7 -1</_>
+        <_>28 3 12 7 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -8345,123 +11235,718 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 0 5 10 -1</_>
-        <_>15 5 5 5 2</_>
+        <_>8 7 8 2 -1</_>
+        <_>8 8 8 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 2 2 2 -1</_>
-        <_>20 2 1 2 2</_>
+        <_>5 4 6 6 -1</_>
+        <_>5 7 6 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 5 8 2 -1</_>
-        <_>17 5 4 1 2</_>
-        <_>21 6 4 1 2</_>
+        <_>27 6 9 2 -1</_>
+        <_>27 7 9 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 7 2 2 -1</_>
-        <_>11 7 1 1 2</_>
-        <_>12 8 1 1 2</_>
+        <_>0 6 2 6 -1</_>
+        <_>0 9 2 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 6 11 2 -1</_>
-        <_>4 7 11 1 2</_>
+        <_>8 0 12 4 -1</_>
+        <_>8 0 6 2 2</_>
+        <_>14 2 6 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 4 20 6 -1</_>
-        <_>7 4 10 3 2</_>
-        <_>17 7 10 3 2</_>
+        <_>11 2 1 6 -1</_>
+        <_>11 5 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 1 18 5 -1</_>
-        <_>12 1 6 5 2</_>
+        <_>21 0 18 6 -1</_>
+        <_>21 0 9 3 2</_>
+        <_>30 3 9 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>27 0 8 6 -1</_>
-        <_>27 0 4 3 2</_>
-        <_>31 3 4 3 2</_>
+        <_>17 1 8 4 -1</_>
+        <_>17 3 8 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 7 38 5 -1</_>
-        <_>19 7 19 5 2</_>
+        <_>21 4 1 2 -1</_>
+        <_>21 5 1 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 2 10 5 -1</_>
-        <_>31 2 5 5 2</_>
+        <_>23 4 3 2 -1</_>
+        <_>23 5 3 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 2 4 8 -1</_>
-        <_>10 2 2 8 2</_>
+        <_>26 4 4 3 -1</_>
+        <_>28 4 2 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 2 6 7 -1</_>
-        <_>8 2 2 7 2</_>
+        <_>23 2 10 8 -1</_>
+        <_>23 2 5 4 2</_>
+        <_>28 6 5 4 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>31 7 4 3 -1</_>
-        <_>33 7 2 3 2</_>
+        <_>27 6 4 2 -1</_>
+        <_>29 6 2 2 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 3 1 3 -1</_>
-        <_>17 4 1 1 2</_>
+        <_>29 1 1 9 -1</_>
+        <_>29 4 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 6 2 4 -1</_>
-        <_>11 6 1 2 2</_>
-        <_>12 8 1 2 2</_>
+        <_>27 0 1 9 -1</_>
+        <_>27 3 1 3 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 5 2 4 -1</_>
-        <_>11 5 1 2 2</_>
-        <_>12 7 1 2 2</_>
+        <_>22 8 17 3 -1</_>
+        <_>22 9 17 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>32 0 6 2 -1</_>
-        <_>32 0 3 1 2</_>
-        <_>35 1 3 1 2</_>
+        <_>32 7 6 5 -1</_>
+        <_>34 7 2 5 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>28 3 3 5 -1</_>
-        <_>29 3 1 5 2</_>
+        <_>21 6 12 1 -1</_>
+        <_>25 6 4 1 2</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 3 3 5 -1</_>
-        <_>20 3 1 5 2</_>
+        <_>24 6 1 2 -1</_>
+        <_>24 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 0 4 2 -1</_>
+        <_>36 0 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 8 3 1 -1</_>
+        <_>18 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 4 1 -1</_>
+        <_>16 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 3 35 4 -1</_>
+        <_>3 5 35 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 17 12 -1</_>
+        <_>2 6 17 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 0 4 2 -1</_>
+        <_>38 0 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 10 14 2 -1</_>
+        <_>7 10 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 6 2 -1</_>
+        <_>2 3 3 1 2</_>
+        <_>5 4 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 1 4 8 -1</_>
+        <_>8 5 4 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 13 6 -1</_>
+        <_>5 3 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 2 2 -1</_>
+        <_>16 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 2 6 6 -1</_>
+        <_>34 2 3 3 2</_>
+        <_>37 5 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 0 8 9 -1</_>
+        <_>14 0 4 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 3 12 -1</_>
+        <_>2 0 1 12 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 2 1 -1</_>
+        <_>5 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 4 2 1 -1</_>
+        <_>9 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 14 3 -1</_>
+        <_>9 4 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 7 2 2 -1</_>
+        <_>13 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 20 6 -1</_>
+        <_>0 3 20 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 6 1 2 -1</_>
+        <_>34 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 2 13 10 -1</_>
+        <_>26 7 13 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 6 3 1 -1</_>
+        <_>20 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 14 3 -1</_>
+        <_>5 5 14 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 6 2 1 -1</_>
+        <_>5 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 2 2 -1</_>
+        <_>22 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 17 2 -1</_>
+        <_>15 6 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 3 2 1 -1</_>
+        <_>19 3 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 2 3 -1</_>
+        <_>19 2 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 5 1 2 -1</_>
+        <_>14 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 2 6 8 -1</_>
+        <_>17 2 2 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 2 4 10 -1</_>
+        <_>11 2 2 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 35 2 -1</_>
+        <_>5 1 35 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 20 8 -1</_>
+        <_>20 4 20 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 2 3 -1</_>
+        <_>6 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 3 13 6 -1</_>
+        <_>2 6 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 2 5 -1</_>
+        <_>1 6 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 2 1 -1</_>
+        <_>2 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 8 1 -1</_>
+        <_>4 1 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 6 10 -1</_>
+        <_>7 1 3 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 4 2 5 -1</_>
+        <_>27 4 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 1 4 8 -1</_>
+        <_>36 1 2 4 2</_>
+        <_>38 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 10 10 2 -1</_>
+        <_>20 11 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 6 18 6 -1</_>
+        <_>13 6 9 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 8 22 4 -1</_>
+        <_>9 8 11 2 2</_>
+        <_>20 10 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 28 3 -1</_>
+        <_>22 5 14 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 3 12 -1</_>
+        <_>7 6 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 1 2 -1</_>
+        <_>14 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 2 2 -1</_>
+        <_>12 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 5 38 1 -1</_>
+        <_>21 5 19 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 9 17 2 -1</_>
+        <_>1 10 17 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 1 3 -1</_>
+        <_>11 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 1 24 5 -1</_>
+        <_>21 1 8 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 2 2 4 -1</_>
+        <_>25 2 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 1 2 4 -1</_>
+        <_>25 1 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 7 12 1 -1</_>
+        <_>21 7 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 7 2 4 -1</_>
+        <_>28 7 1 2 2</_>
+        <_>29 9 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 8 2 2 -1</_>
+        <_>13 9 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 9 2 -1</_>
+        <_>18 6 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 24 2 -1</_>
+        <_>23 3 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 5 2 3 -1</_>
+        <_>29 5 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 30 6 -1</_>
+        <_>18 1 15 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 1 -1</_>
+        <_>2 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 10 3 1 -1</_>
+        <_>7 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 4 6 -1</_>
+        <_>24 5 2 3 2</_>
+        <_>26 8 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 15 4 -1</_>
+        <_>11 3 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 2 12 1 -1</_>
+        <_>10 2 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 8 6 1 -1</_>
+        <_>12 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 7 10 2 -1</_>
+        <_>29 8 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 37 10 -1</_>
+        <_>3 5 37 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 12 8 -1</_>
+        <_>5 8 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 17 6 -1</_>
+        <_>9 2 17 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 11 4 1 -1</_>
+        <_>37 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 11 6 1 -1</_>
+        <_>37 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 2 3 -1</_>
+        <_>22 2 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>39 2 1 10 -1</_>
+        <_>39 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 0 6 1 -1</_>
+        <_>18 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>39 0 1 6 -1</_>
+        <_>39 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 1 4 8 -1</_>
+        <_>34 1 2 4 2</_>
+        <_>36 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 30 1 -1</_>
+        <_>16 7 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 5 1 2 -1</_>
+        <_>37 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 24 6 -1</_>
+        <_>15 2 8 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 6 11 6 -1</_>
+        <_>29 8 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 5 4 4 -1</_>
+        <_>16 5 2 2 2</_>
+        <_>18 7 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 2 11 8 -1</_>
+        <_>3 6 11 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 10 1 2 -1</_>
+        <_>16 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 8 22 2 -1</_>
+        <_>3 8 11 1 2</_>
+        <_>14 9 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 5 6 -1</_>
+        <_>4 6 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 10 2 -1</_>
+        <_>11 4 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 22 6 -1</_>
+        <_>29 6 11 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 7 21 1 -1</_>
+        <_>9 7 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 8 6 2 -1</_>
+        <_>6 8 3 1 2</_>
+        <_>9 9 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 1 2 5 -1</_>
+        <_>33 1 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 21 4 -1</_>
+        <_>7 6 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 3 1 2 -1</_>
+        <_>24 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 7 3 2 -1</_>
+        <_>2 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 18 6 -1</_>
+        <_>4 0 9 3 2</_>
+        <_>13 3 9 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 3 8 6 -1</_>
+        <_>26 6 8 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 5 15 2 -1</_>
+        <_>15 6 15 1 2</_>
       </rects>
       <tilted>0</tilted></_>
   </features>
