@@ -430,8 +430,9 @@ class VictimsConfig(Section):
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
     shrunk by ``upper_downscale`` (it is the slowest part). Stereo-guided search
-    looks for bodies ``body_min_m``..``body_max_m`` across, up to ``max_depth_m``,
-    in ``bands`` row bands below the horizon. Tracking reports a victim seen in
+    (``stereo_guided``) searches only rows a body on the ground can reach and keeps
+    windows whose width fits a body ``body_min_m``..``body_max_m`` across at the
+    ground's depth, up to ``max_depth_m``. Tracking reports a victim seen in
     ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track;
     only detections nearer than ``track_max_depth_m`` are placed and tracked.
     """
@@ -446,7 +447,6 @@ class VictimsConfig(Section):
     body_min_m: float = Field(0.6, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
     max_depth_m: float = Field(30.0, gt=0.0)
-    bands: int = Field(6, ge=1)
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)
