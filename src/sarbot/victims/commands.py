@@ -30,7 +30,8 @@ def _train(args: argparse.Namespace) -> int:
                          min_hit_rate=args.min_hit_rate or cfg.min_hit_rate, max_false_alarm=args.max_false_alarm or cfg.max_false_alarm,
                          max_weak_count=args.max_weak or cfg.max_weak_count, num_neg=args.num_neg or cfg.num_neg,
                          features_per_stage=args.features or cfg.features_per_stage, max_per_image=args.max_per_image or cfg.max_per_image,
-                         seed=cfg.seed if args.seed is None else args.seed, jobs=args.jobs or cfg.jobs)
+                         seed=cfg.seed if args.seed is None else args.seed, jobs=args.jobs or cfg.jobs,
+                         bins=256 if args.bins is None else args.bins)
     rng = np.random.default_rng(params.seed)
     pos, bgs, summary = [], [], []
     for ds in _datasets(args.dataset):
@@ -88,6 +89,7 @@ def add_commands(subparsers) -> None:
     t.add_argument("--max-per-image", type=int, help="negative windows taken from one image per stage")
     t.add_argument("--jitter", type=int, help="jittered copies per positive box")
     t.add_argument("--seed", type=int)
+    t.add_argument("--bins", type=int, help="histogram bins per feature for boosting (default 256; 0 = exact thresholds)")
     t.add_argument("--jobs", type=int, help="worker processes/threads (default 2)")
     t.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     t.add_argument("--json", action="store_true")
