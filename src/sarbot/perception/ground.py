@@ -62,12 +62,14 @@ class GroundSurface:
 
 def _solve(v: np.ndarray, u: np.ndarray, d: np.ndarray) -> np.ndarray | None:
     """Least squares d = b·v + c + a·u by the normal equations; (b, c, a) or None when degenerate."""
-    design = np.stack([v, np.ones_like(v), u], axis=1)
-    gram = design.T @ design
+    n = float(len(v))
+    sv, su, sd = v.sum(), u.sum(), d.sum()
+    svv, suu, suv = v @ v, u @ u, u @ v
+    gram = np.array([[svv, sv, suv], [sv, n, su], [suv, su, suu]])
     # Degenerate when the samples do not span rows and columns (det ≈ 0 relative to the diagonal).
     if abs(np.linalg.det(gram)) <= 1e-12 * abs(np.prod(np.diag(gram))):
         return None
-    return np.linalg.solve(gram, design.T @ d)
+    return np.linalg.solve(gram, np.array([v @ d, sd, u @ d]))
 
 
 def fit_ground_surface(
@@ -130,6 +132,7 @@ def fit_ground_surface(
 
 CELL_PX = (16, 80)  # bend grid cell (rows, cols) in pixels: 30 × 8 cells at 640×480
 GROUND_QUANTILE = 0.15  # of the residuals in a cell, taken as its ground
+QUANTILE_BIN_PX = 0.25  # histogram resolution of that quantile
 
 
 def _bend(
@@ -161,14 +164,16 @@ def _bend(
     min_count = max(3, params.profile_min_support // (SAMPLE_STEP * SAMPLE_STEP))
     if np.count_nonzero(counts >= min_count) < 3:
         return None
-    # A low quantile per cell, vectorised: sort by (cell, residual), pick each group's
-    # GROUND_QUANTILE point. Low, not the median: an obstacle's foot is nearer than
-    # the ground around it (larger residual), and where it fills half a cell the
-    # median would climb onto it; the ground stays in the lower part.
-    ordered = resid[np.lexsort((resid, cell))]
-    starts = np.cumsum(counts) - counts
-    pick = np.minimum(starts + (counts * GROUND_QUANTILE).astype(np.int64), len(ordered) - 1)
-    low = ordered[pick] if len(ordered) else np.zeros(len(counts))
+    # A low quantile per cell, from per-cell histograms of the residuals (0.25 px
+    # bins; one bincount instead of a sort). Low, not the median: an obstacle's foot
+    # is nearer than the ground around it (larger residual), and where it fills half
+    # a cell the median would climb onto it; the ground stays in the lower part.
+    reach = float(limit_row.max()) + 1.0
+    nbins = int(np.ceil(2.0 * reach / QUANTILE_BIN_PX)) + 1
+    rbin = np.clip(((resid + reach) / QUANTILE_BIN_PX).astype(np.int64), 0, nbins - 1)
+    hist = np.bincount(cell * nbins + rbin, minlength=nr * nc * nbins).reshape(nr * nc, nbins)
+    below_q = np.cumsum(hist, axis=1) < (counts * GROUND_QUANTILE)[:, None]
+    low = (below_q.sum(axis=1) + 0.5) * QUANTILE_BIN_PX - reach
     grid = np.where(counts >= min_count, low, np.nan).reshape(nr, nc)
     # Fill cells without support: along each column of cells, then from the row mean.
     centres = np.arange(nr, dtype=np.float64)

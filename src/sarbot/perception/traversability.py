@@ -115,13 +115,18 @@ def release_slopes(
     """
     height = line.camera_height_m(camera)
     h = min(params.slope_release_m, 0.95 * height)
-    ground = np.broadcast_to(np.asarray(d_ground, np.float32).reshape(-1, 1) if np.ndim(d_ground) == 1 else d_ground, disparity.shape)
-    growth = np.full(disparity.shape, np.nan, np.float32)
-    growth[:-SLOPE_ROWS] = disparity[SLOPE_ROWS:] - disparity[:-SLOPE_ROWS]
+    rows, cols = disparity.shape
+    # Only obstacle pixels can be released: work on their flat indices.
+    idx = np.flatnonzero(labels.ravel() == OBSTACLE)
+    idx = idx[idx < (rows - SLOPE_ROWS) * cols]
+    d = disparity.ravel()[idx]
+    growth = disparity.ravel()[idx + SLOPE_ROWS * cols] - d
+    ground = np.asarray(d_ground, np.float32)
+    g = ground[idx // cols] if ground.ndim == 1 else ground.ravel()[idx]
     with np.errstate(invalid="ignore"):
-        low = disparity <= ground * np.float32(height / (height - h))
-        sloped = growth >= np.float32(params.slope_release_growth * line.slope * SLOPE_ROWS)
-    labels[(labels == OBSTACLE) & low & sloped & (ground > 0)] = TRAVERSABLE
+        release = (g > 0) & (d <= g * np.float32(height / (height - h)))
+        release &= growth >= np.float32(params.slope_release_growth * line.slope * SLOPE_ROWS)
+    labels.ravel()[idx[release]] = TRAVERSABLE
 
 
 @dataclass(frozen=True)
