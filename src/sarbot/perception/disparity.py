@@ -92,6 +92,17 @@ class DisparityMatcher:
 
     def compute(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
         """Disparity of the left image, float32 px, NaN where invalid. Shapes must match."""
+        rows = check_pair(left, right)[0].shape[0]
+        disp = self.compute_matched(left, right)
+        step = self.params.row_step
+        return np.repeat(disp, step, axis=0)[:rows] if step > 1 else disp
+
+    def compute_matched(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+        """Disparity on the matched rows only: (ceil(rows / row_step), cols) float32 px, NaN invalid.
+
+        Row i holds image rows i·row_step … i·row_step + row_step − 1 (they were
+        averaged before matching); :meth:`compute` repeats it back to full size.
+        """
         gl, gr = check_pair(left, right)
         if gl.shape[1] <= self.num_disparities + self.params.block_size:
             raise ValueError(
@@ -100,8 +111,7 @@ class DisparityMatcher:
             )
         step = self.params.row_step
         if step > 1:
-            rows = gl.shape[0]
-            small = (gl.shape[1], -(-rows // step))
+            small = (gl.shape[1], -(-gl.shape[0] // step))
             gl = cv2.resize(gl, small, interpolation=cv2.INTER_AREA)
             gr = cv2.resize(gr, small, interpolation=cv2.INTER_AREA)
         pad = self.num_disparities + self.params.min_disparity if self.params.pad_left else 0
@@ -124,8 +134,6 @@ class DisparityMatcher:
         if self.params.texture_threshold > 0:
             invalid |= low_texture(gl, self.params.block_size, self.params.texture_threshold)
         disp[invalid] = np.nan
-        if step > 1:
-            disp = np.repeat(disp, step, axis=0)[:rows]
         return disp
 
 

@@ -73,14 +73,20 @@ def _solve(v: np.ndarray, u: np.ndarray, d: np.ndarray) -> np.ndarray | None:
 
 
 def fit_ground_surface(
-    disparity: np.ndarray, line: GroundLine, camera: StereoCamera, params: GroundLineConfig | None = None
+    disparity: np.ndarray,
+    line: GroundLine,
+    camera: StereoCamera,
+    params: GroundLineConfig | None = None,
+    row_scale: int = 1,
 ) -> GroundSurface:
     """Tilt the ground line into a plane and bend it per row; see the module docstring.
 
     ``disparity`` (rows, cols) px with NaN invalid; ``line`` the v-disparity ground
     line. With ``params.tilt`` off the plane keeps zero tilt; with
     ``profile_max_offset_m = 0`` it is not bent. If too few pixels support a
-    tilted plane, the line is kept as it is.
+    tilted plane, the line is kept as it is. ``row_scale``: image rows per row of
+    ``disparity`` (2 when only every other row was matched), so the row-based
+    steps below keep their size in the image.
     """
     params = params or GroundLineConfig()
     rows, cols = disparity.shape
@@ -88,20 +94,22 @@ def fit_ground_surface(
     line_d = line.disparity_at(v_all)
     fallback = GroundSurface(line_d, 0.0, camera.cx, 0)
 
-    sample = disparity[::SAMPLE_STEP, ::SAMPLE_STEP]
+    srow = max(1, SAMPLE_STEP // row_scale)
+    sample = disparity[::srow, ::SAMPLE_STEP]
     # Ground-like samples only: on the ground, disparity grows downwards at the
     # line's rate; on an upright face (a wall, a barrel) it stays the same. Compared
     # over GRADIENT_ROWS rows, a sample whose growth is not within ×[0.5, 2] of the
     # ground's is not used for the fit nor for the bend.
-    k = GRADIENT_ROWS // SAMPLE_STEP
+    grad_rows = max(1, GRADIENT_ROWS // row_scale)
+    k = max(1, grad_rows // srow)
     growth = np.full(sample.shape, np.nan, np.float32)
     growth[:-k] = sample[k:] - sample[:-k]
-    expected = line.slope * GRADIENT_ROWS
+    expected = line.slope * k * srow
     with np.errstate(invalid="ignore"):
         ground_like = (growth >= 0.25 * expected) & (growth <= 3.0 * expected)
     vs, us = np.nonzero(ground_like)
     d = sample[vs, us].astype(np.float64)
-    v = vs * float(SAMPLE_STEP)
+    v = vs * float(srow)
     u = us * float(SAMPLE_STEP) - camera.cx
     # Start from the line: b = slope, c = −slope·v0, a = 0.
     coef = np.array([line.slope, -line.slope * line.horizon_row, 0.0])
@@ -124,7 +132,7 @@ def fit_ground_surface(
     offset = None
     if params.profile_max_offset_m > 0:
         height = line.camera_height_m(camera)
-        offset = _bend(disparity.shape, vs, us, d - (b * v + c + a * u), row_d, height, params)
+        offset = _bend(disparity.shape, vs, us, d - (b * v + c + a * u), row_d, height, params, srow, row_scale)
         if offset is not None:
             row_d = row_d + offset.mean(axis=1)
     return GroundSurface(row_d, float(a), camera.cx, int(np.count_nonzero(keep)), offset)
@@ -143,6 +151,8 @@ def _bend(
     plane_row_d: np.ndarray,
     camera_height_m: float,
     params: GroundLineConfig,
+    srow: int = SAMPLE_STEP,
+    row_scale: int = 1,
 ) -> np.ndarray | None:
     """Per-pixel offset (px) of the ground from the plane: a low residual quantile per grid cell, smoothed.
 
@@ -156,12 +166,13 @@ def _bend(
     rows, cols = shape
     m = min(params.profile_max_offset_m, 0.9 * camera_height_m)
     limit_row = np.maximum(np.maximum(plane_row_d, 0.0) * m / (camera_height_m - m), params.profile_min_offset_px)
-    near = (np.abs(resid) <= limit_row[vs * SAMPLE_STEP] + 1.0) & (plane_row_d[vs * SAMPLE_STEP] > 0.5)
+    near = (np.abs(resid) <= limit_row[vs * srow] + 1.0) & (plane_row_d[vs * srow] > 0.5)
     vs, us, resid = vs[near], us[near], resid[near]
-    nr, nc = -(-rows // CELL_PX[0]), -(-cols // CELL_PX[1])
-    cell = (vs * SAMPLE_STEP // CELL_PX[0]) * nc + (us * SAMPLE_STEP // CELL_PX[1])
+    cell_rows = max(1, CELL_PX[0] // row_scale)
+    nr, nc = -(-rows // cell_rows), -(-cols // CELL_PX[1])
+    cell = (vs * srow // cell_rows) * nc + (us * SAMPLE_STEP // CELL_PX[1])
     counts = np.bincount(cell, minlength=nr * nc)
-    min_count = max(3, params.profile_min_support // (SAMPLE_STEP * SAMPLE_STEP))
+    min_count = max(3, params.profile_min_support // (row_scale * srow * SAMPLE_STEP))
     if np.count_nonzero(counts >= min_count) < 3:
         return None
     # A low quantile per cell, from per-cell histograms of the residuals (0.25 px
@@ -183,9 +194,9 @@ def _bend(
             grid[:, j] = np.interp(centres, centres[ok], grid[ok, j])
     row_mean = np.nanmean(np.where(np.isfinite(grid), grid, np.nan), axis=1) if np.isfinite(grid).any() else None
     grid = np.where(np.isfinite(grid), grid, np.nan_to_num(row_mean, nan=0.0)[:, None] if row_mean is not None else 0.0)
-    centre_rows = np.minimum((np.arange(nr) + 0.5) * CELL_PX[0], rows - 1).astype(np.int64)
+    centre_rows = np.minimum((np.arange(nr) + 0.5) * cell_rows, rows - 1).astype(np.int64)
     limit = limit_row[centre_rows][:, None]
     grid = cv2.medianBlur(np.clip(grid, -limit, limit).astype(np.float32), 3)
-    offset = cv2.resize(grid, (nc * CELL_PX[1], nr * CELL_PX[0]), interpolation=cv2.INTER_LINEAR)[:rows, :cols]
+    offset = cv2.resize(grid, (nc * CELL_PX[1], nr * cell_rows), interpolation=cv2.INTER_LINEAR)[:rows, :cols]
     offset[plane_row_d <= 0.5] = 0.0
     return offset

@@ -103,7 +103,13 @@ SLOPE_ROWS = 16  # rows over which a pixel's disparity growth is measured
 
 
 def release_slopes(
-    labels: np.ndarray, disparity: np.ndarray, d_ground: np.ndarray, line: GroundLine, camera: StereoCamera, params: TraversabilityConfig
+    labels: np.ndarray,
+    disparity: np.ndarray,
+    d_ground: np.ndarray,
+    line: GroundLine,
+    camera: StereoCamera,
+    params: TraversabilityConfig,
+    row_scale: int = 1,
 ) -> None:
     """Relabel in place as traversable the obstacle pixels that are only sloping ground.
 
@@ -111,21 +117,23 @@ def release_slopes(
     it is no obstacle: unlike an upright face, its disparity still grows downwards
     at ≥ ``slope_release_growth`` of the ground's rate (over 16 rows). Only pixels
     less than ``slope_release_m`` above the surface are released, so the tops of
-    boxes and cars (also growing like ground) stay obstacles.
+    boxes and cars (also growing like ground) stay obstacles. ``row_scale``: image
+    rows per row of the maps.
     """
     height = line.camera_height_m(camera)
     h = min(params.slope_release_m, 0.95 * height)
     rows, cols = disparity.shape
+    k = max(1, SLOPE_ROWS // row_scale)
     # Only obstacle pixels can be released: work on their flat indices.
     idx = np.flatnonzero(labels.ravel() == OBSTACLE)
-    idx = idx[idx < (rows - SLOPE_ROWS) * cols]
+    idx = idx[idx < (rows - k) * cols]
     d = disparity.ravel()[idx]
-    growth = disparity.ravel()[idx + SLOPE_ROWS * cols] - d
+    growth = disparity.ravel()[idx + k * cols] - d
     ground = np.asarray(d_ground, np.float32)
     g = ground[idx // cols] if ground.ndim == 1 else ground.ravel()[idx]
     with np.errstate(invalid="ignore"):
         release = (g > 0) & (d <= g * np.float32(height / (height - h)))
-        release &= growth >= np.float32(params.slope_release_growth * line.slope * SLOPE_ROWS)
+        release &= growth >= np.float32(params.slope_release_growth * line.slope * k)
     labels.ravel()[idx[release]] = TRAVERSABLE
 
 
@@ -261,16 +269,40 @@ class TraversabilityEstimator:
     ) -> None:
         self.camera = camera
         self.params = params or TraversabilityConfig()
+        self.row_scale = 1  # image rows per row of the maps this estimator sees
         self.matcher = DisparityMatcher(stereo, camera.fx * camera.baseline_m)
         self.smoother = GroundLineSmoother(camera.height, self.params.ground.smoothing, self.params.ground.max_jump_px)
+        # With row_step n the matcher sees every n-th row, and so does everything
+        # after it (n times less work); the result is expanded back to full size.
+        self.step = self.matcher.params.row_step
+        if self.step > 1:
+            n = self.step
+            matched = camera.scaled(camera.width, -(-camera.height // n))
+            g = self.params.ground
+            ground = g.model_copy(
+                update={
+                    name: max(1, -(-getattr(g, name) // n))
+                    for name in ("min_rows", "min_length_px", "max_gap_px", "hough_threshold", "profile_window_rows")
+                }
+            )
+            inner = self.params.model_copy(update={"min_obstacle_pixels": -(-self.params.min_obstacle_pixels // n), "ground": ground})
+            inner_stereo = self.matcher.params.model_copy(update={"row_step": 1})
+            self._matched = TraversabilityEstimator(matched, inner, inner_stereo)
+            self._matched.row_scale = n
 
     def process(self, left: np.ndarray, right: np.ndarray) -> TraversabilityResult:
         """Run the whole pipeline on a rectified pair (uint8 grey or BGR, camera size)."""
         self.camera.check_image(left, "left image")
         self.camera.check_image(right, "right image")
-        t, disp = time.perf_counter(), self.matcher.compute(left, right)
-        _, disparity_ms = _lap(t)
-        result = self.process_disparity(disp)
+        t = time.perf_counter()
+        if self.step == 1:
+            disp = self.matcher.compute(left, right)
+            _, disparity_ms = _lap(t)
+            result = self.process_disparity(disp)
+        else:
+            disp = self.matcher.compute_matched(left, right)
+            _, disparity_ms = _lap(t)
+            result = _expand(self._matched.process_disparity(disp), self.step, self.camera.height)
         result.timings_ms = {"disparity": disparity_ms, **result.timings_ms}
         return result
 
@@ -301,15 +333,52 @@ class TraversabilityEstimator:
                 status += "; labels from the nominal mounting"
             obstacles = obstacle_function(disp, labels, self.camera, self.params, None)
         else:
-            surface = fit_ground_surface(disp, line, self.camera, self.params.ground)
+            surface = fit_ground_surface(disp, line, self.camera, self.params.ground, self.row_scale)
             band = ground_band(line, self.camera, self.params, surface.row_disparity)
             d_ground = surface.disparity_map(disp.shape[1]) if surface.tilt_px_per_col or surface.offset is not None else band[0]
             labels = classify(disp, d_ground, band[1], band[2])
             if self.params.slope_release_m > 0:
-                release_slopes(labels, disp, d_ground, line, self.camera, self.params)
+                release_slopes(labels, disp, d_ground, line, self.camera, self.params, self.row_scale)
             obstacles = obstacle_function(disp, labels, self.camera, self.params, line.horizon_row, bins)
         t, timings["masks"] = _lap(t)
         return TraversabilityResult(disp, vdisp, line, status, labels, band, surface, obstacles, fit.segments, timings)
+
+
+def _expand(result: TraversabilityResult, step: int, rows: int) -> TraversabilityResult:
+    """A result computed on every ``step``-th row, in full-size image coordinates."""
+
+    def grow(a: np.ndarray) -> np.ndarray:
+        return np.repeat(a, step, axis=0)[:rows]
+
+    line = result.line
+    if line is not None:
+        # Matched row i covers image rows i·step … i·step + step − 1: centre i·step + (step − 1)/2.
+        line = GroundLine(
+            line.slope / step,
+            line.horizon_row * step + (step - 1) / 2.0,
+            line.v_top * step,
+            min(line.v_bottom * step + step - 1, rows - 1),
+            line.support * step,
+        )
+    surface = result.surface
+    if surface is not None:
+        surface = GroundSurface(
+            grow(surface.row_disparity), surface.tilt_px_per_col, surface.cx, surface.inliers, None if surface.offset is None else grow(surface.offset)
+        )
+    segments = result.segments.copy()
+    segments[:, 1::2] *= step
+    return TraversabilityResult(
+        disparity=grow(result.disparity),
+        vdisparity=grow(result.vdisparity),
+        line=line,
+        status=result.status,
+        labels=grow(result.labels),
+        band=None if result.band is None else tuple(grow(b) for b in result.band),
+        surface=surface,
+        obstacles=result.obstacles,
+        segments=segments,
+        timings_ms=result.timings_ms,
+    )
 
 
 def _lap(t: float) -> tuple[float, float]:

@@ -135,6 +135,9 @@ def vote_mask(vdisp: np.ndarray, params: GroundLineConfig) -> np.ndarray:
     return keep.astype(np.uint8) * 255
 
 
+REFINE_CANDIDATES = 5
+
+
 def line_support(vdisp: np.ndarray, slopes: np.ndarray, horizons: np.ndarray, tolerance_px: float) -> np.ndarray:
     """Support of candidate ground lines in I_V: pixels within ±``tolerance_px`` of each.
 
@@ -215,11 +218,13 @@ def fit_ground_line(vdisp: np.ndarray, camera: StereoCamera, params: GroundLineC
         return GroundLineFit(None, "no segment consistent with a ground plane (pitch)", segments)
     slopes, horizons, y1, y2 = slopes[pitch_ok], horizons[pitch_ok], y1[pitch_ok], y2[pitch_ok]
     support = line_support(vdisp, slopes, horizons, params.refine_tolerance_px)
-    i = int(np.argmax(support))
-    line = _refine(vdisp, float(slopes[i]), float(horizons[i]), int(y1[i]), int(y2[i]), params)
-    if line is None or not lo <= line.slope <= hi or not _pitch_ok(np.array([line.horizon_row]), camera, params)[0]:
-        return GroundLineFit(None, "ground line refinement left too little support", segments)
-    return GroundLineFit(line, "ok", segments)
+    # The best-supported candidate whose refinement stays a plausible ground line
+    # (a few tried in order of support: a strong candidate can refine onto a wall).
+    for i in np.argsort(-support, kind="stable")[:REFINE_CANDIDATES]:
+        line = _refine(vdisp, float(slopes[i]), float(horizons[i]), int(max(y1[i], 0)), int(y2[i]), params)
+        if line is not None and lo <= line.slope <= hi and _pitch_ok(np.array([line.horizon_row]), camera, params)[0]:
+            return GroundLineFit(line, "ok", segments)
+    return GroundLineFit(None, "ground line refinement left too little support", segments)
 
 
 def _standard_hough_lines(
