@@ -166,3 +166,16 @@ def test_rising_ground_is_released_but_an_upright_face_is_not():
     release_slopes(labels, disp, d_g, line, CAM, params)
     assert (labels[ramp] == TRAVERSABLE).all()
     assert (labels[140:220, 200:240][face] == OBSTACLE).all()
+
+
+def test_untilted_surface_keeps_the_plane(scene):
+    from sarbot.perception.ground import fit_ground_surface
+    from sarbot.config import GroundLineConfig
+
+    pair, result = scene
+    flat = fit_ground_surface(pair.disparity, result.line, CAM, GroundLineConfig(tilt=False, profile_max_offset_m=0.0))
+    tilted = fit_ground_surface(pair.disparity, result.line, CAM, GroundLineConfig(profile_max_offset_m=0.0))
+    assert flat.inliers > 0 and flat.tilt_px_per_col == 0.0
+    assert abs(tilted.tilt_px_per_col) < 1e-3  # the synthetic camera does not roll
+    rows = np.arange(150, 230)
+    np.testing.assert_allclose(flat.row_disparity[rows], result.line.disparity_at(rows), atol=0.3)

@@ -61,15 +61,35 @@ class GroundSurface:
 
 
 def _solve(v: np.ndarray, u: np.ndarray, d: np.ndarray) -> np.ndarray | None:
-    """Least squares d = b·v + c + a·u by the normal equations; (b, c, a) or None when degenerate."""
+    """Least squares d = b·v + c + a·u by the normal equations; (b, c, a) or None when degenerate.
+
+    Sums and a 3×3 Cramer solve, no BLAS/LAPACK call: OpenBLAS worker threads left
+    spinning after a call were seen to slow the matcher's own threads by a third.
+    """
     n = float(len(v))
     sv, su, sd = v.sum(), u.sum(), d.sum()
-    svv, suu, suv = v @ v, u @ u, u @ v
+    svv, suu, suv = (v * v).sum(), (u * u).sum(), (u * v).sum()
+    svd, sud = (v * d).sum(), (u * d).sum()
     gram = np.array([[svv, sv, suv], [sv, n, su], [suv, su, suu]])
+    rhs = np.array([svd, sd, sud])
+    det = _det3(gram)
     # Degenerate when the samples do not span rows and columns (det ≈ 0 relative to the diagonal).
-    if abs(np.linalg.det(gram)) <= 1e-12 * abs(np.prod(np.diag(gram))):
+    if abs(det) <= 1e-12 * abs(svv * n * suu):
         return None
-    return np.linalg.solve(gram, np.array([v @ d, sd, u @ d]))
+    out = np.empty(3)
+    for i in range(3):
+        m = gram.copy()
+        m[:, i] = rhs
+        out[i] = _det3(m) / det
+    return out
+
+
+def _det3(m: np.ndarray) -> float:
+    return float(
+        m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1])
+        - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
+        + m[0, 2] * (m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0])
+    )
 
 
 def fit_ground_surface(
@@ -122,8 +142,10 @@ def fit_ground_surface(
         if params.tilt:
             new = _solve(v[keep], u[keep], d[keep])
         else:
-            a, b = np.polyfit(v[keep], d[keep], 1)
-            new = np.array([a, b, 0.0])
+            vk, dk = v[keep], d[keep]
+            var = ((vk - vk.mean()) ** 2).sum()
+            slope = ((vk - vk.mean()) * (dk - dk.mean())).sum() / var if var > 0 else 0.0
+            new = np.array([slope, dk.mean() - slope * vk.mean(), 0.0])
         if new is None or new[0] <= 0:
             return fallback
         coef = new
