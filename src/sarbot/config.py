@@ -121,7 +121,6 @@ class GroundLineConfig(Section):
     profile_max_offset_m: float = Field(0.25, ge=0.0)
     profile_min_offset_px: float = Field(1.0, ge=0.0)
     profile_min_support: int = Field(40, ge=1)
-    profile_window_rows: int = Field(24, ge=1)
     # Temporal smoothing between frames (beyond the chapter), off by default.
     smoothing: float = Field(0.0, ge=0.0, lt=1.0)
     max_jump_px: float = Field(8.0, gt=0.0)

@@ -282,7 +282,7 @@ class TraversabilityEstimator:
             ground = g.model_copy(
                 update={
                     name: max(1, -(-getattr(g, name) // n))
-                    for name in ("min_rows", "min_length_px", "max_gap_px", "hough_threshold", "profile_window_rows")
+                    for name in ("min_rows", "min_length_px", "max_gap_px", "hough_threshold")
                 }
             )
             inner = self.params.model_copy(update={"min_obstacle_pixels": -(-self.params.min_obstacle_pixels // n), "ground": ground})
