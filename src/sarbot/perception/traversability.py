@@ -258,7 +258,10 @@ class TraversabilityEstimator:
 
     State is the SGBM matcher (reused buffers) and the optional ground-line smoother.
     :meth:`process` takes a rectified pair; :meth:`process_disparity` a disparity
-    map (e.g. ground truth, or another matcher's).
+    map (e.g. ground truth, or another matcher's) at full size. With
+    ``stereo.row_step`` n > 1, :meth:`process` runs everything on the matched rows
+    through an inner estimator for the (width × rows/n) geometry (``row_scale`` n)
+    and expands its result to full size.
     """
 
     def __init__(
@@ -266,10 +269,12 @@ class TraversabilityEstimator:
         camera: StereoCamera,
         params: TraversabilityConfig | None = None,
         stereo: StereoConfig | None = None,
+        *,
+        row_scale: int = 1,
     ) -> None:
         self.camera = camera
         self.params = params or TraversabilityConfig()
-        self.row_scale = 1  # image rows per row of the maps this estimator sees
+        self.row_scale = row_scale  # image rows per row of the maps this estimator sees
         self.matcher = DisparityMatcher(stereo, camera.fx * camera.baseline_m)
         self.smoother = GroundLineSmoother(camera.height, self.params.ground.smoothing, self.params.ground.max_jump_px)
         # With row_step n the matcher sees every n-th row, and so does everything
@@ -287,8 +292,7 @@ class TraversabilityEstimator:
             )
             inner = self.params.model_copy(update={"min_obstacle_pixels": -(-self.params.min_obstacle_pixels // n), "ground": ground})
             inner_stereo = self.matcher.params.model_copy(update={"row_step": 1})
-            self._matched = TraversabilityEstimator(matched, inner, inner_stereo)
-            self._matched.row_scale = n
+            self._matched = TraversabilityEstimator(matched, inner, inner_stereo, row_scale=n)
 
     def process(self, left: np.ndarray, right: np.ndarray) -> TraversabilityResult:
         """Run the whole pipeline on a rectified pair (uint8 grey or BGR, camera size)."""
