@@ -72,3 +72,16 @@ def test_corrupt_disparity_file(tmp_path):
     (tmp_path / "d.png").write_bytes(b"not a png")
     with pytest.raises(ValueError, match="cannot read disparity image"):
         read_kitti_disparity(tmp_path / "d.png")
+
+
+def test_low_texture_pixels_are_marked_when_asked():
+    left, right = shifted_pair((80, 200), 8, seed=2)
+    left[:, 120:] = 128  # a blank wall in both views
+    right[:, 112:] = 128
+    plain = compute_disparity(left, right, StereoConfig(num_disparities=32))
+    gated = compute_disparity(left, right, StereoConfig(num_disparities=32, texture_threshold=2.0))
+    blank = (slice(10, -10), slice(140, 190))
+    assert np.isfinite(plain[blank]).mean() > 0.5  # SGM smears its neighbours over the blank part
+    assert np.isnan(gated[blank]).all()
+    textured = (slice(10, -10), slice(50, 100))
+    assert np.nanmedian(gated[textured]) == pytest.approx(8.0, abs=0.1)

@@ -92,10 +92,9 @@ class DisparityMatcher:
 
     def compute(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
         """Disparity of the left image, float32 px, NaN where invalid. Shapes must match."""
-        rows = check_pair(left, right)[0].shape[0]
-        disp = self.compute_matched(left, right)
+        disp = self.compute_matched(left, right)  # validates the pair
         step = self.params.row_step
-        return np.repeat(disp, step, axis=0)[:rows] if step > 1 else disp
+        return np.repeat(disp, step, axis=0)[: left.shape[0]] if step > 1 else disp
 
     def compute_matched(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
         """Disparity on the matched rows only: (ceil(rows / row_step), cols) float32 px, NaN invalid.
