@@ -425,18 +425,25 @@ class VictimsTrainConfig(Section):
 class VictimsConfig(Section):
     """Victim detection (SPEC §2): the detector, stereo-guided search, tracking.
 
-    ``cascade`` is the head-left lying-body cascade XML (null = the shipped one);
+    ``cascade`` is the lying-body cascade XML (null = the shipped one) and
+    ``lying_mode`` how it finds both orientations: ``mirror`` (a head-left cascade,
+    run on the mirrored image too) or ``both`` (one cascade for both, the head-left
+    ``orientation_cascade`` telling them apart; null = the shipped one); null = the
+    shipped cascade's mode, else ``mirror``;
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
     shrunk by ``upper_downscale`` (it is the slowest part). Stereo-guided search
     (``stereo_guided``) searches only rows a body on the ground can reach and keeps
     windows whose width fits a body ``body_min_m``..``body_max_m`` across at the
-    ground's depth, up to ``max_depth_m``. Tracking reports a victim seen in
+    ground's depth, up to ``max_depth_m``; with ``disparity_check`` a window's disparity
+    must lie within ×``disparity_tol`` of the ground's under it. Tracking reports a victim seen in
     ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track;
     only detections nearer than ``track_max_depth_m`` are placed and tracked.
     """
 
     cascade: str | None = None
+    lying_mode: Literal["mirror", "both"] | None = None
+    orientation_cascade: str | None = None
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
     min_neighbors: int = Field(6, ge=0)
     upper_body: bool = True
@@ -446,6 +453,8 @@ class VictimsConfig(Section):
     body_min_m: float = Field(0.6, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
     max_depth_m: float = Field(30.0, gt=0.0)
+    disparity_check: bool = True
+    disparity_tol: float = Field(1.6, gt=1.0)
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)

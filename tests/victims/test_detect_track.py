@@ -14,8 +14,8 @@ from sarbot.perception.victims import (
     detection_in_robot_frame,
     merge_same_kind,
     robot_to_map,
-    search_bands,
 )
+from sarbot.victims.detect import GroundPrior
 from sarbot.victims.data import read_yolo_dataset
 from sarbot.victims.evaluate import evaluate, iou
 
@@ -74,17 +74,60 @@ def test_tracker_reports_k_of_n_once_and_drops_flicker():
     assert (r.lat_deg, r.lon_deg) == pytest.approx((lat, lon))
 
 
-def test_search_bands_follow_the_ground_line():
-    # level camera 1 m high: ground disparity d(v) = B·fy/H·(v − cy)/fy·fx ... slope = B·fx/(fy·H)
-    line = GroundLine(slope=CAM.baseline_m * CAM.fx / (CAM.fy * 1.0), horizon_row=CAM.cy, v_top=250, v_bottom=479, support=1000)
-    bands = search_bands(line, CAM, (40, 12), n_bands=4, body_m=(0.6, 2.2), max_depth_m=30.0)
-    assert len(bands) == 4
-    assert all(b.y1 > CAM.cy for b in bands)  # nothing is searched above the horizon
-    widths = [b.max_size[0] for b in bands]
-    assert widths == sorted(widths)  # nearer (lower) bands search larger windows
-    # the lowest band reaches the bottom row, at depth H·fy/(479.5 − cy) ≈ 2.05 m: a 2.2 m body is ≈ 528 px wide
-    assert bands[-1].max_size[0] == pytest.approx(2.2 * CAM.fx / (1.0 * CAM.fy / (479 - CAM.cy)), rel=0.02)
-    assert search_bands(None, CAM, (40, 12)) == []
+LEVEL_LINE = GroundLine(slope=CAM.baseline_m * CAM.fx / (CAM.fy * 1.0), horizon_row=CAM.cy, v_top=250, v_bottom=479, support=1000)
+
+
+def test_each_window_size_is_searched_only_where_a_body_that_wide_can_lie():
+    # level camera 1 m high: ground at depth Z is on row cy + fy/Z; a 40 px window fits a 0.6..2.2 m body
+    # (slack ×0.8..×1.25) at Z = 0.8·0.6·fx/40 ≈ 5.9 m .. 1.25·2.2·fx/40 ≈ 33.9 m, i.e. from 30 m (max depth) to 5.9 m
+    prior = GroundPrior(LEVEL_LINE, CAM, (0.6, 2.2), 30.0)
+    y0, y1 = prior.rows_for_width(40, 12)
+    z_near = 0.8 * 0.6 * CAM.fx / 40
+    assert y1 == pytest.approx(CAM.cy + CAM.fy / z_near, abs=3)
+    assert y0 == pytest.approx(CAM.cy + CAM.fy / 30.0 - 12, abs=3)
+    # a 400 px window only fits bodies nearer than 1.25·2.2·fx/400 ≈ 3.4 m: low rows only
+    y0_big, y1_big = prior.rows_for_width(400, 120)
+    assert y1_big == CAM.height and y0_big > y0
+    assert prior.rows_for_width(4000, 1200) is None  # no body is that wide anywhere on the ground
+
+
+def test_windows_whose_disparity_is_not_the_ground_under_them_are_dropped():
+    v = CAM.cy + CAM.fy / 5.0  # ground 5 m away
+    d_ground = CAM.fx * CAM.baseline_m / 5.0
+    w = 1.5 * CAM.fx / 5.0
+    disp = np.full((CAM.height, CAM.width), np.nan, np.float32)
+    disp[int(v) - 30:int(v), 100:100 + int(w)] = d_ground * 1.05  # a body on that ground
+    disp[int(v) - 30:int(v), 400:400 + int(w)] = d_ground * 2.5  # a wall face 2 m away seen there
+    prior = GroundPrior(LEVEL_LINE, CAM, (0.6, 2.2), 30.0, disparity=disp, disparity_tol=1.6)
+    rects = np.array([[100, v - 30, w, 30], [400, v - 30, w, 30], [250, v - 30, w, 30]])  # the last: no data, kept
+    assert list(prior.keep(rects)) == [True, False, True]
+    with pytest.raises(ValueError, match="disparity is 10x10"):
+        GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).keep(rects)
+
+
+def test_one_cascade_for_both_orientations_names_each_side(tiny_both_cascade_path, tiny_cascade_path, synth_dataset):
+    # a cascade for both orientations finds the bodies; the head-left cascade names their side
+    det = VictimDetector(lying=tiny_both_cascade_path, upper_body=False, min_neighbors=1, lying_mode="both",
+                         orientation=tiny_cascade_path)
+    ds = read_yolo_dataset(synth_dataset)
+    right = {"head-left": 0, "head-right": 0}
+    seen = dict(right)
+    for im in ds.images:
+        img = cv2.imread(str(im.path))
+        dets = det.detect(img)
+        gt = [(b.x0, b.y0, b.w, b.h) for b in im.boxes if ds.classes[b.cls] in right]
+        if not dets or not gt:
+            continue
+        m = iou(np.array([d.box for d in dets]), np.array(gt))
+        for j, b in enumerate(bb for bb in im.boxes if ds.classes[bb.cls] in right):
+            if m[:, j].max() >= 0.3:
+                cls = ds.classes[b.cls]
+                seen[cls] += 1
+                right[cls] += int(dets[int(m[:, j].argmax())].kind == cls)
+    assert seen["head-left"] >= 5 and seen["head-right"] >= 5, seen  # both orientations found by one cascade
+    assert right["head-left"] >= 0.7 * seen["head-left"] and right["head-right"] >= 0.7 * seen["head-right"], (right, seen)
+    with pytest.raises(ValueError, match="lying_mode"):
+        VictimDetector(lying=tiny_cascade_path, upper_body=False, lying_mode="sideways")
 
 
 def test_detector_finds_synthetic_bodies_with_a_tiny_cascade(tiny_cascade_path, synth_dataset):
@@ -108,10 +151,7 @@ def test_detector_rejects_bad_input(tiny_cascade_path):
 
 
 def test_ground_prior_keeps_only_body_sized_windows_on_the_ground():
-    from sarbot.victims.detect import GroundPrior
-
-    line = GroundLine(slope=CAM.baseline_m * CAM.fx / (CAM.fy * 1.0), horizon_row=CAM.cy, v_top=250, v_bottom=479, support=1000)
-    prior = GroundPrior(line, CAM, (0.6, 2.2), 30.0)
+    prior = GroundPrior(LEVEL_LINE, CAM, (0.6, 2.2), 30.0)
     # ground 5 m away (level camera 1 m high) is on row cy + fy·1/5
     v = CAM.cy + CAM.fy / 5.0
     w_body = 1.5 * CAM.fx / 5.0  # a 1.5 m body at 5 m

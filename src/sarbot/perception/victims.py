@@ -7,11 +7,10 @@ perception pipeline names it.
 from sarbot.victims.detect import (
                                    KIND_COLOURS,
                                    Detection,
-                                   SearchBand,
+                                   GroundPrior,
                                    VictimDetector,
                                    draw_detections,
                                    merge_same_kind,
-                                   search_bands,
                                    stock_upper_body_path,
 )
 from sarbot.victims.track import (
@@ -25,7 +24,7 @@ from sarbot.victims.track import (
 __all__ = [
                                    "KIND_COLOURS",
                                    "Detection",
-                                   "SearchBand",
+                                   "GroundPrior",
                                    "VictimDetector",
                                    "VictimReport",
                                    "VictimTracker",
@@ -34,6 +33,5 @@ __all__ = [
                                    "draw_detections",
                                    "merge_same_kind",
                                    "robot_to_map",
-                                   "search_bands",
                                    "stock_upper_body_path",
 ]

@@ -7,10 +7,17 @@ trained on head-left bodies; head-right bodies are found by running it on the
 mirrored image (or by a cascade of their own). Each detection's ``score`` is the
 number of raw windows merged into it (OpenCV's neighbour count).
 
-Stereo-guided search (beyond the chapter): with a disparity map's ground line the
-image is cut into bands of rows below the horizon; in each band only window
-sizes a body lying there can have are searched (from the ground disparity:
-size = metres · fx / depth), and nothing above the horizon.
+Stereo-guided search (beyond the chapter): with the ground line from the disparity
+map, each window size is searched only on the rows where a body of that size can
+lie (its bottom edge on ground at depth Z: width = metres · fx / Z), nothing above
+the horizon; a window whose disparity says it floats above or stands in front of
+that ground (a wall, a tree, a car) is dropped.
+
+Two ways to find both orientations: ``lying_mode="mirror"`` runs the head-left
+cascade on the image and on its mirror (the chapter's two cascades, one trained);
+``lying_mode="both"`` runs one cascade trained on both orientations once and
+tells head-left from head-right by running the head-left ``orientation``
+cascade on each detection's neighbourhood, as is and mirrored (half the cost).
 """
 
 from __future__ import annotations
@@ -51,74 +58,59 @@ class Detection:
 
 
 @dataclass(frozen=True)
-class SearchBand:
-    """Rows y0..y1 (px) searched with windows between min_size and max_size (w, h)."""
-
-    y0: int
-    y1: int
-    min_size: tuple[int, int]
-    max_size: tuple[int, int]
-
-
-def search_bands(line, camera, window: tuple[int, int], n_bands: int = 6, body_m: tuple[float, float] = (0.6, 2.2),
-                 max_depth_m: float = 30.0, rise_m: float = 0.0) -> list[SearchBand]:
-    """Bands of rows and the window widths a lying body can have there (stereo-guided search).
-
-    ``line`` is the ground line (``disparity_at(rows)``); a body whose lowest point
-    is on row v lies at depth fx·B/d_g(v) and spans ``body_m`` metres (its
-    extent across the image, from end-on to side-on), so its box is between
-    body_m·fx/Z px wide. Each band also covers the rows of the tallest box above it,
-    and ``rise_m`` metres more (for upright people whose upper body is above the ground).
-    """
-    if line is None:
-        return []
-    rows = np.arange(camera.height)
-    d = line.disparity_at(rows)
-    d_min = camera.fx * camera.baseline_m / max_depth_m
-    ground = np.flatnonzero(d > d_min)
-    if ground.size == 0:
-        return []
-    top = int(ground[0])
-    edges = np.linspace(top, camera.height, n_bands + 1).round().astype(int)
-    aspect = window[1] / window[0]
-    out = []
-    for a, b in zip(edges[:-1], edges[1:]):
-        if b <= a:
-            continue
-        z_far = camera.fx * camera.baseline_m / max(float(d[a]), 1e-6)
-        z_near = camera.fx * camera.baseline_m / max(float(d[min(b, camera.height) - 1]), 1e-6)
-        wmin = max(window[0], int(body_m[0] * camera.fx / z_far))
-        wmax = max(wmin, int(math.ceil(body_m[1] * camera.fx / z_near)))
-        hmax = int(math.ceil(wmax * aspect))
-        rise = int(math.ceil(rise_m * camera.fy / z_near))
-        out.append(SearchBand(max(0, a - hmax - rise), int(b), (wmin, int(round(wmin * aspect))), (wmax, hmax)))
-    return out
-
-
-@dataclass(frozen=True)
 class GroundPrior:
-    """Stereo-guided search from the ground line: only rows below ``top_row`` are searched (one
-    region), and a raw window is kept only if its width fits a body of ``body_m`` metres standing
-    (``rise_m`` > 0: the window's bottom lies that far above the ground) or lying on the ground at
-    the depth of the ground under its bottom edge."""
+    """Stereo-guided search from the ground line (and optionally the disparity map).
+
+    A lying body (``rise_m`` = 0) has its box's bottom edge on the ground: at
+    bottom row v the ground's depth is Z(v) = fx·B / d_g(v), and the box is
+    ``body_m[0]``..``body_m[1]`` metres wide there (×0.8..×1.25 slack). An upper body
+    (``rise_m`` > 0) has its window's bottom that many metres above the ground.
+    With ``disparity`` (float px, the left image's, NaN/≤0 = none) a window is also
+    dropped when its central disparity disagrees with the ground under it: more
+    than ``disparity_tol`` × above d_g(bottom) (an upright surface nearer than that
+    ground: a wall, a car, a trunk) or below d_g(bottom) / ``disparity_tol`` − 1 px
+    (something far behind).
+    """
 
     line: object
     camera: object
     body_m: tuple[float, float] = (0.6, 2.2)
     max_depth_m: float = 30.0
     rise_m: float = 0.0
+    disparity: np.ndarray | None = None
+    disparity_tol: float = 1.6
+
+    def _ground(self) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, depth in m) of the image rows whose ground lies nearer than ``max_depth_m``."""
+        cam = self.camera
+        v = np.arange(cam.height, dtype=np.float64)
+        d = self.line.disparity_at(v)
+        ok = d > cam.fx * cam.baseline_m / self.max_depth_m
+        return v[ok], cam.fx * cam.baseline_m / d[ok]
 
     def top_row(self, aspect: float) -> int:
         """The highest row a window (height/width = ``aspect``) of a body on the ground can reach."""
         cam = self.camera
-        v = np.arange(cam.height, dtype=np.float64)
-        d = self.line.disparity_at(v)
-        ground = d > cam.fx * cam.baseline_m / self.max_depth_m
-        if not ground.any():
+        v, z = self._ground()
+        if v.size == 0:
             return cam.height
-        z = cam.fx * cam.baseline_m / d[ground]
-        top = v[ground] - self.body_m[1] * cam.fx / z * aspect * 1.25 - self.rise_m * cam.fy / z
+        top = v - self.body_m[1] * cam.fx / z * aspect * 1.25 - self.rise_m * cam.fy / z
         return int(max(0, np.floor(top.min())))
+
+    def rows_for_width(self, width_px: float, height_px: float) -> tuple[int, int] | None:
+        """Rows (y0, y1), y1 exclusive, that a window ``width_px`` × ``height_px`` of a lying body can
+        cover: its bottom edge on ground where that width fits ``body_m`` (with slack); None if nowhere."""
+        cam = self.camera
+        v, z = self._ground()
+        if v.size == 0:
+            return None
+        w_lo, w_hi = self.body_m[0] * cam.fx / z * 0.8, self.body_m[1] * cam.fx / z * 1.25
+        ok = (width_px >= w_lo) & (width_px <= w_hi)
+        if not ok.any():
+            return None
+        rows = v[ok]
+        y0 = int(max(0, np.floor(rows.min() - height_px - 2)))
+        return y0, int(min(cam.height, np.ceil(rows.max()) + 2))
 
     def keep(self, rects: np.ndarray) -> np.ndarray:
         """Boolean per raw window (x, y, w, h): consistent with the ground and the body size."""
@@ -140,7 +132,26 @@ class GroundPrior:
         z = np.where(dg > 0, cam.fx * cam.baseline_m / np.maximum(dg, 1e-9), np.inf)
         ok = (dg > 0) & (z <= self.max_depth_m)
         w = rects[:, 2]
-        return ok & (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
+        ok &= (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
+        if self.disparity is not None:
+            ok &= self._disparity_agrees(rects, dg)
+        return ok
+
+    def _disparity_agrees(self, rects: np.ndarray, dg: np.ndarray) -> np.ndarray:
+        """Per window: its central disparity is near the ground's under its bottom edge (no data: kept)."""
+        disp = self.disparity
+        if disp.shape != (self.camera.height, self.camera.width):
+            raise ValueError(f"disparity is {disp.shape[1]}x{disp.shape[0]}, the camera {self.camera.width}x{self.camera.height}")
+        out = np.ones(len(rects), bool)
+        for i, (x, y, w, h) in enumerate(rects.astype(np.int64)):
+            # the lower half of the box, its middle half across: the body, not what lies behind its top
+            patch = disp[max(0, y + h // 2):max(0, y + h), max(0, x + w // 4):max(0, x + w - w // 4)]
+            vals = patch[np.isfinite(patch) & (patch > 0)]
+            if vals.size < 5 or not dg[i] > 0:
+                continue
+            d = float(np.median(vals))
+            out[i] = dg[i] / self.disparity_tol - 1.0 <= d <= dg[i] * self.disparity_tol
+        return out
 
 
 def resolve_orientation(dets: list[Detection], min_iou: float = 0.3) -> list[Detection]:
@@ -178,10 +189,23 @@ def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> 
     return boxes, np.asarray(weights, np.float64).reshape(-1)
 
 
+def _scale_windows(window: tuple[int, int], scale_factor: float, limit: tuple[int, int]) -> list[tuple[int, int]]:
+    """The window sizes ``detectMultiScale`` tries (its own rounding), up to ``limit`` (w, h)."""
+    out, factor = [], 1.0
+    while True:
+        w, h = round(window[0] * factor), round(window[1] * factor)
+        if w > limit[0] or h > limit[1]:
+            return out
+        out.append((w, h))
+        factor *= scale_factor
+
+
 @dataclass
 class VictimDetector:
-    """Fused detector. ``lying`` is a head-left lying-body cascade XML; ``head_right`` an optional
-    cascade of its own (else the mirrored image is searched); ``upper_body`` True uses OpenCV's stock one."""
+    """Fused detector. ``lying`` is the lying-body cascade XML: a head-left one (``lying_mode``
+    "mirror": the mirrored image is searched for head-right bodies, or ``head_right`` is a cascade
+    of its own) or one for both orientations ("both", with the head-left ``orientation`` cascade
+    telling them apart); ``upper_body`` True uses OpenCV's stock cascade."""
 
     lying: str | Path | None | bool = None  # None: the shipped cascade; False: none
     head_right: str | Path | None = None
@@ -190,17 +214,26 @@ class VictimDetector:
     min_neighbors: int = 6
     upper_min_neighbors: int = 3
     max_size: tuple[int, int] | None = None
-    upper_downscale: float = 2.0
+    upper_downscale: float = 2.0  # the upper-body cascade searches the image shrunk by this factor
     lying_box_aspect: float | None = 5.0  # width/height of the reported body box (training boxes' median); None: the window
-    resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one  # the upper-body cascade searches the image shrunk by this factor
+    resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one
+    lying_mode: str | None = None  # "mirror" | "both"; None: from the shipped default / the cascade
+    orientation: str | Path | None = None  # head-left cascade for lying_mode "both" (None: the shipped one)
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.lying is None:
-            self.lying = default_lying_cascade()
+            self.lying, mode = default_lying_cascade()
+            self.lying_mode = self.lying_mode or mode
         elif self.lying is False:  # upper body only (the baseline)
             self.lying = None
+        self.lying_mode = self.lying_mode or "mirror"
+        if self.lying_mode not in ("mirror", "both"):
+            raise ValueError(f"lying_mode must be 'mirror' or 'both', got {self.lying_mode!r}")
+        if self.lying and self.lying_mode == "both" and self.orientation is None:
+            self.orientation = MODEL_DIR / "lying_head_left.xml"
         for key, path in (("lying", self.lying), ("head_right", self.head_right),
+                          ("orientation", self.orientation if self.lying_mode == "both" else None),
                           ("upper_body", stock_upper_body_path() if self.upper_body is True else self.upper_body)):
             if path:
                 c = cv2.CascadeClassifier(str(path))
@@ -221,29 +254,64 @@ class VictimDetector:
     def _raw(self, key: str, grey: np.ndarray, prior: GroundPrior | None, mirror: bool = False) -> np.ndarray:
         """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
 
-        The upper-body cascade searches the image shrunk by ``upper_downscale``;
-        with a ground ``prior`` only the rows from its top row down are searched and
-        windows inconsistent with the ground are dropped.
+        The upper-body cascade searches the image shrunk by ``upper_downscale``.
+        With a ground ``prior`` a lying-body cascade searches each window size only on
+        the rows a body of that size can cover (one ``detectMultiScale`` call per size
+        on that strip); the upper body only from the prior's top row down. Windows
+        inconsistent with the ground are dropped.
         """
         c = self._classifiers[key]
-        W = grey.shape[1]
-        img = grey[:, ::-1] if mirror else grey
+        H, W = grey.shape
+        img = np.ascontiguousarray(grey[:, ::-1]) if mirror else grey
         scale = self.upper_downscale if key == "upper_body" else 1.0
-        win = c.getOriginalWindowSize()
-        top = prior.top_row(win[1] / win[0]) if prior is not None else 0
-        sub = img[top:]
-        if scale != 1.0:
-            sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
-        if sub.shape[0] < win[1] or sub.shape[1] < win[0]:
-            return np.zeros((0, 4), np.int64)
-        kw = {} if self.max_size is None else {"maxSize": self.max_size}
-        r = np.asarray(c.detectMultiScale(np.ascontiguousarray(sub), scaleFactor=self.scale_factor, minNeighbors=0, **kw),
-                       np.float64).reshape(-1, 4)
-        r = np.round(r * scale).astype(np.int64)
-        r[:, 1] += top
+        win = tuple(c.getOriginalWindowSize())
+        limit = self.max_size or (W, H)
+        if prior is not None and key != "upper_body" and prior.rise_m == 0:
+            parts = []
+            for w, h in _scale_windows(win, self.scale_factor, limit):
+                rows = prior.rows_for_width(w, h)
+                if rows is None or rows[1] - rows[0] < h:
+                    continue
+                r = np.asarray(c.detectMultiScale(img[rows[0]:rows[1]], scaleFactor=self.scale_factor, minNeighbors=0,
+                                                  minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
+                r[:, 1] += rows[0]
+                parts.append(r)
+            r = np.concatenate(parts) if parts else np.zeros((0, 4), np.int64)
+        else:
+            top = prior.top_row(win[1] / win[0]) if prior is not None else 0
+            sub = img[top:]
+            if scale != 1.0:
+                sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
+            if sub.shape[0] < win[1] or sub.shape[1] < win[0]:
+                return np.zeros((0, 4), np.int64)
+            kw = {} if self.max_size is None else {"maxSize": self.max_size}
+            r = np.asarray(c.detectMultiScale(np.ascontiguousarray(sub), scaleFactor=self.scale_factor, minNeighbors=0, **kw),
+                           np.float64).reshape(-1, 4)
+            r = np.round(r * scale).astype(np.int64)
+            r[:, 1] += top
         if mirror and len(r):
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
+
+    def _orientation(self, grey: np.ndarray, box) -> tuple[str, float]:
+        """Head-left or head-right for a lying detection (window box x, y, w, h): the head-left
+        cascade's raw windows around it, in the image and in its mirror; the side with more wins."""
+        c = self._classifiers["orientation"]
+        H, W = grey.shape
+        x, y, w, h = (int(v) for v in box)
+        mx, my = w // 3 + 2, h // 2 + 2
+        x0, y0, x1, y1 = max(0, x - mx), max(0, y - my), min(W, x + w + mx), min(H, y + h + my)
+        crop = grey[y0:y1, x0:x1]
+        win = c.getOriginalWindowSize()
+        lo = (max(win[0], int(w / 1.3)), max(win[1], int(h / 1.3)))
+        hi = (max(lo[0], int(w * 1.3) + 1), max(lo[1], int(h * 1.3) + 1))
+        if crop.shape[0] < lo[1] or crop.shape[1] < lo[0]:
+            return "head-left", 0.0
+        counts = []
+        for im in (crop, np.ascontiguousarray(crop[:, ::-1])):
+            r = c.detectMultiScale(im, scaleFactor=1.1, minNeighbors=0, minSize=lo, maxSize=hi)
+            counts.append(len(r) if r is not None else 0)
+        return ("head-left" if counts[0] >= counts[1] else "head-right"), float(counts[0] - counts[1])
 
     def _body_box(self, b) -> tuple[int, int, int, int]:
         """The body's box from a merged window: training grew each body box to the window's aspect
@@ -262,7 +330,12 @@ class VictimDetector:
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
         dets: list[Detection] = []
-        if "lying" in self._classifiers:
+        if "lying" in self._classifiers and self.lying_mode == "both":
+            boxes, score = merge_same_kind(self._raw("lying", grey, bands), self.min_neighbors)
+            for b, s in zip(boxes, score):
+                kind, _ = self._orientation(grey, b)
+                dets.append(Detection(kind, *map(int, self._body_box(b)), float(s)))
+        elif "lying" in self._classifiers:
             left = self._raw("lying", grey, bands)
             right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
             lying = []
@@ -277,12 +350,16 @@ class VictimDetector:
         return dets
 
 
-def default_lying_cascade() -> Path:
-    """The shipped head-left lying-body cascade."""
-    p = MODEL_DIR / "lying_head_left.xml"
-    if not p.is_file():
-        raise FileNotFoundError(f"the shipped cascade {p} is missing; train one with 'sarbot victims train'")
-    return p
+SHIPPED_LYING = (("lying.xml", "both"), ("lying_head_left.xml", "mirror"))
+
+
+def default_lying_cascade() -> tuple[Path, str]:
+    """The shipped lying-body cascade and its mode: one for both orientations if shipped, else head-left."""
+    for name, mode in SHIPPED_LYING:
+        p = MODEL_DIR / name
+        if p.is_file():
+            return p, mode
+    raise FileNotFoundError(f"no shipped lying-body cascade in {MODEL_DIR}; train one with 'sarbot victims train'")
 
 
 def draw_detections(image: np.ndarray, dets: list[Detection]) -> np.ndarray:
