@@ -429,7 +429,9 @@ class VictimsConfig(Section):
     ``lying_mode`` how it finds both orientations: ``mirror`` (a head-left cascade,
     run on the mirrored image too) or ``both`` (one cascade for both, the head-left
     ``orientation_cascade`` telling them apart; null = the shipped one); null = the
-    shipped cascade's mode, else ``mirror``;
+    shipped cascade's mode, else ``mirror``; ``other_pose`` adds the cascade for curled,
+    sitting, covered and end-on bodies (``other_cascade``, null = the shipped one if any;
+    ``other_min_m``..``other_max_m`` wide on the ground);
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
     shrunk by ``upper_downscale`` (it is the slowest part). Stereo-guided search
@@ -444,6 +446,11 @@ class VictimsConfig(Section):
     cascade: str | None = None
     lying_mode: Literal["mirror", "both"] | None = None
     orientation_cascade: str | None = None
+    other_pose: bool = True
+    other_cascade: str | None = None
+    other_min_neighbors: int = Field(6, ge=0)
+    other_min_m: float = Field(0.4, gt=0.0)
+    other_max_m: float = Field(1.9, gt=0.0)
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
     min_neighbors: int = Field(6, ge=0)
     upper_body: bool = True

@@ -102,24 +102,31 @@ def _detector(args, cfg):
     from sarbot.victims.detect import VictimDetector
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
-    return VictimDetector(lying=lying, lying_mode=getattr(args, "lying_mode", None) or cfg.lying_mode, orientation=cfg.orientation_cascade, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
+    other = False if getattr(args, "no_other", False) or not cfg.other_pose else cfg.other_cascade
+    return VictimDetector(lying=lying, other=other, other_min_neighbors=cfg.other_min_neighbors,
+                          lying_mode=getattr(args, "lying_mode", None) or cfg.lying_mode, orientation=cfg.orientation_cascade, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
                           scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors,
                           upper_downscale=cfg.upper_downscale)
 
 
-def guided_bands(line, camera, cfg, window, upper_window, disparity=None):
-    """Stereo-guided search priors for the lying-body and the upper-body cascades (None where not used);
-    with ``disparity`` (and ``cfg.disparity_check``) lying-body windows must also agree with it."""
+def guided_bands(line, camera, cfg, det, disparity=None):
+    """Stereo-guided search priors (lying body, upper body, other pose; None where that cascade is not
+    used) for detector ``det``; with ``disparity`` (and ``cfg.disparity_check``) windows of bodies on
+    the ground must also agree with it."""
     from sarbot.victims.detect import GroundPrior
 
+    if line is None:
+        return None, None, None
     disp = disparity if cfg.disparity_check else None
     lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp,
-                        disparity_tol=cfg.disparity_tol) if window[0] else None
-    upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if upper_window[0] else None
-    return lying, upper
+                        disparity_tol=cfg.disparity_tol) if det.window[0] else None
+    upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] else None
+    other = GroundPrior(line, camera, (cfg.other_min_m, cfg.other_max_m), cfg.max_depth_m, disparity=disp,
+                        disparity_tol=cfg.disparity_tol) if det.other_window[0] else None
+    return lying, upper, other
 
 
-def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, window: tuple[int, int], upper_window: tuple[int, int]):
+def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, det):
     """Per image: the ground line from its stereo pair (right/ and calib.yaml beside images/) → search bands."""
     import cv2
 
@@ -141,9 +148,7 @@ def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, window: tuple[int, int], uppe
             right = cv2.resize(right, c.size, interpolation=cv2.INTER_AREA)
         e = est.setdefault(c.size, TraversabilityEstimator(c, full_cfg.traversability, full_cfg.stereo))
         res = e.process(left, right)
-        if res.line is None:
-            return None, None
-        return guided_bands(res.line, c, cfg, window, upper_window, res.disparity)
+        return guided_bands(res.line, c, cfg, det, res.disparity)
 
     return fn
 
@@ -186,7 +191,7 @@ def _eval(args: argparse.Namespace) -> int:
     cfg = full.victims
     ds = read_yolo_dataset(args.dataset)
     det = _detector(args, cfg)
-    bands = _stereo_bands_fn(Path(args.dataset), cfg, full, det.window, det.upper_window) if args.stereo else None
+    bands = _stereo_bands_fn(Path(args.dataset), cfg, full, det) if args.stereo else None
     r = evaluate(det, ds, bands_fn=bands, limit=args.limit, min_width=cfg.train.min_box_width_px, min_height=cfg.train.min_box_height_px)
     r["stereo_guided"] = bool(args.stereo)
     r["upper_body"] = "upper_body" in det._classifiers
@@ -249,16 +254,19 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
         data.append((left, res.line, res.disparity))
-    kw = dict(lying=cfg.cascade, lying_mode=cfg.lying_mode, orientation=cfg.orientation_cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors,
-              upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale)
-    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**kw, upper_body=False),
-                "upper body only": VictimDetector(**{**kw, "lying": False})}
+    kw = dict(lying=cfg.cascade, lying_mode=cfg.lying_mode, orientation=cfg.orientation_cascade, scale_factor=cfg.scale_factor,
+              min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
+              other=cfg.other_cascade if cfg.other_pose else False, other_min_neighbors=cfg.other_min_neighbors)
+    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**{**kw, "upper_body": False, "other": False}),
+                "upper body only": VictimDetector(**{**kw, "lying": False, "other": False})}
+    if variants["fused"].other_window[0]:
+        variants["other pose only"] = VictimDetector(**{**kw, "lying": False, "upper_body": False})
     rows = []
     for name, det in variants.items():
         for guided in (False, True):
             times = []
             for left, line, disp in data:
-                bands = guided_bands(line, cam, cfg, det.window, det.upper_window, disp) if (guided and line is not None) else (None, None)
+                bands = guided_bands(line, cam, cfg, det, disp) if guided else (None, None, None)
                 det.detect(left, *bands)
                 for _ in range(repeat):
                     t0 = time.perf_counter()
@@ -303,6 +311,7 @@ def _add_more(sub) -> None:
     d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
     d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
     d.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
+    d.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_detect)
@@ -310,6 +319,7 @@ def _add_more(sub) -> None:
     e.add_argument("dataset")
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     e.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
+    e.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     e.add_argument("--no-upper-body", action="store_true")
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
@@ -365,8 +375,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
             right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
             res = est.process(left, right)
-            bands = guided_bands(res.line, cam, cfg, det.window, det.upper_window, res.disparity) \
-                if (res.line is not None and cfg.stereo_guided) else (None, None)
+            bands = guided_bands(res.line, cam, cfg, det, res.disparity) if cfg.stereo_guided else (None, None, None)
             dets = det.detect(left, *bands)
             pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
             pose = (rec["x"], rec["y"], rec["yaw"]) if true_pose else \
@@ -445,6 +454,7 @@ def _add_track(sub) -> None:
     t.add_argument("dataset", nargs="+", help="'sarbot sim export-victims' directories")
     t.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     t.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
+    t.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     t.add_argument("--no-upper-body", action="store_true")
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")

@@ -29,7 +29,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0)}
+KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0), "other-pose": (255, 0, 255)}
 MODEL_DIR = Path(__file__).with_name("models")
 
 
@@ -189,6 +189,16 @@ def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> 
     return boxes, np.asarray(weights, np.float64).reshape(-1)
 
 
+def _iou_one(box, boxes: np.ndarray) -> np.ndarray:
+    """IoU of one box (x, y, w, h) with each of ``boxes`` (N, 4)."""
+    x, y, w, h = (float(v) for v in box)
+    b = np.asarray(boxes, np.float64)
+    ix = np.clip(np.minimum(x + w, b[:, 0] + b[:, 2]) - np.maximum(x, b[:, 0]), 0, None)
+    iy = np.clip(np.minimum(y + h, b[:, 1] + b[:, 3]) - np.maximum(y, b[:, 1]), 0, None)
+    inter = ix * iy
+    return inter / (w * h + b[:, 2] * b[:, 3] - inter)
+
+
 def _scale_windows(window: tuple[int, int], scale_factor: float, limit: tuple[int, int]) -> list[tuple[int, int]]:
     """The window sizes ``detectMultiScale`` tries (its own rounding), up to ``limit`` (w, h)."""
     out, factor = [], 1.0
@@ -219,6 +229,8 @@ class VictimDetector:
     resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one
     lying_mode: str | None = None  # "mirror" | "both"; None: from the shipped default / the cascade
     orientation: str | Path | None = None  # head-left cascade for lying_mode "both" (None: the shipped one)
+    other: str | Path | None | bool = None  # curled / sitting / covered / end-on bodies; None: the shipped one if any
+    other_min_neighbors: int = 6
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -230,10 +242,13 @@ class VictimDetector:
         self.lying_mode = self.lying_mode or "mirror"
         if self.lying_mode not in ("mirror", "both"):
             raise ValueError(f"lying_mode must be 'mirror' or 'both', got {self.lying_mode!r}")
+        if self.other is None:
+            self.other = MODEL_DIR / "other_pose.xml" if (MODEL_DIR / "other_pose.xml").is_file() else False
         if self.lying and self.lying_mode == "both" and self.orientation is None:
             self.orientation = MODEL_DIR / "lying_head_left.xml"
         for key, path in (("lying", self.lying), ("head_right", self.head_right),
                           ("orientation", self.orientation if self.lying_mode == "both" else None),
+                          ("other", self.other or None),
                           ("upper_body", stock_upper_body_path() if self.upper_body is True else self.upper_body)):
             if path:
                 c = cv2.CascadeClassifier(str(path))
@@ -322,10 +337,15 @@ class VictimDetector:
         bh = min(h, max(1, int(round(w / self.lying_box_aspect))))
         return x, y + (h - bh) // 2, w, bh
 
+    @property
+    def other_window(self) -> tuple[int, int]:
+        return tuple(self._classifiers["other"].getOriginalWindowSize()) if "other" in self._classifiers else (0, 0)
+
     def detect(self, image: np.ndarray, bands: GroundPrior | None = None,
-               upper_bands: GroundPrior | None = None) -> list[Detection]:
+               upper_bands: GroundPrior | None = None, other_bands: GroundPrior | None = None) -> list[Detection]:
         """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
-        lying-body search and ``upper_bands`` the upper-body search (stereo-guided)."""
+        lying-body search, ``upper_bands`` the upper-body and ``other_bands`` the other-pose search
+        (stereo-guided). An other-pose box on a lying body (IoU ≥ 0.3) gives way to the lying one."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
@@ -343,6 +363,13 @@ class VictimDetector:
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
                 lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
             dets += resolve_orientation(lying) if self.resolve_orientation else lying
+        if "other" in self._classifiers:
+            boxes, score = merge_same_kind(self._raw("other", grey, other_bands), self.other_min_neighbors)
+            lying_boxes = np.array([d.box for d in dets]).reshape(-1, 4)
+            for b, sc in zip(boxes, score):
+                if len(lying_boxes) and _iou_one(b, lying_boxes).max() >= 0.3:
+                    continue
+                dets.append(Detection("other-pose", *map(int, b), float(sc)))
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
