@@ -434,13 +434,14 @@ class VictimsConfig(Section):
     ``other_min_m``..``other_max_m`` wide on the ground);
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
-    shrunk by ``upper_downscale`` (it is the slowest part). Stereo-guided search
-    (``stereo_guided``) searches only rows a body on the ground can reach and keeps
-    windows whose width fits a body ``body_min_m``..``body_max_m`` across at the
-    ground's depth, up to ``max_depth_m``; with ``disparity_check`` a window's disparity
-    must lie within ×``disparity_tol`` of the ground's under it. Tracking reports a victim seen in
-    ``track_k`` of the last ``track_n`` frames within ``track_gate_m`` of its track;
-    only detections nearer than ``track_max_depth_m`` are placed and tracked.
+    shrunk by ``upper_downscale``. Stereo-guided search (``stereo_guided``) searches
+    each window size only on the rows where a body ``body_min_m``..``body_max_m``
+    across that wide can lie, up to ``max_depth_m``; with ``disparity_check`` a
+    window's disparity must lie within ×``disparity_tol`` of the ground's under it.
+    Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
+    within ``track_gate_m`` of its track (wider far away: 3 × the range error from
+    ``track_disparity_sigma_px``); only detections nearer than
+    ``track_max_depth_m`` are placed and tracked.
     """
 
     cascade: str | None = None
@@ -465,6 +466,7 @@ class VictimsConfig(Section):
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)
+    track_disparity_sigma_px: float = Field(0.25, ge=0.0)  # the gate widens with range: 3·Z²·σ_d/(fx·B)
     track_max_depth_m: float = Field(25.0, gt=0.0)  # positions from farther detections are too uncertain
     train: VictimsTrainConfig = VictimsTrainConfig()
 

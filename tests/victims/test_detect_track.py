@@ -172,3 +172,20 @@ def test_one_body_seen_both_ways_keeps_the_stronger_orientation():
             Detection("head-left", 400, 60, 50, 15, 7.0)]
     kept = resolve_orientation(dets)
     assert [(d.kind, d.x) for d in kept] == [("head-right", 105), ("head-left", 400)]
+
+
+def test_far_observations_join_their_track_through_a_wider_gate():
+    frame = LocalFrame(50.844, 4.396)
+    # at 20 m a stereo fix scatters by metres along the ray: 2.5 m apart, sigma 1 m -> one track, reported
+    tr = VictimTracker(frame, k=3, n=5, gate_m=1.0)
+    reps = []
+    for i, e in enumerate([20.0, 22.5, 20.3, 22.0]):
+        reps += tr.update(i, [(e, 0.0, "head-left", 1.0)])
+    assert len(reps) == 1
+    # without the sigma the same fixes never gather three in one track
+    tr = VictimTracker(frame, k=3, n=5, gate_m=1.0)
+    assert sum(len(tr.update(i, [(e, 0.0, "head-left")])) for i, e in enumerate([20.0, 22.5, 20.0, 22.5, 18.0])) == 0
+    with pytest.raises(ValueError, match="finite"):
+        tr.update(9, [(float("nan"), 0.0, "head-left")])
+    with pytest.raises(ValueError, match="sigma_m"):
+        tr.update(9, [(1.0, 0.0)])

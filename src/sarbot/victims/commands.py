@@ -388,7 +388,8 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
                 if f > cfg.track_max_depth_m:
                     continue
-                obs.append((*robot_to_map(f, l, pose), d.kind))
+                sigma = (cam.fx * cam.baseline_m / disp) ** 2 * cfg.track_disparity_sigma_px / (cam.fx * cam.baseline_m)
+                obs.append((*robot_to_map(f, l, pose), d.kind, sigma))
             tracker.update(rec["frame"], obs)
             for b in rec["boxes"]:
                 x0, y0, x1, y1 = b["box"]

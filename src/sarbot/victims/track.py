@@ -83,7 +83,9 @@ class VictimReport:
 class VictimTracker:
     """Associates per-frame victim positions (ENU) with tracks; reports a track seen in k of the last n frames, once.
 
-    Observations join the nearest track within ``gate_m``; a newly confirmed track
+    Observations (east, north, kind[, sigma_m]) join the nearest track within
+    max(``gate_m``, 3·sigma_m): sigma_m is the observation's range uncertainty (stereo:
+    Z²·σ_d / (fx·B), growing with the square of the distance); a newly confirmed track
     within ``merge_m`` of an earlier report is taken as the same victim and not
     reported again.
     """
@@ -100,10 +102,16 @@ class VictimTracker:
         self._next = 0
 
     def update(self, frame_no: int, observations: list[tuple[float, float, str]]) -> list[VictimReport]:
-        """Add one frame's observations (east, north, kind); returns reports newly confirmed in this frame."""
+        """Add one frame's observations (east, north, kind[, sigma_m]); returns reports newly confirmed in this frame."""
         used: set[int] = set()
-        for e, n, kind in observations:
-            best, dist = None, self.gate_m
+        for obs in observations:
+            if len(obs) not in (3, 4):
+                raise ValueError(f"an observation is (east, north, kind[, sigma_m]), got {obs!r}")
+            e, n, kind = obs[:3]
+            sigma = float(obs[3]) if len(obs) == 4 else 0.0
+            if not (math.isfinite(e) and math.isfinite(n) and math.isfinite(sigma) and sigma >= 0):
+                raise ValueError(f"observation position and sigma must be finite (sigma >= 0), got {obs!r}")
+            best, dist = None, max(self.gate_m, 3.0 * sigma)
             for t in self.tracks:
                 if t.id in used:
                     continue
