@@ -231,6 +231,7 @@ class VictimDetector:
     orientation: str | Path | None = None  # head-left cascade for lying_mode "both" (None: the shipped one)
     other: str | Path | None | bool = None  # curled / sitting / covered / end-on bodies; None: the shipped one if any
     other_min_neighbors: int = 6
+    min_width_px: int = 30  # no body narrower than this is searched (full-image px; training used none narrower)
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -284,6 +285,8 @@ class VictimDetector:
         if prior is not None and key != "upper_body" and prior.rise_m == 0:
             parts = []
             for w, h in _scale_windows(win, self.scale_factor, limit):
+                if w < self.min_width_px:
+                    continue
                 rows = prior.rows_for_width(w, h)
                 if rows is None or rows[1] - rows[0] < h:
                     continue
@@ -299,7 +302,9 @@ class VictimDetector:
                 sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
             if sub.shape[0] < win[1] or sub.shape[1] < win[0]:
                 return np.zeros((0, 4), np.int64)
-            kw = {} if self.max_size is None else {"maxSize": self.max_size}
+            kw = {} if self.max_size is None else {"maxSize": tuple(int(v / scale) for v in self.max_size)}
+            if self.min_width_px > win[0] * scale:  # skip the window sizes narrower than min_width_px
+                kw["minSize"] = (int(math.ceil(self.min_width_px / scale)), int(math.ceil(self.min_width_px / scale * win[1] / win[0])))
             r = np.asarray(c.detectMultiScale(np.ascontiguousarray(sub), scaleFactor=self.scale_factor, minNeighbors=0, **kw),
                            np.float64).reshape(-1, 4)
             r = np.round(r * scale).astype(np.int64)
