@@ -189,3 +189,17 @@ def test_far_observations_join_their_track_through_a_wider_gate():
         tr.update(9, [(float("nan"), 0.0, "head-left")])
     with pytest.raises(ValueError, match="sigma_m"):
         tr.update(9, [(1.0, 0.0)])
+
+
+def test_other_pose_windows_are_searched_only_over_obstacles():
+    obst = np.zeros((CAM.height, CAM.width), bool)
+    obst[300:330, 200:230] = True  # one 30 x 30 px blob standing out of the ground
+    prior = GroundPrior(LEVEL_LINE, CAM, (0.4, 1.9), 30.0, obstacle=obst, min_obstacle_share=0.15)
+    spans = prior.column_spans(280, 340, 24, 16)
+    assert len(spans) == 1
+    x0, x1 = spans[0]
+    # every 24 px window covering >= 15 % blob lies inside the span, and the span is not much wider
+    assert x0 <= 200 - 24 + 4 and x1 >= 230 + 24 - 4 - 2
+    assert x1 - x0 <= 30 + 2 * 24 + 4
+    assert prior.column_spans(0, 100, 24, 16) == []  # no blob in those rows
+    assert GroundPrior(LEVEL_LINE, CAM).column_spans(0, 100, 24, 16) == [(0, CAM.width)]

@@ -109,10 +109,11 @@ def _detector(args, cfg):
                           upper_downscale=cfg.upper_downscale)
 
 
-def guided_bands(line, camera, cfg, det, disparity=None):
+def guided_bands(line, camera, cfg, det, disparity=None, obstacle=None):
     """Stereo-guided search priors (lying body, upper body, other pose; None where that cascade is not
     used) for detector ``det``; with ``disparity`` (and ``cfg.disparity_check``) windows of bodies on
-    the ground must also agree with it."""
+    the ground must also agree with it; the other-pose cascade searches only where ``obstacle`` (bool
+    mask) is set, and not at all without it."""
     from sarbot.victims.detect import GroundPrior
 
     if line is None:
@@ -122,7 +123,7 @@ def guided_bands(line, camera, cfg, det, disparity=None):
                         disparity_tol=cfg.disparity_tol) if det.window[0] else None
     upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] else None
     other = GroundPrior(line, camera, (cfg.other_min_m, cfg.other_max_m), cfg.max_depth_m, disparity=disp,
-                        disparity_tol=cfg.disparity_tol) if det.other_window[0] else None
+                        disparity_tol=cfg.disparity_tol, obstacle=obstacle) if det.other_window[0] and obstacle is not None else None
     return lying, upper, other
 
 
@@ -148,7 +149,7 @@ def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, det):
             right = cv2.resize(right, c.size, interpolation=cv2.INTER_AREA)
         e = est.setdefault(c.size, TraversabilityEstimator(c, full_cfg.traversability, full_cfg.stereo))
         res = e.process(left, right)
-        return guided_bands(res.line, c, cfg, det, res.disparity)
+        return guided_bands(res.line, c, cfg, det, res.disparity, res.masks()["obstacle"])
 
     return fn
 
@@ -253,7 +254,7 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         left = cv2.resize(cv2.imread(str(p), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
-        data.append((left, res.line, res.disparity))
+        data.append((left, res.line, res.disparity, res.masks()["obstacle"]))
     kw = dict(lying=cfg.cascade, lying_mode=cfg.lying_mode, orientation=cfg.orientation_cascade, scale_factor=cfg.scale_factor,
               min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
               other=cfg.other_cascade if cfg.other_pose else False, other_min_neighbors=cfg.other_min_neighbors)
@@ -265,8 +266,8 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
     for name, det in variants.items():
         for guided in (False, True):
             times = []
-            for left, line, disp in data:
-                bands = guided_bands(line, cam, cfg, det, disp) if guided else (None, None, None)
+            for left, line, disp, obst in data:
+                bands = guided_bands(line, cam, cfg, det, disp, obst) if guided else (None, None, None)
                 det.detect(left, *bands)
                 for _ in range(repeat):
                     t0 = time.perf_counter()
@@ -375,7 +376,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
             right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
             res = est.process(left, right)
-            bands = guided_bands(res.line, cam, cfg, det, res.disparity) if cfg.stereo_guided else (None, None, None)
+            bands = guided_bands(res.line, cam, cfg, det, res.disparity, res.masks()["obstacle"]) if cfg.stereo_guided else (None, None, None)
             dets = det.detect(left, *bands)
             pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
             pose = (rec["x"], rec["y"], rec["yaw"]) if true_pose else \

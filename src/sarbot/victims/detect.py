@@ -69,7 +69,10 @@ class GroundPrior:
     dropped when its central disparity disagrees with the ground under it: more
     than ``disparity_tol`` × above d_g(bottom) (an upright surface nearer than that
     ground: a wall, a car, a trunk) or below d_g(bottom) / ``disparity_tol`` − 1 px
-    (something far behind).
+    (something far behind). With ``obstacle`` (the traversability pipeline's obstacle
+    mask) only windows at least ``min_obstacle_share`` covered by obstacle pixels are
+    searched (:meth:`column_spans`): for bodies that stand out of the ground (curled,
+    sitting), not for flat prone ones the roughness band may call ground.
     """
 
     line: object
@@ -79,6 +82,8 @@ class GroundPrior:
     rise_m: float = 0.0
     disparity: np.ndarray | None = None
     disparity_tol: float = 1.6
+    obstacle: np.ndarray | None = None  # bool (rows, cols): where stereo sees something standing out of the ground
+    min_obstacle_share: float = 0.15
 
     def _ground(self) -> tuple[np.ndarray, np.ndarray]:
         """(rows, depth in m) of the image rows whose ground lies nearer than ``max_depth_m``."""
@@ -111,6 +116,29 @@ class GroundPrior:
         rows = v[ok]
         y0 = int(max(0, np.floor(rows.min() - height_px - 2)))
         return y0, int(min(cam.height, np.ceil(rows.max()) + 2))
+
+    def column_spans(self, y0: int, y1: int, w: int, h: int, step: int = 2) -> list[tuple[int, int]]:
+        """Column ranges (x0, x1) of the strip rows y0..y1 holding every ``w`` × ``h`` window (on a
+        ``step`` px grid) that is at least ``min_obstacle_share`` obstacle; all columns without a mask."""
+        W = self.camera.width
+        if self.obstacle is None:
+            return [(0, W)]
+        m = self.obstacle[y0:y1]
+        if m.shape[0] < h or m.shape[1] < w:
+            return []
+        ii = cv2.integral(m.astype(np.uint8))  # (rows+1, cols+1) int32
+        ys, xs = np.arange(0, m.shape[0] - h + 1, step), np.arange(0, m.shape[1] - w + 1, step)
+        share = (ii[ys[:, None] + h, xs[None, :] + w] - ii[ys[:, None], xs[None, :] + w]
+                 - ii[ys[:, None] + h, xs[None, :]] + ii[ys[:, None], xs[None, :]]) / float(w * h)
+        ok = (share >= self.min_obstacle_share).any(axis=0)
+        spans: list[tuple[int, int]] = []
+        for x in xs[ok]:
+            a, b = max(0, int(x) - step), min(W, int(x) + w + step)
+            if spans and a <= spans[-1][1]:
+                spans[-1] = (spans[-1][0], max(spans[-1][1], b))
+            else:
+                spans.append((a, b))
+        return spans
 
     def keep(self, rects: np.ndarray) -> np.ndarray:
         """Boolean per raw window (x, y, w, h): consistent with the ground and the body size."""
@@ -290,10 +318,13 @@ class VictimDetector:
                 rows = prior.rows_for_width(w, h)
                 if rows is None or rows[1] - rows[0] < h:
                     continue
-                r = np.asarray(c.detectMultiScale(img[rows[0]:rows[1]], scaleFactor=self.scale_factor, minNeighbors=0,
-                                                  minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
-                r[:, 1] += rows[0]
-                parts.append(r)
+                spans = prior.column_spans(rows[0], rows[1], w, h) if key == "other" else [(0, W)]
+                for x0, x1 in spans:
+                    r = np.asarray(c.detectMultiScale(img[rows[0]:rows[1], x0:x1], scaleFactor=self.scale_factor, minNeighbors=0,
+                                                      minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
+                    r[:, 0] += x0
+                    r[:, 1] += rows[0]
+                    parts.append(r)
             r = np.concatenate(parts) if parts else np.zeros((0, 4), np.int64)
         else:
             top = prior.top_row(win[1] / win[0]) if prior is not None else 0
@@ -350,7 +381,9 @@ class VictimDetector:
                upper_bands: GroundPrior | None = None, other_bands: GroundPrior | None = None) -> list[Detection]:
         """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
         lying-body search, ``upper_bands`` the upper-body and ``other_bands`` the other-pose search
-        (stereo-guided). An other-pose box on a lying body (IoU ≥ 0.3) gives way to the lying one."""
+        (stereo-guided). The other-pose cascade runs only with ``other_bands`` (on stereo's
+        obstacles: whole-frame it would cost more than the rest and fire on rubble); its box
+        on a lying body (IoU ≥ 0.3) gives way to the lying one."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
@@ -368,7 +401,7 @@ class VictimDetector:
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
                 lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
             dets += resolve_orientation(lying) if self.resolve_orientation else lying
-        if "other" in self._classifiers:
+        if "other" in self._classifiers and other_bands is not None:
             boxes, score = merge_same_kind(self._raw("other", grey, other_bands), self.other_min_neighbors)
             lying_boxes = np.array([d.box for d in dets]).reshape(-1, 4)
             for b, sc in zip(boxes, score):
