@@ -100,9 +100,10 @@ def test_windows_whose_disparity_is_not_the_ground_under_them_are_dropped():
     disp[int(v) - 30:int(v), 400:400 + int(w)] = d_ground * 2.5  # a wall face 2 m away seen there
     prior = GroundPrior(LEVEL_LINE, CAM, (0.6, 2.2), 30.0, disparity=disp, disparity_tol=1.6)
     rects = np.array([[100, v - 30, w, 30], [400, v - 30, w, 30], [250, v - 30, w, 30]])  # the last: no data, kept
-    assert list(prior.keep(rects)) == [True, False, True]
+    assert list(prior.disparity_agrees(rects)) == [True, False, True]
+    assert list(prior.keep(rects)) == [True, True, True]  # raw windows: size and ground only
     with pytest.raises(ValueError, match="disparity is 10x10"):
-        GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).keep(rects)
+        GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).disparity_agrees(rects)
 
 
 def test_one_cascade_for_both_orientations_names_each_side(tiny_both_cascade_path, tiny_cascade_path, synth_dataset):

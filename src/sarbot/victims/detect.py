@@ -160,14 +160,17 @@ class GroundPrior:
         z = np.where(dg > 0, cam.fx * cam.baseline_m / np.maximum(dg, 1e-9), np.inf)
         ok = (dg > 0) & (z <= self.max_depth_m)
         w = rects[:, 2]
-        ok &= (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
-        if self.disparity is not None:
-            ok &= self._disparity_agrees(rects, dg)
-        return ok
+        return ok & (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
 
-    def _disparity_agrees(self, rects: np.ndarray, dg: np.ndarray) -> np.ndarray:
-        """Per window: its central disparity is near the ground's under its bottom edge (no data: kept)."""
+    def disparity_agrees(self, rects: np.ndarray) -> np.ndarray:
+        """Per (merged) window: its central disparity is near the ground's under its bottom edge; all
+        kept without a disparity map or where it has no data. Applied after merging, so that a
+        few raw windows with bad stereo do not thin a body's neighbours."""
+        rects = np.asarray(rects, np.float64).reshape(-1, 4)
         disp = self.disparity
+        if disp is None or len(rects) == 0:
+            return np.ones(len(rects), bool)
+        dg = self.line.disparity_at(rects[:, 1] + rects[:, 3])
         if disp.shape != (self.camera.height, self.camera.width):
             raise ValueError(f"disparity is {disp.shape[1]}x{disp.shape[0]}, the camera {self.camera.width}x{self.camera.height}")
         out = np.ones(len(rects), bool)
@@ -390,6 +393,9 @@ class VictimDetector:
         dets: list[Detection] = []
         if "lying" in self._classifiers and self.lying_mode == "both":
             boxes, score = merge_same_kind(self._raw("lying", grey, bands), self.min_neighbors)
+            if bands is not None:
+                ok = bands.disparity_agrees(boxes)
+                boxes, score = boxes[ok], score[ok]
             for b, s in zip(boxes, score):
                 kind, _ = self._orientation(grey, b)
                 dets.append(Detection(kind, *map(int, self._body_box(b)), float(s)))
@@ -399,10 +405,15 @@ class VictimDetector:
             lying = []
             for kind, raw in (("head-left", left), ("head-right", right)):
                 boxes, score = merge_same_kind(raw, self.min_neighbors)
+                if bands is not None:
+                    ok = bands.disparity_agrees(boxes)
+                    boxes, score = boxes[ok], score[ok]
                 lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
             dets += resolve_orientation(lying) if self.resolve_orientation else lying
         if "other" in self._classifiers and other_bands is not None:
             boxes, score = merge_same_kind(self._raw("other", grey, other_bands), self.other_min_neighbors)
+            ok = other_bands.disparity_agrees(boxes)
+            boxes, score = boxes[ok], score[ok]
             lying_boxes = np.array([d.box for d in dets]).reshape(-1, 4)
             for b, sc in zip(boxes, score):
                 if len(lying_boxes) and _iou_one(b, lying_boxes).max() >= 0.3:
