@@ -435,9 +435,10 @@ class VictimsConfig(Section):
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
     shrunk by ``upper_downscale``. Stereo-guided search (``stereo_guided``) searches
-    each window size only on the rows where a body ``body_min_m``..``body_max_m``
-    across that wide can lie, up to ``max_depth_m``; with ``disparity_check`` a
-    window's disparity must lie within ×``disparity_tol`` of the ground's under it.
+    each window size only on the rows whose disparities fit a body
+    ``body_min_m``..``body_max_m`` across that wide, up to ``max_depth_m``, and
+    (``disparity_check``) keeps a detection only if its own disparity makes it that
+    wide; without the disparity map the ground line stands in.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections nearer than
@@ -450,19 +451,18 @@ class VictimsConfig(Section):
     other_pose: bool = True
     other_cascade: str | None = None
     other_min_neighbors: int = Field(6, ge=0)
-    other_min_m: float = Field(0.4, gt=0.0)
-    other_max_m: float = Field(1.9, gt=0.0)
+    other_min_m: float = Field(0.5, gt=0.0)
+    other_max_m: float = Field(2.0, gt=0.0)
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
     min_neighbors: int = Field(6, ge=0)
     upper_body: bool = True
     upper_min_neighbors: int = Field(3, ge=0)
     upper_downscale: float = Field(2.0, ge=1.0, le=4.0)
     stereo_guided: bool = True
-    body_min_m: float = Field(0.6, gt=0.0)
+    body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
     max_depth_m: float = Field(30.0, gt=0.0)
     disparity_check: bool = True
-    disparity_tol: float = Field(1.6, gt=1.0)
     track_k: int = Field(3, ge=1)
     track_n: int = Field(5, ge=1)
     track_gate_m: float = Field(1.5, gt=0.0)

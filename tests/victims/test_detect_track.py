@@ -91,19 +91,23 @@ def test_each_window_size_is_searched_only_where_a_body_that_wide_can_lie():
     assert prior.rows_for_width(4000, 1200) is None  # no body is that wide anywhere on the ground
 
 
-def test_windows_whose_disparity_is_not_the_ground_under_them_are_dropped():
-    v = CAM.cy + CAM.fy / 5.0  # ground 5 m away
-    d_ground = CAM.fx * CAM.baseline_m / 5.0
-    w = 1.5 * CAM.fx / 5.0
+def test_windows_are_searched_where_the_disparity_fits_a_body_and_kept_if_body_wide():
+    # a hill: the ground line says nothing; the disparity map has a body 10 m away on rows 200..215
     disp = np.full((CAM.height, CAM.width), np.nan, np.float32)
-    disp[int(v) - 30:int(v), 100:100 + int(w)] = d_ground * 1.05  # a body on that ground
-    disp[int(v) - 30:int(v), 400:400 + int(w)] = d_ground * 2.5  # a wall face 2 m away seen there
-    prior = GroundPrior(LEVEL_LINE, CAM, (0.6, 2.2), 30.0, disparity=disp, disparity_tol=1.6)
-    rects = np.array([[100, v - 30, w, 30], [400, v - 30, w, 30], [250, v - 30, w, 30]])  # the last: no data, kept
+    d10 = CAM.fx * CAM.baseline_m / 10.0  # 5.9 px
+    disp[200:216, 300:380] = d10  # 80 px wide at 10 m: 1.62 m across
+    disp[400:480, :] = CAM.fx * CAM.baseline_m / 2.5  # near ground, 23.7 px
+    prior = GroundPrior(LEVEL_LINE, CAM, (0.8, 2.2), 30.0, disparity=disp)
+    # an 80 x 24 window (1.62 m at 10 m) is searched around rows 200..215 only; a 40 x 12 one
+    # (0.81 m at 10 m, too narrow for the near ground's 0.2 m) also only there
+    assert prior.strips_for_window(80, 24) == [(200 - 23, 216 + 23)]
+    assert prior.strips_for_window(40, 12) == [(200 - 11, 216 + 11)]
+    # a 400 x 120 window fits 2.0 m at the near ground's 2.5 m (and not the 10 m body)
+    assert prior.strips_for_window(400, 120) == [(400 - 119, 480)]
+    rects = np.array([[300, 200, 80, 16], [300, 200, 300, 16], [100, 50, 80, 16]])  # body; 6 m wide; no data
     assert list(prior.disparity_agrees(rects)) == [True, False, True]
-    assert list(prior.keep(rects)) == [True, True, True]  # raw windows: size and ground only
     with pytest.raises(ValueError, match="disparity is 10x10"):
-        GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).disparity_agrees(rects)
+        GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).strips_for_window(40, 12)
 
 
 def test_one_cascade_for_both_orientations_names_each_side(tiny_both_cascade_path, tiny_cascade_path, synth_dataset):

@@ -119,11 +119,10 @@ def guided_bands(line, camera, cfg, det, disparity=None, obstacle=None):
     if line is None:
         return None, None, None
     disp = disparity if cfg.disparity_check else None
-    lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp,
-                        disparity_tol=cfg.disparity_tol) if det.window[0] else None
+    lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp) if det.window[0] else None
     upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] else None
     other = GroundPrior(line, camera, (cfg.other_min_m, cfg.other_max_m), cfg.max_depth_m, disparity=disp,
-                        disparity_tol=cfg.disparity_tol, obstacle=obstacle) if det.other_window[0] and obstacle is not None else None
+                        obstacle=obstacle) if det.other_window[0] and obstacle is not None else None
     return lying, upper, other
 
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import cv2
@@ -59,17 +60,18 @@ class Detection:
 
 @dataclass(frozen=True)
 class GroundPrior:
-    """Stereo-guided search from the ground line (and optionally the disparity map).
+    """Stereo-guided search: which rows each window size is searched on, and which windows fit a body.
 
-    A lying body (``rise_m`` = 0) has its box's bottom edge on the ground: at
-    bottom row v the ground's depth is Z(v) = fx·B / d_g(v), and the box is
-    ``body_m[0]``..``body_m[1]`` metres wide there (×0.8..×1.25 slack). An upper body
-    (``rise_m`` > 0) has its window's bottom that many metres above the ground.
-    With ``disparity`` (float px, the left image's, NaN/≤0 = none) a window is also
-    dropped when its central disparity disagrees with the ground under it: more
-    than ``disparity_tol`` × above d_g(bottom) (an upright surface nearer than that
-    ground: a wall, a car, a trunk) or below d_g(bottom) / ``disparity_tol`` − 1 px
-    (something far behind). With ``obstacle`` (the traversability pipeline's obstacle
+    A body ``body_m[0]``..``body_m[1]`` metres across (×0.8..×1.25 slack) at depth
+    Z = fx·B/d is w = metres·d/B px wide. With ``disparity`` (float px, the left
+    image's, NaN/≤0 = none) a window size w is searched only on strips of rows
+    where at least a quarter of w pixels on a row have a disparity such a body
+    can have (:meth:`strips_for_window`, from the per-row disparity histogram, so
+    hills and slopes are followed), and a merged detection is kept only if its own
+    central disparity gives it a body's width (:meth:`disparity_agrees`). Without
+    it the ground ``line`` stands in: a lying body (``rise_m`` = 0) has its bottom
+    edge on ground at depth fx·B/d_g(v); an upper body (``rise_m`` > 0) has its
+    window's bottom that many metres above the ground. With ``obstacle`` (the traversability pipeline's obstacle
     mask) only windows at least ``min_obstacle_share`` covered by obstacle pixels are
     searched (:meth:`column_spans`): for bodies that stand out of the ground (curled,
     sitting), not for flat prone ones the roughness band may call ground.
@@ -81,7 +83,6 @@ class GroundPrior:
     max_depth_m: float = 30.0
     rise_m: float = 0.0
     disparity: np.ndarray | None = None
-    disparity_tol: float = 1.6
     obstacle: np.ndarray | None = None  # bool (rows, cols): where stereo sees something standing out of the ground
     min_obstacle_share: float = 0.15
 
@@ -117,6 +118,46 @@ class GroundPrior:
         y0 = int(max(0, np.floor(rows.min() - height_px - 2)))
         return y0, int(min(cam.height, np.ceil(rows.max()) + 2))
 
+    def _d_range(self, w: float) -> tuple[float, float]:
+        """Disparities (px) at which a body of this prior is ``w`` px wide, nearer than ``max_depth_m``."""
+        B = self.camera.baseline_m
+        lo = max(w * B / (1.25 * self.body_m[1]), self.camera.fx * B / self.max_depth_m)
+        return lo, w * B / (0.8 * self.body_m[0])
+
+    @cached_property
+    def _row_cdf(self) -> np.ndarray:
+        """(rows, bins + 1) cumulative count of each row's valid disparities in 0.5 px bins."""
+        d = self.disparity
+        H, W = d.shape
+        ok = np.isfinite(d) & (d > 0)
+        bins = np.minimum((d[ok] * 2).astype(np.int64), 4095)
+        nb = int(bins.max()) + 2 if bins.size else 2
+        rows = np.nonzero(ok)[0]
+        hist = np.bincount(rows * nb + bins, minlength=H * nb).reshape(H, nb)
+        return np.concatenate([np.zeros((H, 1), np.int64), np.cumsum(hist, axis=1)], axis=1)
+
+    def strips_for_window(self, w: int, h: int) -> list[tuple[int, int]]:
+        """Strips of rows (y0, y1), y1 exclusive, to search a ``w`` × ``h`` px window on."""
+        if self.disparity is None:
+            r = self.rows_for_width(w, h)
+            return [] if r is None else [r]
+        cam = self.camera
+        if self.disparity.shape != (cam.height, cam.width):
+            raise ValueError(f"disparity is {self.disparity.shape[1]}x{self.disparity.shape[0]}, the camera {cam.width}x{cam.height}")
+        cdf = self._row_cdf
+        lo, hi = self._d_range(w)
+        nb = cdf.shape[1] - 1
+        a, b = min(nb, int(np.ceil(lo * 2))), min(nb, int(np.floor(hi * 2)) + 1)
+        hot = np.flatnonzero(cdf[:, b] - cdf[:, a] >= max(3, w // 4))
+        strips: list[tuple[int, int]] = []
+        for v in hot:
+            y0, y1 = max(0, int(v) - h + 1), min(cam.height, int(v) + h)
+            if strips and y0 <= strips[-1][1]:
+                strips[-1] = (strips[-1][0], y1)
+            else:
+                strips.append((y0, y1))
+        return [s for s in strips if s[1] - s[0] >= h]
+
     def column_spans(self, y0: int, y1: int, w: int, h: int, step: int = 2) -> list[tuple[int, int]]:
         """Column ranges (x0, x1) of the strip rows y0..y1 holding every ``w`` × ``h`` window (on a
         ``step`` px grid) that is at least ``min_obstacle_share`` obstacle; all columns without a mask."""
@@ -145,6 +186,8 @@ class GroundPrior:
         rects = np.asarray(rects, np.float64).reshape(-1, 4)
         if len(rects) == 0:
             return np.zeros(0, bool)
+        if self.disparity is not None and self.rise_m == 0:  # strips chose the rows; detections are checked merged
+            return np.ones(len(rects), bool)
         cam = self.camera
         bottom = rects[:, 1] + rects[:, 3]
         if self.rise_m > 0:  # an upper body: the feet are about rise_m·fy/Z below the window; search by depth
@@ -163,25 +206,22 @@ class GroundPrior:
         return ok & (w >= self.body_m[0] * cam.fx / z * 0.8) & (w <= self.body_m[1] * cam.fx / z * 1.25)
 
     def disparity_agrees(self, rects: np.ndarray) -> np.ndarray:
-        """Per (merged) window: its central disparity is near the ground's under its bottom edge; all
-        kept without a disparity map or where it has no data. Applied after merging, so that a
-        few raw windows with bad stereo do not thin a body's neighbours."""
+        """Per (merged) window (x, y, w, h): the median disparity d of its central half makes it
+        w·B/d metres wide, within the prior's body widths; kept without a disparity map or where
+        it has fewer than 5 valid values. Applied after merging, so that raw windows on bad
+        stereo do not thin a body's neighbours."""
         rects = np.asarray(rects, np.float64).reshape(-1, 4)
         disp = self.disparity
         if disp is None or len(rects) == 0:
             return np.ones(len(rects), bool)
-        dg = self.line.disparity_at(rects[:, 1] + rects[:, 3])
-        if disp.shape != (self.camera.height, self.camera.width):
-            raise ValueError(f"disparity is {disp.shape[1]}x{disp.shape[0]}, the camera {self.camera.width}x{self.camera.height}")
         out = np.ones(len(rects), bool)
         for i, (x, y, w, h) in enumerate(rects.astype(np.int64)):
-            # the lower half of the box, its middle half across: the body, not what lies behind its top
-            patch = disp[max(0, y + h // 2):max(0, y + h), max(0, x + w // 4):max(0, x + w - w // 4)]
+            patch = disp[max(0, y + h // 4):max(0, y + h - h // 4), max(0, x + w // 4):max(0, x + w - w // 4)]
             vals = patch[np.isfinite(patch) & (patch > 0)]
-            if vals.size < 5 or not dg[i] > 0:
+            if vals.size < 5:
                 continue
-            d = float(np.median(vals))
-            out[i] = dg[i] / self.disparity_tol - 1.0 <= d <= dg[i] * self.disparity_tol
+            lo, hi = self._d_range(w)
+            out[i] = lo <= float(np.median(vals)) <= hi
         return out
 
 
@@ -318,16 +358,14 @@ class VictimDetector:
             for w, h in _scale_windows(win, self.scale_factor, limit):
                 if w < self.min_width_px:
                     continue
-                rows = prior.rows_for_width(w, h)
-                if rows is None or rows[1] - rows[0] < h:
-                    continue
-                spans = prior.column_spans(rows[0], rows[1], w, h) if key == "other" else [(0, W)]
-                for x0, x1 in spans:
-                    r = np.asarray(c.detectMultiScale(img[rows[0]:rows[1], x0:x1], scaleFactor=self.scale_factor, minNeighbors=0,
-                                                      minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
-                    r[:, 0] += x0
-                    r[:, 1] += rows[0]
-                    parts.append(r)
+                for y0, y1 in prior.strips_for_window(w, h):
+                    spans = prior.column_spans(y0, y1, w, h) if key == "other" else [(0, W)]
+                    for x0, x1 in spans:
+                        r = np.asarray(c.detectMultiScale(img[y0:y1, x0:x1], scaleFactor=self.scale_factor, minNeighbors=0,
+                                                          minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
+                        r[:, 0] += x0
+                        r[:, 1] += y0
+                        parts.append(r)
             r = np.concatenate(parts) if parts else np.zeros((0, 4), np.int64)
         else:
             top = prior.top_row(win[1] / win[0]) if prior is not None else 0
