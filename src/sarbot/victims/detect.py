@@ -303,6 +303,7 @@ class VictimDetector:
     other: str | Path | None | bool = None  # curled / sitting / covered / end-on bodies; None: the shipped one if any
     other_min_neighbors: int = 6
     min_width_px: int = 30  # no body narrower than this is searched (full-image px; training used none narrower)
+    octave_pyramid: bool = True  # see _levels
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -338,49 +339,65 @@ class VictimDetector:
     def upper_window(self) -> tuple[int, int]:
         return tuple(self._classifiers["upper_body"].getOriginalWindowSize()) if "upper_body" in self._classifiers else (0, 0)
 
+    def _levels(self, base: np.ndarray, win: tuple[int, int], scale: float):
+        """The search pyramid: (level image, its scale in full-image px per level px, window sizes on it).
+
+        ``detectMultiScale`` steps 2 px on its scaled image up to a scale factor of 2 but 1 px
+        beyond (for large windows, 4 times the windows at the same relative step); with
+        ``octave_pyramid`` each octave is searched on the image halved once more, keeping the
+        2-px step, so every size is sampled alike (the small windows cost the most anyway).
+        """
+        H, W = base.shape
+        limit = tuple(v / scale for v in self.max_size) if self.max_size else (W, H)
+        if not self.octave_pyramid:
+            yield base, scale, [wh for wh in _scale_windows(win, self.scale_factor, limit) if wh[0] * scale >= self.min_width_px]
+            return
+        img, s = base, scale
+        while img.shape[0] >= win[1] and img.shape[1] >= win[0]:
+            top = (min(2 * win[0] - 1, limit[0] * scale / s), min(2 * win[1] - 1, limit[1] * scale / s))
+            sizes = [wh for wh in _scale_windows(win, self.scale_factor, top) if wh[0] * s >= self.min_width_px]
+            if sizes:
+                yield img, s, sizes
+            img, s = cv2.resize(img, (img.shape[1] // 2, img.shape[0] // 2), interpolation=cv2.INTER_AREA), s * 2
+
     def _raw(self, key: str, grey: np.ndarray, prior: GroundPrior | None, mirror: bool = False) -> np.ndarray:
         """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
 
         The upper-body cascade searches the image shrunk by ``upper_downscale``.
-        With a ground ``prior`` a lying-body cascade searches each window size only on
-        the rows a body of that size can cover (one ``detectMultiScale`` call per size
-        on that strip); the upper body only from the prior's top row down. Windows
-        inconsistent with the ground are dropped.
+        With a ground ``prior`` a lying-body or other-pose cascade searches each window
+        size only on its strips of rows (one ``detectMultiScale`` call per size and
+        strip); the upper body only from the prior's top row down. Windows
+        inconsistent with the prior are dropped.
         """
         c = self._classifiers[key]
         H, W = grey.shape
         img = np.ascontiguousarray(grey[:, ::-1]) if mirror else grey
         scale = self.upper_downscale if key == "upper_body" else 1.0
         win = tuple(c.getOriginalWindowSize())
-        limit = self.max_size or (W, H)
+        parts = []
         if prior is not None and key != "upper_body" and prior.rise_m == 0:
-            parts = []
-            for w, h in _scale_windows(win, self.scale_factor, limit):
-                if w < self.min_width_px:
-                    continue
-                for y0, y1 in prior.strips_for_window(w, h):
-                    spans = prior.column_spans(y0, y1, w, h) if key == "other" else [(0, W)]
-                    for x0, x1 in spans:
-                        r = np.asarray(c.detectMultiScale(img[y0:y1, x0:x1], scaleFactor=self.scale_factor, minNeighbors=0,
-                                                          minSize=(w, h), maxSize=(w, h)), np.int64).reshape(-1, 4)
-                        r[:, 0] += x0
-                        r[:, 1] += y0
-                        parts.append(r)
-            r = np.concatenate(parts) if parts else np.zeros((0, 4), np.int64)
+            for level, s, sizes in self._levels(img, win, scale):
+                for w, h in sizes:
+                    fw, fh = int(round(w * s)), int(round(h * s))
+                    for y0, y1 in prior.strips_for_window(fw, fh):
+                        for x0, x1 in (prior.column_spans(y0, y1, fw, fh) if key == "other" else [(0, W)]):
+                            ly0, ly1, lx0, lx1 = int(y0 // s), int(math.ceil(y1 / s)), int(x0 // s), int(math.ceil(x1 / s))
+                            crop = level[ly0:ly1, lx0:lx1]
+                            if crop.shape[0] <= h or crop.shape[1] <= w:
+                                continue
+                            r = np.asarray(c.detectMultiScale(crop, scaleFactor=self.scale_factor, minNeighbors=0,
+                                                              minSize=(w, h), maxSize=(w, h)), np.float64).reshape(-1, 4)
+                            parts.append((r + [lx0, ly0, 0, 0]) * s)
         else:
             top = prior.top_row(win[1] / win[0]) if prior is not None else 0
             sub = img[top:]
             if scale != 1.0:
                 sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
-            if sub.shape[0] < win[1] or sub.shape[1] < win[0]:
-                return np.zeros((0, 4), np.int64)
-            kw = {} if self.max_size is None else {"maxSize": tuple(int(v / scale) for v in self.max_size)}
-            if self.min_width_px > win[0] * scale:  # skip the window sizes narrower than min_width_px
-                kw["minSize"] = (int(math.ceil(self.min_width_px / scale)), int(math.ceil(self.min_width_px / scale * win[1] / win[0])))
-            r = np.asarray(c.detectMultiScale(np.ascontiguousarray(sub), scaleFactor=self.scale_factor, minNeighbors=0, **kw),
-                           np.float64).reshape(-1, 4)
-            r = np.round(r * scale).astype(np.int64)
-            r[:, 1] += top
+            for level, s, sizes in self._levels(np.ascontiguousarray(sub), win, scale):
+                r = np.asarray(c.detectMultiScale(level, scaleFactor=self.scale_factor, minNeighbors=0, minSize=sizes[0],
+                                                  maxSize=sizes[-1]), np.float64).reshape(-1, 4)
+                parts.append(r * s + [0, top, 0, 0])
+        r = np.round(np.concatenate(parts)).astype(np.int64) if parts else np.zeros((0, 4), np.int64)
         if mirror and len(r):
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
