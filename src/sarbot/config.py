@@ -425,13 +425,7 @@ class VictimsTrainConfig(Section):
 class VictimsConfig(Section):
     """Victim detection (SPEC §2): the detector, stereo-guided search, tracking.
 
-    ``cascade`` is the lying-body cascade XML (null = the shipped one) and
-    ``lying_mode`` how it finds both orientations: ``mirror`` (a head-left cascade,
-    run on the mirrored image too) or ``both`` (one cascade for both, the head-left
-    ``orientation_cascade`` telling them apart; null = the shipped one); null = the
-    shipped cascade's mode, else ``mirror``; ``other_pose`` adds the cascade for curled,
-    sitting, covered and end-on bodies (``other_cascade``, null = the shipped one if any;
-    ``other_min_m``..``other_max_m`` wide on the ground);
+    ``cascade`` is the head-left lying-body cascade XML (null = the shipped one);
     ``scale_factor``/``min_neighbors`` as in ``detectMultiScale``;
     ``upper_body`` fuses OpenCV's stock upper-body cascade, run on the image
     shrunk by ``upper_downscale``. Stereo-guided search (``stereo_guided``) searches
@@ -446,13 +440,6 @@ class VictimsConfig(Section):
     """
 
     cascade: str | None = None
-    lying_mode: Literal["mirror", "both"] | None = None
-    orientation_cascade: str | None = None
-    other_pose: bool = True
-    other_cascade: str | None = None
-    other_min_neighbors: int = Field(6, ge=0)
-    other_min_m: float = Field(0.5, gt=0.0)
-    other_max_m: float = Field(2.0, gt=0.0)
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
     min_neighbors: int = Field(6, ge=0)
     upper_body: bool = True

@@ -110,31 +110,6 @@ def test_windows_are_searched_where_the_disparity_fits_a_body_and_kept_if_body_w
         GroundPrior(LEVEL_LINE, CAM, disparity=np.zeros((10, 10), np.float32)).strips_for_window(40, 12)
 
 
-def test_one_cascade_for_both_orientations_names_each_side(tiny_both_cascade_path, tiny_cascade_path, synth_dataset):
-    # a cascade for both orientations finds the bodies; the head-left cascade names their side
-    det = VictimDetector(lying=tiny_both_cascade_path, upper_body=False, min_neighbors=1, lying_mode="both",
-                         orientation=tiny_cascade_path)
-    ds = read_yolo_dataset(synth_dataset)
-    right = {"head-left": 0, "head-right": 0}
-    seen = dict(right)
-    for im in ds.images:
-        img = cv2.imread(str(im.path))
-        dets = det.detect(img)
-        gt = [(b.x0, b.y0, b.w, b.h) for b in im.boxes if ds.classes[b.cls] in right]
-        if not dets or not gt:
-            continue
-        m = iou(np.array([d.box for d in dets]), np.array(gt))
-        for j, b in enumerate(bb for bb in im.boxes if ds.classes[bb.cls] in right):
-            if m[:, j].max() >= 0.3:
-                cls = ds.classes[b.cls]
-                seen[cls] += 1
-                right[cls] += int(dets[int(m[:, j].argmax())].kind == cls)
-    assert seen["head-left"] >= 5 and seen["head-right"] >= 5, seen  # both orientations found by one cascade
-    assert right["head-left"] >= 0.7 * seen["head-left"] and right["head-right"] >= 0.7 * seen["head-right"], (right, seen)
-    with pytest.raises(ValueError, match="lying_mode"):
-        VictimDetector(lying=tiny_cascade_path, upper_body=False, lying_mode="sideways")
-
-
 def test_detector_finds_synthetic_bodies_with_a_tiny_cascade(tiny_cascade_path, synth_dataset):
     det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_neighbors=1)
     ds = read_yolo_dataset(synth_dataset)
@@ -196,15 +171,13 @@ def test_far_observations_join_their_track_through_a_wider_gate():
         tr.update(9, [(1.0, 0.0)])
 
 
-def test_other_pose_windows_are_searched_only_over_obstacles():
-    obst = np.zeros((CAM.height, CAM.width), bool)
-    obst[300:330, 200:230] = True  # one 30 x 30 px blob standing out of the ground
-    prior = GroundPrior(LEVEL_LINE, CAM, (0.4, 1.9), 30.0, obstacle=obst, min_obstacle_share=0.15)
-    spans = prior.column_spans(280, 340, 24, 16)
-    assert len(spans) == 1
-    x0, x1 = spans[0]
-    # every 24 px window covering >= 15 % blob lies inside the span, and the span is not much wider
-    assert x0 <= 200 - 24 + 4 and x1 >= 230 + 24 - 4 - 2
-    assert x1 - x0 <= 30 + 2 * 24 + 4
-    assert prior.column_spans(0, 100, 24, 16) == []  # no blob in those rows
-    assert GroundPrior(LEVEL_LINE, CAM).column_spans(0, 100, 24, 16) == [(0, CAM.width)]
+def test_octave_pyramid_covers_every_window_size_at_a_2px_step(tiny_cascade_path):
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_width_px=30)
+    grey = np.zeros((480, 640), np.uint8)
+    levels = list(det._levels(grey, (24, 8), 1.0))
+    full = [w * s for _, s, sizes in levels for w, _ in sizes]
+    assert full == sorted(full) and full[0] >= 30 and full[-1] <= 640
+    ratios = np.array(full[1:]) / np.array(full[:-1])
+    assert ratios.max() <= 1.25 and ratios.min() >= 1.1  # no gap and no repeat at an octave's seam
+    for img, s, sizes in levels:  # on each level every window is below twice the cascade's: OpenCV steps 2 px there
+        assert img.shape == (480 // s, 640 // s) and all(w < 2 * 24 for w, _ in sizes)

@@ -102,28 +102,22 @@ def _detector(args, cfg):
     from sarbot.victims.detect import VictimDetector
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
-    other = False if getattr(args, "no_other", False) or not cfg.other_pose else cfg.other_cascade
-    return VictimDetector(lying=lying, other=other, other_min_neighbors=cfg.other_min_neighbors,
-                          lying_mode=getattr(args, "lying_mode", None) or cfg.lying_mode, orientation=cfg.orientation_cascade, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
+    return VictimDetector(lying=lying, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
                           scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors,
                           upper_downscale=cfg.upper_downscale)
 
 
-def guided_bands(line, camera, cfg, det, disparity=None, obstacle=None):
-    """Stereo-guided search priors (lying body, upper body, other pose; None where that cascade is not
-    used) for detector ``det``; with ``disparity`` (and ``cfg.disparity_check``) windows of bodies on
-    the ground must also agree with it; the other-pose cascade searches only where ``obstacle`` (bool
-    mask) is set, and not at all without it."""
+def guided_bands(line, camera, cfg, det, disparity=None):
+    """Stereo-guided search priors (lying body, upper body; None where that cascade is not used) for
+    detector ``det``: from ``disparity`` (with ``cfg.disparity_check``), else from the ground ``line``."""
     from sarbot.victims.detect import GroundPrior
 
     if line is None:
-        return None, None, None
+        return None, None
     disp = disparity if cfg.disparity_check else None
     lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp) if det.window[0] else None
     upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] else None
-    other = GroundPrior(line, camera, (cfg.other_min_m, cfg.other_max_m), cfg.max_depth_m, disparity=disp,
-                        obstacle=obstacle) if det.other_window[0] and obstacle is not None else None
-    return lying, upper, other
+    return lying, upper
 
 
 def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, det):
@@ -148,7 +142,7 @@ def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, det):
             right = cv2.resize(right, c.size, interpolation=cv2.INTER_AREA)
         e = est.setdefault(c.size, TraversabilityEstimator(c, full_cfg.traversability, full_cfg.stereo))
         res = e.process(left, right)
-        return guided_bands(res.line, c, cfg, det, res.disparity, res.masks()["obstacle"])
+        return guided_bands(res.line, c, cfg, det, res.disparity)
 
     return fn
 
@@ -253,20 +247,17 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         left = cv2.resize(cv2.imread(str(p), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
-        data.append((left, res.line, res.disparity, res.masks()["obstacle"]))
-    kw = dict(lying=cfg.cascade, lying_mode=cfg.lying_mode, orientation=cfg.orientation_cascade, scale_factor=cfg.scale_factor,
-              min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
-              other=cfg.other_cascade if cfg.other_pose else False, other_min_neighbors=cfg.other_min_neighbors)
-    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**{**kw, "upper_body": False, "other": False}),
-                "upper body only": VictimDetector(**{**kw, "lying": False, "other": False})}
-    if variants["fused"].other_window[0]:
-        variants["other pose only"] = VictimDetector(**{**kw, "lying": False, "upper_body": False})
+        data.append((left, res.line, res.disparity))
+    kw = dict(lying=cfg.cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors,
+              upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale)
+    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**kw, upper_body=False),
+                "upper body only": VictimDetector(**{**kw, "lying": False})}
     rows = []
     for name, det in variants.items():
         for guided in (False, True):
             times = []
-            for left, line, disp, obst in data:
-                bands = guided_bands(line, cam, cfg, det, disp, obst) if guided else (None, None, None)
+            for left, line, disp in data:
+                bands = guided_bands(line, cam, cfg, det, disp) if guided else (None, None)
                 det.detect(left, *bands)
                 for _ in range(repeat):
                     t0 = time.perf_counter()
@@ -310,16 +301,12 @@ def _add_more(sub) -> None:
     d.add_argument("image")
     d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
     d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
-    d.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
-    d.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_detect)
     e = sub.add_parser("eval", help="recall / precision / false positives per image on a YOLO dataset")
     e.add_argument("dataset")
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
-    e.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
-    e.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     e.add_argument("--no-upper-body", action="store_true")
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
@@ -375,7 +362,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
             right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
             res = est.process(left, right)
-            bands = guided_bands(res.line, cam, cfg, det, res.disparity, res.masks()["obstacle"]) if cfg.stereo_guided else (None, None, None)
+            bands = guided_bands(res.line, cam, cfg, det, res.disparity) if cfg.stereo_guided else (None, None)
             dets = det.detect(left, *bands)
             pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
             pose = (rec["x"], rec["y"], rec["yaw"]) if true_pose else \
@@ -454,8 +441,6 @@ def _add_track(sub) -> None:
     t = sub.add_parser("track-eval", help="tracking and victim positions on exported drives (poses, stereo, truth)")
     t.add_argument("dataset", nargs="+", help="'sarbot sim export-victims' directories")
     t.add_argument("--cascade", help="lying-body (head-left) cascade XML")
-    t.add_argument("--lying-mode", choices=["mirror", "both"], help="a head-left cascade run mirrored too, or one for both orientations")
-    t.add_argument("--no-other", action="store_true", help="without the other-pose cascade")
     t.add_argument("--no-upper-body", action="store_true")
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")

@@ -7,17 +7,10 @@ trained on head-left bodies; head-right bodies are found by running it on the
 mirrored image (or by a cascade of their own). Each detection's ``score`` is the
 number of raw windows merged into it (OpenCV's neighbour count).
 
-Stereo-guided search (beyond the chapter): with the ground line from the disparity
-map, each window size is searched only on the rows where a body of that size can
-lie (its bottom edge on ground at depth Z: width = metres · fx / Z), nothing above
-the horizon; a window whose disparity says it floats above or stands in front of
-that ground (a wall, a tree, a car) is dropped.
-
-Two ways to find both orientations: ``lying_mode="mirror"`` runs the head-left
-cascade on the image and on its mirror (the chapter's two cascades, one trained);
-``lying_mode="both"`` runs one cascade trained on both orientations once and
-tells head-left from head-right by running the head-left ``orientation``
-cascade on each detection's neighbourhood, as is and mirrored (half the cost).
+Stereo-guided search (beyond the chapter, :class:`GroundPrior`): each window size
+is searched only on the rows whose disparities fit a body that wide (width =
+metres · d / B), and a detection is kept only if its own disparity makes it a
+body's width.
 """
 
 from __future__ import annotations
@@ -30,7 +23,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0), "other-pose": (255, 0, 255)}
+KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0)}
 MODEL_DIR = Path(__file__).with_name("models")
 
 
@@ -71,10 +64,7 @@ class GroundPrior:
     central disparity gives it a body's width (:meth:`disparity_agrees`). Without
     it the ground ``line`` stands in: a lying body (``rise_m`` = 0) has its bottom
     edge on ground at depth fx·B/d_g(v); an upper body (``rise_m`` > 0) has its
-    window's bottom that many metres above the ground. With ``obstacle`` (the traversability pipeline's obstacle
-    mask) only windows at least ``min_obstacle_share`` covered by obstacle pixels are
-    searched (:meth:`column_spans`): for bodies that stand out of the ground (curled,
-    sitting), not for flat prone ones the roughness band may call ground.
+    window's bottom that many metres above the ground.
     """
 
     line: object
@@ -83,8 +73,6 @@ class GroundPrior:
     max_depth_m: float = 30.0
     rise_m: float = 0.0
     disparity: np.ndarray | None = None
-    obstacle: np.ndarray | None = None  # bool (rows, cols): where stereo sees something standing out of the ground
-    min_obstacle_share: float = 0.15
 
     def _ground(self) -> tuple[np.ndarray, np.ndarray]:
         """(rows, depth in m) of the image rows whose ground lies nearer than ``max_depth_m``."""
@@ -157,29 +145,6 @@ class GroundPrior:
             else:
                 strips.append((y0, y1))
         return [s for s in strips if s[1] - s[0] >= h]
-
-    def column_spans(self, y0: int, y1: int, w: int, h: int, step: int = 2) -> list[tuple[int, int]]:
-        """Column ranges (x0, x1) of the strip rows y0..y1 holding every ``w`` × ``h`` window (on a
-        ``step`` px grid) that is at least ``min_obstacle_share`` obstacle; all columns without a mask."""
-        W = self.camera.width
-        if self.obstacle is None:
-            return [(0, W)]
-        m = self.obstacle[y0:y1]
-        if m.shape[0] < h or m.shape[1] < w:
-            return []
-        ii = cv2.integral(m.astype(np.uint8))  # (rows+1, cols+1) int32
-        ys, xs = np.arange(0, m.shape[0] - h + 1, step), np.arange(0, m.shape[1] - w + 1, step)
-        share = (ii[ys[:, None] + h, xs[None, :] + w] - ii[ys[:, None], xs[None, :] + w]
-                 - ii[ys[:, None] + h, xs[None, :]] + ii[ys[:, None], xs[None, :]]) / float(w * h)
-        ok = (share >= self.min_obstacle_share).any(axis=0)
-        spans: list[tuple[int, int]] = []
-        for x in xs[ok]:
-            a, b = max(0, int(x) - step), min(W, int(x) + w + step)
-            if spans and a <= spans[-1][1]:
-                spans[-1] = (spans[-1][0], max(spans[-1][1], b))
-            else:
-                spans.append((a, b))
-        return spans
 
     def keep(self, rects: np.ndarray) -> np.ndarray:
         """Boolean per raw window (x, y, w, h): consistent with the ground and the body size."""
@@ -260,16 +225,6 @@ def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> 
     return boxes, np.asarray(weights, np.float64).reshape(-1)
 
 
-def _iou_one(box, boxes: np.ndarray) -> np.ndarray:
-    """IoU of one box (x, y, w, h) with each of ``boxes`` (N, 4)."""
-    x, y, w, h = (float(v) for v in box)
-    b = np.asarray(boxes, np.float64)
-    ix = np.clip(np.minimum(x + w, b[:, 0] + b[:, 2]) - np.maximum(x, b[:, 0]), 0, None)
-    iy = np.clip(np.minimum(y + h, b[:, 1] + b[:, 3]) - np.maximum(y, b[:, 1]), 0, None)
-    inter = ix * iy
-    return inter / (w * h + b[:, 2] * b[:, 3] - inter)
-
-
 def _scale_windows(window: tuple[int, int], scale_factor: float, limit: tuple[int, int]) -> list[tuple[int, int]]:
     """The window sizes ``detectMultiScale`` tries (its own rounding), up to ``limit`` (w, h)."""
     out, factor = [], 1.0
@@ -283,10 +238,9 @@ def _scale_windows(window: tuple[int, int], scale_factor: float, limit: tuple[in
 
 @dataclass
 class VictimDetector:
-    """Fused detector. ``lying`` is the lying-body cascade XML: a head-left one (``lying_mode``
-    "mirror": the mirrored image is searched for head-right bodies, or ``head_right`` is a cascade
-    of its own) or one for both orientations ("both", with the head-left ``orientation`` cascade
-    telling them apart); ``upper_body`` True uses OpenCV's stock cascade."""
+    """Fused detector. ``lying`` is a head-left lying-body cascade XML (the mirrored image is searched
+    for head-right bodies, unless ``head_right`` is a cascade of its own); ``upper_body`` True uses
+    OpenCV's stock upper-body cascade."""
 
     lying: str | Path | None | bool = None  # None: the shipped cascade; False: none
     head_right: str | Path | None = None
@@ -298,30 +252,16 @@ class VictimDetector:
     upper_downscale: float = 2.0  # the upper-body cascade searches the image shrunk by this factor
     lying_box_aspect: float | None = 5.0  # width/height of the reported body box (training boxes' median); None: the window
     resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one
-    lying_mode: str | None = None  # "mirror" | "both"; None: from the shipped default / the cascade
-    orientation: str | Path | None = None  # head-left cascade for lying_mode "both" (None: the shipped one)
-    other: str | Path | None | bool = None  # curled / sitting / covered / end-on bodies; None: the shipped one if any
-    other_min_neighbors: int = 6
     min_width_px: int = 30  # no body narrower than this is searched (full-image px; training used none narrower)
     octave_pyramid: bool = True  # see _levels
     _classifiers: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.lying is None:
-            self.lying, mode = default_lying_cascade()
-            self.lying_mode = self.lying_mode or mode
+            self.lying = default_lying_cascade()
         elif self.lying is False:  # upper body only (the baseline)
             self.lying = None
-        self.lying_mode = self.lying_mode or "mirror"
-        if self.lying_mode not in ("mirror", "both"):
-            raise ValueError(f"lying_mode must be 'mirror' or 'both', got {self.lying_mode!r}")
-        if self.other is None:
-            self.other = MODEL_DIR / "other_pose.xml" if (MODEL_DIR / "other_pose.xml").is_file() else False
-        if self.lying and self.lying_mode == "both" and self.orientation is None:
-            self.orientation = MODEL_DIR / "lying_head_left.xml"
         for key, path in (("lying", self.lying), ("head_right", self.head_right),
-                          ("orientation", self.orientation if self.lying_mode == "both" else None),
-                          ("other", self.other or None),
                           ("upper_body", stock_upper_body_path() if self.upper_body is True else self.upper_body)):
             if path:
                 c = cv2.CascadeClassifier(str(path))
@@ -364,10 +304,10 @@ class VictimDetector:
         """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
 
         The upper-body cascade searches the image shrunk by ``upper_downscale``.
-        With a ground ``prior`` a lying-body or other-pose cascade searches each window
-        size only on its strips of rows (one ``detectMultiScale`` call per size and
-        strip); the upper body only from the prior's top row down. Windows
-        inconsistent with the prior are dropped.
+        With a ground ``prior`` a lying-body cascade searches each window size only on
+        its strips of rows (one ``detectMultiScale`` call per size and strip); the upper
+        body only from the prior's top row down. Windows inconsistent with the prior
+        are dropped.
         """
         c = self._classifiers[key]
         H, W = grey.shape
@@ -380,14 +320,13 @@ class VictimDetector:
                 for w, h in sizes:
                     fw, fh = int(round(w * s)), int(round(h * s))
                     for y0, y1 in prior.strips_for_window(fw, fh):
-                        for x0, x1 in (prior.column_spans(y0, y1, fw, fh) if key == "other" else [(0, W)]):
-                            ly0, ly1, lx0, lx1 = int(y0 // s), int(math.ceil(y1 / s)), int(x0 // s), int(math.ceil(x1 / s))
-                            crop = level[ly0:ly1, lx0:lx1]
-                            if crop.shape[0] <= h or crop.shape[1] <= w:
-                                continue
-                            r = np.asarray(c.detectMultiScale(crop, scaleFactor=self.scale_factor, minNeighbors=0,
-                                                              minSize=(w, h), maxSize=(w, h)), np.float64).reshape(-1, 4)
-                            parts.append((r + [lx0, ly0, 0, 0]) * s)
+                        ly0, ly1 = int(y0 // s), int(math.ceil(y1 / s))
+                        crop = level[ly0:ly1]
+                        if crop.shape[0] <= h or crop.shape[1] <= w:
+                            continue
+                        r = np.asarray(c.detectMultiScale(crop, scaleFactor=self.scale_factor, minNeighbors=0,
+                                                          minSize=(w, h), maxSize=(w, h)), np.float64).reshape(-1, 4)
+                        parts.append((r + [0, ly0, 0, 0]) * s)
         else:
             top = prior.top_row(win[1] / win[0]) if prior is not None else 0
             sub = img[top:]
@@ -402,26 +341,6 @@ class VictimDetector:
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
 
-    def _orientation(self, grey: np.ndarray, box) -> tuple[str, float]:
-        """Head-left or head-right for a lying detection (window box x, y, w, h): the head-left
-        cascade's raw windows around it, in the image and in its mirror; the side with more wins."""
-        c = self._classifiers["orientation"]
-        H, W = grey.shape
-        x, y, w, h = (int(v) for v in box)
-        mx, my = w // 3 + 2, h // 2 + 2
-        x0, y0, x1, y1 = max(0, x - mx), max(0, y - my), min(W, x + w + mx), min(H, y + h + my)
-        crop = grey[y0:y1, x0:x1]
-        win = c.getOriginalWindowSize()
-        lo = (max(win[0], int(w / 1.3)), max(win[1], int(h / 1.3)))
-        hi = (max(lo[0], int(w * 1.3) + 1), max(lo[1], int(h * 1.3) + 1))
-        if crop.shape[0] < lo[1] or crop.shape[1] < lo[0]:
-            return "head-left", 0.0
-        counts = []
-        for im in (crop, np.ascontiguousarray(crop[:, ::-1])):
-            r = c.detectMultiScale(im, scaleFactor=1.1, minNeighbors=0, minSize=lo, maxSize=hi)
-            counts.append(len(r) if r is not None else 0)
-        return ("head-left" if counts[0] >= counts[1] else "head-right"), float(counts[0] - counts[1])
-
     def _body_box(self, b) -> tuple[int, int, int, int]:
         """The body's box from a merged window: training grew each body box to the window's aspect
         around its centre, so the body is the window's width and ``width / lying_box_aspect`` high."""
@@ -431,30 +350,15 @@ class VictimDetector:
         bh = min(h, max(1, int(round(w / self.lying_box_aspect))))
         return x, y + (h - bh) // 2, w, bh
 
-    @property
-    def other_window(self) -> tuple[int, int]:
-        return tuple(self._classifiers["other"].getOriginalWindowSize()) if "other" in self._classifiers else (0, 0)
-
     def detect(self, image: np.ndarray, bands: GroundPrior | None = None,
-               upper_bands: GroundPrior | None = None, other_bands: GroundPrior | None = None) -> list[Detection]:
+               upper_bands: GroundPrior | None = None) -> list[Detection]:
         """Detections on a BGR or grey uint8 image; ``bands`` (a :class:`GroundPrior`) restricts the
-        lying-body search, ``upper_bands`` the upper-body and ``other_bands`` the other-pose search
-        (stereo-guided). The other-pose cascade runs only with ``other_bands`` (on stereo's
-        obstacles: whole-frame it would cost more than the rest and fire on rubble); its box
-        on a lying body (IoU ≥ 0.3) gives way to the lying one."""
+        lying-body search and ``upper_bands`` the upper-body search (stereo-guided)."""
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
         dets: list[Detection] = []
-        if "lying" in self._classifiers and self.lying_mode == "both":
-            boxes, score = merge_same_kind(self._raw("lying", grey, bands), self.min_neighbors)
-            if bands is not None:
-                ok = bands.disparity_agrees(boxes)
-                boxes, score = boxes[ok], score[ok]
-            for b, s in zip(boxes, score):
-                kind, _ = self._orientation(grey, b)
-                dets.append(Detection(kind, *map(int, self._body_box(b)), float(s)))
-        elif "lying" in self._classifiers:
+        if "lying" in self._classifiers:
             left = self._raw("lying", grey, bands)
             right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
             lying = []
@@ -465,15 +369,6 @@ class VictimDetector:
                     boxes, score = boxes[ok], score[ok]
                 lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
             dets += resolve_orientation(lying) if self.resolve_orientation else lying
-        if "other" in self._classifiers and other_bands is not None:
-            boxes, score = merge_same_kind(self._raw("other", grey, other_bands), self.other_min_neighbors)
-            ok = other_bands.disparity_agrees(boxes)
-            boxes, score = boxes[ok], score[ok]
-            lying_boxes = np.array([d.box for d in dets]).reshape(-1, 4)
-            for b, sc in zip(boxes, score):
-                if len(lying_boxes) and _iou_one(b, lying_boxes).max() >= 0.3:
-                    continue
-                dets.append(Detection("other-pose", *map(int, b), float(sc)))
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
@@ -481,16 +376,12 @@ class VictimDetector:
         return dets
 
 
-SHIPPED_LYING = (("lying.xml", "both"), ("lying_head_left.xml", "mirror"))
-
-
-def default_lying_cascade() -> tuple[Path, str]:
-    """The shipped lying-body cascade and its mode: one for both orientations if shipped, else head-left."""
-    for name, mode in SHIPPED_LYING:
-        p = MODEL_DIR / name
-        if p.is_file():
-            return p, mode
-    raise FileNotFoundError(f"no shipped lying-body cascade in {MODEL_DIR}; train one with 'sarbot victims train'")
+def default_lying_cascade() -> Path:
+    """The shipped head-left lying-body cascade."""
+    p = MODEL_DIR / "lying_head_left.xml"
+    if not p.is_file():
+        raise FileNotFoundError(f"the shipped cascade {p} is missing; train one with 'sarbot victims train'")
+    return p
 
 
 def draw_detections(image: np.ndarray, dets: list[Detection]) -> np.ndarray:

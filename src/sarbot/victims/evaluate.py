@@ -21,7 +21,7 @@ import numpy as np
 from sarbot.victims.data import YoloDataset
 from sarbot.victims.detect import VictimDetector
 
-KIND_FOR_CLASS = {"head-left": "head-left", "head-right": "head-right", "standing": "upper-body", "other-pose": "other-pose"}
+KIND_FOR_CLASS = {"head-left": "head-left", "head-right": "head-right", "standing": "upper-body", "other-pose": None}
 
 
 def iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -64,7 +64,7 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
             gt.append(box)
             ignore.append(small or cut)
             cls.append(names[b.cls] if b.cls < len(names) else str(b.cls))
-        bands = bands_fn(im, img) if bands_fn else (None, None, None)  # stereo (disparity) is the traversability pipeline's
+        bands = bands_fn(im, img) if bands_fn else (None, None)  # stereo (disparity) is the traversability pipeline's
         t0 = time.perf_counter()
         dets = detector.detect(img, *bands)
         times.append((time.perf_counter() - t0) * 1e3)
