@@ -113,6 +113,10 @@ class GroundPrior:
         return lo, w * B / (0.8 * self.body_m[0])
 
     @cached_property
+    def _strips(self) -> dict:
+        return {}
+
+    @cached_property
     def _row_cdf(self) -> np.ndarray:
         """(rows, bins + 1) cumulative count of each row's valid disparities in 0.5 px bins."""
         d = self.disparity
@@ -136,15 +140,15 @@ class GroundPrior:
         lo, hi = self._d_range(w)
         nb = cdf.shape[1] - 1
         a, b = min(nb, int(np.ceil(lo * 2))), min(nb, int(np.floor(hi * 2)) + 1)
-        hot = np.flatnonzero(cdf[:, b] - cdf[:, a] >= max(3, w // 4))
-        strips: list[tuple[int, int]] = []
-        for v in hot:
-            y0, y1 = max(0, int(v) - h + 1), min(cam.height, int(v) + h)
-            if strips and y0 <= strips[-1][1]:
-                strips[-1] = (strips[-1][0], y1)
-            else:
-                strips.append((y0, y1))
-        return [s for s in strips if s[1] - s[0] >= h]
+        key = (w, h)
+        if key not in self._strips:
+            hot = (cdf[:, b] - cdf[:, a] >= max(3, w // 4)).astype(np.int32)
+            # rows of every window holding a hot row: each hot row v covers v-h+1 .. v+h-1
+            covered = np.convolve(hot, np.ones(2 * h - 1, np.int32), mode="same") > 0 if 2 * h - 1 <= len(hot) else \
+                np.full(len(hot), hot.any())
+            edges = np.flatnonzero(np.diff(np.r_[0, covered.astype(np.int8), 0]))
+            self._strips[key] = [(int(y0), int(y1)) for y0, y1 in zip(edges[::2], edges[1::2]) if y1 - y0 >= h]
+        return self._strips[key]
 
     def keep(self, rects: np.ndarray) -> np.ndarray:
         """Boolean per raw window (x, y, w, h): consistent with the ground and the body size."""
