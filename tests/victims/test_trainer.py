@@ -174,9 +174,15 @@ def test_interrupted_training_resumes_from_checkpoint(tiny, tmp_path):
     # the resumed third stage is the one an uninterrupted run trains (stage seeds are per stage)
     a, b = read_cascade(target), read_cascade(out)
     assert np.array_equal(a.stages[2].threshold, b.stages[2].threshold)
-    other = TrainParams(**{**params.__dict__, "num_neg": 151})
+    other = TrainParams(**{**params.__dict__, "max_false_alarm": 0.3})  # would change the stages already trained
     with pytest.raises(ValueError, match="other parameters"):
         train_cascade(pos, backgrounds(ds), other, out=target, log=None)
+    # more stumps and features for the stages still to come: the trained ones are kept
+    longer = TrainParams(**{**params.__dict__, "stages": 4, "max_weak_count": params.max_weak_count * 2, "num_neg": 80,
+                            "features_per_stage": params.features_per_stage + 100})
+    again = train_cascade(pos, backgrounds(ds), longer, out=target, log=None)
+    assert again.resumed_from == 3 and len(again.cascade.stages) == 4
+    assert np.array_equal(read_cascade(target).stages[2].threshold, b.stages[2].threshold)
 
 
 def test_clear_error_when_negatives_run_out(tiny):

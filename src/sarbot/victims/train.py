@@ -261,8 +261,9 @@ def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[Stag
     state = json.loads((d / "state.json").read_text(encoding="utf-8"))
     saved = dict(state["params"])
     now = asdict(params)
-    # stages already trained stay valid when only these change
-    free = ("stages", "jobs", "max_per_image", "mine_with_opencv", "min_acceptance")
+    # stages already trained stay valid when only these change (the later ones follow the new values)
+    free = ("stages", "jobs", "max_per_image", "mine_with_opencv", "min_acceptance", "max_weak_count",
+            "features_per_stage", "num_neg")
     differ = sorted(k for k in now if k not in free and saved.get(k) != now[k])
     if differ:
         raise ValueError(f"checkpoint {d} was made with other parameters ({', '.join(f'{k}: {saved.get(k)} -> {now[k]}' for k in differ)}); "
