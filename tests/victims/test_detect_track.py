@@ -145,13 +145,15 @@ def test_ground_prior_keeps_only_body_sized_windows_on_the_ground():
     assert prior.top_row(12 / 40) == 242
 
 
-def test_one_body_seen_both_ways_keeps_the_stronger_orientation():
-    from sarbot.victims.detect import Detection, resolve_orientation
+def test_one_body_seen_both_ways_or_in_fragments_keeps_the_strongest_box():
+    from sarbot.victims.detect import Detection, one_per_body
 
-    dets = [Detection("head-left", 100, 50, 90, 27, 12.0), Detection("head-right", 105, 52, 90, 27, 40.0),
-            Detection("head-left", 400, 60, 50, 15, 7.0)]
-    kept = resolve_orientation(dets)
-    assert [(d.kind, d.x) for d in kept] == [("head-right", 105), ("head-left", 400)]
+    dets = [Detection("head-left", 100, 50, 90, 18, 12.0), Detection("head-right", 105, 52, 90, 18, 40.0),
+            Detection("head-left", 110, 58, 50, 10, 6.0),  # a fragment below the main box
+            Detection("head-left", 400, 60, 50, 10, 7.0),  # another body
+            Detection("head-right", 190, 50, 90, 18, 9.0)]  # the body next to the first: they only touch
+    kept = one_per_body(dets, min_cover=0.6, window_aspect=0.3)
+    assert [(d.kind, d.x) for d in kept] == [("head-right", 105), ("head-left", 400), ("head-right", 190)]
 
 
 def test_far_observations_join_their_track_through_a_wider_gate():

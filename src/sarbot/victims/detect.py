@@ -194,23 +194,30 @@ class GroundPrior:
         return out
 
 
-def resolve_orientation(dets: list[Detection], min_iou: float = 0.3) -> list[Detection]:
-    """Where a head-left and a head-right detection overlap (IoU ≥ ``min_iou``) they are one body
-    seen both ways: keep the one with more merged windows."""
-    def iou(a: Detection, b: Detection) -> float:
-        ix = max(0, min(a.x + a.w, b.x + b.w) - max(a.x, b.x))
-        iy = max(0, min(a.y + a.h, b.y + b.h) - max(a.y, b.y))
-        inter = ix * iy
-        return inter / float(a.w * a.h + b.w * b.h - inter)
-
-    drop = set()
-    for i, a in enumerate(dets):
-        for j, b in enumerate(dets):
-            if j <= i or a.kind == b.kind or i in drop or j in drop:
-                continue
-            if iou(a, b) >= min_iou:
-                drop.add(j if a.score >= b.score else i)
-    return [d for k, d in enumerate(dets) if k not in drop]
+def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: float = 0.3) -> list[Detection]:
+    """Lying-body detections on one body (a head-left and a head-right box, or a fragment beside the
+    main box) become one: where two overlap over ≥ ``min_cover`` of the smaller one, both taken
+    ``window_aspect`` × their width high about their centre (the search window's shape), the one
+    with more merged windows stays."""
+    boxes = []
+    for d in dets:
+        h = d.w * window_aspect
+        cy = d.y + d.h / 2.0
+        boxes.append((d.x, cy - h / 2.0, d.x + d.w, cy + h / 2.0))
+    order = sorted(range(len(dets)), key=lambda k: -dets[k].score)
+    kept: list[int] = []
+    for i in order:
+        x0, y0, x1, y1 = boxes[i]
+        covered = False
+        for j in kept:
+            u0, v0, u1, v1 = boxes[j]
+            inter = max(0.0, min(x1, u1) - max(x0, u0)) * max(0.0, min(y1, v1) - max(y0, v0))
+            if inter >= min_cover * min((x1 - x0) * (y1 - y0), (u1 - u0) * (v1 - v0)):
+                covered = True
+                break
+        if not covered:
+            kept.append(i)
+    return [dets[k] for k in sorted(kept)]
 
 
 def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
@@ -255,7 +262,7 @@ class VictimDetector:
     max_size: tuple[int, int] | None = None
     upper_downscale: float = 2.0  # the upper-body cascade searches the image shrunk by this factor
     lying_box_aspect: float | None = 5.0  # width/height of the reported body box (training boxes' median); None: the window
-    resolve_orientation: bool = True  # a head-left and a head-right box on one body: keep the better one
+    one_per_body: bool = True  # lying-body boxes on one body (both orientations, fragments): keep the best
     min_width_px: int = 30  # no body narrower than this is searched (full-image px; training used none narrower)
     octave_pyramid: bool = True  # see _levels
     _classifiers: dict = field(default_factory=dict, repr=False)
@@ -372,7 +379,8 @@ class VictimDetector:
                     ok = bands.disparity_agrees(boxes)
                     boxes, score = boxes[ok], score[ok]
                 lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
-            dets += resolve_orientation(lying) if self.resolve_orientation else lying
+            aspect = self.window[1] / self.window[0]
+            dets += one_per_body(lying, window_aspect=aspect) if self.one_per_body else lying
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
