@@ -183,3 +183,17 @@ def test_octave_pyramid_covers_every_window_size_at_a_2px_step(tiny_cascade_path
     assert ratios.max() <= 1.25 and ratios.min() >= 1.1  # no gap and no repeat at an octave's seam
     for img, s, sizes in levels:  # on each level every window is below twice the cascade's: OpenCV steps 2 px there
         assert img.shape == (480 // s, 640 // s) and all(w < 2 * 24 for w, _ in sizes)
+
+
+def test_stereo_priors_need_no_ground_line_when_the_disparity_is_there(tiny_cascade_path):
+    from sarbot.config import VictimsConfig
+    from sarbot.victims.commands import guided_bands
+
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False)
+    disp = np.full((CAM.height, CAM.width), 5.0, np.float32)
+    lying, upper = guided_bands(None, CAM, VictimsConfig(), det, disp)
+    assert lying is not None and lying.disparity is disp and upper is None
+    assert guided_bands(None, CAM, VictimsConfig(), det) == (None, None)
+    # with the disparity check off the ground line is the prior
+    lying, _ = guided_bands(LEVEL_LINE, CAM, VictimsConfig(disparity_check=False), det, disp)
+    assert lying.disparity is None and lying.rows_for_width(40, 12) is not None
