@@ -197,3 +197,22 @@ def test_stereo_priors_need_no_ground_line_when_the_disparity_is_there(tiny_casc
     # with the disparity check off the ground line is the prior
     lying, _ = guided_bands(LEVEL_LINE, CAM, VictimsConfig(disparity_check=False), det, disp)
     assert lying.disparity is None and lying.rows_for_width(40, 12) is not None
+
+
+def test_reported_position_improves_as_the_robot_comes_nearer():
+    frame = LocalFrame(50.844, 4.396)
+    tr = VictimTracker(frame, k=3, n=5, gate_m=1.0)
+    # far away the fixes sit 1.5 m long (sigma 1 m); near they are within 5 cm (sigma 0.1 m)
+    for i in range(3):
+        tr.update(i, [(11.5, 0.0, "head-left", 1.0)])
+    first = tr.reports[0]
+    assert first.east_m == pytest.approx(11.5)
+    for i in range(3, 8):
+        tr.update(i, [(10.0 + 0.05 * (-1) ** i, 0.0, "head-left", 0.1)])
+    (rep,) = tr.reports
+    assert rep.track_id == first.track_id and rep.frames_seen == 8
+    assert abs(rep.east_m - 10.0) < 0.1  # 100 times the weight of a far fix
+    # a gap, then the victim confirmed again 1.8 m off (beyond the gate, within merge_m = 2 m): one report
+    for i in range(20, 24):
+        tr.update(i, [(11.8, 0.3, "head-right", 0.5)])
+    assert len(tr.reports) == 1 and tr.reports[0].frames_seen == 11  # frames 20-22 merged; 23 opens a new track

@@ -54,21 +54,37 @@ def robot_to_map(forward: float, left: float, pose: tuple[float, float, float]) 
 
 @dataclass
 class Track:
+    """Observations of one victim: ENU positions (m), their range sigma (m), kinds, frame numbers."""
+
     id: int
     east: list[float] = field(default_factory=list)
     north: list[float] = field(default_factory=list)
+    sigma: list[float] = field(default_factory=list)
     kinds: list[str] = field(default_factory=list)
     hits: list[int] = field(default_factory=list)  # frame numbers with a detection
     reported: bool = False
 
+    MIN_SIGMA_M = 0.1  # a near fix is not trusted below this
+
     @property
     def position(self) -> tuple[float, float]:
-        return float(np.median(self.east)), float(np.median(self.north))
+        """Inverse-variance weighted mean (near fixes count most; equal weights without sigmas)."""
+        w = 1.0 / np.maximum(np.asarray(self.sigma), self.MIN_SIGMA_M) ** 2
+        return float(np.dot(w, self.east) / w.sum()), float(np.dot(w, self.north) / w.sum())
+
+    def absorb(self, other: "Track") -> None:
+        """Take over another track's observations (the same victim confirmed twice)."""
+        self.east += other.east
+        self.north += other.north
+        self.sigma += other.sigma
+        self.kinds += other.kinds
+        self.hits = sorted(set(self.hits) | set(other.hits))
 
 
 @dataclass(frozen=True)
 class VictimReport:
-    """One report per victim: ENU position (m), lat/lon (deg), the kind seen most, frames seen, first frame."""
+    """One report per victim: ENU position (m), lat/lon (deg), the kind seen most, frames seen, first frame.
+    The position is the track's current estimate: it is refined as the robot sees the victim again."""
 
     track_id: int
     east_m: float
@@ -85,9 +101,11 @@ class VictimTracker:
 
     Observations (east, north, kind[, sigma_m]) join the nearest track within
     max(``gate_m``, 3·sigma_m): sigma_m is the observation's range uncertainty (stereo:
-    Z²·σ_d / (fx·B), growing with the square of the distance); a newly confirmed track
-    within ``merge_m`` of an earlier report is taken as the same victim and not
-    reported again.
+    Z²·σ_d / (fx·B), growing with the square of the distance). A newly confirmed
+    track within ``merge_m`` of a reported one is that victim seen again: its
+    observations join the report's track instead of a second report. Reported
+    tracks keep taking observations, so :attr:`reports` positions improve as the
+    robot comes nearer (inverse-variance weighting).
     """
 
     def __init__(self, frame: LocalFrame, k: int = 3, n: int = 5, gate_m: float = 1.5, merge_m: float | None = None):
@@ -98,10 +116,20 @@ class VictimTracker:
         self.frame, self.k, self.n, self.gate_m = frame, k, n, gate_m
         self.merge_m = 2.0 * gate_m if merge_m is None else merge_m  # a confirmed track this near a report is that victim
         self.tracks: list[Track] = []
-        self.reports: list[VictimReport] = []
         self._next = 0
 
-    def update(self, frame_no: int, observations: list[tuple[float, float, str]]) -> list[VictimReport]:
+    def _report(self, t: Track) -> VictimReport:
+        e, n = t.position
+        lat, lon, _ = self.frame.to_geodetic(e, n, 0.0)
+        kind = max(set(t.kinds), key=t.kinds.count)
+        return VictimReport(t.id, round(e, 3), round(n, 3), lat, lon, kind, len(t.hits), t.hits[0])
+
+    @property
+    def reports(self) -> list[VictimReport]:
+        """Every victim reported so far, with its current position estimate."""
+        return [self._report(t) for t in self.tracks if t.reported]
+
+    def update(self, frame_no: int, observations: list[tuple]) -> list[VictimReport]:
         """Add one frame's observations (east, north, kind[, sigma_m]); returns reports newly confirmed in this frame."""
         used: set[int] = set()
         for obs in observations:
@@ -124,24 +152,25 @@ class VictimTracker:
                 self._next += 1
                 self.tracks.append(best)
             used.add(best.id)
-            best.east.append(e)
-            best.north.append(n)
+            best.east.append(float(e))
+            best.north.append(float(n))
+            best.sigma.append(sigma)
             best.kinds.append(kind)
             if not best.hits or best.hits[-1] != frame_no:
                 best.hits.append(frame_no)
         new = []
-        for t in self.tracks:
+        for t in list(self.tracks):
             recent = [h for h in t.hits if h > frame_no - self.n]
-            if not t.reported and len(recent) >= self.k:
-                t.reported = True
-                e, n = t.position
-                if any(math.hypot(e - r.east_m, n - r.north_m) <= self.merge_m for r in self.reports):
-                    continue  # the same victim seen again from elsewhere: one report per victim
-                lat, lon, _ = self.frame.to_geodetic(e, n, 0.0)
-                kind = max(set(t.kinds), key=t.kinds.count)
-                rep = VictimReport(t.id, round(e, 3), round(n, 3), lat, lon, kind, len(t.hits), t.hits[0])
-                self.reports.append(rep)
-                new.append(rep)
+            if t.reported or len(recent) < self.k:
+                continue
+            e, n = t.position
+            same = [r for r in self.tracks if r.reported and math.hypot(e - r.position[0], n - r.position[1]) <= self.merge_m]
+            if same:  # the same victim seen again from elsewhere: one report per victim
+                min(same, key=lambda r: math.hypot(e - r.position[0], n - r.position[1])).absorb(t)
+                self.tracks.remove(t)
+                continue
+            t.reported = True
+            new.append(self._report(t))
         # forget unconfirmed tracks not seen within the window
         self.tracks = [t for t in self.tracks if t.reported or t.hits[-1] > frame_no - self.n]
         return new
