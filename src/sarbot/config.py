@@ -441,7 +441,7 @@ class VictimsConfig(Section):
 
     cascade: str | None = None
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
-    min_neighbors: int = Field(6, ge=0)
+    min_neighbors: int = Field(3, ge=0)
     upper_body: bool = True
     upper_min_neighbors: int = Field(3, ge=0)
     upper_downscale: float = Field(2.0, ge=1.0, le=4.0)

@@ -339,6 +339,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     from sarbot.navigation.geodesy import LocalFrame
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.evaluate import iou
     from sarbot.victims.track import (
         VictimTracker,
         box_disparity,
@@ -358,7 +359,8 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
         poses = [json.loads(l) for l in (root / "poses.jsonl").read_text(encoding="utf-8").splitlines() if l.strip()]
         if limit:
             poses = poses[:limit]
-        seen: dict[int, int] = {}
+        seen: dict[int, int] = {}  # person -> frames with a usable box
+        detected: dict[int, int] = {}  # person -> of those, frames with a detection on it (IoU >= 0.3)
         for rec in poses:
             left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
             right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
@@ -379,26 +381,32 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 sigma = (cam.fx * cam.baseline_m / disp) ** 2 * cfg.track_disparity_sigma_px / (cam.fx * cam.baseline_m)
                 obs.append((*robot_to_map(f, l, pose), d.kind, sigma))
             tracker.update(rec["frame"], obs)
+            det_boxes = np.array([d.box for d in dets], np.float64).reshape(-1, 4)
             for b in rec["boxes"]:
                 x0, y0, x1, y1 = b["box"]
                 if not b["truncated"] and x1 - x0 >= cfg.train.min_box_width_px and y1 - y0 >= cfg.train.min_box_height_px:
                     seen[b["person"]] = seen.get(b["person"], 0) + 1
+                    if len(det_boxes) and iou(det_boxes, [[x0, y0, x1 - x0, y1 - y0]]).max() >= 0.3:
+                        detected[b["person"]] = detected.get(b["person"], 0) + 1
         people = {p["id"]: p for p in truth["people"]}
         present = [pid for pid, c in seen.items() if c >= cfg.track_k and pid in people and people[pid].get("victim", True)]
         reps = tracker.reports
         used = set()
-        found, errors = 0, []
+        found, errors, rows = 0, [], []
         for pid in present:
             p = people[pid]
             dists = [(math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), i) for i, r in enumerate(reps) if i not in used]
             kk = tot["by_kind"].setdefault(p.get("kind", "?"), {"present": 0, "found": 0})
             kk["present"] += 1
-            if dists and min(dists)[0] <= match_m:
+            hit = bool(dists) and min(dists)[0] <= match_m
+            if hit:
                 dmin, i = min(dists)
                 used.add(i)
                 found += 1
                 kk["found"] += 1
                 errors.append(dmin)
+            rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": seen[pid], "frames_detected": detected.get(pid, 0),
+                         "found": hit, "error_m": round(dmin, 3) if hit else None})
         false = 0
         for i, r in enumerate(reps):
             if i in used:
@@ -406,7 +414,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
             near = min((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]) for p in people.values()), default=1e9)
             false += int(near > match_m)
         per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
-                    "false_reports": false, "reports": len(reps)})
+                    "false_reports": false, "reports": len(reps), "victims": rows})
         print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log or sys.stderr)
         tot["victims_present"] += len(present)
         tot["victims_found"] += found

@@ -257,7 +257,7 @@ class VictimDetector:
     head_right: str | Path | None = None
     upper_body: bool | str | Path = True
     scale_factor: float = 1.2
-    min_neighbors: int = 6
+    min_neighbors: int = 3
     upper_min_neighbors: int = 3
     max_size: tuple[int, int] | None = None
     upper_downscale: float = 2.0  # the upper-body cascade searches the image shrunk by this factor

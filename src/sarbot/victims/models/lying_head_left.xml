@@ -11,12 +11,12 @@
     <maxFalseAlarm>0.5</maxFalseAlarm>
     <weightTrimRate>1</weightTrimRate>
     <maxDepth>1</maxDepth>
-    <maxWeakCount>100</maxWeakCount></stageParams>
+    <maxWeakCount>150</maxWeakCount></stageParams>
   <featureParams>
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>BASIC</mode></featureParams>
-  <stageNum>20</stageNum>
+  <stageNum>23</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
@@ -4127,6 +4127,1350 @@
         <_>
           <internalNodes>0 -1 1194 0.000168227678</internalNodes>
           <leafValues>0.0387410671 -0.183956578</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 20 -->
+    <_>
+      <maxWeakCount>142</maxWeakCount>
+      <stageThreshold>-1.04842401</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1278 -0.0641534254</internalNodes>
+          <leafValues>-0.313979119 0.0833598599</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1279 -0.00269328943</internalNodes>
+          <leafValues>0.236977682 -0.0831789002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1280 -0.102029324</internalNodes>
+          <leafValues>-0.555222034 0.032288298</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1281 -0.00160657777</internalNodes>
+          <leafValues>-0.341124147 0.0452467389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1282 -0.0370356292</internalNodes>
+          <leafValues>0.25781557 -0.0621500313</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1283 0.000237187051</internalNodes>
+          <leafValues>-0.136253729 0.13091217</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1284 0.0018180965</internalNodes>
+          <leafValues>-0.0727757961 0.212294385</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1285 0.000710607157</internalNodes>
+          <leafValues>0.049749162 -0.2960338</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1286 0.0100720935</internalNodes>
+          <leafValues>-0.0686807632 0.215309381</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1287 9.86486848e-05</internalNodes>
+          <leafValues>-0.120540105 0.114794403</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1287 0.00212231069</internalNodes>
+          <leafValues>0.0342336446 -0.434561074</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1288 -0.000152460823</internalNodes>
+          <leafValues>0.104844533 -0.122838333</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1289 0.0547557101</internalNodes>
+          <leafValues>-0.0340859666 0.393793821</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1290 -0.000312932243</internalNodes>
+          <leafValues>0.131303221 -0.0909210443</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1291 -0.00114967534</internalNodes>
+          <leafValues>-0.152223662 0.085290201</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1292 -0.136953831</internalNodes>
+          <leafValues>-0.708683372 0.0154228592</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1293 0.000177844646</internalNodes>
+          <leafValues>0.0375000164 -0.267152011</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1293 -0.000150693755</internalNodes>
+          <leafValues>-0.250026733 0.057143297</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1294 -0.00420927955</internalNodes>
+          <leafValues>0.172951013 -0.0633087158</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1295 -0.000517397944</internalNodes>
+          <leafValues>0.107231602 -0.106835872</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1296 -0.000506198558</internalNodes>
+          <leafValues>0.127048671 -0.095241338</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1297 0.00207328936</internalNodes>
+          <leafValues>-0.0644810274 0.180124566</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1298 -0.0458869077</internalNodes>
+          <leafValues>0.124506429 -0.0927912146</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1299 -0.00245221332</internalNodes>
+          <leafValues>0.120214373 -0.0887806788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1300 -0.264147401</internalNodes>
+          <leafValues>0.773096085 -0.0129866572</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1301 0.00155862817</internalNodes>
+          <leafValues>-0.0652803332 0.151436731</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1302 0.00140756345</internalNodes>
+          <leafValues>0.0628001988 -0.161878079</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1303 -0.000776244211</internalNodes>
+          <leafValues>0.149300873 -0.0700812265</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1304 -0.00399001222</internalNodes>
+          <leafValues>-0.044278007 0.222692519</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1305 0.000593900098</internalNodes>
+          <leafValues>-0.0721890554 0.146000236</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1305 -0.00105570664</internalNodes>
+          <leafValues>0.145182058 -0.0786487088</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1306 -0.236069053</internalNodes>
+          <leafValues>0.5745821 -0.0184222888</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1307 0.00573512726</internalNodes>
+          <leafValues>-0.0577882156 0.177762166</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1308 7.28696832e-05</internalNodes>
+          <leafValues>-0.106159717 0.0924918726</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1309 -0.0879361629</internalNodes>
+          <leafValues>-0.535222292 0.0172260236</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1310 -0.398453593</internalNodes>
+          <leafValues>0.238993555 -0.0431383885</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1311 0.00897428952</internalNodes>
+          <leafValues>-0.0845832452 0.111757688</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1312 0.00471302262</internalNodes>
+          <leafValues>-0.034304969 0.287296087</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1313 -0.000259204709</internalNodes>
+          <leafValues>-0.250104219 0.0425078571</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1314 -0.0559017882</internalNodes>
+          <leafValues>0.475433648 -0.0203123521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1315 -0.0214580037</internalNodes>
+          <leafValues>-0.474439055 0.0232479852</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1316 -0.000207861449</internalNodes>
+          <leafValues>0.111963138 -0.0849551558</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1317 -0.056821119</internalNodes>
+          <leafValues>0.538070858 -0.0171336997</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1318 -0.00222650589</internalNodes>
+          <leafValues>-0.213278711 0.0459532738</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1319 0.127208248</internalNodes>
+          <leafValues>-0.0245167352 0.397254586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1320 0.0413261466</internalNodes>
+          <leafValues>0.030732194 -0.324723482</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1321 -0.133681446</internalNodes>
+          <leafValues>-0.299411535 0.0338606909</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1322 -0.033365678</internalNodes>
+          <leafValues>0.403021574 -0.0234489851</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1323 0.0529882014</internalNodes>
+          <leafValues>0.0465555079 -0.209156275</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1324 -0.026782373</internalNodes>
+          <leafValues>-0.0319115557 0.316470623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1325 0.0061339559</internalNodes>
+          <leafValues>-0.0190988891 0.449269623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1326 -0.0390492864</internalNodes>
+          <leafValues>-0.215309665 0.0543047711</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1327 -0.137981862</internalNodes>
+          <leafValues>0.0293962155 -0.338537544</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1328 -0.00908947363</internalNodes>
+          <leafValues>-0.0681737363 0.145493448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1329 0.000573745114</internalNodes>
+          <leafValues>-0.0558792613 0.166668206</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1329 -0.0004913226</internalNodes>
+          <leafValues>0.178369224 -0.0747179836</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1330 0.000323650835</internalNodes>
+          <leafValues>-0.0783729181 0.12167234</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1331 0.0204174779</internalNodes>
+          <leafValues>-0.0376709178 0.292967051</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1332 -0.000569439901</internalNodes>
+          <leafValues>0.129738852 -0.0948937014</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1333 -0.000239288405</internalNodes>
+          <leafValues>0.128266618 -0.0944452286</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1334 -0.0272630062</internalNodes>
+          <leafValues>-0.0264540501 0.344605803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1335 -0.136477292</internalNodes>
+          <leafValues>0.0130744148 -0.758685291</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1336 0.0016640299</internalNodes>
+          <leafValues>0.0147725642 -0.505974114</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1337 0.00330986036</internalNodes>
+          <leafValues>-0.0402856246 0.22088109</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1338 0.000120049379</internalNodes>
+          <leafValues>-0.0720186904 0.120298997</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1339 0.00408533774</internalNodes>
+          <leafValues>0.0518967286 -0.174397588</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1340 -0.0362725779</internalNodes>
+          <leafValues>0.391958266 -0.0225433074</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1341 -0.0472138897</internalNodes>
+          <leafValues>-0.727193177 0.0123453708</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1342 0.0194019713</internalNodes>
+          <leafValues>-0.0195334349 0.48120755</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1343 0.00519784493</internalNodes>
+          <leafValues>-0.0262227021 0.294885427</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1344 -0.000762089738</internalNodes>
+          <leafValues>-0.146179259 0.0550093316</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1345 -0.00458670733</internalNodes>
+          <leafValues>0.176194623 -0.0558954999</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1346 0.00526426174</internalNodes>
+          <leafValues>-0.0587406196 0.173178375</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1347 0.00186980458</internalNodes>
+          <leafValues>0.0619155727 -0.133233875</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1348 0.00596336229</internalNodes>
+          <leafValues>-0.0765801668 0.103876598</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1349 0.000500877621</internalNodes>
+          <leafValues>0.047488872 -0.175217375</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1350 -0.132169679</internalNodes>
+          <leafValues>0.667840421 -0.0132885873</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1351 0.00624577515</internalNodes>
+          <leafValues>-0.0796838254 0.11400266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1352 -0.0563376211</internalNodes>
+          <leafValues>-0.0238374323 0.345564902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1353 -0.000924744178</internalNodes>
+          <leafValues>0.106398053 -0.0746422037</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1354 -0.0345208645</internalNodes>
+          <leafValues>0.299807996 -0.0280723479</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1355 -0.00165116135</internalNodes>
+          <leafValues>0.18439579 -0.0441229716</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1356 -0.00819619186</internalNodes>
+          <leafValues>0.217386961 -0.0380740687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1357 -0.0901988596</internalNodes>
+          <leafValues>0.186043456 -0.0452231243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1358 0.00183701608</internalNodes>
+          <leafValues>-0.0846273154 0.108419761</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1359 -0.000290390453</internalNodes>
+          <leafValues>0.123401538 -0.0752326474</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1360 0.00105284946</internalNodes>
+          <leafValues>0.0372707509 -0.250346631</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1361 0.0377133377</internalNodes>
+          <leafValues>-0.01534341 0.624509037</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1303 0.00097000727</internalNodes>
+          <leafValues>-0.0556597933 0.14565666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1362 -0.0938191116</internalNodes>
+          <leafValues>-0.0174936112 0.47468248</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1363 -0.000826235453</internalNodes>
+          <leafValues>0.161342174 -0.0541177578</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1364 0.0149629544</internalNodes>
+          <leafValues>-0.0288596395 0.300899535</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1365 0.119052455</internalNodes>
+          <leafValues>0.0175350346 -0.552928686</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1366 -0.00387677643</internalNodes>
+          <leafValues>0.170933694 -0.0491931178</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1367 -0.0160259344</internalNodes>
+          <leafValues>-0.162167206 0.0523393042</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1368 -0.0101951025</internalNodes>
+          <leafValues>0.374563336 -0.0255705789</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1369 0.0135873239</internalNodes>
+          <leafValues>-0.0803602561 0.11477071</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1370 0.00503221992</internalNodes>
+          <leafValues>0.0404100232 -0.239297137</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1371 -0.000731197535</internalNodes>
+          <leafValues>0.120451622 -0.0738044009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1372 0.00220826827</internalNodes>
+          <leafValues>0.0358203389 -0.243528455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1373 -0.00241665775</internalNodes>
+          <leafValues>0.149825245 -0.0606068112</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1374 0.00700022653</internalNodes>
+          <leafValues>-0.0431818366 0.192988679</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1375 -0.00240938086</internalNodes>
+          <leafValues>0.0719569102 -0.136783555</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1376 -0.0251509026</internalNodes>
+          <leafValues>0.392643452 -0.0252679009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1377 -0.0164629333</internalNodes>
+          <leafValues>-0.130803004 0.0764830634</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1378 -0.00443917327</internalNodes>
+          <leafValues>-0.429281414 0.0184324775</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1379 -0.0733702555</internalNodes>
+          <leafValues>0.57139194 -0.0169775747</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1380 0.096822679</internalNodes>
+          <leafValues>0.0228180382 -0.379659623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1381 -0.0051540155</internalNodes>
+          <leafValues>0.132973552 -0.0638024807</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1382 -0.0276831612</internalNodes>
+          <leafValues>0.281583935 -0.0279524419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1383 -0.000167869235</internalNodes>
+          <leafValues>-0.227567971 0.0439059287</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1384 -0.0558915101</internalNodes>
+          <leafValues>-0.628113747 0.0125202322</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1385 0.066794157</internalNodes>
+          <leafValues>0.0134428767 -0.511588335</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1386 0.0114234043</internalNodes>
+          <leafValues>-0.0440582298 0.220570534</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1387 -0.0289699752</internalNodes>
+          <leafValues>0.0130502386 -0.643984556</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1388 -0.000401886442</internalNodes>
+          <leafValues>0.0961202905 -0.0826929286</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1389 -0.0238819048</internalNodes>
+          <leafValues>0.938493013 -0.00819563773</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1390 -0.0198256616</internalNodes>
+          <leafValues>-0.0151968151 0.430630505</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1391 -0.61151439</internalNodes>
+          <leafValues>0.628211737 -0.010832129</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1392 0.00270575518</internalNodes>
+          <leafValues>-0.0547178723 0.147775412</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1393 0.00409555156</internalNodes>
+          <leafValues>-0.0724365786 0.130541757</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1393 -0.00488698483</internalNodes>
+          <leafValues>0.312810063 -0.0310810097</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1383 0.000212824234</internalNodes>
+          <leafValues>0.0373455472 -0.234275922</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1394 -8.3851708e-05</internalNodes>
+          <leafValues>0.115857013 -0.0742828473</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1395 0.000521857524</internalNodes>
+          <leafValues>0.0283306092 -0.298680633</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1396 0.0520518571</internalNodes>
+          <leafValues>-0.0407933779 0.231544226</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1382 0.0326184779</internalNodes>
+          <leafValues>-0.0494243167 0.170901135</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1397 -0.000449293089</internalNodes>
+          <leafValues>0.0774422213 -0.126134604</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1398 0.0534688421</internalNodes>
+          <leafValues>0.0205701925 -0.390888512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1399 0.0180173218</internalNodes>
+          <leafValues>-0.0136180939 0.598301888</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1400 -0.00279290951</internalNodes>
+          <leafValues>-0.234368652 0.0337054729</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1401 0.198978618</internalNodes>
+          <leafValues>0.00984074641 -0.731430173</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1402 -0.000375655771</internalNodes>
+          <leafValues>0.0868050456 -0.0909349993</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1403 -0.00573542714</internalNodes>
+          <leafValues>0.184730172 -0.0476378389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1404 -0.00505760126</internalNodes>
+          <leafValues>-0.131162405 0.0681647286</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1405 -0.00102754531</internalNodes>
+          <leafValues>-0.188677341 0.0451039448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1406 -0.00178313488</internalNodes>
+          <leafValues>0.13448213 -0.0644883513</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1407 -0.0772384554</internalNodes>
+          <leafValues>0.176877603 -0.0501988418</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1408 -0.000513574923</internalNodes>
+          <leafValues>-0.0993910953 0.0998636633</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1404 0.0100720376</internalNodes>
+          <leafValues>0.0295130108 -0.28056559</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1409 0.0011313759</internalNodes>
+          <leafValues>-0.0718857497 0.116943337</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1410 0.0106588118</internalNodes>
+          <leafValues>-0.0364726447 0.223793224</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 21 -->
+    <_>
+      <maxWeakCount>150</maxWeakCount>
+      <stageThreshold>-1.03808296</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1411 -0.00153043261</internalNodes>
+          <leafValues>0.147452578 -0.147724688</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1412 0.00152617123</internalNodes>
+          <leafValues>-0.0652504563 0.268346071</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1413 0.00101243448</internalNodes>
+          <leafValues>-0.134079009 0.105697669</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1414 -0.00657821167</internalNodes>
+          <leafValues>0.275487423 -0.0506688803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1415 0.0182226747</internalNodes>
+          <leafValues>-0.039098125 0.324182689</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1416 -0.00225505955</internalNodes>
+          <leafValues>-0.213758528 0.0572224148</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1417 0.0145954229</internalNodes>
+          <leafValues>-0.112556092 0.107527152</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1418 -0.036654029</internalNodes>
+          <leafValues>0.0267974213 -0.456612408</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1419 0.013027776</internalNodes>
+          <leafValues>0.0390206091 -0.298645705</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1420 -0.11743632</internalNodes>
+          <leafValues>-0.629912376 0.0159656182</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1421 0.000323432439</internalNodes>
+          <leafValues>-0.0942600146 0.112506725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1422 -0.00342497812</internalNodes>
+          <leafValues>0.198030323 -0.0536063053</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1423 -0.0230430439</internalNodes>
+          <leafValues>0.56790781 -0.0169700775</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1424 -0.000870541087</internalNodes>
+          <leafValues>-0.325737476 0.0352676101</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1425 0.00195292733</internalNodes>
+          <leafValues>0.067645736 -0.174228117</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1426 0.0092587797</internalNodes>
+          <leafValues>-0.0540897883 0.217843086</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1427 0.0223735422</internalNodes>
+          <leafValues>-0.0189555008 0.538308203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1428 0.0827122331</internalNodes>
+          <leafValues>-0.0336339213 0.273757428</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1429 -0.0209073462</internalNodes>
+          <leafValues>0.12463133 -0.0896689668</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1430 -0.00615023635</internalNodes>
+          <leafValues>-0.0325916745 0.318309158</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1431 0.000356107601</internalNodes>
+          <leafValues>-0.0612295009 0.169774637</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1431 -0.000239071334</internalNodes>
+          <leafValues>0.134544864 -0.0813054442</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1432 0.00173818471</internalNodes>
+          <leafValues>0.0355047397 -0.289477825</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1433 0.000750184874</internalNodes>
+          <leafValues>0.0486172438 -0.230273157</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1434 0.00217703031</internalNodes>
+          <leafValues>-0.0386571251 0.256187379</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1435 0.0824107304</internalNodes>
+          <leafValues>-0.07940121 0.123908669</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1436 0.0138933407</internalNodes>
+          <leafValues>-0.0806733966 0.118938103</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1437 0.0015599</internalNodes>
+          <leafValues>0.029111376 -0.318597525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1438 0.00119176693</internalNodes>
+          <leafValues>-0.0863951817 0.107595108</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1439 -0.313776463</internalNodes>
+          <leafValues>-0.901832581 0.0100715281</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1440 0.00537712732</internalNodes>
+          <leafValues>-0.0255842414 0.42011714</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1441 -0.113302961</internalNodes>
+          <leafValues>-0.429023623 0.0216431599</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1442 0.0150656728</internalNodes>
+          <leafValues>-0.0411339961 0.208124518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1443 0.000117582116</internalNodes>
+          <leafValues>-0.110482208 0.0792514756</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1444 -0.395247281</internalNodes>
+          <leafValues>-0.169550911 0.0603050292</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1445 -0.000764515833</internalNodes>
+          <leafValues>-0.230307505 0.0435391404</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1446 -0.00894304086</internalNodes>
+          <leafValues>0.0629945248 -0.139139637</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1447 0.0233185589</internalNodes>
+          <leafValues>-0.0268967506 0.366683871</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1448 0.100467592</internalNodes>
+          <leafValues>0.0296545811 -0.353105009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1449 -0.0270384364</internalNodes>
+          <leafValues>-0.142181292 0.0631889105</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1450 -0.000497602858</internalNodes>
+          <leafValues>0.0692527816 -0.132754266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1451 0.00554911979</internalNodes>
+          <leafValues>-0.0449064076 0.214570284</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1452 -0.109671459</internalNodes>
+          <leafValues>0.0194924194 -0.476396918</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1445 0.00127911114</internalNodes>
+          <leafValues>0.0322718322 -0.246836692</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1453 0.0103003718</internalNodes>
+          <leafValues>-0.0400285311 0.221120343</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1454 -0.0608588867</internalNodes>
+          <leafValues>-0.353557765 0.0253912956</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1455 0.000825333293</internalNodes>
+          <leafValues>0.0324434265 -0.275138408</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1456 -0.00722647831</internalNodes>
+          <leafValues>0.142613858 -0.0664097518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1457 0.000910178176</internalNodes>
+          <leafValues>-0.0680868626 0.133834332</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1458 -0.00353777246</internalNodes>
+          <leafValues>0.0763286278 -0.124833725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1459 0.00957048126</internalNodes>
+          <leafValues>-0.0544336326 0.192560315</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1460 0.00646297587</internalNodes>
+          <leafValues>-0.0561031736 0.15247193</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1461 -0.00295012351</internalNodes>
+          <leafValues>0.0927761942 -0.0963089839</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1462 0.0545521937</internalNodes>
+          <leafValues>-0.0278808996 0.328530967</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1463 0.020209752</internalNodes>
+          <leafValues>0.0173182413 -0.495278925</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1464 -0.00345144374</internalNodes>
+          <leafValues>-0.238653958 0.0335196108</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1465 -0.000219757378</internalNodes>
+          <leafValues>0.10133414 -0.0930986926</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1466 -0.00366963819</internalNodes>
+          <leafValues>-0.652708113 0.0126954885</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1467 0.00407682732</internalNodes>
+          <leafValues>0.039437566 -0.200544536</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1468 0.00425394578</internalNodes>
+          <leafValues>0.0301679261 -0.260103643</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1469 0.00232997583</internalNodes>
+          <leafValues>-0.069923915 0.11483518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1470 -0.0473588146</internalNodes>
+          <leafValues>-0.0507869609 0.180139557</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1471 -0.0170192588</internalNodes>
+          <leafValues>0.0164383873 -0.602636218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1472 -0.00181255909</internalNodes>
+          <leafValues>0.108949192 -0.0813361481</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1473 -0.0243041553</internalNodes>
+          <leafValues>0.501063347 -0.017162485</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1474 -0.616038084</internalNodes>
+          <leafValues>-0.61312294 0.0158444382</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1475 -0.00748428749</internalNodes>
+          <leafValues>0.214480162 -0.0398807377</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1476 0.00383128738</internalNodes>
+          <leafValues>0.0202873759 -0.384111613</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1477 0.148154259</internalNodes>
+          <leafValues>-0.0246952381 0.377342612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1478 0.00363272591</internalNodes>
+          <leafValues>0.0420488939 -0.203327626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1478 -0.0001680938</internalNodes>
+          <leafValues>-0.110087328 0.0760683045</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1479 0.0010060682</internalNodes>
+          <leafValues>-0.0568893552 0.134306237</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1480 -0.00248091435</internalNodes>
+          <leafValues>0.149857104 -0.0644713119</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1481 -0.000867701776</internalNodes>
+          <leafValues>-0.127493262 0.0690796822</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1476 7.76341622e-05</internalNodes>
+          <leafValues>-0.108003996 0.0770062879</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1482 -0.185809419</internalNodes>
+          <leafValues>-0.0310786664 0.259788066</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1483 -0.0756409317</internalNodes>
+          <leafValues>0.0472304486 -0.182738245</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1484 -0.0690610856</internalNodes>
+          <leafValues>0.109607689 -0.0733122304</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1485 -0.00132290157</internalNodes>
+          <leafValues>0.10183952 -0.0868486539</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1486 0.246238768</internalNodes>
+          <leafValues>0.0114229331 -0.747082055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1487 -0.753668785</internalNodes>
+          <leafValues>0.406456679 -0.0207764693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1488 0.0034553064</internalNodes>
+          <leafValues>-0.0671722963 0.123552188</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1489 -0.00145075237</internalNodes>
+          <leafValues>0.144764483 -0.0716968551</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1490 -0.0464370735</internalNodes>
+          <leafValues>-0.0380687676 0.236318991</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1491 -0.000208681362</internalNodes>
+          <leafValues>0.115128443 -0.0786681622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1491 9.99969197e-05</internalNodes>
+          <leafValues>-0.0704926029 0.132552877</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1492 -0.0203204751</internalNodes>
+          <leafValues>0.518378854 -0.0171512943</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1493 -0.00466265576</internalNodes>
+          <leafValues>0.256970376 -0.0315872021</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1494 -0.00952747278</internalNodes>
+          <leafValues>-0.014197506 0.58067596</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1495 0.0217905231</internalNodes>
+          <leafValues>0.0179179814 -0.440588772</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1496 -0.00220383238</internalNodes>
+          <leafValues>0.146078631 -0.0515565798</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1497 0.000857182895</internalNodes>
+          <leafValues>0.0356849208 -0.206739098</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1498 0</internalNodes>
+          <leafValues>0.0928529128 -0.0813504308</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1499 0.00512632821</internalNodes>
+          <leafValues>-0.0614818968 0.13899751</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1500 0.000412880589</internalNodes>
+          <leafValues>0.0377733558 -0.198843583</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1501 -0.000136117116</internalNodes>
+          <leafValues>0.0899595097 -0.0885406658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1502 -0.0120578799</internalNodes>
+          <leafValues>0.0963619724 -0.0873912275</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1503 0.0032017557</internalNodes>
+          <leafValues>0.0366287343 -0.212410659</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1504 -0.133146018</internalNodes>
+          <leafValues>-0.4281151 0.0184306912</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1505 -0.0365817249</internalNodes>
+          <leafValues>-0.213737205 0.038747102</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1506 -0.0168744493</internalNodes>
+          <leafValues>0.334954768 -0.0242898241</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1507 -0.0138087049</internalNodes>
+          <leafValues>-0.732545972 0.0115505997</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1508 -0.011526675</internalNodes>
+          <leafValues>-0.0255656093 0.296330094</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1509 0.0304645188</internalNodes>
+          <leafValues>0.0241744556 -0.34813267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1510 -0.0168125909</internalNodes>
+          <leafValues>0.0256270021 -0.300389081</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1511 -0.000664256513</internalNodes>
+          <leafValues>0.196521759 -0.0410047434</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1512 0.00675563235</internalNodes>
+          <leafValues>0.060358908 -0.121668085</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1513 -0.0502975807</internalNodes>
+          <leafValues>-0.376340836 0.0201891754</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1514 0.0444708839</internalNodes>
+          <leafValues>0.00846865214 -0.787946463</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1515 0.0321259946</internalNodes>
+          <leafValues>-0.0493158735 0.156697556</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1516 -0.0823250115</internalNodes>
+          <leafValues>-0.14132005 0.0605924092</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1517 -0.0288916267</internalNodes>
+          <leafValues>0.434245735 -0.0214827135</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1518 -0.488520861</internalNodes>
+          <leafValues>-0.257106245 0.0310906824</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1519 0.0331619829</internalNodes>
+          <leafValues>-0.0120871337 0.66563803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1520 -0.122773856</internalNodes>
+          <leafValues>0.249044314 -0.0287406556</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1521 -0.0474650562</internalNodes>
+          <leafValues>-0.168641299 0.0478063859</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1522 -0.0309316702</internalNodes>
+          <leafValues>-0.201062813 0.0377321988</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1523 -0.00263932371</internalNodes>
+          <leafValues>0.116504088 -0.0674761087</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1524 -0.00711012445</internalNodes>
+          <leafValues>0.183764398 -0.0446634553</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1500 -0.000557363615</internalNodes>
+          <leafValues>-0.189345136 0.0425776355</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1525 -0.00439369213</internalNodes>
+          <leafValues>0.182041481 -0.0440021344</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1526 0.000608872855</internalNodes>
+          <leafValues>-0.0668737367 0.12681818</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1527 -0.0255734921</internalNodes>
+          <leafValues>-0.0251803659 0.336506009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1528 0.000524870004</internalNodes>
+          <leafValues>-0.0390334427 0.192237541</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1529 0.0130488425</internalNodes>
+          <leafValues>-0.0201048441 0.372168571</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1530 -0.0254735239</internalNodes>
+          <leafValues>0.0882095173 -0.0865347832</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1531 0.021789223</internalNodes>
+          <leafValues>0.0391790792 -0.213650659</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1492 0.0140140019</internalNodes>
+          <leafValues>-0.032947138 0.259635746</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1532 0.00117296202</internalNodes>
+          <leafValues>-0.0788096189 0.103699036</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1533 0.0118060876</internalNodes>
+          <leafValues>0.0561500378 -0.139892429</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1534 -0.00021468036</internalNodes>
+          <leafValues>0.110843882 -0.0661153793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1535 -0.00052668748</internalNodes>
+          <leafValues>0.075572364 -0.0956806764</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1536 0.0022020645</internalNodes>
+          <leafValues>-0.0804305747 0.0954705849</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1537 -0.00350558572</internalNodes>
+          <leafValues>0.110095084 -0.0734382421</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1538 0.0336882249</internalNodes>
+          <leafValues>-0.0278539136 0.280325741</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1539 -0.00821494963</internalNodes>
+          <leafValues>-0.129599527 0.0585550666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1540 -0.677506924</internalNodes>
+          <leafValues>0.189119294 -0.0492820628</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1541 -0.0359140337</internalNodes>
+          <leafValues>0.193401948 -0.0405225158</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1542 -0.000295725942</internalNodes>
+          <leafValues>0.102112368 -0.0944960713</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1543 -0.00582581107</internalNodes>
+          <leafValues>-0.721180856 0.00999929849</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1544 0.00845519267</internalNodes>
+          <leafValues>0.0230391845 -0.284196824</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1545 -0.00410634372</internalNodes>
+          <leafValues>-0.142118886 0.059079852</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1546 -0.110576004</internalNodes>
+          <leafValues>-0.0698895454 0.113196231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1547 0.0226450041</internalNodes>
+          <leafValues>-0.0418495275 0.220485643</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1548 0.00214987714</internalNodes>
+          <leafValues>-0.0217751022 0.379256785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1549 -0.318851948</internalNodes>
+          <leafValues>0.699989915 -0.00938443188</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1550 -0.00324275368</internalNodes>
+          <leafValues>-0.331289649 0.0232338514</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1551 -5.76014463e-05</internalNodes>
+          <leafValues>0.07603807 -0.0934163705</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1552 -0.0456387475</internalNodes>
+          <leafValues>0.0874690711 -0.0805621818</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1553 0.00476998556</internalNodes>
+          <leafValues>-0.0517221503 0.15883711</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 22 -->
+    <_>
+      <maxWeakCount>150</maxWeakCount>
+      <stageThreshold>-1.06161606</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1554 -0.00217258162</internalNodes>
+          <leafValues>-0.317728132 0.0537505411</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1555 -0.0337683111</internalNodes>
+          <leafValues>0.0874383375 -0.14471902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1556 -0.00506653357</internalNodes>
+          <leafValues>-0.0745722577 0.206177771</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1557 0.00223915512</internalNodes>
+          <leafValues>0.0463762581 -0.279785126</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1558 0.0194331594</internalNodes>
+          <leafValues>-0.0540787987 0.208836794</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1559 0.000103157588</internalNodes>
+          <leafValues>-0.126851514 0.0930537134</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1559 0.00246455148</internalNodes>
+          <leafValues>0.0383145697 -0.357682437</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1560 -0.00155068748</internalNodes>
+          <leafValues>0.145039022 -0.0817953348</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1561 0.0140166972</internalNodes>
+          <leafValues>0.0280049443 -0.387544394</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1562 -0.00118919043</internalNodes>
+          <leafValues>0.138055354 -0.0776451975</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1563 -0.00276120403</internalNodes>
+          <leafValues>0.177843347 -0.05807928</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1564 -0.0197254345</internalNodes>
+          <leafValues>-0.211001649 0.0460764207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1565 -0.0277977064</internalNodes>
+          <leafValues>0.100961074 -0.106717199</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1566 0.00221956801</internalNodes>
+          <leafValues>-0.0683250055 0.165375799</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1567 -0.019429516</internalNodes>
+          <leafValues>-0.386161268 0.0260526594</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1568 -0.00535741542</internalNodes>
+          <leafValues>0.243996978 -0.036078658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1569 0.0134311207</internalNodes>
+          <leafValues>-0.0744053274 0.113094322</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1570 0.00757636502</internalNodes>
+          <leafValues>-0.0529394671 0.169224665</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1571 0.00142971799</internalNodes>
+          <leafValues>-0.131799474 0.0688938051</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1572 -8.94762343e-05</internalNodes>
+          <leafValues>-0.15311563 0.051524166</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1573 4.4256507e-05</internalNodes>
+          <leafValues>-0.0844572783 0.095461525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1574 -0.1279836</internalNodes>
+          <leafValues>0.322920799 -0.0269170981</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1575 0.129054114</internalNodes>
+          <leafValues>0.0109281465 -0.86138761</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1576 -0.000622053747</internalNodes>
+          <leafValues>0.0964232087 -0.0844020396</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1577 0.0246842299</internalNodes>
+          <leafValues>-0.026819421 0.348984569</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1578 -0.0327841043</internalNodes>
+          <leafValues>-0.459427565 0.0198054872</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1579 -0.00181057118</internalNodes>
+          <leafValues>0.122393124 -0.0682582781</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1580 0.03408847</internalNodes>
+          <leafValues>0.0166544933 -0.496824086</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1581 -0.00368412305</internalNodes>
+          <leafValues>-0.337214559 0.0243018921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1582 0.171283811</internalNodes>
+          <leafValues>0.019936543 -0.429817468</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1583 -0.00266572181</internalNodes>
+          <leafValues>0.118137695 -0.0761508644</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1584 -0.000169401916</internalNodes>
+          <leafValues>-0.198432848 0.0427124947</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1585 -0.000195538145</internalNodes>
+          <leafValues>0.120481126 -0.0699452236</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1586 -0.00140391453</internalNodes>
+          <leafValues>0.192536637 -0.0508727096</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1587 0.00362934358</internalNodes>
+          <leafValues>0.0602080822 -0.136922374</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1588 -0.00850508176</internalNodes>
+          <leafValues>-0.649182498 0.0121359341</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1589 -0.147577032</internalNodes>
+          <leafValues>0.0102442596 -0.681797564</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1590 -0.00506234774</internalNodes>
+          <leafValues>0.192970708 -0.0417017825</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1591 -0.00225879578</internalNodes>
+          <leafValues>0.134035334 -0.0604464673</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1592 0.0607730895</internalNodes>
+          <leafValues>0.0168606993 -0.49695465</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1593 -0.0016921428</internalNodes>
+          <leafValues>-0.286075711 0.0274030361</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1594 0.0331368968</internalNodes>
+          <leafValues>-0.0109489411 0.761267841</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1595 0.188459307</internalNodes>
+          <leafValues>0.013487217 -0.680971384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1596 0.0323205143</internalNodes>
+          <leafValues>-0.0200461932 0.454137504</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1597 -0.000225293974</internalNodes>
+          <leafValues>0.101412386 -0.0748730823</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1598 0.0363572016</internalNodes>
+          <leafValues>-0.0186526943 0.418691128</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1599 -0.000279857777</internalNodes>
+          <leafValues>-0.215511277 0.0381322876</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1600 -0.00127736945</internalNodes>
+          <leafValues>0.125130191 -0.061217621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1601 -0.00701506622</internalNodes>
+          <leafValues>0.118679665 -0.0688914284</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1602 -0.174128458</internalNodes>
+          <leafValues>0.495358586 -0.0153326793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1603 0.0107604433</internalNodes>
+          <leafValues>-0.100664504 0.0814348012</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1604 -0.00415333826</internalNodes>
+          <leafValues>0.333749175 -0.0266530309</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1605 -0.12084347</internalNodes>
+          <leafValues>-0.0734797865 0.0994617194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1606 -0.214968115</internalNodes>
+          <leafValues>0.252111137 -0.0324422903</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1607 -0.101755351</internalNodes>
+          <leafValues>-0.497417897 0.0162630323</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1608 -0.00568890385</internalNodes>
+          <leafValues>-0.729152083 0.00857865438</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1609 -0.00430628937</internalNodes>
+          <leafValues>-0.652096391 0.00899762101</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1610 0.00052096392</internalNodes>
+          <leafValues>-0.0500472002 0.143966466</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1611 -0.00601564953</internalNodes>
+          <leafValues>0.173815444 -0.0421267897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1612 0.00970198307</internalNodes>
+          <leafValues>-0.0389276594 0.191320717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1613 -0.00112875062</internalNodes>
+          <leafValues>0.117109358 -0.0736622661</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1614 0.0430574231</internalNodes>
+          <leafValues>0.0139905149 -0.51985389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1615 -0.000350968185</internalNodes>
+          <leafValues>-0.20122233 0.0321838558</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1616 -0.376260757</internalNodes>
+          <leafValues>-0.142021328 0.0516532212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1617 -0.827684879</internalNodes>
+          <leafValues>0.375048965 -0.0216308609</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1615 0.000251490099</internalNodes>
+          <leafValues>0.0373201109 -0.189645231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1618 0.00101937773</internalNodes>
+          <leafValues>-0.0844515413 0.0800019726</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1619 -0.350141883</internalNodes>
+          <leafValues>0.506293476 -0.0137591586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1620 -0.00020691409</internalNodes>
+          <leafValues>0.147162393 -0.0479458012</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1621 -0.000474070461</internalNodes>
+          <leafValues>0.129187956 -0.0537513159</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1622 -0.0360965431</internalNodes>
+          <leafValues>0.568901062 -0.0112360939</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1623 -0.00184331764</internalNodes>
+          <leafValues>-0.229709461 0.0308795515</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1624 -0.00206692005</internalNodes>
+          <leafValues>0.0868220031 -0.075699538</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1625 -0.792379975</internalNodes>
+          <leafValues>-0.0682234615 0.104486354</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1626 -0.0341071412</internalNodes>
+          <leafValues>0.195269421 -0.0454753675</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1627 -0.000135818089</internalNodes>
+          <leafValues>0.114386886 -0.0617123544</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1628 -0.00385167962</internalNodes>
+          <leafValues>0.0187660921 -0.383343935</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1629 -0.044804927</internalNodes>
+          <leafValues>-0.0159172975 0.487490267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1630 0.0342038646</internalNodes>
+          <leafValues>-0.0226563625 0.311558276</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1631 -0.00219240249</internalNodes>
+          <leafValues>0.059063185 -0.133286908</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1632 0.000472752494</internalNodes>
+          <leafValues>-0.0695834309 0.124278292</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1633 0.00228233496</internalNodes>
+          <leafValues>0.0283346195 -0.255451679</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1634 0.159287035</internalNodes>
+          <leafValues>0.00643384736 -0.943133354</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1635 0.00401282357</internalNodes>
+          <leafValues>0.0175392032 -0.33633557</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1636 -0.0059875194</internalNodes>
+          <leafValues>-0.666543603 0.00909890607</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1637 -0.0130551588</internalNodes>
+          <leafValues>-0.397751451 0.0149845742</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1638 -0.159575313</internalNodes>
+          <leafValues>0.563875437 -0.012279857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1639 -0.0212018117</internalNodes>
+          <leafValues>0.259693712 -0.0253951736</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1640 -0.0210466385</internalNodes>
+          <leafValues>-0.0620497353 0.105887972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1641 -0.00208422658</internalNodes>
+          <leafValues>0.110124156 -0.0684911907</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1642 -0.00732107135</internalNodes>
+          <leafValues>0.277957112 -0.0255831312</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1643 -0.00835093856</internalNodes>
+          <leafValues>-0.271719247 0.0264753718</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1644 0.000244387105</internalNodes>
+          <leafValues>-0.0667707175 0.10595382</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1645 -0.000203094329</internalNodes>
+          <leafValues>0.115193516 -0.0597686879</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1646 -0.000985692604</internalNodes>
+          <leafValues>0.0680179894 -0.0987854972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1647 -0.099171102</internalNodes>
+          <leafValues>0.181195468 -0.0405095704</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1648 -0.0082516484</internalNodes>
+          <leafValues>0.0857527778 -0.103703626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1649 -0.0542116463</internalNodes>
+          <leafValues>-0.0527981967 0.165814668</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1650 -0.000283167639</internalNodes>
+          <leafValues>0.133436814 -0.0682763383</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1651 -0.00180972274</internalNodes>
+          <leafValues>-0.216796994 0.0344319269</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1652 0.00416957587</internalNodes>
+          <leafValues>-0.0425688587 0.162324041</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1653 0.00251075835</internalNodes>
+          <leafValues>-0.0443854667 0.168151572</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1654 0.0910348594</internalNodes>
+          <leafValues>0.0256774221 -0.285668492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1655 -9.12670221e-05</internalNodes>
+          <leafValues>0.0977112055 -0.0700057894</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1579 -0.00710833585</internalNodes>
+          <leafValues>0.254259348 -0.0284094103</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1656 0.00550123863</internalNodes>
+          <leafValues>-0.0446197353 0.160071224</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1657 0.0456233472</internalNodes>
+          <leafValues>0.0138096334 -0.565691769</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1658 0.000414933631</internalNodes>
+          <leafValues>0.0274390001 -0.238043085</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1659 -0.00308677717</internalNodes>
+          <leafValues>0.0226429515 -0.297638953</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1660 -0.0214654841</internalNodes>
+          <leafValues>-0.0165675785 0.438466579</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1661 -0.069039017</internalNodes>
+          <leafValues>-0.327849716 0.0224678516</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1662 -0.000584952184</internalNodes>
+          <leafValues>0.109460831 -0.0658890828</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1663 0.000951441703</internalNodes>
+          <leafValues>-0.0844871849 0.0973886624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1664 -0.00892737322</internalNodes>
+          <leafValues>0.365032226 -0.019072311</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1665 0.00560019026</internalNodes>
+          <leafValues>0.0160874277 -0.463521481</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1666 -0.0355455652</internalNodes>
+          <leafValues>0.749234736 -0.0101657249</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1667 0.0258494578</internalNodes>
+          <leafValues>-0.0329393446 0.206516355</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1668 0.00890518259</internalNodes>
+          <leafValues>0.017611606 -0.461788744</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1669 0.00250216387</internalNodes>
+          <leafValues>0.0109381834 -0.580837727</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1670 0.00391723961</internalNodes>
+          <leafValues>0.0388224199 -0.167526498</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1671 0.0201199241</internalNodes>
+          <leafValues>-0.0133146429 0.567422569</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1672 -0.120221101</internalNodes>
+          <leafValues>0.228731185 -0.0311049391</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1673 0.0975215733</internalNodes>
+          <leafValues>-0.0155278211 0.442738622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1674 0.0712091327</internalNodes>
+          <leafValues>0.0260829311 -0.288559049</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1675 -0.097424984</internalNodes>
+          <leafValues>0.703888416 -0.0101844538</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1676 0.0171223786</internalNodes>
+          <leafValues>0.0213364232 -0.351718783</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1677 -0.00240679737</internalNodes>
+          <leafValues>0.106113903 -0.0679283738</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1665 0.00137710571</internalNodes>
+          <leafValues>-0.0580461174 0.118934348</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1678 -0.0435091183</internalNodes>
+          <leafValues>0.526204348 -0.0126414243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1679 -0.0396385714</internalNodes>
+          <leafValues>0.031108873 -0.239931405</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1680 -0.0689988881</internalNodes>
+          <leafValues>-0.0941430256 0.0818903744</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1681 0.0152820051</internalNodes>
+          <leafValues>-0.0827009529 0.0937850475</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1682 -0.088307783</internalNodes>
+          <leafValues>0.183029428 -0.0456630811</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1683 0.0129348263</internalNodes>
+          <leafValues>0.0488876849 -0.168744177</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1684 0.00118343579</internalNodes>
+          <leafValues>-0.0580607727 0.130077988</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1685 -0.000142697318</internalNodes>
+          <leafValues>0.0723327771 -0.112210691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1686 -0.000744277088</internalNodes>
+          <leafValues>0.101792939 -0.0693323389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1687 0.00347122783</internalNodes>
+          <leafValues>0.0737789273 -0.100592658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1688 0.161113665</internalNodes>
+          <leafValues>0.00763114123 -0.92431128</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1689 -0.00189413689</internalNodes>
+          <leafValues>-0.211683929 0.0314787738</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1591 0.00458942633</internalNodes>
+          <leafValues>-0.0377790555 0.177893385</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1690 0.0359695069</internalNodes>
+          <leafValues>0.0132886237 -0.509060502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1691 -0.0436110795</internalNodes>
+          <leafValues>-0.768939614 0.00716073345</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1692 0.0938256159</internalNodes>
+          <leafValues>0.0110409828 -0.499130994</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1693 0</internalNodes>
+          <leafValues>0.0969570726 -0.0759257525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1694 0.00454252725</internalNodes>
+          <leafValues>-0.0517703705 0.13585116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1695 0.0365541317</internalNodes>
+          <leafValues>0.0284590572 -0.271508366</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1696 0.0791195035</internalNodes>
+          <leafValues>-0.0155827245 0.538732469</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1697 0.00389537471</internalNodes>
+          <leafValues>-0.0536970422 0.139730617</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1698 0.0786977112</internalNodes>
+          <leafValues>-0.0213700607 0.315395057</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
@@ -11947,6 +13291,2621 @@
       <rects>
         <_>15 5 15 2 -1</_>
         <_>15 6 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 36 2 -1</_>
+        <_>18 1 18 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 2 6 -1</_>
+        <_>1 4 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 0 16 9 -1</_>
+        <_>32 0 8 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 11 6 1 -1</_>
+        <_>3 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 16 2 -1</_>
+        <_>20 3 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 3 2 3 -1</_>
+        <_>21 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 4 2 4 -1</_>
+        <_>39 4 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 4 1 -1</_>
+        <_>3 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 6 7 -1</_>
+        <_>3 3 3 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 1 2 4 -1</_>
+        <_>23 1 1 2 2</_>
+        <_>24 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 0 2 5 -1</_>
+        <_>14 0 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 10 8 -1</_>
+        <_>16 2 5 4 2</_>
+        <_>21 6 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 6 2 5 -1</_>
+        <_>22 6 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 4 10 -1</_>
+        <_>23 1 2 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 18 4 -1</_>
+        <_>9 0 9 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 11 2 1 -1</_>
+        <_>1 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 4 2 -1</_>
+        <_>5 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 1 2 -1</_>
+        <_>15 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 6 6 2 -1</_>
+        <_>10 6 3 1 2</_>
+        <_>13 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 8 1 -1</_>
+        <_>7 6 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 14 5 -1</_>
+        <_>7 4 7 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 10 2 -1</_>
+        <_>18 6 5 1 2</_>
+        <_>23 7 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 24 4 -1</_>
+        <_>19 4 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 8 8 1 -1</_>
+        <_>23 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 3 2 8 -1</_>
+        <_>23 3 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 7 4 2 -1</_>
+        <_>20 7 2 1 2</_>
+        <_>22 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 3 2 -1</_>
+        <_>26 6 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 6 4 1 -1</_>
+        <_>10 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 16 8 -1</_>
+        <_>12 7 16 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 6 2 -1</_>
+        <_>24 7 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 3 2 2 -1</_>
+        <_>23 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 11 21 1 -1</_>
+        <_>25 11 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 2 36 3 -1</_>
+        <_>14 2 12 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 9 16 2 -1</_>
+        <_>15 10 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 4 5 2 -1</_>
+        <_>26 5 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 2 1 -1</_>
+        <_>21 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 10 6 -1</_>
+        <_>14 4 5 3 2</_>
+        <_>19 7 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 9 10 2 -1</_>
+        <_>22 9 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 7 2 5 -1</_>
+        <_>24 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 24 1 -1</_>
+        <_>23 3 12 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 4 4 3 -1</_>
+        <_>27 4 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 22 7 -1</_>
+        <_>13 0 11 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 12 7 -1</_>
+        <_>10 5 6 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 20 10 -1</_>
+        <_>0 0 10 5 2</_>
+        <_>10 5 10 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 6 6 -1</_>
+        <_>5 4 3 3 2</_>
+        <_>8 7 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 28 12 -1</_>
+        <_>0 6 28 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 0 5 6 -1</_>
+        <_>18 2 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 4 2 6 -1</_>
+        <_>38 4 1 3 2</_>
+        <_>39 7 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 2 4 10 -1</_>
+        <_>35 7 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 0 12 9 -1</_>
+        <_>28 0 4 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 5 3 3 -1</_>
+        <_>23 5 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 2 2 -1</_>
+        <_>6 4 1 1 2</_>
+        <_>7 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 4 2 2 -1</_>
+        <_>20 4 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 4 4 4 -1</_>
+        <_>20 6 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 5 2 2 -1</_>
+        <_>18 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 2 4 -1</_>
+        <_>20 5 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 7 21 2 -1</_>
+        <_>21 7 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 23 6 -1</_>
+        <_>6 5 23 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 0 2 2 -1</_>
+        <_>28 0 1 1 2</_>
+        <_>29 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 5 2 2 -1</_>
+        <_>36 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 3 4 2 -1</_>
+        <_>35 4 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 6 4 4 -1</_>
+        <_>32 6 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 3 4 4 -1</_>
+        <_>35 5 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 4 15 2 -1</_>
+        <_>5 5 15 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 4 10 2 -1</_>
+        <_>29 4 5 1 2</_>
+        <_>34 5 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 2 7 -1</_>
+        <_>1 2 1 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 7 8 1 -1</_>
+        <_>30 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 7 10 2 -1</_>
+        <_>20 8 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 7 4 2 -1</_>
+        <_>30 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 3 4 8 -1</_>
+        <_>28 3 2 4 2</_>
+        <_>30 7 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 10 23 2 -1</_>
+        <_>12 11 23 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 2 3 -1</_>
+        <_>1 0 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 22 2 -1</_>
+        <_>15 3 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 4 20 2 -1</_>
+        <_>19 4 10 1 2</_>
+        <_>29 5 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 3 7 9 -1</_>
+        <_>23 6 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 4 2 -1</_>
+        <_>25 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 1 4 4 -1</_>
+        <_>30 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 7 4 2 -1</_>
+        <_>1 7 2 1 2</_>
+        <_>3 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 4 -1</_>
+        <_>0 4 2 2 2</_>
+        <_>2 6 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 2 24 6 -1</_>
+        <_>6 2 12 3 2</_>
+        <_>18 5 12 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 7 5 2 -1</_>
+        <_>7 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 2 4 -1</_>
+        <_>7 6 1 2 2</_>
+        <_>8 8 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 0 4 1 -1</_>
+        <_>24 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 4 8 4 -1</_>
+        <_>20 4 4 2 2</_>
+        <_>24 6 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 12 8 -1</_>
+        <_>8 4 4 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 2 3 -1</_>
+        <_>19 2 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 1 8 -1</_>
+        <_>15 7 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 20 6 -1</_>
+        <_>4 6 20 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 4 2 -1</_>
+        <_>3 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 6 2 3 -1</_>
+        <_>31 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 7 6 2 -1</_>
+        <_>35 7 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 2 6 8 -1</_>
+        <_>37 2 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 0 6 2 -1</_>
+        <_>37 0 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 2 3 -1</_>
+        <_>17 2 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 10 3 2 -1</_>
+        <_>37 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 8 8 2 -1</_>
+        <_>11 8 4 1 2</_>
+        <_>15 9 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 1 12 4 -1</_>
+        <_>23 3 12 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 7 2 -1</_>
+        <_>17 4 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 4 6 1 -1</_>
+        <_>15 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 2 3 -1</_>
+        <_>12 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 3 1 2 -1</_>
+        <_>13 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 26 1 -1</_>
+        <_>14 3 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 33 4 -1</_>
+        <_>4 2 33 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 14 2 -1</_>
+        <_>3 6 7 1 2</_>
+        <_>10 7 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 8 8 -1</_>
+        <_>14 4 4 4 2</_>
+        <_>18 8 4 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 11 2 1 -1</_>
+        <_>16 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 3 12 4 -1</_>
+        <_>32 3 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 10 8 -1</_>
+        <_>3 1 5 4 2</_>
+        <_>8 5 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 6 4 -1</_>
+        <_>4 4 3 2 2</_>
+        <_>7 6 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 15 3 -1</_>
+        <_>21 2 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 4 8 -1</_>
+        <_>3 4 2 4 2</_>
+        <_>5 8 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 6 4 4 -1</_>
+        <_>34 6 2 2 2</_>
+        <_>36 8 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 1 5 6 -1</_>
+        <_>16 3 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 24 10 -1</_>
+        <_>15 5 24 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 9 2 -1</_>
+        <_>24 6 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 8 4 2 -1</_>
+        <_>29 9 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 4 8 1 -1</_>
+        <_>35 4 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 2 1 -1</_>
+        <_>10 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 24 4 -1</_>
+        <_>14 0 12 2 2</_>
+        <_>26 2 12 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 2 2 -1</_>
+        <_>16 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 1 10 6 -1</_>
+        <_>28 1 5 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 7 4 3 -1</_>
+        <_>31 7 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 3 2 4 -1</_>
+        <_>17 3 1 2 2</_>
+        <_>18 5 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 18 6 -1</_>
+        <_>31 6 9 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 1 2 -1</_>
+        <_>8 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 2 4 3 -1</_>
+        <_>6 2 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 1 10 -1</_>
+        <_>0 6 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 11 8 1 -1</_>
+        <_>30 11 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 2 9 -1</_>
+        <_>2 1 1 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 14 8 -1</_>
+        <_>6 8 14 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 13 4 -1</_>
+        <_>5 7 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 9 2 2 -1</_>
+        <_>18 10 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 19 2 -1</_>
+        <_>3 1 19 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 5 14 2 -1</_>
+        <_>17 5 7 1 2</_>
+        <_>24 6 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 7 1 2 -1</_>
+        <_>37 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 1 4 -1</_>
+        <_>22 8 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 7 5 2 -1</_>
+        <_>34 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 8 2 -1</_>
+        <_>10 3 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 0 6 2 -1</_>
+        <_>26 0 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 1 8 10 -1</_>
+        <_>35 1 4 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 1 11 3 -1</_>
+        <_>20 2 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 11 22 1 -1</_>
+        <_>25 11 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 4 8 8 -1</_>
+        <_>31 8 8 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 1 2 4 -1</_>
+        <_>19 1 1 2 2</_>
+        <_>20 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 6 2 2 -1</_>
+        <_>5 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 2 1 10 -1</_>
+        <_>19 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 5 2 2 -1</_>
+        <_>31 5 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 5 4 2 -1</_>
+        <_>32 5 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 5 10 2 -1</_>
+        <_>26 6 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 5 6 4 -1</_>
+        <_>32 5 3 2 2</_>
+        <_>35 7 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 28 4 -1</_>
+        <_>10 1 14 2 2</_>
+        <_>24 3 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 1 8 7 -1</_>
+        <_>17 1 4 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 7 12 1 -1</_>
+        <_>20 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 5 2 1 -1</_>
+        <_>7 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 1 2 4 -1</_>
+        <_>22 1 1 2 2</_>
+        <_>23 3 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 4 1 -1</_>
+        <_>23 1 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 2 2 2 -1</_>
+        <_>17 3 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 24 10 -1</_>
+        <_>26 0 12 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 20 6 -1</_>
+        <_>15 6 10 3 2</_>
+        <_>25 9 10 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 11 6 1 -1</_>
+        <_>8 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 0 2 11 -1</_>
+        <_>39 0 1 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 30 5 -1</_>
+        <_>15 6 15 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 10 6 2 -1</_>
+        <_>20 10 3 1 2</_>
+        <_>23 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 10 11 -1</_>
+        <_>5 0 5 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 8 5 -1</_>
+        <_>16 2 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 4 3 -1</_>
+        <_>23 2 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 33 12 -1</_>
+        <_>0 6 33 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 0 4 1 -1</_>
+        <_>12 0 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 2 7 6 -1</_>
+        <_>4 5 7 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 3 18 2 -1</_>
+        <_>7 4 18 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 22 8 -1</_>
+        <_>9 4 22 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 1 9 -1</_>
+        <_>14 5 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 3 1 4 -1</_>
+        <_>13 5 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 2 4 -1</_>
+        <_>11 4 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 12 9 -1</_>
+        <_>5 4 12 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 4 5 -1</_>
+        <_>2 2 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 3 10 -1</_>
+        <_>4 6 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 11 4 1 -1</_>
+        <_>38 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 4 7 -1</_>
+        <_>2 4 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 2 11 -1</_>
+        <_>11 1 1 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 14 1 -1</_>
+        <_>11 4 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 6 8 -1</_>
+        <_>14 2 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 6 10 -1</_>
+        <_>8 1 3 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 8 12 1 -1</_>
+        <_>9 8 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 14 4 -1</_>
+        <_>1 5 7 2 2</_>
+        <_>8 7 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 7 2 4 -1</_>
+        <_>11 9 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 0 8 1 -1</_>
+        <_>21 0 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 32 1 -1</_>
+        <_>19 0 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 7 2 2 -1</_>
+        <_>15 7 1 1 2</_>
+        <_>16 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 0 12 2 -1</_>
+        <_>27 0 6 1 2</_>
+        <_>33 1 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 6 2 -1</_>
+        <_>4 0 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 11 4 -1</_>
+        <_>0 2 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 12 3 -1</_>
+        <_>12 3 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 21 1 -1</_>
+        <_>25 2 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 5 5 2 -1</_>
+        <_>17 6 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 6 6 4 -1</_>
+        <_>33 6 3 2 2</_>
+        <_>36 8 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 36 4 -1</_>
+        <_>12 5 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 10 2 -1</_>
+        <_>0 7 5 1 2</_>
+        <_>5 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 4 2 4 -1</_>
+        <_>30 4 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 5 18 6 -1</_>
+        <_>30 5 9 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 11 12 1 -1</_>
+        <_>31 11 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 8 6 1 -1</_>
+        <_>20 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 7 8 2 -1</_>
+        <_>17 7 4 1 2</_>
+        <_>21 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 10 18 2 -1</_>
+        <_>5 10 9 1 2</_>
+        <_>14 11 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 6 39 4 -1</_>
+        <_>14 6 13 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 10 24 2 -1</_>
+        <_>17 10 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 26 6 -1</_>
+        <_>1 0 13 3 2</_>
+        <_>14 3 13 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 8 2 -1</_>
+        <_>18 6 4 1 2</_>
+        <_>22 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 12 8 -1</_>
+        <_>15 8 12 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 35 10 -1</_>
+        <_>1 5 35 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 9 2 -1</_>
+        <_>22 7 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 6 6 2 -1</_>
+        <_>18 7 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 9 5 -1</_>
+        <_>17 3 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 2 1 -1</_>
+        <_>17 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 5 2 4 -1</_>
+        <_>35 7 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 2 2 -1</_>
+        <_>3 8 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 0 4 6 -1</_>
+        <_>16 2 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 0 4 5 -1</_>
+        <_>38 0 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 4 4 4 -1</_>
+        <_>36 4 2 2 2</_>
+        <_>38 6 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 1 2 -1</_>
+        <_>0 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 1 2 2 -1</_>
+        <_>8 2 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 6 11 -1</_>
+        <_>5 0 3 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 11 4 1 -1</_>
+        <_>11 11 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 2 2 -1</_>
+        <_>15 2 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 16 2 -1</_>
+        <_>12 5 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 1 4 -1</_>
+        <_>0 8 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 22 3 -1</_>
+        <_>13 6 11 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 0 2 12 -1</_>
+        <_>38 6 2 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 4 2 4 -1</_>
+        <_>37 6 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 3 2 -1</_>
+        <_>12 5 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 27 1 -1</_>
+        <_>9 6 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 10 4 -1</_>
+        <_>8 6 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 6 2 -1</_>
+        <_>22 0 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 8 2 2 -1</_>
+        <_>7 8 1 1 2</_>
+        <_>8 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 5 6 6 -1</_>
+        <_>31 5 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 2 18 2 -1</_>
+        <_>30 2 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 9 20 1 -1</_>
+        <_>19 9 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 5 4 -1</_>
+        <_>24 9 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 3 3 9 -1</_>
+        <_>37 6 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 4 6 1 -1</_>
+        <_>6 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 27 5 -1</_>
+        <_>10 0 9 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 6 6 6 -1</_>
+        <_>31 6 3 3 2</_>
+        <_>34 9 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 8 9 4 -1</_>
+        <_>5 8 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 5 3 -1</_>
+        <_>0 5 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 1 2 8 -1</_>
+        <_>13 5 2 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 8 16 2 -1</_>
+        <_>12 8 8 1 2</_>
+        <_>20 9 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 8 10 2 -1</_>
+        <_>4 9 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 6 3 2 -1</_>
+        <_>31 7 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 6 2 2 -1</_>
+        <_>37 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 3 5 6 -1</_>
+        <_>34 5 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 6 2 2 -1</_>
+        <_>38 6 1 1 2</_>
+        <_>39 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 4 4 6 -1</_>
+        <_>16 4 2 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 12 7 -1</_>
+        <_>17 3 6 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 2 2 10 -1</_>
+        <_>38 7 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 6 26 1 -1</_>
+        <_>22 6 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 6 10 3 -1</_>
+        <_>26 6 5 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 7 2 4 -1</_>
+        <_>26 7 1 2 2</_>
+        <_>27 9 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 3 1 2 -1</_>
+        <_>21 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 28 4 -1</_>
+        <_>10 4 14 2 2</_>
+        <_>24 6 14 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 5 5 2 -1</_>
+        <_>29 6 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 28 2 -1</_>
+        <_>10 6 28 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 8 3 1 -1</_>
+        <_>6 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 36 6 -1</_>
+        <_>14 4 12 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 20 4 -1</_>
+        <_>16 3 10 2 2</_>
+        <_>26 5 10 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 5 1 2 -1</_>
+        <_>23 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 5 1 2 -1</_>
+        <_>34 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 1 8 -1</_>
+        <_>0 4 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 1 6 -1</_>
+        <_>0 3 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 3 15 4 -1</_>
+        <_>8 3 5 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 2 8 5 -1</_>
+        <_>12 2 4 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 2 1 -1</_>
+        <_>1 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 17 6 -1</_>
+        <_>1 3 17 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 5 2 6 -1</_>
+        <_>26 5 1 3 2</_>
+        <_>27 8 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 2 3 -1</_>
+        <_>1 7 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 14 7 -1</_>
+        <_>8 3 7 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 4 9 -1</_>
+        <_>6 3 2 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 11 8 1 -1</_>
+        <_>7 11 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 11 15 1 -1</_>
+        <_>5 11 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 3 2 -1</_>
+        <_>26 6 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 8 1 -1</_>
+        <_>8 0 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 14 2 -1</_>
+        <_>8 3 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 2 2 5 -1</_>
+        <_>24 2 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 2 8 -1</_>
+        <_>1 2 1 4 2</_>
+        <_>2 6 1 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 9 12 3 -1</_>
+        <_>10 9 6 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 4 4 1 -1</_>
+        <_>9 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 3 4 2 -1</_>
+        <_>5 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 26 1 -1</_>
+        <_>13 1 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 2 12 6 -1</_>
+        <_>16 2 6 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 4 2 -1</_>
+        <_>18 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>35 2 1 10 -1</_>
+        <_>35 7 1 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 8 4 2 -1</_>
+        <_>15 9 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 3 6 6 -1</_>
+        <_>37 3 3 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 7 16 1 -1</_>
+        <_>20 7 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 5 8 4 -1</_>
+        <_>31 5 4 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 11 2 1 -1</_>
+        <_>17 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 5 2 1 -1</_>
+        <_>25 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 3 18 8 -1</_>
+        <_>1 3 9 4 2</_>
+        <_>10 7 9 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 1 10 11 -1</_>
+        <_>7 1 5 11 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 1 2 -1</_>
+        <_>11 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 16 2 -1</_>
+        <_>4 4 16 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 26 2 -1</_>
+        <_>1 5 13 1 2</_>
+        <_>14 6 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 2 8 -1</_>
+        <_>1 3 1 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 0 8 3 -1</_>
+        <_>20 0 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 1 4 -1</_>
+        <_>0 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 25 4 -1</_>
+        <_>3 8 25 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 7 6 2 -1</_>
+        <_>15 7 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 10 2 1 -1</_>
+        <_>2 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 6 2 2 -1</_>
+        <_>4 6 1 1 2</_>
+        <_>5 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 2 2 -1</_>
+        <_>5 5 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 5 4 7 -1</_>
+        <_>32 5 2 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 3 4 2 -1</_>
+        <_>10 3 2 1 2</_>
+        <_>12 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 28 6 -1</_>
+        <_>2 6 28 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 6 4 4 -1</_>
+        <_>3 6 2 2 2</_>
+        <_>5 8 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 6 2 -1</_>
+        <_>6 7 3 1 2</_>
+        <_>9 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 10 5 -1</_>
+        <_>9 5 5 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 11 6 1 -1</_>
+        <_>36 11 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 8 10 1 -1</_>
+        <_>34 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 3 14 9 -1</_>
+        <_>33 3 7 9 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 6 6 5 -1</_>
+        <_>32 6 3 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 2 2 2 -1</_>
+        <_>17 2 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 2 6 6 -1</_>
+        <_>33 2 3 3 2</_>
+        <_>36 5 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>38 0 2 2 -1</_>
+        <_>38 0 1 1 2</_>
+        <_>39 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 7 6 2 -1</_>
+        <_>12 7 3 1 2</_>
+        <_>15 8 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 3 14 2 -1</_>
+        <_>10 3 7 1 2</_>
+        <_>17 4 7 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 11 8 -1</_>
+        <_>16 7 11 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 11 4 -1</_>
+        <_>15 8 11 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 8 2 2 -1</_>
+        <_>23 9 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 18 4 -1</_>
+        <_>17 5 6 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 9 7 -1</_>
+        <_>10 2 3 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 11 24 1 -1</_>
+        <_>12 11 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 1 2 -1</_>
+        <_>16 4 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 2 2 -1</_>
+        <_>1 5 1 1 2</_>
+        <_>2 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 8 2 4 -1</_>
+        <_>22 8 1 2 2</_>
+        <_>23 10 1 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 4 6 -1</_>
+        <_>0 5 2 3 2</_>
+        <_>2 8 2 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 5 8 2 -1</_>
+        <_>26 6 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 5 6 2 -1</_>
+        <_>19 5 3 1 2</_>
+        <_>22 6 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 8 22 2 -1</_>
+        <_>16 8 11 1 2</_>
+        <_>27 9 11 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 2 1 -1</_>
+        <_>1 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 31 12 -1</_>
+        <_>1 6 31 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 40 10 -1</_>
+        <_>0 5 40 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 9 4 2 -1</_>
+        <_>19 10 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 0 30 8 -1</_>
+        <_>2 0 15 4 2</_>
+        <_>17 4 15 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 7 2 3 -1</_>
+        <_>37 7 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 2 2 -1</_>
+        <_>4 5 1 1 2</_>
+        <_>5 6 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 7 8 3 -1</_>
+        <_>30 7 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 1 2 7 -1</_>
+        <_>32 1 1 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 3 4 2 -1</_>
+        <_>6 4 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 25 12 -1</_>
+        <_>4 4 25 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>31 2 1 9 -1</_>
+        <_>31 5 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 7 2 2 -1</_>
+        <_>27 7 1 1 2</_>
+        <_>28 8 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 3 1 -1</_>
+        <_>2 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 9 6 -1</_>
+        <_>7 2 9 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 14 4 -1</_>
+        <_>7 0 7 2 2</_>
+        <_>14 2 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 5 16 1 -1</_>
+        <_>11 5 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 6 4 1 -1</_>
+        <_>10 6 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 0 3 2 -1</_>
+        <_>33 1 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 6 16 6 -1</_>
+        <_>24 6 8 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 2 2 6 -1</_>
+        <_>29 2 1 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 4 1 2 -1</_>
+        <_>32 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>37 1 3 1 -1</_>
+        <_>38 1 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>30 4 9 4 -1</_>
+        <_>33 4 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 16 2 -1</_>
+        <_>12 2 8 1 2</_>
+        <_>20 3 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 12 1 -1</_>
+        <_>8 5 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 7 8 2 -1</_>
+        <_>8 7 4 1 2</_>
+        <_>12 8 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 8 3 4 -1</_>
+        <_>29 10 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 11 18 1 -1</_>
+        <_>25 11 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 12 1 -1</_>
+        <_>7 0 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 7 2 1 -1</_>
+        <_>10 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 3 2 -1</_>
+        <_>24 5 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 28 7 -1</_>
+        <_>26 3 14 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 5 12 2 -1</_>
+        <_>8 5 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 21 2 -1</_>
+        <_>9 4 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 1 2 -1</_>
+        <_>22 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 5 4 2 -1</_>
+        <_>29 5 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 4 10 2 -1</_>
+        <_>28 5 10 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>36 6 2 2 -1</_>
+        <_>36 7 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>34 0 6 12 -1</_>
+        <_>34 6 6 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 1 2 3 -1</_>
+        <_>5 1 1 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 6 8 2 -1</_>
+        <_>6 6 4 1 2</_>
+        <_>10 7 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 5 4 -1</_>
+        <_>8 7 5 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 2 1 -1</_>
+        <_>6 0 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 9 1 3 -1</_>
+        <_>6 10 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 8 9 3 -1</_>
+        <_>5 8 3 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 0 12 12 -1</_>
+        <_>26 0 6 6 2</_>
+        <_>32 6 6 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 6 1 2 -1</_>
+        <_>13 7 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 8 2 -1</_>
+        <_>11 7 8 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 10 8 2 -1</_>
+        <_>23 10 4 1 2</_>
+        <_>27 11 4 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>28 8 1 2 -1</_>
+        <_>28 9 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 6 12 1 -1</_>
+        <_>28 6 6 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 1 12 4 -1</_>
+        <_>19 1 6 2 2</_>
+        <_>25 3 6 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 1 4 4 -1</_>
+        <_>24 1 2 2 2</_>
+        <_>26 3 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 10 2 2 -1</_>
+        <_>0 10 1 1 2</_>
+        <_>1 11 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>29 7 4 5 -1</_>
+        <_>31 7 2 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 8 6 2 -1</_>
+        <_>30 8 3 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 29 4 -1</_>
+        <_>0 6 29 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 0 26 2 -1</_>
+        <_>25 0 13 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 12 7 -1</_>
+        <_>21 0 6 7 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 3 14 2 -1</_>
+        <_>12 3 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 7 5 2 -1</_>
+        <_>9 8 5 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 7 18 2 -1</_>
+        <_>13 7 9 1 2</_>
+        <_>22 8 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 3 6 8 -1</_>
+        <_>10 3 3 4 2</_>
+        <_>13 7 3 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 1 12 2 -1</_>
+        <_>15 1 4 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 3 27 1 -1</_>
+        <_>18 3 9 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 1 18 10 -1</_>
+        <_>8 1 9 5 2</_>
+        <_>17 6 9 5 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 24 6 -1</_>
+        <_>7 2 12 3 2</_>
+        <_>19 5 12 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 4 8 3 -1</_>
+        <_>28 4 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>32 0 8 4 -1</_>
+        <_>32 2 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 4 1 2 -1</_>
+        <_>15 5 1 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 4 1 -1</_>
+        <_>11 4 2 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 5 8 6 -1</_>
+        <_>7 5 4 3 2</_>
+        <_>11 8 4 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 11 6 -1</_>
+        <_>0 9 11 3 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>33 0 6 1 -1</_>
+        <_>36 0 3 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 0 7 4 -1</_>
+        <_>20 2 7 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 5 13 2 -1</_>
+        <_>7 6 13 1 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 14 8 -1</_>
+        <_>0 1 7 4 2</_>
+        <_>7 5 7 4 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 1 4 2 -1</_>
+        <_>7 1 2 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 3 6 8 -1</_>
+        <_>8 3 3 8 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 5 12 6 -1</_>
+        <_>10 5 6 6 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 4 16 4 -1</_>
+        <_>1 4 8 2 2</_>
+        <_>9 6 8 2 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 2 4 10 -1</_>
+        <_>11 2 2 10 2</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 1 24 4 -1</_>
+        <_>7 1 12 2 2</_>
+        <_>19 3 12 2 2</_>
       </rects>
       <tilted>0</tilted></_>
   </features>
