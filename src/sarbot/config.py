@@ -445,6 +445,7 @@ class VictimsConfig(Section):
     upper_body: bool = True
     upper_min_neighbors: int = Field(3, ge=0)
     upper_downscale: float = Field(2.0, ge=1.0, le=4.0)
+    octave_pyramid: bool = True  # each octave on the halved image (2-px step at every size); false: OpenCV's own pyramid
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)

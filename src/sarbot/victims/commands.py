@@ -103,6 +103,7 @@ def _detector(args, cfg):
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
     return VictimDetector(lying=lying, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
+                          octave_pyramid=cfg.octave_pyramid,
                           scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors,
                           upper_downscale=cfg.upper_downscale)
 
@@ -249,7 +250,7 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
         data.append((left, res.line, res.disparity))
-    kw = dict(lying=cfg.cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors,
+    kw = dict(lying=cfg.cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, octave_pyramid=cfg.octave_pyramid,
               upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale)
     variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**kw, upper_body=False),
                 "upper body only": VictimDetector(**{**kw, "lying": False})}
