@@ -331,7 +331,9 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     *present* when at least ``k`` frames hold a usable box of them (not cut by the
     border, not smaller than the training minimum); *found* when a report lies
     within ``match_m`` of their true position; a report near no person is a
-    *false report* (one near a standing responder is not). ``position_error_m``
+    *false report*; one near a victim already found (or never in view for ``k``
+    frames) a *duplicate report*; one near a standing responder a *responder
+    report*. ``position_error_m``
     is the mean distance of the matched reports (horizontal, ENU). The robot pose
     is the GPS fix and heading of each frame, or with ``true_pose`` the simulator's.
     """
@@ -349,7 +351,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     )
 
     cfg = full_cfg.victims
-    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
+    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "duplicate_reports": 0, "responder_reports": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
     per = []
     for root in datasets:
         truth = json.loads((root / "victims.json").read_text(encoding="utf-8"))
@@ -408,18 +410,27 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 errors.append(dmin)
             rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": seen[pid], "frames_detected": detected.get(pid, 0),
                          "found": hit, "error_m": round(dmin, 3) if hit else None})
-        false = 0
+        false = dup = responder = 0
         for i, r in enumerate(reps):
             if i in used:
                 continue
-            near = min((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]) for p in people.values()), default=1e9)
-            false += int(near > match_m)
+            near = min(((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), p) for p in people.values()),
+                       key=lambda t: t[0], default=(1e9, None))
+            if near[0] > match_m:
+                false += 1
+            elif near[1].get("victim", True):
+                dup += 1  # a second report of a victim (or of one never usable in k frames)
+            else:
+                responder += 1
         per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
-                    "false_reports": false, "reports": len(reps), "victims": rows})
+                    "false_reports": false, "duplicate_reports": dup, "responder_reports": responder, "reports": len(reps),
+                    "victims": rows})
         print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log or sys.stderr)
         tot["victims_present"] += len(present)
         tot["victims_found"] += found
         tot["false_reports"] += false
+        tot["duplicate_reports"] += dup
+        tot["responder_reports"] += responder
         tot["errors"] += errors
         tot["frames"] += len(poses)
         tot["reports"] += len(reps)
