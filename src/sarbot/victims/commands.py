@@ -331,9 +331,9 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     *present* when at least ``k`` frames hold a usable box of them (not cut by the
     border, not smaller than the training minimum); *found* when a report lies
     within ``match_m`` of their true position; a report near no person is a
-    *false report*; one near a victim already found (or never in view for ``k``
-    frames) a *duplicate report*; one near a standing responder a *responder
-    report*. ``position_error_m``
+    *false report*; one near a victim already found a *duplicate report*; one near a
+    standing responder a *responder report*; one near a victim never in usable view
+    for ``k`` frames is counted apart. ``position_error_m``
     is the mean distance of the matched reports (horizontal, ENU). The robot pose
     is the GPS fix and heading of each frame, or with ``true_pose`` the simulator's.
     """
@@ -351,7 +351,8 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     )
 
     cfg = full_cfg.victims
-    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "duplicate_reports": 0, "responder_reports": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
+    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "duplicate_reports": 0, "responder_reports": 0,
+           "reports_of_victims_not_present": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
     per = []
     for root in datasets:
         truth = json.loads((root / "victims.json").read_text(encoding="utf-8"))
@@ -410,7 +411,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 errors.append(dmin)
             rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": seen[pid], "frames_detected": detected.get(pid, 0),
                          "found": hit, "error_m": round(dmin, 3) if hit else None})
-        false = dup = responder = 0
+        false = dup = responder = unscored = 0
         for i, r in enumerate(reps):
             if i in used:
                 continue
@@ -418,12 +419,15 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                        key=lambda t: t[0], default=(1e9, None))
             if near[0] > match_m:
                 false += 1
-            elif near[1].get("victim", True):
-                dup += 1  # a second report of a victim (or of one never usable in k frames)
-            else:
+            elif not near[1].get("victim", True):
                 responder += 1
+            elif near[1]["id"] in present:
+                dup += 1  # a second report of a victim
+            else:
+                unscored += 1  # a victim never in usable view for k frames (too small, cut by the border)
         per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
-                    "false_reports": false, "duplicate_reports": dup, "responder_reports": responder, "reports": len(reps),
+                    "false_reports": false, "duplicate_reports": dup, "responder_reports": responder,
+                    "reports_of_victims_not_present": unscored, "reports": len(reps),
                     "victims": rows})
         print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log or sys.stderr)
         tot["victims_present"] += len(present)
@@ -431,6 +435,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
         tot["false_reports"] += false
         tot["duplicate_reports"] += dup
         tot["responder_reports"] += responder
+        tot["reports_of_victims_not_present"] += unscored
         tot["errors"] += errors
         tot["frames"] += len(poses)
         tot["reports"] += len(reps)
