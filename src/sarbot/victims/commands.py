@@ -382,7 +382,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
                 if f > cfg.track_max_depth_m:
                     continue
-                sigma = (cam.fx * cam.baseline_m / disp) ** 2 * cfg.track_disparity_sigma_px / (cam.fx * cam.baseline_m)
+                sigma = cam.fx * cam.baseline_m * cfg.track_disparity_sigma_px / disp ** 2  # Z²·σ_d/(fx·B)
                 obs.append((*robot_to_map(f, l, pose), d.kind, sigma))
             tracker.update(rec["frame"], obs)
             det_boxes = np.array([d.box for d in dets], np.float64).reshape(-1, 4)

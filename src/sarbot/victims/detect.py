@@ -23,6 +23,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from sarbot.victims.track import box_disparity
+
 KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0)}
 MODEL_DIR = Path(__file__).with_name("models")
 
@@ -179,18 +181,15 @@ class GroundPrior:
         w·B/d metres wide, within the prior's body widths; kept without a disparity map or where
         it has fewer than 5 valid values. Applied after merging, so that raw windows on bad
         stereo do not thin a body's neighbours."""
-        rects = np.asarray(rects, np.float64).reshape(-1, 4)
-        disp = self.disparity
-        if disp is None or len(rects) == 0:
-            return np.ones(len(rects), bool)
+        rects = np.asarray(rects, np.int64).reshape(-1, 4)
         out = np.ones(len(rects), bool)
-        for i, (x, y, w, h) in enumerate(rects.astype(np.int64)):
-            patch = disp[max(0, y + h // 4):max(0, y + h - h // 4), max(0, x + w // 4):max(0, x + w - w // 4)]
-            vals = patch[np.isfinite(patch) & (patch > 0)]
-            if vals.size < 5:
-                continue
-            lo, hi = self._d_range(w)
-            out[i] = lo <= float(np.median(vals)) <= hi
+        if self.disparity is None:
+            return out
+        for i, box in enumerate(rects):
+            d = box_disparity(self.disparity, tuple(box))
+            if d is not None:
+                lo, hi = self._d_range(box[2])
+                out[i] = lo <= d <= hi
         return out
 
 
