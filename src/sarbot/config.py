@@ -441,11 +441,15 @@ class VictimsConfig(Section):
 
     cascade: str | None = None
     scale_factor: float = Field(1.2, gt=1.0, le=2.0)
-    min_neighbors: int = Field(3, ge=0)
+    min_neighbors: int | None = Field(None, ge=0)  # null: the verifier's when verifying, else 3
     upper_body: bool = True
     upper_min_neighbors: int = Field(3, ge=0)
     upper_downscale: float = Field(2.0, ge=1.0, le=4.0)
     octave_pyramid: bool = True  # each octave on the halved image (2-px step at every size); false: OpenCV's own pyramid
+    cascade_stages: int | None = Field(None, ge=1)  # run only the cascade's first N stages (the verifier then decides); null: all
+    verify: bool = False  # the second look (victims.verify) at each lying-body window
+    verifier: str | None = None  # verifier model (OpenCV FileStorage XML); null: the shipped one
+    verify_threshold: float | None = None  # null: the model's own threshold
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)

@@ -57,3 +57,25 @@ def test_eval_accepts_a_single_unnamed_class(synth_dataset, tmp_path, capsys, ti
     assert rc == 0
     r = json.loads(capsys.readouterr().out)
     assert list(r["per_class"]) == ["0"] and r["per_class"]["0"]["ground_truth"] > 0
+
+
+def test_train_verifier_command_writes_a_model_eval_uses(synth_dataset, tmp_path, capsys, tiny_cascade_path):
+    from sarbot.victims.synthetic import make_yolo_dataset
+
+    val = make_yolo_dataset(tmp_path / "val", n_images=12, seed=9)
+    model, cache = tmp_path / "v.xml", tmp_path / "s.npz"
+    args = ["victims", "train-verifier", str(synth_dataset), "--validation", str(val), "--out", str(model),
+            "--cascade", str(tiny_cascade_path), "--min-neighbors", "1", "--patch", "48", "16", "--weak", "20",
+            "--samples", str(cache), "--jobs", "1", "--json"]
+    assert main(args) == 0
+    rep = json.loads(capsys.readouterr().out)
+    assert model.is_file() and cache.is_file()
+    assert rep["validation"]["bodies_kept"] >= 0.95 and rep["training"]["bodies"] > 0 and rep["min_neighbors"] == 1
+    assert main(args) == 0  # the second run reads the cached samples
+    assert "samples read from" in capsys.readouterr().err
+    assert main(args[:10] + ["2"] + args[11:]) == 2  # other neighbours: the cache does not fit
+    assert "other datasets or settings" in capsys.readouterr().err
+    rc = main(["victims", "eval", str(val), "--cascade", str(tiny_cascade_path), "--verifier", str(model),
+               "--no-upper-body", "--json"])
+    assert rc == 0
+    assert json.loads(capsys.readouterr().out)["images"] == 12

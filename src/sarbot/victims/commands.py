@@ -99,13 +99,15 @@ def add_commands(subparsers) -> None:
 
 
 def _detector(args, cfg):
-    from sarbot.victims.detect import VictimDetector
+    from sarbot.victims.detect import detector_from_config
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
-    return VictimDetector(lying=lying, upper_body=cfg.upper_body and not getattr(args, "no_upper_body", False),
-                          octave_pyramid=cfg.octave_pyramid,
-                          scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors,
-                          upper_downscale=cfg.upper_downscale)
+    over = {"lying": lying, "upper_body": cfg.upper_body and not getattr(args, "no_upper_body", False)}
+    if getattr(args, "verifier", None):
+        over["verifier"] = args.verifier
+    if getattr(args, "no_verify", False) or lying is False:
+        over["verifier"] = None
+    return detector_from_config(cfg, **over)
 
 
 def guided_bands(line, camera, cfg, det, disparity=None):
@@ -238,7 +240,7 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
 
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.detect import VictimDetector
+    from sarbot.victims.detect import detector_from_config
 
     cfg = full_cfg.victims
     cam = StereoCamera.from_yaml(dataset / "calib.yaml").scaled(640, 480)
@@ -250,10 +252,8 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
         data.append((left, res.line, res.disparity))
-    kw = dict(lying=cfg.cascade, scale_factor=cfg.scale_factor, min_neighbors=cfg.min_neighbors, octave_pyramid=cfg.octave_pyramid,
-              upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale)
-    variants = {"fused": VictimDetector(**kw), "lying only": VictimDetector(**kw, upper_body=False),
-                "upper body only": VictimDetector(**{**kw, "lying": False})}
+    variants = {"fused": detector_from_config(cfg), "lying only": detector_from_config(cfg, upper_body=False),
+                "upper body only": detector_from_config(cfg, lying=False, verifier=None)}
     rows = []
     for name, det in variants.items():
         for guided in (False, True):
@@ -304,12 +304,16 @@ def _add_more(sub) -> None:
     d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
     d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
+    d.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
+    d.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_detect)
     e = sub.add_parser("eval", help="recall / precision / false positives per image on a YOLO dataset")
     e.add_argument("dataset")
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     e.add_argument("--no-upper-body", action="store_true")
+    e.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
+    e.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
     e.add_argument("--limit", type=int, help="first N images only")
@@ -463,11 +467,136 @@ def _track_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _verifier_samples(job):
+    """One dataset's verifier samples (a worker process: cascades are built here)."""
+    from sarbot.config import load_config
+    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.detect import VictimDetector
+    from sarbot.victims.verify import VerifierSpec, candidate_samples
+
+    root, config, cascade, stages, min_neighbors, stereo, patch, context = job
+    full = load_config(config)
+    cfg = full.victims
+    det = VictimDetector(lying=cascade or cfg.cascade, upper_body=False, octave_pyramid=cfg.octave_pyramid,
+                         scale_factor=cfg.scale_factor, min_neighbors=min_neighbors, stages=stages)
+    ds = read_yolo_dataset(root)
+    bands = _stereo_bands_fn(Path(root), cfg, full, det) if stereo else None
+    t0 = time.perf_counter()
+    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context), bands_fn=bands)
+    counts["seconds"] = round(time.perf_counter() - t0, 1)
+    return root, x, y, t, counts
+
+
+def _box_check(v, x, t) -> dict:
+    """Validation windows near a body (finite targets ``t``): body-box IoU, fixed aspect vs regressed."""
+    from sarbot.victims.evaluate import iou
+    from sarbot.victims.verify import apply_box_targets
+
+    near = np.all(np.isfinite(t), 1)
+    if not near.any():
+        return {"windows": 0}
+    win = np.tile([0.0, 0.0, 100.0, 30.0], (int(near.sum()), 1))  # targets are relative: any window will do
+    mirrored = np.zeros(len(win), bool)
+    truth = apply_box_targets(win, t[near], mirrored)
+    fixed = apply_box_targets(win, np.tile([0.0, 0.0, 0.0, np.log(100.0 / 5.0 / 30.0)], (len(win), 1)), mirrored)
+    out = {"windows": int(near.sum()), "iou_fixed_aspect": round(float(np.mean(np.diag(iou(fixed, truth)))), 4)}
+    if v.boxes is not None:
+        reg = apply_box_targets(win, v.boxes.predict(x[near]), mirrored)
+        out["iou_regressed"] = round(float(np.mean(np.diag(iou(reg, truth)))), 4)
+    return out
+
+
+def _train_verifier(args: argparse.Namespace) -> int:
+    from concurrent.futures import ProcessPoolExecutor
+
+    from sarbot.config import load_config
+    from sarbot.victims.verify import BoxRegressor, VerifierSpec, kept_at, threshold_keeping, train_verifier
+
+    cfg = load_config(args.config).victims
+    spec = VerifierSpec(tuple(args.patch), args.context)
+    mn = args.min_neighbors if args.min_neighbors is not None else (cfg.min_neighbors if cfg.min_neighbors is not None else 3)
+    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context) for d in args.dataset + args.validation]
+    key = json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])  # what the samples were collected with (config path aside)
+    done = {}
+    cache = Path(args.samples) if args.samples else None
+    if cache is not None and cache.is_file():
+        with np.load(cache, allow_pickle=False) as z:
+            if str(z["key"]) != key:
+                raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
+            for i, root in enumerate(z["roots"]):
+                done[str(root)] = (z[f"x{i}"], z[f"y{i}"], z[f"t{i}"])
+        print(f"samples read from {cache}", file=sys.stderr)
+    else:
+        with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            for i, (root, x, y, t, counts) in enumerate(pool.map(_verifier_samples, jobs), 1):
+                done[root] = (x, y, t)
+                print(f"[{i}/{len(jobs)}] {root}: {counts['bodies']} body, {counts['not_bodies']} not-body windows "
+                      f"in {counts['images']} images ({counts['seconds']} s)", file=sys.stderr, flush=True)
+        if cache is not None:
+            roots = list(done)
+            arrays = {f"{k}{i}": done[r][j] for i, r in enumerate(roots) for j, k in enumerate("xyt")}
+            np.savez_compressed(cache, key=np.array(key), roots=np.array(roots), **arrays)
+
+    def stack(roots):
+        return tuple(np.concatenate([done[r][j] for r in roots]) for j in range(3))
+
+    x, y, t = stack(args.dataset)
+    t0 = time.perf_counter()
+    v = train_verifier(x[y >= 0], y[y >= 0], spec, args.weak, args.depth)
+    near = np.all(np.isfinite(t), 1)
+    v.boxes = BoxRegressor.fit(x[near], t[near], args.ridge) if args.box_regression else None
+    seconds = time.perf_counter() - t0
+    v.cascade_stages, v.min_neighbors = args.stages, mn
+    vx, vy, vt = stack(args.validation)
+    s_val, y_val = v.scores_of(vx[vy >= 0]), vy[vy >= 0]
+    v.threshold, kept = threshold_keeping(s_val, y_val, args.keep)
+    if args.threshold is not None:  # fixed by the user: what it keeps on the validation windows
+        v.threshold, kept = float(args.threshold), kept_at(s_val, y_val, args.threshold)
+    boxes = _box_check(v, vx, vt)
+    v.save(args.out)
+    report = {"out": str(args.out), "threshold": round(v.threshold, 4), "validation": kept, "validation_boxes": boxes,
+              "training": {"bodies": int(np.sum(y == 1)), "not_bodies": int(np.sum(y == 0))},
+              "train_seconds": round(seconds, 1), "cascade": args.cascade or cfg.cascade or "shipped", "cascade_stages": args.stages, "min_neighbors": mn,
+              "stereo_guided": bool(args.stereo), "weak": args.weak, "depth": args.depth,
+              "patch": list(spec.patch), "context": spec.context}
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(report)
+    else:
+        print(f"wrote {args.out}: threshold {v.threshold:.3f} keeps {kept['bodies_kept']:.3f} of {kept['bodies']} "
+              f"validation bodies and {kept['not_bodies_kept']} of {kept['not_bodies']} non-bodies")
+    return 0
+
+
 def _add_track(sub) -> None:
+    v = sub.add_parser("train-verifier", help="train the second look (HOG + colour, boosted trees) at lying-body windows")
+    v.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports) to train on")
+    v.add_argument("--validation", nargs="+", required=True, help="datasets the threshold is chosen on (not trained on)")
+    v.add_argument("--out", required=True, help="model to write (OpenCV FileStorage XML)")
+    v.add_argument("--cascade", help="lying-body cascade whose windows are verified (default: config, else the shipped one)")
+    v.add_argument("--stages", type=int, help="run only the cascade's first N stages (default: all)")
+    v.add_argument("--min-neighbors", type=int, help="neighbours a window needs (default: config, else 3)")
+    v.add_argument("--stereo", action="store_true", help="windows from the stereo-guided search (needs right/ and calib.yaml)")
+    v.add_argument("--keep", type=float, default=0.95, help="share of validation body windows the threshold keeps")
+    v.add_argument("--threshold", type=float, help="a fixed score threshold instead (--keep then only reported)")
+    v.add_argument("--weak", type=int, default=200, help="boosted trees")
+    v.add_argument("--depth", type=int, default=2, help="depth of each tree")
+    v.add_argument("--patch", type=int, nargs=2, default=[80, 32], metavar=("W", "H"), help="HOG patch (px, multiples of 8)")
+    v.add_argument("--context", type=float, default=1.4, help="the window grown by this around its centre for HOG")
+    v.add_argument("--ridge", type=float, default=1000.0, help="ridge of the box regression (features standardised)")
+    v.add_argument("--no-box-regression", dest="box_regression", action="store_false",
+                   help="body boxes keep the window's width and width/5 height")
+    v.add_argument("--samples", help="NPZ cache of the window features: read if it exists (same datasets and settings), else written")
+    v.add_argument("--jobs", type=int, default=2)
+    v.add_argument("--json", action="store_true")
+    v.set_defaults(func=_train_verifier)
     t = sub.add_parser("track-eval", help="tracking and victim positions on exported drives (poses, stereo, truth)")
     t.add_argument("dataset", nargs="+", help="'sarbot sim export-victims' directories")
     t.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     t.add_argument("--no-upper-body", action="store_true")
+    t.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
+    t.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")
     t.add_argument("--true-pose", action="store_true", help="place victims from the true robot pose instead of GPS")

@@ -39,7 +39,8 @@ def stock_upper_body_path() -> Path:
 
 @dataclass(frozen=True)
 class Detection:
-    """One merged detection: ``kind``, box (x, y, w, h) in pixels, ``score`` (windows merged)."""
+    """One merged detection: ``kind``, box (x, y, w, h) in pixels, ``score``: windows merged, or for a
+    lying body seen by a verifier its boosted score (higher: more body-like)."""
 
     kind: str
     x: int
@@ -193,11 +194,15 @@ class GroundPrior:
         return out
 
 
-def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: float = 0.3) -> list[Detection]:
+def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: float = 0.3, merge: str = "best") -> list[Detection]:
     """Lying-body detections on one body (a head-left and a head-right box, or a fragment beside the
     main box) become one: where two overlap over ≥ ``min_cover`` of the smaller one, both taken
     ``window_aspect`` × their width high about their centre (the search window's shape), the one
-    with more merged windows stays."""
+    with the higher score stays. ``merge`` says which box it reports: ``best`` its own, ``mean``
+    the mean of the boxes it covers (the chapter's merging, across orientations) or ``union``
+    their union (fragments of one body: its head end, its legs); kind and score stay its own."""
+    if merge not in ("best", "mean", "union"):
+        raise ValueError(f"merge must be best, mean or union, got {merge!r}")
     boxes = []
     for d in dets:
         h = d.w * window_aspect
@@ -205,18 +210,31 @@ def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: f
         boxes.append((d.x, cy - h / 2.0, d.x + d.w, cy + h / 2.0))
     order = sorted(range(len(dets)), key=lambda k: -dets[k].score)
     kept: list[int] = []
+    group: dict[int, list[int]] = {}
     for i in order:
         x0, y0, x1, y1 = boxes[i]
-        covered = False
         for j in kept:
             u0, v0, u1, v1 = boxes[j]
             inter = max(0.0, min(x1, u1) - max(x0, u0)) * max(0.0, min(y1, v1) - max(y0, v0))
             if inter >= min_cover * min((x1 - x0) * (y1 - y0), (u1 - u0) * (v1 - v0)):
-                covered = True
+                group[j].append(i)
                 break
-        if not covered:
+        else:
             kept.append(i)
-    return [dets[k] for k in sorted(kept)]
+            group[i] = [i]
+    out = []
+    for k in sorted(kept):
+        d = dets[k]
+        if merge != "best" and len(group[k]) > 1:
+            b = np.array([dets[i].box for i in group[k]], np.float64)
+            if merge == "mean":
+                x, y, w, h = b.mean(0)
+            else:
+                x, y = b[:, 0].min(), b[:, 1].min()
+                w, h = (b[:, 0] + b[:, 2]).max() - x, (b[:, 1] + b[:, 3]).max() - y
+            d = Detection(d.kind, *(int(round(v)) for v in (x, y, w, h)), d.score)
+        out.append(d)
+    return out
 
 
 def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
@@ -233,6 +251,31 @@ def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> 
     boxes, weights = cv2.groupRectangles(rects.tolist(), min_neighbors, eps)
     boxes = np.asarray(boxes, np.int64).reshape(-1, 4)
     return boxes, np.asarray(weights, np.float64).reshape(-1)
+
+
+def _clip_boxes(boxes: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """Boxes (n, 4: x, y, w, h px) clipped to an image of ``shape`` (rows, cols), at least 1 px."""
+    H, W = shape[:2]
+    x0, y0 = np.clip(boxes[:, 0], 0, W - 1), np.clip(boxes[:, 1], 0, H - 1)
+    x1, y1 = np.clip(boxes[:, 0] + boxes[:, 2], x0 + 1, W), np.clip(boxes[:, 1] + boxes[:, 3], y0 + 1, H)
+    return np.stack([x0, y0, x1 - x0, y1 - y0], 1)
+
+
+def _load_cascade(path: str | Path, stages: int | None = None) -> cv2.CascadeClassifier:
+    """An OpenCV cascade from its XML; with ``stages`` only its first that many stages (the
+    cascade is read, cut and handed to OpenCV from memory)."""
+    if stages is None:
+        return cv2.CascadeClassifier(str(path))
+    from sarbot.victims.xml import cascade_to_xml, read_cascade
+
+    full = read_cascade(path)
+    if not 1 <= stages <= len(full.stages):
+        raise ValueError(f"stages must be 1..{len(full.stages)} for {path}, got {stages}")
+    fs = cv2.FileStorage(cascade_to_xml(full.truncated(stages).compact()), cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
+    c = cv2.CascadeClassifier()
+    if not c.read(fs.getFirstTopLevelNode()):
+        raise ValueError(f"OpenCV cannot read the first {stages} stages of {path}")
+    return c
 
 
 def _scale_windows(window: tuple[int, int], scale_factor: float, limit: tuple[int, int]) -> list[tuple[int, int]]:
@@ -256,17 +299,32 @@ class VictimDetector:
     head_right: str | Path | None = None
     upper_body: bool | str | Path = True
     scale_factor: float = 1.2
-    min_neighbors: int = 3
+    min_neighbors: int | None = None  # None: the verifier's (the setting it was trained on), else 3
     upper_min_neighbors: int = 3
     max_size: tuple[int, int] | None = None
     upper_downscale: float = 2.0  # the upper-body cascade searches the image shrunk by this factor
     lying_box_aspect: float | None = 5.0  # width/height of the reported body box (training boxes' median); None: the window
     one_per_body: bool = True  # lying-body boxes on one body (both orientations, fragments): keep the best
+    body_merge: str = "best"  # ... reporting its own box, the mean or the union of those it covers (one_per_body)
     min_width_px: int = 30  # no body narrower than this is searched (full-image px; training used none narrower)
     octave_pyramid: bool = True  # see _levels
+    stages: int | None = None  # run only the first N stages of the lying-body cascade(s); None: the verifier's, else all
+    verifier: str | Path | None = None  # a second look at each lying-body window (victims.verify); None: none
+    verify_threshold: float | None = None  # None: the verifier model's own
     _classifiers: dict = field(default_factory=dict, repr=False)
+    _verifier: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        if self.verifier:
+            from sarbot.victims.verify import Verifier
+
+            self._verifier = Verifier.load(self.verifier)
+            if self.stages is None:
+                self.stages = self._verifier.cascade_stages
+            if self.min_neighbors is None:
+                self.min_neighbors = self._verifier.min_neighbors
+        if self.min_neighbors is None:
+            self.min_neighbors = 3
         if self.lying is None:
             self.lying = default_lying_cascade()
         elif self.lying is False:  # upper body only (the baseline)
@@ -274,7 +332,7 @@ class VictimDetector:
         for key, path in (("lying", self.lying), ("head_right", self.head_right),
                           ("upper_body", stock_upper_body_path() if self.upper_body is True else self.upper_body)):
             if path:
-                c = cv2.CascadeClassifier(str(path))
+                c = _load_cascade(path, self.stages if key != "upper_body" else None)
                 if c.empty():
                     raise ValueError(f"cannot load cascade {path} ({key})")
                 self._classifiers[key] = c
@@ -351,6 +409,21 @@ class VictimDetector:
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
 
+    def lying_windows(self, grey: np.ndarray, bands: GroundPrior | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Merged lying-body windows of both orientations on a grey image: boxes (n, 4: x, y, w, h
+        px, the cascade window's shape), neighbour counts (n,) and ``mirrored`` (n,) bool (True =
+        head-right); with ``bands`` only those whose disparity fits a body."""
+        left = self._raw("lying", grey, bands)
+        right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
+        out = []
+        for mirrored, raw in ((False, left), (True, right)):
+            boxes, score = merge_same_kind(raw, self.min_neighbors)
+            if bands is not None:
+                ok = bands.disparity_agrees(boxes)
+                boxes, score = boxes[ok], score[ok]
+            out.append((boxes.reshape(-1, 4), np.asarray(score, np.float64).ravel(), np.full(len(boxes), mirrored)))
+        return tuple(np.concatenate(v) for v in zip(*out))
+
     def _body_box(self, b) -> tuple[int, int, int, int]:
         """The body's box from a merged window: training grew each body box to the window's aspect
         around its centre, so the body is the window's width and ``width / lying_box_aspect`` high."""
@@ -369,22 +442,48 @@ class VictimDetector:
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
         dets: list[Detection] = []
         if "lying" in self._classifiers:
-            left = self._raw("lying", grey, bands)
-            right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
-            lying = []
-            for kind, raw in (("head-left", left), ("head-right", right)):
-                boxes, score = merge_same_kind(raw, self.min_neighbors)
-                if bands is not None:
-                    ok = bands.disparity_agrees(boxes)
-                    boxes, score = boxes[ok], score[ok]
-                lying += [Detection(kind, *map(int, self._body_box(b)), float(s)) for b, s in zip(boxes, score)]
+            boxes, score, mirrored = self.lying_windows(grey, bands)
+            body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
+            if self._verifier is not None and len(boxes):
+                bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+                score, placed = self._verifier.assess(bgr, boxes, mirrored, score)
+                if placed is not None:
+                    body = _clip_boxes(placed, grey.shape)
+                ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
+                body, score, mirrored = body[ok], score[ok], mirrored[ok]
+            lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
+                     for b, sc, m in zip(body, score, mirrored)]
             aspect = self.window[1] / self.window[0]
-            dets += one_per_body(lying, window_aspect=aspect) if self.one_per_body else lying
+            dets += one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
             dets += [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
         return dets
+
+
+def detector_from_config(cfg, **overrides) -> VictimDetector:
+    """The detector a ``VictimsConfig`` describes (``overrides``: VictimDetector fields). A verifier
+    belongs to the cascade whose windows it was trained on: the shipped one to the shipped cascade,
+    so a cascade of one's own is verified only by a verifier named with it."""
+    lying = overrides.get("lying", cfg.cascade)
+    verifier = None
+    if cfg.verify:
+        verifier = cfg.verifier or (default_verifier() if lying is None else None)
+    kw = dict(lying=cfg.cascade, upper_body=cfg.upper_body, octave_pyramid=cfg.octave_pyramid, scale_factor=cfg.scale_factor,
+              min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
+              stages=cfg.cascade_stages, verifier=verifier, verify_threshold=cfg.verify_threshold)
+    kw.update(overrides)
+    return VictimDetector(**kw)
+
+
+def default_verifier() -> Path:
+    """The shipped verifier (trained on the shipped cascade's windows)."""
+    p = MODEL_DIR / "lying_verifier.xml"
+    if not p.is_file():
+        raise FileNotFoundError(f"the shipped verifier {p} is missing; train one with 'sarbot victims train-verifier' "
+                                "or set victims.verify: false")
+    return p
 
 
 def default_lying_cascade() -> Path:
@@ -401,5 +500,5 @@ def draw_detections(image: np.ndarray, dets: list[Detection]) -> np.ndarray:
     for d in dets:
         col = KIND_COLOURS.get(d.kind, (255, 255, 255))
         cv2.rectangle(out, (d.x, d.y), (d.x + d.w, d.y + d.h), col, 2)
-        cv2.putText(out, f"{d.kind} {d.score:.0f}", (d.x, max(10, d.y - 3)), cv2.FONT_HERSHEY_SIMPLEX, 0.35, col, 1, cv2.LINE_AA)
+        cv2.putText(out, f"{d.kind} {d.score:.3g}", (d.x, max(10, d.y - 3)), cv2.FONT_HERSHEY_SIMPLEX, 0.35, col, 1, cv2.LINE_AA)
     return out
