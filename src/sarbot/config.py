@@ -432,7 +432,11 @@ class VictimsConfig(Section):
     each window size only on the rows whose disparities fit a body
     ``body_min_m``..``body_max_m`` across that wide, up to ``max_depth_m``, and
     (``disparity_check``) keeps a detection only if its own disparity makes it that
-    wide; without the disparity map the ground line stands in.
+    wide; without the disparity map the ground line stands in. With ``verify`` each
+    lying-body window is scored by the ``verifier`` (null: the shipped one, for the
+    shipped cascade only), which also says the cascade stages and neighbours it was
+    trained on (``cascade_stages``/``min_neighbors`` null: those; without a verifier all
+    stages and 3 neighbours); ``verify_threshold`` overrides its threshold.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections nearer than
@@ -447,7 +451,7 @@ class VictimsConfig(Section):
     upper_downscale: float = Field(2.0, ge=1.0, le=4.0)
     octave_pyramid: bool = True  # each octave on the halved image (2-px step at every size); false: OpenCV's own pyramid
     cascade_stages: int | None = Field(None, ge=1)  # run only the cascade's first N stages (the verifier then decides); null: all
-    verify: bool = False  # the second look (victims.verify) at each lying-body window
+    verify: bool = True  # the second look (victims.verify) at each lying-body window
     verifier: str | None = None  # verifier model (OpenCV FileStorage XML); null: the shipped one
     verify_threshold: float | None = None  # null: the model's own threshold
     stereo_guided: bool = True

@@ -154,6 +154,42 @@ def test_one_body_seen_both_ways_or_in_fragments_keeps_the_strongest_box():
             Detection("head-right", 190, 50, 90, 18, 9.0)]  # the body next to the first: they only touch
     kept = one_per_body(dets, min_cover=0.6, window_aspect=0.3)
     assert [(d.kind, d.x) for d in kept] == [("head-right", 105), ("head-left", 400), ("head-right", 190)]
+    mean = one_per_body(dets, min_cover=0.6, window_aspect=0.3, merge="mean")
+    assert mean[0].box == (105, 53, 77, 15) and mean[0].kind == "head-right" and mean[1:] == kept[1:]
+    union = one_per_body(dets, min_cover=0.6, window_aspect=0.3, merge="union")
+    assert union[0].box == (100, 50, 95, 20) and union[0].score == 40.0
+    with pytest.raises(ValueError, match="merge"):
+        one_per_body(dets, merge="max")
+
+
+def test_the_first_stages_of_a_cascade_decide_as_opencv_does_with_them_written_out(tiny_cascade_path, synth_dataset, tmp_path):
+    from sarbot.victims.xml import read_cascade, write_cascade
+
+    write_cascade(read_cascade(tiny_cascade_path).truncated(2).compact(), tmp_path / "two.xml")
+    ref = cv2.CascadeClassifier(str(tmp_path / "two.xml"))
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False, stages=2, octave_pyramid=False)
+    full = VictimDetector(lying=tiny_cascade_path, upper_body=False, octave_pyramid=False)
+    grey = cv2.imread(str(read_yolo_dataset(synth_dataset).images[0].path), cv2.IMREAD_GRAYSCALE)
+    ours = det._classifiers["lying"].detectMultiScale(grey, 1.1, 0)
+    theirs = ref.detectMultiScale(grey, 1.1, 0)
+    assert len(ours) == len(theirs) > len(full._classifiers["lying"].detectMultiScale(grey, 1.1, 0))
+    assert sorted(map(tuple, np.asarray(ours))) == sorted(map(tuple, np.asarray(theirs)))
+    with pytest.raises(ValueError, match="stages must be 1..3"):
+        VictimDetector(lying=tiny_cascade_path, upper_body=False, stages=4)
+
+
+def test_a_verifier_comes_with_its_own_cascade_only(tiny_cascade_path):
+    from sarbot.config import load_config
+    from sarbot.victims.detect import default_verifier, detector_from_config
+
+    cfg = load_config(None).victims
+    shipped = detector_from_config(cfg, upper_body=False)
+    assert shipped._verifier is not None and shipped._verifier.source == str(default_verifier())
+    assert (shipped.stages, shipped.min_neighbors) == (shipped._verifier.cascade_stages, shipped._verifier.min_neighbors)
+    own = detector_from_config(cfg, lying=tiny_cascade_path, upper_body=False)
+    assert own._verifier is None and own.stages is None and own.min_neighbors == 3
+    off = detector_from_config(cfg.model_copy(update={"verify": False}), upper_body=False)
+    assert off._verifier is None and off.stages is None
 
 
 def test_far_observations_join_their_track_through_a_wider_gate():

@@ -96,6 +96,10 @@ def test_bad_verifier_files_are_named(tiny_cascade_path, tmp_path):
         Verifier.load(bad)
     with pytest.raises(FileNotFoundError):
         Verifier.load(tmp_path / "missing.xml")
+    garbage = tmp_path / "garbage.xml"
+    garbage.write_text("not <xml at all")
+    with pytest.raises(ValueError, match="not readable"):
+        Verifier.load(garbage)
 
 
 def test_threshold_keeps_the_asked_share_of_bodies():

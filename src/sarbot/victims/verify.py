@@ -120,7 +120,10 @@ class Verifier:
         p = Path(path)
         if not p.is_file():
             raise FileNotFoundError(f"verifier model {p} not found")
-        fs = cv2.FileStorage(str(p), cv2.FILE_STORAGE_READ)
+        try:
+            fs = cv2.FileStorage(str(p), cv2.FILE_STORAGE_READ)
+        except (cv2.error, SystemError) as e:
+            raise ValueError(f"{p} is not readable OpenCV FileStorage XML ({str(e).splitlines()[0][:120]})") from None
         try:
             if not fs.isOpened() or fs.getNode("sarbot_verifier_version").empty():
                 raise ValueError(f"{p} is not a sarbot verifier model (no sarbot_verifier_version node)")
