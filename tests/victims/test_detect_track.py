@@ -16,8 +16,8 @@ from sarbot.perception.victims import (
     robot_to_map,
 )
 from sarbot.victims.detect import GroundPrior
-from sarbot.victims.data import read_yolo_dataset
-from sarbot.victims.evaluate import evaluate, iou
+from sarbot.victims.data import iou, read_yolo_dataset
+from sarbot.victims.evaluate import evaluate
 
 CAM = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12, 1.0, 0.0)
 

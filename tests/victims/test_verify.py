@@ -82,7 +82,7 @@ def test_saved_verifier_scores_alike_and_carries_its_cascade_settings(trained, t
     assert v.boxes is not None and v.boxes.weights.shape == (SPEC.size + 1, 4)
     np.testing.assert_allclose(v.boxes.predict(x), v2.boxes.predict(x))
     none = VictimDetector(lying=tiny_cascade_path, upper_body=False, verifier=path, verify_threshold=1e9)
-    img = cv2.imread(str(sorted(read_yolo_dataset(synth_dataset).images, key=lambda i: -len(i.boxes))[0].path))
+    img = cv2.imread(str(max(read_yolo_dataset(synth_dataset).images, key=lambda i: len(i.boxes)).path))
     assert [d for d in det.detect(img) if d.kind.startswith("head")]  # bodies there...
     assert none.detect(img) == []  # ... and none past an unreachable threshold
 

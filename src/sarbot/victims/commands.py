@@ -346,7 +346,7 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     from sarbot.navigation.geodesy import LocalFrame
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.evaluate import iou
+    from sarbot.victims.data import iou
     from sarbot.victims.track import (
         VictimTracker,
         box_disparity,
@@ -489,7 +489,7 @@ def _verifier_samples(job):
 
 def _box_check(v, x, t) -> dict:
     """Validation windows near a body (finite targets ``t``): body-box IoU, fixed aspect vs regressed."""
-    from sarbot.victims.evaluate import iou
+    from sarbot.victims.data import iou
     from sarbot.victims.verify import apply_box_targets
 
     near = np.all(np.isfinite(t), 1)
@@ -510,7 +510,13 @@ def _train_verifier(args: argparse.Namespace) -> int:
     from concurrent.futures import ProcessPoolExecutor
 
     from sarbot.config import load_config
-    from sarbot.victims.verify import BoxRegressor, VerifierSpec, kept_at, threshold_keeping, train_verifier
+    from sarbot.victims.verify import (
+        BoxRegressor,
+        VerifierSpec,
+        kept_at,
+        threshold_keeping,
+        train_verifier,
+    )
 
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context)

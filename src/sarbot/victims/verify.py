@@ -261,7 +261,7 @@ def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640,
     person where that IoU is ≥ ``neg_iou``, NaN elsewhere. ``bands_fn(im, img)`` → (lying prior,
     upper prior) gives stereo-guided windows, as in evaluation.
     """
-    from sarbot.victims.evaluate import iou
+    from sarbot.victims.data import iou
 
     xs, ys, ts = [], [], []
     counts = {"images": 0, "bodies": 0, "not_bodies": 0, "unused": 0}
@@ -304,7 +304,7 @@ def kept_at(scores: np.ndarray, labels: np.ndarray, threshold: float) -> dict:
     pos, neg = scores[labels == 1], scores[labels == 0]
     return {"bodies_kept": round(float(np.mean(pos >= threshold)), 4) if len(pos) else None,
             "not_bodies_kept": round(float(np.mean(neg >= threshold)), 4) if len(neg) else None,
-            "bodies": int(len(pos)), "not_bodies": int(len(neg))}
+            "bodies": len(pos), "not_bodies": len(neg)}
 
 
 def threshold_keeping(scores: np.ndarray, labels: np.ndarray, keep: float) -> tuple[float, dict]:
