@@ -471,14 +471,14 @@ def _verifier_samples(job):
     """One dataset's verifier samples (a worker process: cascades are built here)."""
     from sarbot.config import load_config
     from sarbot.victims.data import read_yolo_dataset
-    from sarbot.victims.detect import VictimDetector
+    from sarbot.victims.detect import detector_from_config
     from sarbot.victims.verify import VerifierSpec, candidate_samples
 
     root, config, cascade, stages, min_neighbors, stereo, patch, context = job
     full = load_config(config)
     cfg = full.victims
-    det = VictimDetector(lying=cascade or cfg.cascade, upper_body=False, octave_pyramid=cfg.octave_pyramid,
-                         scale_factor=cfg.scale_factor, min_neighbors=min_neighbors, stages=stages)
+    det = detector_from_config(cfg, lying=cascade or cfg.cascade, upper_body=False, min_neighbors=min_neighbors,
+                               stages=stages, verifier=None)
     ds = read_yolo_dataset(root)
     bands = _stereo_bands_fn(Path(root), cfg, full, det) if stereo else None
     t0 = time.perf_counter()
