@@ -175,3 +175,14 @@ def test_format_1_models_load_without_the_wide_look(tmp_path):
         back = Verifier.load(path)
         assert back.spec.wide == spec.wide and back.spec.size == spec.size
     assert Verifier.load(tmp_path / f"v{v1.size}.xml").spec.wide is None
+
+
+def test_only_the_named_classes_make_bodies(tiny_cascade_path, synth_dataset):
+    """Windows on head-right people are bodies with every class, not samples (-1) with head-left only."""
+    det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_neighbors=1)
+    ds = read_yolo_dataset(synth_dataset)
+    _, y_all, _, c_all = candidate_samples(det, ds, SPEC, size=(160, 120))
+    _, y_hl, _, c_hl = candidate_samples(det, ds, SPEC, size=(160, 120), classes=(ds.classes.index("head-left"),))
+    assert c_hl["bodies"] < c_all["bodies"] and c_hl["bodies"] > 0
+    assert c_hl["not_bodies"] == c_all["not_bodies"]  # a window near a person of another class is no negative
+    assert np.all(y_hl[y_all == 0] == 0) and np.all(y_hl[y_hl == 1] == y_all[y_hl == 1])

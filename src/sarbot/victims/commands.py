@@ -474,7 +474,7 @@ def _verifier_samples(job):
     from sarbot.victims.detect import detector_from_config
     from sarbot.victims.verify import VerifierSpec, candidate_samples
 
-    root, config, cascade, stages, min_neighbors, stereo, patch, context, wide = job
+    root, config, cascade, stages, min_neighbors, stereo, patch, context, wide, classes = job
     full = load_config(config)
     cfg = full.victims
     det = detector_from_config(cfg, lying=cascade or cfg.cascade, upper_body=False, min_neighbors=min_neighbors,
@@ -482,7 +482,8 @@ def _verifier_samples(job):
     ds = read_yolo_dataset(root)
     bands = _stereo_bands_fn(Path(root), cfg, full, det) if stereo else None
     t0 = time.perf_counter()
-    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context, wide), bands_fn=bands)
+    ids = tuple(ds.class_ids(classes.split(","))) if classes else None
+    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context, wide), bands_fn=bands, classes=ids)
     counts["seconds"] = round(time.perf_counter() - t0, 1)
     return root, x, y, t, counts
 
@@ -523,8 +524,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context, tuple(args.wide) if args.wide else None)
     mn = args.min_neighbors if args.min_neighbors is not None else (cfg.min_neighbors if cfg.min_neighbors is not None else 3)
-    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, spec.wide)
-            for d in args.dataset + args.validation]
+    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, spec.wide,
+             args.classes) for d in args.dataset + args.validation]
     key = json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])  # what the samples were collected with (config path aside)
     done = {}
     cache = Path(args.samples) if args.samples else None
@@ -573,7 +574,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
                            "not_bodies_used": int(np.sum(y[use] == 0))},
               "train_seconds": round(seconds, 1), "cascade": args.cascade or cfg.cascade or "shipped", "cascade_stages": args.stages, "min_neighbors": mn,
               "stereo_guided": bool(args.stereo), "weak": args.weak, "depth": args.depth,
-              "patch": list(spec.patch), "context": spec.context, "wide": list(spec.wide) if spec.wide else None}
+              "patch": list(spec.patch), "context": spec.context, "wide": list(spec.wide) if spec.wide else None,
+              "classes": args.classes}
     if args.json:
         from sarbot.cli import print_json
 
@@ -593,6 +595,7 @@ def _add_track(sub) -> None:
     v.add_argument("--stages", type=int, help="run only the cascade's first N stages (default: all)")
     v.add_argument("--min-neighbors", type=int, help="neighbours a window needs (default: config, else 3)")
     v.add_argument("--stereo", action="store_true", help="windows from the stereo-guided search (needs right/ and calib.yaml)")
+    v.add_argument("--classes", help="comma-separated classes whose people are bodies (default: every labelled person)")
     v.add_argument("--keep", type=float, default=0.95, help="share of validation body windows the threshold keeps")
     v.add_argument("--threshold", type=float, help="a fixed score threshold instead (--keep then only reported)")
     v.add_argument("--weak", type=int, default=200, help="boosted trees")

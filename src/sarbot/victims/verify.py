@@ -312,14 +312,15 @@ class BoxRegressor:
 
 
 def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640, 480), pos_iou: float = 0.5,
-                      neg_iou: float = 0.3, bands_fn=None) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+                      neg_iou: float = 0.3, bands_fn=None, classes: tuple[int, ...] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """Features, labels and box targets of the lying-body windows ``det`` (a ``VictimDetector``; its
     verifier is not applied) finds on YOLO dataset ``ds``, images resized to ``size`` as in evaluation.
 
     A window's body box (``det._body_box``) overlapping a labelled person with IoU ≥ ``pos_iou`` is a
     body (label 1); one overlapping every person with IoU < ``neg_iou`` is not (0); in between -1
     (not a sample for the classifier). Box targets (n, 4; :func:`box_targets`) are to the best-overlapping
-    person where that IoU is ≥ ``neg_iou``, NaN elsewhere. ``bands_fn(im, img)`` → (lying prior,
+    person where that IoU is ≥ ``neg_iou``, NaN elsewhere. With ``classes`` (class ids) only people of
+    those classes make bodies; a window best matching another person is -1. ``bands_fn(im, img)`` → (lying prior,
     upper prior) gives stereo-guided windows, as in evaluation.
     """
     from sarbot.victims.data import iou
@@ -342,7 +343,9 @@ def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640,
         body = np.array([det._body_box(b) for b in boxes])
         m = iou(body, gt) if len(gt) else np.zeros((len(body), 1))
         best = m.max(1)
-        label = np.where(best >= pos_iou, 1, np.where(best < neg_iou, 0, -1))
+        wanted = np.ones(len(gt), bool) if classes is None else np.isin([b.cls for b in im.boxes], classes)
+        wanted = wanted[m.argmax(1)] if len(gt) else np.zeros(len(body), bool)
+        label = np.where((best >= pos_iou) & wanted, 1, np.where(best < neg_iou, 0, -1))
         t = np.full((len(boxes), 4), np.nan)
         near = best >= neg_iou
         if near.any():
