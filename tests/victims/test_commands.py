@@ -81,8 +81,7 @@ def test_train_verifier_command_writes_a_model_eval_uses(synth_dataset, tmp_path
     assert json.loads(capsys.readouterr().out)["images"] == 12
 
 
-def test_train_verifier_draws_at_most_the_asked_negatives_and_can_leave_out_the_wide_look(synth_dataset, tmp_path, capsys,
-                                                                                           tiny_cascade_path):
+def test_train_verifier_draws_at_most_the_asked_negatives_of_the_named_classes(synth_dataset, tmp_path, capsys, tiny_cascade_path):
     from sarbot.victims.synthetic import make_yolo_dataset
     from sarbot.victims.verify import Verifier
 
@@ -90,11 +89,11 @@ def test_train_verifier_draws_at_most_the_asked_negatives_and_can_leave_out_the_
     model = tmp_path / "v.xml"
     args = ["victims", "train-verifier", str(synth_dataset), "--validation", str(val), "--out", str(model),
             "--cascade", str(tiny_cascade_path), "--min-neighbors", "1", "--patch", "48", "16", "--weak", "20",
-            "--classes", "head-left", "--max-negatives", "15", "--no-wide", "--jobs", "1", "--json"]
+            "--classes", "head-left", "--max-negatives", "15", "--jobs", "1", "--json"]
     assert main(args) == 0
     rep = json.loads(capsys.readouterr().out)
-    assert rep["training"]["not_bodies"] > 15 and rep["training"]["not_bodies_used"] == 15 and rep["wide"] is None
+    assert rep["training"]["not_bodies"] > 15 and rep["training"]["not_bodies_used"] == 15
     assert rep["classes"] == "head-left"
-    assert Verifier.load(model).spec.wide is None
-    assert main(args[:-6] + ["--max-negatives", "0", "--json"]) == 2
+    assert Verifier.load(model).cascade_stages is None
+    assert main(args[:-5] + ["--max-negatives", "0", "--json"]) == 2
     assert "--max-negatives must be >= 1" in capsys.readouterr().err

@@ -7,7 +7,6 @@ from sarbot.victims.detect import VictimDetector
 from sarbot.victims.evaluate import evaluate
 from sarbot.victims.synthetic import make_yolo_dataset
 from sarbot.victims.verify import (
-    WIDE_PATCH,
     BoxRegressor,
     Verifier,
     VerifierSpec,
@@ -138,43 +137,6 @@ def test_box_regression_learns_where_the_body_lies():
     assert err < 0.02 < np.abs(t[300:] - t[:300].mean(0)).mean()
     with pytest.raises(ValueError, match="box regression"):
         BoxRegressor.fit(x[:1], t[:1])
-
-
-def test_the_wide_look_finds_where_a_half_seen_body_ends():
-    """A window on the left half of a red body on grey ground: the blob reaches one window width
-    further right; the mirrored (head-right) window on the right half sees the same in its frame."""
-    from sarbot.victims.verify import _wide_look
-
-    img = np.full((200, 400, 3), 110, np.uint8)
-    img[95:105, 150:250] = (40, 40, 200)  # BGR red, 100 × 10 px
-    lab = cv2.cvtColor(img, cv2.COLOR_BGR2LAB).astype(np.float32)
-    pw, ph = WIDE_PATCH
-    left = _wide_look(lab, (150, 95, 50, 10), (3.0, 3.0), mirrored=False)
-    right = _wide_look(lab, (200, 95, 50, 10), (3.0, 3.0), mirrored=True)
-    assert left.shape == (pw + ph + 5,)
-    x0, y0, x1, y1, fill = left[-5:]
-    assert x0 == pytest.approx(0.0, abs=0.1) and x1 == pytest.approx(2.0, abs=0.1), left[-5:]
-    assert y0 == pytest.approx(0.0, abs=0.2) and y1 == pytest.approx(1.0, abs=0.2) and fill > 0.8
-    np.testing.assert_allclose(right[-5:], left[-5:], atol=0.1)
-    assert left[:pw][pw // 2 + 4] > 5 * left[:pw][2]  # the body's columns stand out from the ground's
-    # nothing distant in the window: the blob defaults to the window itself, fill 0
-    plain = _wide_look(lab, (20, 20, 50, 10), (3.0, 3.0), mirrored=False)
-    np.testing.assert_allclose(plain[-5:], [0, 0, 1, 1, 0])
-
-
-def test_format_1_models_load_without_the_wide_look(tmp_path):
-    v1 = VerifierSpec((48, 16), 1.4, wide=None)
-    v2 = VerifierSpec((48, 16), 1.4)
-    assert v2.size == v1.size + sum(WIDE_PATCH) + 5
-    rng = np.random.default_rng(0)
-    for spec in (v1, v2):
-        x = rng.normal(size=(80, spec.size)).astype(np.float32)
-        y = (x[:, 0] > 0).astype(np.int32)
-        path = tmp_path / f"v{spec.size}.xml"
-        train_verifier(x, y, spec, weak_count=5).save(path)
-        back = Verifier.load(path)
-        assert back.spec.wide == spec.wide and back.spec.size == spec.size
-    assert Verifier.load(tmp_path / f"v{v1.size}.xml").spec.wide is None
 
 
 def test_only_the_named_classes_make_bodies(tiny_cascade_path, synth_dataset):

@@ -474,7 +474,7 @@ def _verifier_samples(job):
     from sarbot.victims.detect import detector_from_config
     from sarbot.victims.verify import VerifierSpec, candidate_samples
 
-    root, config, cascade, stages, min_neighbors, stereo, patch, context, wide, classes = job
+    root, config, cascade, stages, min_neighbors, stereo, patch, context, classes = job
     full = load_config(config)
     cfg = full.victims
     det = detector_from_config(cfg, lying=cascade or cfg.cascade, upper_body=False, min_neighbors=min_neighbors,
@@ -483,7 +483,7 @@ def _verifier_samples(job):
     bands = _stereo_bands_fn(Path(root), cfg, full, det) if stereo else None
     t0 = time.perf_counter()
     ids = tuple(ds.class_ids(classes.split(","))) if classes else None
-    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context, wide), bands_fn=bands, classes=ids)
+    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context), bands_fn=bands, classes=ids)
     counts["seconds"] = round(time.perf_counter() - t0, 1)
     return root, x, y, t, counts
 
@@ -522,10 +522,9 @@ def _train_verifier(args: argparse.Namespace) -> int:
     if args.max_negatives is not None and args.max_negatives < 1:
         raise ValueError(f"--max-negatives must be >= 1, got {args.max_negatives}")
     cfg = load_config(args.config).victims
-    spec = VerifierSpec(tuple(args.patch), args.context, tuple(args.wide) if args.wide else None)
+    spec = VerifierSpec(tuple(args.patch), args.context)
     mn = args.min_neighbors if args.min_neighbors is not None else (cfg.min_neighbors if cfg.min_neighbors is not None else 3)
-    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, spec.wide,
-             args.classes) for d in args.dataset + args.validation]
+    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, args.classes) for d in args.dataset + args.validation]
     key = json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])  # what the samples were collected with (config path aside)
     done = {}
     cache = Path(args.samples) if args.samples else None
@@ -574,8 +573,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
                            "not_bodies_used": int(np.sum(y[use] == 0))},
               "train_seconds": round(seconds, 1), "cascade": args.cascade or cfg.cascade or "shipped", "cascade_stages": args.stages, "min_neighbors": mn,
               "stereo_guided": bool(args.stereo), "weak": args.weak, "depth": args.depth,
-              "patch": list(spec.patch), "context": spec.context, "wide": list(spec.wide) if spec.wide else None,
-              "classes": args.classes}
+              "patch": list(spec.patch), "context": spec.context, "classes": args.classes}
     if args.json:
         from sarbot.cli import print_json
 
@@ -602,9 +600,6 @@ def _add_track(sub) -> None:
     v.add_argument("--depth", type=int, default=2, help="depth of each tree")
     v.add_argument("--patch", type=int, nargs=2, default=[80, 32], metavar=("W", "H"), help="HOG patch (px, multiples of 8)")
     v.add_argument("--context", type=float, default=1.4, help="the window grown by this around its centre for HOG")
-    v.add_argument("--wide", type=float, nargs=2, default=[2.5, 3.0], metavar=("GX", "GY"),
-                   help="the wide look: the window grown GX x GY for colour-blob features (format 2)")
-    v.add_argument("--no-wide", dest="wide", action="store_const", const=None, help="format 1 features (no wide look)")
     v.add_argument("--max-negatives", type=int, help="train on at most this many non-body windows (a seeded random draw)")
     v.add_argument("--seed", type=int, default=0, help="seed of the --max-negatives draw")
     v.add_argument("--ridge", type=float, default=1000.0, help="ridge of the box regression (features standardised)")

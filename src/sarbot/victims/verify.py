@@ -13,13 +13,6 @@ the ring around it; log2 of the window width; the cascade's neighbour count; the
 patch's colour distance from the ring's mean colour averaged per row and per 4
 columns (where the body ends, for the box regression).
 
-Format 2 adds a wide look (``wide``: the window grown (x, y) times, resized to 48 × 16):
-each pixel's colour distance from the surround (the wide region outside the window
-grown 1.2×; robust median and spread per Lab channel) averaged per column and per
-row, and the box of the blob of distant colour that overlaps the window most, in
-window units (x0, y0, x1, y1) with its fill — a body the window covers only in
-part shows where its other end is.
-
 A ridge regression on the same features (:class:`BoxRegressor`) places the body's
 box from the window, as R-CNN's box regression does.
 
@@ -37,8 +30,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-FORMAT_VERSION = 2  # reads 1 (no wide look) and 2
-WIDE_PATCH = (48, 16)  # (width, height) of the wide look's distance map
+FORMAT_VERSION = 1
 
 
 def _grown(box, context: float, W: int, H: int) -> tuple[int, int, int, int]:
@@ -57,7 +49,6 @@ class VerifierSpec:
 
     patch: tuple[int, int] = (80, 32)
     context: float = 1.4
-    wide: tuple[float, float] | None = (2.5, 3.0)  # None: format 1's features
 
     def __post_init__(self) -> None:
         pw, ph = (int(v) for v in self.patch)
@@ -66,11 +57,6 @@ class VerifierSpec:
         if not self.context >= 1.0:
             raise ValueError(f"verifier context must be >= 1, got {self.context}")
         self.patch = (pw, ph)
-        if self.wide is not None:
-            gx, gy = (float(v) for v in self.wide)
-            if not (gx >= 1.0 and gy >= 1.0):
-                raise ValueError(f"verifier wide look must grow the window >= 1 times, got {self.wide}")
-            self.wide = (gx, gy)
 
     @property
     def hog(self) -> cv2.HOGDescriptor:
@@ -78,8 +64,7 @@ class VerifierSpec:
 
     @property
     def size(self) -> int:
-        wide = 0 if self.wide is None else sum(WIDE_PATCH) + 5
-        return int(self.hog.getDescriptorSize()) + 12 + 2 + self.patch[1] + self.patch[0] // 4 + wide
+        return int(self.hog.getDescriptorSize()) + 12 + 2 + self.patch[1] + self.patch[0] // 4
 
     def features(self, image: np.ndarray, boxes: np.ndarray, mirrored: np.ndarray, scores: np.ndarray) -> np.ndarray:
         """Feature rows (n, ``size``) float32 for windows ``boxes`` (n, 4: x, y, w, h px) on a BGR uint8
@@ -114,50 +99,8 @@ class VerifierSpec:
             if m:
                 dist = dist[:, ::-1]
             rows, cols = dist.mean(1), dist.reshape(self.patch[1], self.patch[0] // 4, 4).mean((0, 2))
-            f = [h, col, [np.log2(max(b[2], 1.0)), float(scores[i])], rows, cols]
-            if self.wide is not None:
-                f.append(_wide_look(lab, b, self.wide, bool(m)))
-            out[i] = np.concatenate(f)
+            out[i] = np.concatenate([h, col, [np.log2(max(b[2], 1.0)), float(scores[i])], rows, cols])
         return out
-
-
-def _wide_look(lab: np.ndarray, box, grow: tuple[float, float], mirrored: bool) -> np.ndarray:
-    """The wide look's features (WIDE_PATCH width + height + 5) of window ``box`` (x, y, w, h px) on
-    Lab float image ``lab``: colour distance from the surround per column and row, and the blob box."""
-    H, W = lab.shape[:2]
-    x, y, w, h = (float(v) for v in box)
-    pw, ph = WIDE_PATCH
-    x0, y0, x1, y1 = _grown(box, 1.0, W, H)
-    cx, cy = x + w / 2, y + h / 2
-    X0, X1 = int(max(0, round(cx - w * grow[0] / 2))), int(min(W, round(cx + w * grow[0] / 2)))
-    Y0, Y1 = int(max(0, round(cy - h * grow[1] / 2))), int(min(H, round(cy + h * grow[1] / 2)))
-    X1, Y1 = max(X1, X0 + 1), max(Y1, Y0 + 1)
-    region = lab[Y0:Y1, X0:X1]
-    near = np.zeros(region.shape[:2], bool)  # the window grown 1.2x: not the surround
-    gx0, gy0, gx1, gy1 = _grown(box, 1.2, W, H)
-    near[max(0, gy0 - Y0):max(0, gy1 - Y0), max(0, gx0 - X0):max(0, gx1 - X0)] = True
-    ground = region[~near] if (~near).sum() >= 8 else region.reshape(-1, 3)
-    med = np.median(ground, 0)
-    spread = 1.4826 * np.median(np.abs(ground - med), 0) + np.array([3.0, 2.0, 2.0])  # floor: flat sim colours
-    small = cv2.resize(region, WIDE_PATCH, interpolation=cv2.INTER_AREA)
-    dist = np.sqrt((((small - med) / spread) ** 2).mean(2))
-    # the window in the small map's columns and rows
-    sx, sy = pw / (X1 - X0), ph / (Y1 - Y0)
-    wx0, wx1, wy0, wy1 = (x0 - X0) * sx, (x1 - X0) * sx, (y0 - Y0) * sy, (y1 - Y0) * sy
-    if mirrored:
-        dist = dist[:, ::-1]
-        wx0, wx1 = pw - wx1, pw - wx0
-    blob = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
-    n, lab_map, st, _ = cv2.connectedComponentsWithStats((dist > 2.5).astype(np.uint8), connectivity=8)
-    if n > 1:
-        ix0, ix1, iy0, iy1 = int(max(0, wx0)), int(min(pw, np.ceil(wx1))), int(max(0, wy0)), int(min(ph, np.ceil(wy1)))
-        inside = np.bincount(lab_map[iy0:iy1, ix0:ix1].ravel(), minlength=n)[1:]
-        if inside.size and inside.max() > 0:
-            k = int(inside.argmax()) + 1
-            bx, by, bw, bh, area = (float(v) for v in st[k])
-            ww, wh = max(wx1 - wx0, 1e-6), max(wy1 - wy0, 1e-6)
-            blob = np.array([(bx - wx0) / ww, (by - wy0) / wh, (bx + bw - wx0) / ww, (by + bh - wy0) / wh, area / (bw * bh)])
-    return np.concatenate([dist.mean(0), dist.mean(1), blob])
 
 
 @dataclass
@@ -185,12 +128,10 @@ class Verifier:
             if not fs.isOpened() or fs.getNode("sarbot_verifier_version").empty():
                 raise ValueError(f"{p} is not a sarbot verifier model (no sarbot_verifier_version node)")
             version = int(fs.getNode("sarbot_verifier_version").real())
-            if version not in (1, FORMAT_VERSION):
-                raise ValueError(f"{p}: verifier format {version}, this sarbot reads 1 and {FORMAT_VERSION}")
+            if version != FORMAT_VERSION:
+                raise ValueError(f"{p}: verifier format {version}, this sarbot reads {FORMAT_VERSION}")
             patch = fs.getNode("patch").mat()
-            wide = fs.getNode("wide").mat() if version >= 2 and not fs.getNode("wide").empty() else None
-            spec = VerifierSpec((int(patch.ravel()[0]), int(patch.ravel()[1])), float(fs.getNode("context").real()),
-                                None if wide is None else tuple(float(v) for v in wide.ravel()[:2]))
+            spec = VerifierSpec((int(patch.ravel()[0]), int(patch.ravel()[1])), float(fs.getNode("context").real()))
             threshold = float(fs.getNode("threshold").real())
             stages, mn = (int(fs.getNode(k).real()) if not fs.getNode(k).empty() else -1 for k in ("cascade_stages", "min_neighbors"))
             boxes = None
@@ -212,11 +153,9 @@ class Verifier:
         p = Path(path)
         tmp = p.with_name(p.name + ".tmp.xml")
         fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
-        fs.write("sarbot_verifier_version", FORMAT_VERSION if self.spec.wide is not None else 1)
+        fs.write("sarbot_verifier_version", FORMAT_VERSION)
         fs.write("patch", np.array(self.spec.patch, np.int32))
         fs.write("context", float(self.spec.context))
-        if self.spec.wide is not None:
-            fs.write("wide", np.array(self.spec.wide, np.float64))
         fs.write("threshold", float(self.threshold))
         fs.write("cascade_stages", int(self.cascade_stages or 0))
         fs.write("min_neighbors", -1 if self.min_neighbors is None else int(self.min_neighbors))
