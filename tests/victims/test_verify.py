@@ -143,8 +143,11 @@ def test_only_the_named_classes_make_bodies(tiny_cascade_path, synth_dataset):
     """Windows on head-right people are bodies with every class, not samples (-1) with head-left only."""
     det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_neighbors=1)
     ds = read_yolo_dataset(synth_dataset)
-    _, y_all, _, c_all = candidate_samples(det, ds, SPEC, size=(160, 120))
-    _, y_hl, _, c_hl = candidate_samples(det, ds, SPEC, size=(160, 120), classes=(ds.classes.index("head-left"),))
+    _, y_all, t_all, c_all = candidate_samples(det, ds, SPEC, size=(160, 120))
+    _, y_hl, t_hl, c_hl = candidate_samples(det, ds, SPEC, size=(160, 120), classes=(ds.classes.index("head-left"),))
     assert c_hl["bodies"] < c_all["bodies"] and c_hl["bodies"] > 0
     assert c_hl["not_bodies"] == c_all["not_bodies"]  # a window near a person of another class is no negative
     assert np.all(y_hl[y_all == 0] == 0) and np.all(y_hl[y_hl == 1] == y_all[y_hl == 1])
+    has_t = np.all(np.isfinite(t_hl), 1)
+    assert 0 < has_t.sum() < np.all(np.isfinite(t_all), 1).sum()  # box targets of head-left people only
+    np.testing.assert_array_equal(t_hl[has_t], t_all[has_t])

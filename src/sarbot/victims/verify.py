@@ -259,7 +259,7 @@ def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640,
     body (label 1); one overlapping every person with IoU < ``neg_iou`` is not (0); in between -1
     (not a sample for the classifier). Box targets (n, 4; :func:`box_targets`) are to the best-overlapping
     person where that IoU is ≥ ``neg_iou``, NaN elsewhere. With ``classes`` (class ids) only people of
-    those classes make bodies; a window best matching another person is -1. ``bands_fn(im, img)`` → (lying prior,
+    those classes make bodies and box targets; a window best matching another person is -1, no target. ``bands_fn(im, img)`` → (lying prior,
     upper prior) gives stereo-guided windows, as in evaluation.
     """
     from sarbot.victims.data import iou
@@ -286,7 +286,7 @@ def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640,
         wanted = wanted[m.argmax(1)] if len(gt) else np.zeros(len(body), bool)
         label = np.where((best >= pos_iou) & wanted, 1, np.where(best < neg_iou, 0, -1))
         t = np.full((len(boxes), 4), np.nan)
-        near = best >= neg_iou
+        near = (best >= neg_iou) & wanted  # the box regression learns the named classes' boxes only
         if near.any():
             t[near] = box_targets(boxes[near], gt[m[near].argmax(1)], mirrored[near])
         counts["bodies"] += int(np.sum(label == 1))
