@@ -15,8 +15,8 @@ from sarbot.perception.victims import (
     merge_same_kind,
     robot_to_map,
 )
+from sarbot.victims.data import iou, paired_iou, read_yolo_dataset
 from sarbot.victims.detect import GroundPrior
-from sarbot.victims.data import iou, read_yolo_dataset
 from sarbot.victims.evaluate import evaluate
 
 CAM = StereoCamera(640, 480, 492.8, 492.8, 319.5, 239.5, 0.12, 1.0, 0.0)
@@ -33,6 +33,10 @@ def test_neighbours_are_merged_into_their_mean_box():
 def test_iou_known_values():
     assert iou([[0, 0, 10, 10]], [[5, 0, 10, 10]])[0, 0] == pytest.approx(50 / 150)
     assert iou([[0, 0, 10, 10]], [[20, 20, 5, 5]])[0, 0] == 0.0
+    a, b = [[0, 0, 10, 10], [0, 0, 10, 10]], [[5, 0, 10, 10], [0, 0, 10, 10]]
+    np.testing.assert_allclose(paired_iou(a, b), np.diag(iou(a, b)))  # row with row, no matrix
+    with pytest.raises(ValueError, match="as many boxes"):
+        paired_iou(a, b[:1])
 
 
 def test_position_of_a_box_in_front_of_a_level_camera():

@@ -490,7 +490,8 @@ def _verifier_samples(job):
 
 def _box_check(v, x, t) -> dict:
     """Validation windows near a body (finite targets ``t``): body-box IoU, fixed aspect vs regressed."""
-    from sarbot.victims.data import iou
+    from sarbot.victims.data import paired_iou
+    from sarbot.victims.detect import VictimDetector
     from sarbot.victims.verify import apply_box_targets
 
     near = np.all(np.isfinite(t), 1)
@@ -499,11 +500,12 @@ def _box_check(v, x, t) -> dict:
     win = np.tile([0.0, 0.0, 100.0, 30.0], (int(near.sum()), 1))  # targets are relative: any window will do
     mirrored = np.zeros(len(win), bool)
     truth = apply_box_targets(win, t[near], mirrored)
-    fixed = apply_box_targets(win, np.tile([0.0, 0.0, 0.0, np.log(100.0 / 5.0 / 30.0)], (len(win), 1)), mirrored)
-    out = {"windows": int(near.sum()), "iou_fixed_aspect": round(float(np.mean(np.diag(iou(fixed, truth)))), 4)}
+    fixed_h = np.log(100.0 / VictimDetector.lying_box_aspect / 30.0)  # the detector's body box without regression
+    fixed = apply_box_targets(win, np.tile([0.0, 0.0, 0.0, fixed_h], (len(win), 1)), mirrored)
+    out = {"windows": int(near.sum()), "iou_fixed_aspect": round(float(np.mean(paired_iou(fixed, truth))), 4)}
     if v.boxes is not None:
         reg = apply_box_targets(win, v.boxes.predict(x[near]), mirrored)
-        out["iou_regressed"] = round(float(np.mean(np.diag(iou(reg, truth)))), 4)
+        out["iou_regressed"] = round(float(np.mean(paired_iou(reg, truth))), 4)
     return out
 
 

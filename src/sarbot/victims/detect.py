@@ -443,12 +443,15 @@ class VictimDetector:
         dets: list[Detection] = []
         if "lying" in self._classifiers:
             boxes, score, mirrored = self.lying_windows(grey, bands)
-            body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
+            placed = None
             if self._verifier is not None and len(boxes):
                 bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
                 score, placed = self._verifier.assess(bgr, boxes, mirrored, score)
-                if placed is not None:
-                    body = _clip_boxes(placed, grey.shape)
+            if placed is not None:  # the verifier's box regression places the body
+                body = _clip_boxes(placed, grey.shape)
+            else:
+                body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
+            if self._verifier is not None and len(boxes):
                 ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
                 body, score, mirrored = body[ok], score[ok], mirrored[ok]
             lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
