@@ -443,16 +443,16 @@ class VictimDetector:
         dets: list[Detection] = []
         if "lying" in self._classifiers:
             boxes, score, mirrored = self.lying_windows(grey, bands)
-            placed = None
+            placed, ok = None, None
             if self._verifier is not None and len(boxes):
                 bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
                 score, placed = self._verifier.assess(bgr, boxes, mirrored, score)
+                ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
             if placed is not None:  # the verifier's box regression places the body
                 body = _clip_boxes(placed, grey.shape)
             else:
                 body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
-            if self._verifier is not None and len(boxes):
-                ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
+            if ok is not None:
                 body, score, mirrored = body[ok], score[ok], mirrored[ok]
             lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
                      for b, sc, m in zip(body, score, mirrored)]
