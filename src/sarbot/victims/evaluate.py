@@ -14,15 +14,12 @@ from __future__ import annotations
 import statistics
 import time
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
 
 from sarbot.victims.data import YoloDataset, iou
-
-if TYPE_CHECKING:  # the detector's module uses iou from here (through the verifier)
-    from sarbot.victims.detect import VictimDetector
+from sarbot.victims.detect import VictimDetector
 
 KIND_FOR_CLASS = {"head-left": "head-left", "head-right": "head-right", "standing": "upper-body", "other-pose": None}
 
