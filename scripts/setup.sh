@@ -2,14 +2,14 @@
 # Set up sarbot on a fresh Debian/Ubuntu machine: Debian packages, a virtual
 # environment in .venv, and the package with its dependencies.
 #   scripts/setup.sh          # runtime
-#   scripts/setup.sh --test   # runtime + test dependencies
+#   scripts/setup.sh --test   # runtime + test and training dependencies (PyTorch, CPU)
 # Needs Python >= 3.11. Installs Debian packages with apt-get when run as root (or
 # with passwordless sudo); otherwise stops and prints the exact command to run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 extras=""
-[ "${1:-}" = "--test" ] && extras="[test]"
+[ "${1:-}" = "--test" ] && extras="[test,train]"  # train: PyTorch for the network trainer and its tests
 
 # Debian packages: headless OpenGL for MuJoCo rendering (EGL, OSMesa).
 DEB_PACKAGES=(libegl1 libgl1 libgl1-mesa-dri libopengl0 libosmesa6)

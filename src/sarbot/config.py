@@ -436,11 +436,13 @@ class VictimsConfig(Section):
     lying-body window is scored by the ``verifier`` (null: the shipped one, for the
     shipped cascade only), which also says the cascade stages and neighbours it was
     trained on (``cascade_stages``/``min_neighbors`` null: those; without a verifier all
-    stages and 3 neighbours); ``verify_threshold`` overrides its threshold.
+    stages and 3 neighbours); ``verify_threshold`` overrides its threshold. With
+    ``use_network`` the centre-point ``network`` (null: the shipped one) looks first and
+    the cascades (``use_cascade``, ``upper_body``) add only people it did not see.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
-    ``track_disparity_sigma_px``); only detections nearer than
-    ``track_max_depth_m`` are placed and tracked.
+    ``track_disparity_sigma_px``); only detections of ``track_kinds`` nearer than
+    ``track_max_depth_m`` are placed and tracked (a person standing is no victim).
     """
 
     cascade: str | None = None
@@ -454,6 +456,10 @@ class VictimsConfig(Section):
     verify: bool = True  # the second look (victims.verify) at each lying-body window
     verifier: str | None = None  # verifier model (OpenCV FileStorage XML); null: the shipped one
     verify_threshold: float | None = None  # null: the model's own threshold
+    use_network: bool = False  # the centre-point network (victims.cnn) first; cascades add people it did not see
+    use_cascade: bool = True  # the lying-body cascade (and its verifier); the upper-body cascade is ``upper_body``
+    network: str | None = None  # network ONNX file (MODEL.json beside it); null: the shipped one
+    network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # minimum peak heat; null: the network's own
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
@@ -464,6 +470,8 @@ class VictimsConfig(Section):
     track_gate_m: float = Field(1.5, gt=0.0)
     track_disparity_sigma_px: float = Field(0.25, ge=0.0)  # the gate widens with range: 3·Z²·σ_d/(fx·B)
     track_max_depth_m: float = Field(25.0, gt=0.0)  # positions from farther detections are too uncertain
+    track_kinds: list[Literal["head-left", "head-right", "other-pose", "upper-body", "standing"]] = \
+        ["head-left", "head-right", "other-pose", "upper-body"]  # detections placed as victims (standing people are not)
     train: VictimsTrainConfig = VictimsTrainConfig()
 
     @model_validator(mode="after")

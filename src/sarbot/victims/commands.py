@@ -107,7 +107,22 @@ def _detector(args, cfg):
         over["verifier"] = args.verifier
     if getattr(args, "no_verify", False) or lying is False:
         over["verifier"] = None
+    if getattr(args, "network", None) is not None:  # --network [FILE]: with the network (FILE, config's, or shipped)
+        from sarbot.victims.detect import default_network
+
+        over["network"] = args.network or cfg.network or default_network()
+    if getattr(args, "no_network", False) or getattr(args, "no_lying", False):
+        over["network"] = None
+    if getattr(args, "no_cascade", False):
+        over.update(lying=False, verifier=None)
     return detector_from_config(cfg, **over)
+
+
+def _network_args(p) -> None:
+    p.add_argument("--network", nargs="?", const="", metavar="ONNX",
+                   help="with the centre-point network first (ONNX; no value: config's, else the shipped one)")
+    p.add_argument("--no-network", action="store_true", help="without the network (cascades only)")
+    p.add_argument("--no-cascade", action="store_true", help="without the lying-body cascade and its verifier")
 
 
 def guided_bands(line, camera, cfg, det, disparity=None):
@@ -119,7 +134,7 @@ def guided_bands(line, camera, cfg, det, disparity=None):
 
     disp = disparity if cfg.disparity_check else None
     lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp) \
-        if det.window[0] and (disp is not None or line is not None) else None
+        if (det.window[0] or det.network) and (disp is not None or line is not None) else None
     upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] and line is not None else None
     return lying, upper
 
@@ -175,7 +190,7 @@ def _detect(args: argparse.Namespace) -> int:
         print_json({"image": args.image, "detections": rows, "ms": round(ms, 1)})
     else:
         for r in rows:
-            print(f"{r['kind']:10s} {r['box']} score {r['score']:.0f}")
+            print(f"{r['kind']:10s} {r['box']} score {r['score']:.3g}")
         print(f"{len(rows)} detections, {ms:.1f} ms", file=sys.stderr)
     return 0
 
@@ -253,7 +268,10 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
         res = est.process(left, right)
         data.append((left, res.line, res.disparity))
     variants = {"fused": detector_from_config(cfg), "lying only": detector_from_config(cfg, upper_body=False),
-                "upper body only": detector_from_config(cfg, lying=False, verifier=None)}
+                "upper body only": detector_from_config(cfg, lying=False, verifier=None, network=None)}
+    if cfg.use_network:
+        variants.update({"network only": detector_from_config(cfg, lying=False, verifier=None, upper_body=False),
+                         "cascades only": detector_from_config(cfg, network=None)})
     rows = []
     for name, det in variants.items():
         for guided in (False, True):
@@ -306,6 +324,7 @@ def _add_more(sub) -> None:
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
     d.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
     d.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
+    _network_args(d)
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_detect)
     e = sub.add_parser("eval", help="recall / precision / false positives per image on a YOLO dataset")
@@ -317,6 +336,7 @@ def _add_more(sub) -> None:
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
     e.add_argument("--limit", type=int, help="first N images only")
+    _network_args(e)
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=_eval)
     b = sub.add_parser("bench", help="train a fixed small cascade and print the time per stage")
@@ -380,6 +400,8 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
                 (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
             obs = []
             for d in dets:
+                if d.kind not in cfg.track_kinds:
+                    continue
                 disp = box_disparity(res.disparity, d.box)
                 if disp is None:
                     continue
@@ -620,5 +642,54 @@ def _add_track(sub) -> None:
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")
     t.add_argument("--true-pose", action="store_true", help="place victims from the true robot pose instead of GPS")
+    _network_args(t)
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_track_eval)
+    c = sub.add_parser("train-cnn", help="train the centre-point network (PyTorch; writes ONNX for OpenCV's DNN module)")
+    c.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports, classes by name) to train on")
+    c.add_argument("--out", required=True, help="network to write (MODEL.onnx, with MODEL.json beside it)")
+    c.add_argument("--validation", nargs="*", default=[], help="datasets for the validation loss each epoch")
+    c.add_argument("--every", type=int, default=1, help="take every N-th frame (drives' neighbouring frames are alike)")
+    c.add_argument("--epochs", type=int, default=8)
+    c.add_argument("--batch", type=int, default=32)
+    c.add_argument("--lr", type=float, default=2e-3)
+    c.add_argument("--width", type=int, default=32, help="channels at stride 4 (x2, x3 deeper)")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--zoom", type=float, nargs=2, default=[1.0, 1.0], metavar=("LO", "HI"),
+                   help="zoom each training image by a factor drawn from LO..HI (nearer and farther looks)")
+    c.add_argument("--threads", type=int, default=2)
+    c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
+    c.add_argument("--json", action="store_true")
+    c.set_defaults(func=_train_cnn)
+
+
+def _train_cnn(args: argparse.Namespace) -> int:
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        raise SystemExit("train-cnn needs PyTorch: pip install -e '.[train]'") from None
+    from sarbot.victims import cnn
+
+    if args.every < 1 or args.epochs < 1 or args.batch < 1:
+        raise SystemExit(f"--every, --epochs and --batch must be >= 1, got {args.every}, {args.epochs}, {args.batch}")
+    images, boxes = cnn.load_frames([Path(d) for d in args.dataset], args.every, log=sys.stderr)
+    val = cnn.load_frames([Path(d) for d in args.validation], args.every, log=sys.stderr) if args.validation else None
+    print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
+          + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
+    if not 0.25 <= args.zoom[0] <= args.zoom[1] <= 4.0:
+        raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {args.zoom}")
+    settings = cnn.TrainSettings(args.epochs, args.batch, args.lr, args.width, args.seed, args.threads, tuple(args.zoom))
+    report = cnn.train(images, boxes, Path(args.out), settings, val, restart=args.restart)
+    report["datasets"] = [str(d) for d in args.dataset]
+    report["validation"] = [str(d) for d in args.validation]
+    meta = Path(args.out).with_suffix(".json")
+    m = json.loads(meta.read_text(encoding="utf-8"))
+    m.update({"datasets": report["datasets"], "validation": report["validation"], "every": args.every})
+    meta.write_text(json.dumps(m, indent=1), encoding="utf-8")
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(report)
+    else:
+        print(f"wrote {args.out}: {args.epochs} epochs, {report['seconds']:.0f} s")
+    return 0

@@ -25,7 +25,9 @@ import numpy as np
 
 from sarbot.victims.track import box_disparity
 
-KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0)}
+KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0),
+                "other-pose": (255, 0, 255), "standing": (255, 128, 0)}  # the network's: curled, sitting, on the side
+# (magenta); people on their feet (blue, as the upper body)
 MODEL_DIR = Path(__file__).with_name("models")
 
 
@@ -237,6 +239,17 @@ def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: f
     return out
 
 
+def _not_seen_yet(new: list[Detection], seen: list[Detection], max_iou: float = 0.3) -> list[Detection]:
+    """Detections of ``new`` overlapping none of ``seen`` by more than ``max_iou`` (the network's
+    detections come first; a cascade adds only the people it did not see)."""
+    if not seen or not new:
+        return new
+    from sarbot.victims.data import iou
+
+    m = iou(np.array([d.box for d in new], np.float64), np.array([d.box for d in seen], np.float64))
+    return [d for d, row in zip(new, m) if row.max() <= max_iou]
+
+
 def merge_same_kind(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
     """Group overlapping boxes and replace each group by its mean box (``cv2.groupRectangles``).
 
@@ -311,8 +324,11 @@ class VictimDetector:
     stages: int | None = None  # run only the first N stages of the lying-body cascade(s); None: the verifier's, else all
     verifier: str | Path | None = None  # a second look at each lying-body window (victims.verify); None: none
     verify_threshold: float | None = None  # None: the verifier model's own
+    network: str | Path | None = None  # the centre-point network (victims.cnn, ONNX); None: none
+    network_threshold: float | None = None  # minimum peak heat; None: the network's own (its .json), else 0.3
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
+    _network: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if self.verifier:
@@ -338,6 +354,12 @@ class VictimDetector:
                 self._classifiers[key] = c
         if self.scale_factor <= 1.0:
             raise ValueError(f"scale_factor must be > 1, got {self.scale_factor}")
+        if self.network:
+            from sarbot.victims.cnn import CnnDetector
+
+            self._network = CnnDetector(self.network)
+            thr = self.network_threshold if self.network_threshold is not None else self._network.meta.get("threshold", 0.3)
+            self._network.threshold = float(thr)
 
     @property
     def window(self) -> tuple[int, int]:
@@ -441,6 +463,8 @@ class VictimDetector:
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
         dets: list[Detection] = []
+        if self._network is not None:
+            dets += self._network_detections(image, bands)
         if "lying" in self._classifiers:
             boxes, score, mirrored = self.lying_windows(grey, bands)
             placed, ok = None, None
@@ -457,12 +481,25 @@ class VictimDetector:
             lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
                      for b, sc, m in zip(body, score, mirrored)]
             aspect = self.window[1] / self.window[0]
-            dets += one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
+            lying = one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
+            dets += _not_seen_yet(lying, dets)
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
-            dets += [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
+            dets += _not_seen_yet([Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)], dets)
         return dets
+
+    def _network_detections(self, image: np.ndarray, bands: GroundPrior | None) -> list[Detection]:
+        """The network's detections; with ``bands`` (a disparity map) lying bodies whose own disparity
+        does not make them a body's width are dropped, as the cascade's are."""
+        bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+        dets = self._network.detect(bgr)
+        if bands is None or bands.disparity is None or not dets:
+            return dets
+        lying = [i for i, d in enumerate(dets) if d.kind in ("head-left", "head-right")]
+        ok = np.ones(len(dets), bool)
+        ok[lying] = bands.disparity_agrees(np.array([dets[i].box for i in lying]).reshape(-1, 4))
+        return [d for d, k in zip(dets, ok) if k]
 
 
 def detector_from_config(cfg, **overrides) -> VictimDetector:
@@ -475,9 +512,21 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
         verifier = cfg.verifier or (default_verifier() if lying is None else None)
     kw = dict(lying=cfg.cascade, upper_body=cfg.upper_body, octave_pyramid=cfg.octave_pyramid, scale_factor=cfg.scale_factor,
               min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
-              stages=cfg.cascade_stages, verifier=verifier, verify_threshold=cfg.verify_threshold)
+              stages=cfg.cascade_stages, verifier=verifier, verify_threshold=cfg.verify_threshold,
+              network=(cfg.network or default_network()) if cfg.use_network else None, network_threshold=cfg.network_threshold)
+    if not cfg.use_cascade:
+        kw.update(lying=False, verifier=None)
     kw.update(overrides)
     return VictimDetector(**kw)
+
+
+def default_network() -> Path:
+    """The shipped centre-point network (ONNX, with its .json beside it)."""
+    p = MODEL_DIR / "victims_cnn.onnx"
+    if not p.is_file() or not p.with_suffix(".json").is_file():
+        raise FileNotFoundError(f"the shipped network {p} (or its .json) is missing; train one with 'sarbot victims train-cnn' "
+                                "or set victims.use_network: false")
+    return p
 
 
 def default_verifier() -> Path:

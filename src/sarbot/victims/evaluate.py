@@ -21,7 +21,7 @@ import numpy as np
 from sarbot.victims.data import YoloDataset, iou
 from sarbot.victims.detect import VictimDetector
 
-KIND_FOR_CLASS = {"head-left": "head-left", "head-right": "head-right", "standing": "upper-body", "other-pose": None}
+KIND_FOR_CLASS = {"head-left": ("head-left",), "head-right": ("head-right",), "standing": ("upper-body", "standing"), "other-pose": None}
 
 
 @dataclass
@@ -66,7 +66,7 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
                 if len(hits):
                     c.found += 1
                     want = KIND_FOR_CLASS.get(cls[j])
-                    c.kind_right += int(want is None or any(dets[i].kind == want for i in hits))
+                    c.kind_right += int(want is None or any(dets[i].kind in want for i in hits))
             for i in range(len(dets)):
                 if len(gt) and np.any(m[i] >= t):
                     r["tp"] += int(not all(ignore[j] for j in np.flatnonzero(m[i] >= t)))
