@@ -438,7 +438,8 @@ class VictimsConfig(Section):
     trained on (``cascade_stages``/``min_neighbors`` null: those; without a verifier all
     stages and 3 neighbours); ``verify_threshold`` overrides its threshold. With
     ``use_network`` the centre-point ``network`` (null: the shipped one) looks first and
-    the cascades (``use_cascade``, ``upper_body``) add only people it did not see.
+    the cascades (``use_cascade``, ``upper_body``) add only people it did not see; the
+    tracker takes the network's sightings from ``track_network_threshold`` on.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections of ``track_kinds`` nearer than
@@ -456,10 +457,12 @@ class VictimsConfig(Section):
     verify: bool = True  # the second look (victims.verify) at each lying-body window
     verifier: str | None = None  # verifier model (OpenCV FileStorage XML); null: the shipped one
     verify_threshold: float | None = None  # null: the model's own threshold
-    use_network: bool = False  # the centre-point network (victims.cnn) first; cascades add people it did not see
+    use_network: bool = True  # the centre-point network (victims.cnn) first; cascades add people it did not see
     use_cascade: bool = True  # the lying-body cascade (and its verifier); the upper-body cascade is ``upper_body``
     network: str | None = None  # network ONNX file (MODEL.json beside it); null: the shipped one
     network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # minimum peak heat; null: the network's own
+    track_network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # the same for the tracker, which confirms
+    # over frames and so can take weaker sightings; null: the network's own ("track_threshold" in its .json)
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)

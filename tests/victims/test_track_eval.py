@@ -18,11 +18,11 @@ class TruthBoxes:
     window = (40, 12)
     upper_window = (0, 0)
 
-    def __init__(self, drive, blind=False):
+    def __init__(self, drive, blind=False, kind="head-left"):
         recs = [json.loads(line) for line in (drive / "poses.jsonl").read_text().splitlines()]
         people = {p["id"]: p for p in json.loads((drive / "victims.json").read_text())["people"]}
         self.frames = [[] if blind else
-                       [Detection("head-left", x0, y0, x1 - x0, y1 - y0, 10.0)
+                       [Detection(kind, x0, y0, x1 - x0, y1 - y0, 10.0)
                         for b in r["boxes"] if people[b["person"]]["victim"] for x0, y0, x1, y1 in [b["box"]]
                         if x1 - x0 >= 30 and y1 - y0 >= 8]
                        for r in recs]
@@ -53,3 +53,19 @@ def test_a_blind_detector_reports_nothing(drive):
     r = track_eval(TruthBoxes(drive, blind=True), [drive], Config(), true_pose=True)
     assert r["victims_found"] == 0 and r["reports"] == 0 and r["position_error_m"] is None
     assert r["victims_present"] >= 1
+
+
+def test_people_seen_standing_are_not_placed_as_victims(drive):
+    r = track_eval(TruthBoxes(drive, kind="standing"), [drive], Config(), true_pose=True)
+    assert r["victims_present"] >= 1 and r["reports"] == 0
+    r = track_eval(TruthBoxes(drive, kind="other-pose"), [drive], Config(), true_pose=True)
+    assert r["victims_found"] == r["victims_present"]
+
+
+def test_the_shipped_network_finds_victims_on_a_drive_it_never_saw(drive):
+    from sarbot.victims.detect import default_network, detector_from_config
+
+    det = detector_from_config(Config().victims, network=default_network(), lying=False, verifier=None, upper_body=False,
+                               for_tracking=True)
+    r = track_eval(det, [drive], Config(), true_pose=True)
+    assert r["victims_present"] >= 1 and r["victims_found"] == r["victims_present"]

@@ -98,7 +98,7 @@ def add_commands(subparsers) -> None:
     _add_track(sub)
 
 
-def _detector(args, cfg):
+def _detector(args, cfg, **extra):
     from sarbot.victims.detect import detector_from_config
 
     lying = False if getattr(args, "no_lying", False) else (args.cascade or cfg.cascade)
@@ -115,7 +115,7 @@ def _detector(args, cfg):
         over["network"] = None
     if getattr(args, "no_cascade", False):
         over.update(lying=False, verifier=None)
-    return detector_from_config(cfg, **over)
+    return detector_from_config(cfg, **over, **extra)
 
 
 def _network_args(p) -> None:
@@ -477,7 +477,8 @@ def _track_eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
 
     full = load_config(args.config)
-    det = _detector(args, full.victims)
+    det = _detector(args, full.victims.model_copy(update={"network_threshold": full.victims.track_network_threshold}),
+                    for_tracking=True)
     r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, true_pose=args.true_pose)
     r["pose"] = "simulator truth" if args.true_pose else "GPS fix and heading"
     if args.json:

@@ -326,6 +326,7 @@ class VictimDetector:
     verify_threshold: float | None = None  # None: the verifier model's own
     network: str | Path | None = None  # the centre-point network (victims.cnn, ONNX); None: none
     network_threshold: float | None = None  # minimum peak heat; None: the network's own (its .json), else 0.3
+    for_tracking: bool = False  # the network's own threshold is then its "track_threshold" (k-of-n confirms)
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
     _network: object = field(default=None, repr=False)
@@ -358,7 +359,8 @@ class VictimDetector:
             from sarbot.victims.cnn import CnnDetector
 
             self._network = CnnDetector(self.network)
-            thr = self.network_threshold if self.network_threshold is not None else self._network.meta.get("threshold", 0.3)
+            thr = self.network_threshold if self.network_threshold is not None else \
+                self._network.meta.get("track_threshold" if self.for_tracking else "threshold", 0.3)
             self._network.threshold = float(thr)
 
     @property
@@ -462,9 +464,8 @@ class VictimDetector:
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
-        dets: list[Detection] = []
-        if self._network is not None:
-            dets += self._network_detections(image, bands)
+        net = self._network_detections(image, bands) if self._network is not None else []  # its boxes come first
+        lying: list[Detection] = []
         if "lying" in self._classifiers:
             boxes, score, mirrored = self.lying_windows(grey, bands)
             placed, ok = None, None
@@ -482,12 +483,13 @@ class VictimDetector:
                      for b, sc, m in zip(body, score, mirrored)]
             aspect = self.window[1] / self.window[0]
             lying = one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
-            dets += _not_seen_yet(lying, dets)
+        upper: list[Detection] = []
         if "upper_body" in self._classifiers:
             raw = self._raw("upper_body", grey, upper_bands)
             boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
-            dets += _not_seen_yet([Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)], dets)
-        return dets
+            upper = [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
+        dets = net + _not_seen_yet(lying, net)
+        return dets + _not_seen_yet(upper, dets)
 
     def _network_detections(self, image: np.ndarray, bands: GroundPrior | None) -> list[Detection]:
         """The network's detections; with ``bands`` (a disparity map) lying bodies whose own disparity
