@@ -179,3 +179,11 @@ def test_the_detect_command_runs_the_network_alone(tiny_network, tmp_path, capsy
     want = cnn.CnnDetector(out, threshold=0.05).detect(img)
     assert want and [(d["kind"], d["box"]) for d in dets] == [(d.kind, list(d.box)) for d in want]
     assert cv2.imread(str(tmp_path / "d.png")).shape == img.shape
+
+
+def test_train_cnn_names_a_bad_zoom_before_reading_any_frame(tmp_path):
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    from sarbot.cli import main
+
+    with pytest.raises(SystemExit, match=r"--zoom needs 0.25 <= LO <= HI <= 4, got \[2.0, 1.0\]"):
+        main(["victims", "train-cnn", str(tmp_path / "no-such-dataset"), "--out", str(tmp_path / "n.onnx"), "--zoom", "2", "1"])

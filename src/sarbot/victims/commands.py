@@ -651,14 +651,15 @@ def _add_track(sub) -> None:
     c.add_argument("--out", required=True, help="network to write (MODEL.onnx, with MODEL.json beside it)")
     c.add_argument("--validation", nargs="*", default=[], help="datasets for the validation loss each epoch")
     c.add_argument("--every", type=int, default=1, help="take every N-th frame (drives' neighbouring frames are alike)")
-    c.add_argument("--epochs", type=int, default=8)
-    c.add_argument("--batch", type=int, default=32)
-    c.add_argument("--lr", type=float, default=2e-3)
-    c.add_argument("--width", type=int, default=32, help="channels at stride 4 (x2, x3 deeper)")
-    c.add_argument("--seed", type=int, default=0)
-    c.add_argument("--zoom", type=float, nargs=2, default=[1.0, 1.0], metavar=("LO", "HI"),
-                   help="zoom each training image by a factor drawn from LO..HI (nearer and farther looks)")
-    c.add_argument("--threads", type=int, default=2)
+    # defaults: victims.cnn.TrainSettings
+    c.add_argument("--epochs", type=int)
+    c.add_argument("--batch", type=int)
+    c.add_argument("--lr", type=float)
+    c.add_argument("--width", type=int, help="channels at stride 4 (x2, x3 deeper)")
+    c.add_argument("--seed", type=int)
+    c.add_argument("--zoom", type=float, nargs=2, metavar=("LO", "HI"),
+                   help="zoom each training image by a factor drawn from LO..HI (nearer and farther looks; default none)")
+    c.add_argument("--threads", type=int)
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
@@ -671,15 +672,18 @@ def _train_cnn(args: argparse.Namespace) -> int:
         raise SystemExit("train-cnn needs PyTorch: pip install -e '.[train]'") from None
     from sarbot.victims import cnn
 
-    if args.every < 1 or args.epochs < 1 or args.batch < 1:
-        raise SystemExit(f"--every, --epochs and --batch must be >= 1, got {args.every}, {args.epochs}, {args.batch}")
+    given = {k: getattr(args, k) for k in ("epochs", "batch", "lr", "width", "seed", "threads", "zoom") if getattr(args, k) is not None}
+    if "zoom" in given:
+        given["zoom"] = tuple(given["zoom"])
+    settings = cnn.TrainSettings(**given)
+    if args.every < 1 or settings.epochs < 1 or settings.batch < 1:
+        raise SystemExit(f"--every, --epochs and --batch must be >= 1, got {args.every}, {settings.epochs}, {settings.batch}")
+    if not 0.25 <= settings.zoom[0] <= settings.zoom[1] <= 4.0:
+        raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {list(settings.zoom)}")
     images, boxes = cnn.load_frames([Path(d) for d in args.dataset], args.every, log=sys.stderr)
     val = cnn.load_frames([Path(d) for d in args.validation], args.every, log=sys.stderr) if args.validation else None
     print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
           + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
-    if not 0.25 <= args.zoom[0] <= args.zoom[1] <= 4.0:
-        raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {args.zoom}")
-    settings = cnn.TrainSettings(args.epochs, args.batch, args.lr, args.width, args.seed, args.threads, tuple(args.zoom))
     report = cnn.train(images, boxes, Path(args.out), settings, val, restart=args.restart)
     report["datasets"] = [str(d) for d in args.dataset]
     report["validation"] = [str(d) for d in args.validation]
@@ -692,5 +696,5 @@ def _train_cnn(args: argparse.Namespace) -> int:
 
         print_json(report)
     else:
-        print(f"wrote {args.out}: {args.epochs} epochs, {report['seconds']:.0f} s")
+        print(f"wrote {args.out}: {settings.epochs} epochs, {report['seconds']:.0f} s")
     return 0

@@ -25,9 +25,9 @@ import numpy as np
 
 from sarbot.victims.track import box_disparity
 
+# the network's kinds too: other-pose (curled, sitting, on the side) magenta, standing blue as the upper body
 KIND_COLOURS = {"head-left": (0, 0, 255), "head-right": (0, 255, 255), "upper-body": (255, 128, 0),
-                "other-pose": (255, 0, 255), "standing": (255, 128, 0)}  # the network's: curled, sitting, on the side
-# (magenta); people on their feet (blue, as the upper body)
+                "other-pose": (255, 0, 255), "standing": (255, 128, 0)}
 MODEL_DIR = Path(__file__).with_name("models")
 
 
