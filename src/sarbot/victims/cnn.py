@@ -36,6 +36,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from sarbot.victims.detection import Detection
+
 CLASSES = ("head-left", "head-right", "other-pose", "standing")
 KINDS = {"head-left": "head-left", "head-right": "head-right", "other-pose": "other-pose", "standing": "standing"}
 FLIP_CLASS = {0: 1, 1: 0, 2: 2, 3: 3}  # a mirrored head-left body lies head-right
@@ -382,10 +384,8 @@ def decode(heat: np.ndarray, size: np.ndarray, off: np.ndarray, scale: tuple[flo
     of the largest; standing people keep their own map. Peaks are cells at least
     ``threshold`` that are their 3 × 3 neighbourhood's maximum; boxes overlapping over
     ``nms_iou`` keep the best. ``scale`` (sx, sy) maps input px to image px; boxes are
-    clipped to ``image_size`` (w, h). Returns :class:`~sarbot.victims.detect.Detection` s,
+    clipped to ``image_size`` (w, h). Returns :class:`~sarbot.victims.detection.Detection` s,
     best first."""
-    from sarbot.victims.detect import Detection
-
     if heat.ndim != 3 or heat.shape[0] != len(CLASSES) or size.shape != (2, *heat.shape[1:]) or off.shape != size.shape:
         raise ValueError(f"need heat ({len(CLASSES)}, gh, gw) and size, offset (2, gh, gw); got {heat.shape}, {size.shape}, {off.shape}")
     heat = np.asarray(heat, np.float32)

@@ -23,6 +23,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from sarbot.victims.detection import Detection
 from sarbot.victims.track import box_disparity
 
 # the network's kinds too: other-pose (curled, sitting, on the side) magenta, standing blue as the upper body
@@ -37,23 +38,6 @@ def stock_upper_body_path() -> Path:
     if not p.is_file():
         raise FileNotFoundError(f"OpenCV's stock cascade {p} is missing")
     return p
-
-
-@dataclass(frozen=True)
-class Detection:
-    """One merged detection: ``kind``, box (x, y, w, h) in pixels, ``score``: windows merged, or for a
-    lying body seen by a verifier its boosted score (higher: more body-like)."""
-
-    kind: str
-    x: int
-    y: int
-    w: int
-    h: int
-    score: float
-
-    @property
-    def box(self) -> tuple[int, int, int, int]:
-        return (self.x, self.y, self.w, self.h)
 
 
 @dataclass(frozen=True)
