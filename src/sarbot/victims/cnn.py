@@ -206,9 +206,10 @@ class TrainSettings:
 
 
 def train(images: np.ndarray, boxes: list[np.ndarray], out: Path, settings: TrainSettings,
-          val: tuple[np.ndarray, list[np.ndarray]] | None = None, log=sys.stderr, restart: bool = False) -> dict:
-    """Train the network and write ``out`` (ONNX) and its ``.json``; an epoch-end checkpoint
-    (``out.ckpt.pt``, written atomically) lets an interrupted run resume. Progress per epoch
+          val: tuple[np.ndarray, list[np.ndarray]] | None = None, log=sys.stderr, restart: bool = False,
+          info: dict | None = None) -> dict:
+    """Train the network and write ``out`` (ONNX) and its ``.json`` (with ``info`` added: the datasets,
+    say); an epoch-end checkpoint (``out.ckpt.pt``, written atomically) lets an interrupted run resume. Progress per epoch
     (loss, validation loss, time) goes to ``log``."""
     import torch
 
@@ -304,7 +305,7 @@ def train(images: np.ndarray, boxes: list[np.ndarray], out: Path, settings: Trai
         torch.save({"net": net.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(), "epoch": epoch + 1,
                     "history": history, "settings": settings.__dict__, "images": len(images)}, tmp)
         os.replace(tmp, ckpt)
-    export_onnx(net, out, {"history": history, "settings": settings.__dict__, "train_images": len(images)})
+    export_onnx(net, out, {"history": history, "settings": settings.__dict__, "train_images": len(images), **(info or {})})
     return {"out": str(out), "epochs": settings.epochs, "history": history,
             "seconds": round(sum(h["seconds"] for h in history), 1)}
 

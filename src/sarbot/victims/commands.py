@@ -684,13 +684,8 @@ def _train_cnn(args: argparse.Namespace) -> int:
     val = cnn.load_frames([Path(d) for d in args.validation], args.every, log=sys.stderr) if args.validation else None
     print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
           + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
-    report = cnn.train(images, boxes, Path(args.out), settings, val, restart=args.restart)
-    report["datasets"] = [str(d) for d in args.dataset]
-    report["validation"] = [str(d) for d in args.validation]
-    meta = Path(args.out).with_suffix(".json")
-    m = json.loads(meta.read_text(encoding="utf-8"))
-    m.update({"datasets": report["datasets"], "validation": report["validation"], "every": args.every})
-    meta.write_text(json.dumps(m, indent=1), encoding="utf-8")
+    info = {"datasets": [str(d) for d in args.dataset], "validation": [str(d) for d in args.validation], "every": args.every}
+    report = {**cnn.train(images, boxes, Path(args.out), settings, val, restart=args.restart, info=info), **info}
     if args.json:
         from sarbot.cli import print_json
 
