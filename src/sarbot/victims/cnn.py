@@ -209,8 +209,8 @@ def train(images: np.ndarray, boxes: list[np.ndarray], out: Path, settings: Trai
           val: tuple[np.ndarray, list[np.ndarray]] | None = None, log=sys.stderr, restart: bool = False,
           info: dict | None = None) -> dict:
     """Train the network and write ``out`` (ONNX) and its ``.json`` (with ``info`` added: the datasets,
-    say); an epoch-end checkpoint (``out.ckpt.pt``, written atomically) lets an interrupted run resume. Progress per epoch
-    (loss, validation loss, time) goes to ``log``."""
+    say); an epoch-end checkpoint (``out.ckpt.pt``, written atomically) lets an interrupted run
+    resume. Progress per epoch (loss, validation loss, time) goes to ``log``."""
     import torch
 
     if len(images) != len(boxes) or len(images) == 0:
