@@ -341,6 +341,28 @@ class PlannerConfig(Section):
     size_m: float = Field(80.0, gt=0.0)
 
 
+class LocalizationConfig(Section):
+    """The pose filter (``navigation.localization.PoseFilter``): what it assumes of its sensors.
+
+    GPS fixes scatter by ``gps_sigma_m`` (per axis, white noise and slow bias together) at
+    the antenna, ``gps_antenna_m`` (forward, left) from base_link; the compass by
+    ``heading_sigma_rad``. Odometry errs by ``odom_trans_sigma`` of each distance, by
+    ``odom_yaw_sigma_per_m`` rad per metre and ``odom_yaw_sigma_per_rad`` of each turn, plus
+    ``slip_sigma_m`` per step. A fix or heading with squared Mahalanobis distance above
+    ``gate_chi2`` is rejected; ``max_rejections`` rejected fixes in a row restart the filter.
+    """
+
+    gps_sigma_m: float = Field(1.0, gt=0.0)
+    gps_antenna_m: tuple[float, float] = (-0.3, 0.0)
+    heading_sigma_rad: float = Field(0.03, gt=0.0)
+    odom_trans_sigma: float = Field(0.05, ge=0.0)
+    odom_yaw_sigma_per_m: float = Field(0.02, ge=0.0)
+    odom_yaw_sigma_per_rad: float = Field(0.1, ge=0.0)
+    slip_sigma_m: float = Field(0.02, ge=0.0)
+    gate_chi2: float = Field(13.8, gt=0.0)  # 99.9 % for 2 degrees of freedom
+    max_rejections: int = Field(5, ge=1)
+
+
 class NavigationConfig(Section):
     """GPS and waypoints (SPEC §4): the ENU datum, waypoint checks, the planner.
 
@@ -354,6 +376,7 @@ class NavigationConfig(Section):
     reach_radius_m: float = Field(1.5, gt=0.0)
     min_separation_m: float = Field(0.5, ge=0.0)
     planner: PlannerConfig = PlannerConfig()
+    localization: LocalizationConfig = LocalizationConfig()
 
 
 class SimConfig(Section):
@@ -384,6 +407,9 @@ class SimConfig(Section):
     gps_bias_tau_s: float = Field(60.0, gt=0.0)
     gps_rate_hz: float = Field(5.0, gt=0.0)
     heading_sigma_rad: float = Field(0.02, ge=0.0)
+    odom_trans_sigma: float = Field(0.03, ge=0.0)  # wheel odometry: relative error of each distance
+    odom_yaw_sigma_per_m: float = Field(0.01, ge=0.0)  # ... yaw error per metre driven (rad/m)
+    odom_yaw_sigma_per_rad: float = Field(0.05, ge=0.0)  # ... and per radian turned
     max_slope_rad: float = Field(0.40, gt=0.0, lt=1.57)
     low_obstacle_m: float = Field(0.10, ge=0.0)  # debris lower than this is ground in the ground truth
     image_noise_sigma: float = Field(0.0, ge=0.0, le=50.0)  # camera noise, grey levels (8-bit); off by default

@@ -3,7 +3,8 @@ import pytest
 
 from sarbot.control.behaviours import (NS, AvoidObstacles, GoalInput, GoToGoal, JoystickInput, ObeyJoystick,
                                        ObstacleInput)
-from sarbot.control.grid import ActionGrid, wrap_angle
+from sarbot.control.grid import ActionGrid
+from sarbot.geometry import wrap_angle
 
 GRID = ActionGrid(1.0, 1.0, 41, 61)
 

@@ -1,4 +1,5 @@
 import json
+import math
 import os
 
 import pytest
@@ -7,7 +8,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 from sarbot.cli import main  # noqa: E402
 from sarbot.config import Config  # noqa: E402
-from sarbot.victims.commands import track_eval  # noqa: E402
+from sarbot.victims.track_eval import track_eval  # noqa: E402
 from sarbot.victims.detect import Detection  # noqa: E402
 
 
@@ -69,3 +70,38 @@ def test_the_shipped_network_finds_victims_on_a_drive_it_never_saw(drive):
                                for_tracking=True)
     r = track_eval(det, [drive], Config(), true_pose=True)
     assert r["victims_present"] >= 1 and r["victims_found"] == r["victims_present"]
+
+
+def test_pose_sources_are_scored_on_the_same_detections(drive):
+    r = track_eval(TruthBoxes(drive), [drive], Config(), poses=("fused", "gps", "truth"))
+    assert r["pose"] == "fused" and set(r["by_pose"]) == {"fused", "gps", "truth"}
+    assert r["by_pose"]["fused"]["victims_found"] == r["victims_found"]
+    for p in ("fused", "gps", "truth"):
+        assert r["by_pose"][p]["victims_present"] == r["victims_present"] >= 1
+    assert r["victims_found"] == r["victims_present"]  # the filtered pose places every victim within 2 m
+    with pytest.raises(ValueError, match="pose sources"):
+        track_eval(TruthBoxes(drive), [drive], Config(), poses=("odometry",))
+
+
+def test_robot_poses_follow_the_drive_and_restart_where_the_robot_was_carried(drive):
+    from sarbot.victims.track_eval import read_poses, robot_poses
+
+    recs = read_poses(drive)
+    cfg = Config().navigation.localization
+    fused, truth = robot_poses(recs, "fused", cfg), robot_poses(recs, "truth", cfg)
+    for rec, f, t in zip(recs, fused, truth):
+        assert ("odom_x" in rec) == (rec["segment"] == "drive")
+        assert math.hypot(f[0] - t[0], f[1] - t[1]) < 4.0  # within GPS error of the truth
+    carried = [dict(r) for r in recs[:3]]
+    for r in carried:
+        r.pop("odom_x"), r.pop("odom_y"), r.pop("odom_yaw")
+    for f, g in zip(robot_poses(carried, "fused", cfg), robot_poses(carried, "gps", cfg)):
+        assert f == pytest.approx(g, abs=1e-9)  # no odometry: each fix alone
+
+
+def test_a_malformed_poses_file_is_named(tmp_path):
+    from sarbot.victims.track_eval import read_poses
+
+    (tmp_path / "poses.jsonl").write_text('{"frame": 0, "image": "a.png", "x": 0, "y": 0, "yaw": 0, "boxes": []}\n{"frame": 1,\n')
+    with pytest.raises(ValueError, match="line 2: not JSON"):
+        read_poses(tmp_path)

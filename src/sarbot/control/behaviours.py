@@ -21,7 +21,8 @@ from typing import Callable
 
 import numpy as np
 
-from sarbot.control.grid import ActionGrid, wrap_angle
+from sarbot.control.grid import ActionGrid
+from sarbot.geometry import wrap_angle
 
 NS = 1_000_000_000
 

@@ -58,8 +58,3 @@ class ActionGrid:
         return float(np.clip(v, 0.0, self.v_max_mps)), float(np.clip(alpha, -self.alpha_max_rad, self.alpha_max_rad))
 
 
-def wrap_angle(a):
-    """Angle(s) wrapped to (−π, π] (rad)."""
-    w = np.mod(np.asarray(a, dtype=float) + np.pi, 2 * np.pi) - np.pi
-    w = np.where(w == -np.pi, np.pi, w)
-    return float(w) if np.ndim(w) == 0 else w

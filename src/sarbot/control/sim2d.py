@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sarbot.control.grid import wrap_angle
+from sarbot.geometry import wrap_angle
 
 
 @dataclass(frozen=True)

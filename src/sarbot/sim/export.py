@@ -288,6 +288,16 @@ def export_stereo(sim: Simulator, out: str | Path, frames: int, progress: bool =
             "obstacle_pixel_share": round(float(np.mean(shares)), 4)}
 
 
+def odom_fields(sim: Simulator, segment: str, x: float, y: float, yaw: float) -> dict:
+    """Wheel odometry of an exported frame (odom frame, REP 105: from the drive's first frame on):
+    only along the drive; a background frame is a place the robot was carried to, without odometry."""
+    if segment != "drive":
+        sim.odometry.reset()
+        return {}
+    ox, oy, oyaw = sim.odometry.update(x, y, yaw)
+    return {"odom_x": round(ox, 4), "odom_y": round(oy, 4), "odom_yaw": round(oyaw, 5)}
+
+
 def export_victims(sim: Simulator, out: str | Path, frames: int, progress: bool = True, overwrite: bool = False) -> dict:
     """Write a victims dataset (YOLO layout plus right images, calibration, poses, truth); returns a summary."""
     if frames <= 0:
@@ -324,6 +334,7 @@ def export_victims(sim: Simulator, out: str | Path, frames: int, progress: bool 
                    "x": round(x, 4), "y": round(y, 4), "yaw": round(yaw, 5),
                    "lat_deg": fix.lat_deg, "lon_deg": fix.lon_deg, "gps_east_m": round(fix.east_m, 3), "gps_north_m": round(fix.north_m, 3),
                    "heading_rad": round(sim.heading(), 5),
+                   **odom_fields(sim, segments[i], x, y, yaw),
                    "boxes": [{"person": b.person, "class": b.class_name, "box": list(b.box), "pixels": b.pixels,
                               "distance_m": round(b.distance_m, 2), "truncated": b.truncated} for b in ft.victims]}
             fp.write(json.dumps(rec) + "\n")

@@ -27,6 +27,7 @@ from sarbot.navigation.geodesy import LocalFrame
 from sarbot.perception.camera import StereoCamera
 from sarbot.sim.geoms import quat_from_matrix, rot_x, rot_y, rot_z
 from sarbot.sim.gps import GpsFix, GpsReceiver
+from sarbot.sim.odometry import WheelOdometry
 from sarbot.sim.scenarios import Scenario, generate
 from sarbot.sim.terrain import ground_texture, noise_texture
 
@@ -209,6 +210,8 @@ class Simulator:
                                self.sim_cfg.gps_bias_sigma_m, self.sim_cfg.gps_bias_tau_s)
         self._heading_rng = np.random.default_rng([self.seed, 13])
         self._image_rng = np.random.default_rng([self.seed, 17])
+        self.odometry = WheelOdometry(np.random.default_rng([self.seed, 19]), self.sim_cfg.odom_trans_sigma,
+                                      self.sim_cfg.odom_yaw_sigma_per_m, self.sim_cfg.odom_yaw_sigma_per_rad)
         x, y, yaw = scn.start
         self.place_robot(x, y, yaw)
         return self
@@ -403,6 +406,7 @@ class Simulator:
             "gps": fix,
             "nmea": [format_gga(fix), format_rmc(fix)],
             "heading_rad": self.heading(),
+            "odom": self.odometry.update(*self.pose()),  # (x, y, yaw) in the odom frame since the first observation
             "speed_mps": float(self.data.sensordata[self._vel]),
             "yaw_rate_radps": float(self.data.sensordata[self._gyro + 2]),
         }

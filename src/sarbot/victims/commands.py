@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import statistics
 import sys
 import time
@@ -347,140 +346,15 @@ def _add_more(sub) -> None:
     b.set_defaults(func=_bench)
 
 
-def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=None,
-               true_pose: bool = False) -> dict:
-    """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
-
-    A victim (``victim: true`` in victims.json: lying, curled, covered people) is
-    *present* when at least ``k`` frames hold a usable box of them (not cut by the
-    border, not smaller than the training minimum); *found* when a report lies
-    within ``match_m`` of their true position; a report near no person is a
-    *false report*; one near a victim already found a *duplicate report*; one near a
-    standing responder a *responder report*; one near a victim never in usable view
-    for ``k`` frames is counted apart. ``position_error_m``
-    is the mean distance of the matched reports (horizontal, ENU). The robot pose
-    is the GPS fix and heading of each frame, or with ``true_pose`` the simulator's.
-    """
-    import cv2
-
-    from sarbot.navigation.geodesy import LocalFrame
-    from sarbot.perception.camera import StereoCamera
-    from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.data import iou
-    from sarbot.victims.track import (
-        VictimTracker,
-        box_disparity,
-        detection_in_robot_frame,
-        robot_to_map,
-    )
-
-    cfg = full_cfg.victims
-    tot = {"victims_present": 0, "victims_found": 0, "false_reports": 0, "duplicate_reports": 0, "responder_reports": 0,
-           "reports_of_victims_not_present": 0, "errors": [], "frames": 0, "reports": 0, "by_kind": {}}
-    per = []
-    for root in datasets:
-        truth = json.loads((root / "victims.json").read_text(encoding="utf-8"))
-        frame = LocalFrame(truth["datum"]["lat_deg"], truth["datum"]["lon_deg"], truth["datum"]["alt_m"])
-        cam = StereoCamera.from_yaml(root / "calib.yaml")
-        est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
-        tracker = VictimTracker(frame, cfg.track_k, cfg.track_n, cfg.track_gate_m)
-        poses = [json.loads(l) for l in (root / "poses.jsonl").read_text(encoding="utf-8").splitlines() if l.strip()]
-        if limit:
-            poses = poses[:limit]
-        seen: dict[int, int] = {}  # person -> frames with a usable box
-        detected: dict[int, int] = {}  # person -> of those, frames with a detection on it (IoU >= 0.3)
-        for rec in poses:
-            left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
-            right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
-            res = est.process(left, right)
-            bands = guided_bands(res.line, cam, cfg, det, res.disparity) if cfg.stereo_guided else (None, None)
-            dets = det.detect(left, *bands)
-            pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
-            pose = (rec["x"], rec["y"], rec["yaw"]) if true_pose else \
-                (rec.get("gps_east_m", rec["x"]), rec.get("gps_north_m", rec["y"]), rec.get("heading_rad", rec["yaw"]))
-            obs = []
-            for d in dets:
-                if d.kind not in cfg.track_kinds:
-                    continue
-                disp = box_disparity(res.disparity, d.box)
-                if disp is None:
-                    continue
-                f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
-                if f > cfg.track_max_depth_m:
-                    continue
-                sigma = cam.fx * cam.baseline_m * cfg.track_disparity_sigma_px / disp ** 2  # Z²·σ_d/(fx·B)
-                obs.append((*robot_to_map(f, l, pose), d.kind, sigma))
-            tracker.update(rec["frame"], obs)
-            det_boxes = np.array([d.box for d in dets], np.float64).reshape(-1, 4)
-            for b in rec["boxes"]:
-                x0, y0, x1, y1 = b["box"]
-                if not b["truncated"] and x1 - x0 >= cfg.train.min_box_width_px and y1 - y0 >= cfg.train.min_box_height_px:
-                    seen[b["person"]] = seen.get(b["person"], 0) + 1
-                    if len(det_boxes) and iou(det_boxes, [[x0, y0, x1 - x0, y1 - y0]]).max() >= 0.3:
-                        detected[b["person"]] = detected.get(b["person"], 0) + 1
-        people = {p["id"]: p for p in truth["people"]}
-        present = [pid for pid, c in seen.items() if c >= cfg.track_k and pid in people and people[pid].get("victim", True)]
-        reps = tracker.reports
-        used = set()
-        found, errors, rows = 0, [], []
-        for pid in present:
-            p = people[pid]
-            dists = [(math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), i) for i, r in enumerate(reps) if i not in used]
-            kk = tot["by_kind"].setdefault(p.get("kind", "?"), {"present": 0, "found": 0})
-            kk["present"] += 1
-            hit = bool(dists) and min(dists)[0] <= match_m
-            if hit:
-                dmin, i = min(dists)
-                used.add(i)
-                found += 1
-                kk["found"] += 1
-                errors.append(dmin)
-            rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": seen[pid], "frames_detected": detected.get(pid, 0),
-                         "found": hit, "error_m": round(dmin, 3) if hit else None})
-        false = dup = responder = unscored = 0
-        for i, r in enumerate(reps):
-            if i in used:
-                continue
-            near = min(((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), p) for p in people.values()),
-                       key=lambda t: t[0], default=(1e9, None))
-            if near[0] > match_m:
-                false += 1
-            elif not near[1].get("victim", True):
-                responder += 1
-            elif near[1]["id"] in present:
-                dup += 1  # a second report of a victim
-            else:
-                unscored += 1  # a victim never in usable view for k frames (too small, cut by the border)
-        per.append({"dataset": root.name, "frames": len(poses), "victims_present": len(present), "victims_found": found,
-                    "false_reports": false, "duplicate_reports": dup, "responder_reports": responder,
-                    "reports_of_victims_not_present": unscored, "reports": len(reps),
-                    "victims": rows})
-        print(f"{root.name}: {found}/{len(present)} found, {false} false reports, {len(reps)} reports", file=log or sys.stderr)
-        tot["victims_present"] += len(present)
-        tot["victims_found"] += found
-        tot["false_reports"] += false
-        tot["duplicate_reports"] += dup
-        tot["responder_reports"] += responder
-        tot["reports_of_victims_not_present"] += unscored
-        tot["errors"] += errors
-        tot["frames"] += len(poses)
-        tot["reports"] += len(reps)
-    errs = tot.pop("errors")
-    tot["position_error_m"] = round(float(np.mean(errs)), 3) if errs else None
-    tot["found_share"] = round(tot["victims_found"] / tot["victims_present"], 4) if tot["victims_present"] else None
-    tot["match_radius_m"] = match_m
-    tot["datasets"] = per
-    return tot
-
-
 def _track_eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
+    from sarbot.victims.track_eval import track_eval
 
     full = load_config(args.config)
     det = _detector(args, full.victims.model_copy(update={"network_threshold": full.victims.track_network_threshold}),
                     for_tracking=True)
-    r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, true_pose=args.true_pose)
-    r["pose"] = "simulator truth" if args.true_pose else "GPS fix and heading"
+    r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, poses=tuple(args.pose),
+                   true_pose=args.true_pose)
     if args.json:
         from sarbot.cli import print_json
 
@@ -642,7 +516,11 @@ def _add_track(sub) -> None:
     t.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
     t.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     t.add_argument("--limit", type=int, help="first N frames of each drive")
-    t.add_argument("--true-pose", action="store_true", help="place victims from the true robot pose instead of GPS")
+    t.add_argument("--pose", nargs="+", choices=["fused", "gps", "truth"], default=["fused"],
+                   help="robot pose sources to place victims with, each scored on the same detections (the first gives "
+                        "the top-level figures): fused = odometry, GPS and compass filtered (default); gps = each fix and "
+                        "heading alone; truth = the simulator's")
+    t.add_argument("--true-pose", action="store_true", help="the same as --pose truth")
     _network_args(t)
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_track_eval)

@@ -1,0 +1,164 @@
+"""The robot's pose in the map frame from wheel odometry, GPS fixes and the compass (an EKF).
+
+State: the base_link pose in the map frame (ENU at the datum, REP 105): east,
+north (m) and yaw (rad, from east counter-clockwise). Odometry poses (odom frame,
+continuous but drifting) predict; GPS fixes of the antenna (``antenna_m``, in
+base_link, x forward / y left) and compass headings correct. The filter trusts
+odometry over short distances and GPS over long ones, so a victim seen from
+successive frames lands in one place despite the fixes' scatter; the map → odom
+transform (:attr:`PoseFilter.map_to_odom`) is what REP 105 publishes.
+
+Bad sensor data never raises in the loop: a non-finite value or a fix that the
+χ² gate finds implausible is rejected and counted in :attr:`PoseFilter.rejected`;
+after ``max_rejections`` GPS rejections in a row the filter restarts from the
+fixes (it had lost itself, e.g. after the robot was carried).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+
+from sarbot.geometry import compose, invert, pose_delta, wrap_angle
+
+Pose = tuple[float, float, float]
+
+
+class PoseFilter:
+    """EKF on (east, north, yaw); ``cfg`` a :class:`sarbot.config.LocalizationConfig`."""
+
+    def __init__(self, cfg):
+        self.cfg = cfg
+        self.x: np.ndarray | None = None  # [east m, north m, yaw rad], map frame
+        self.P = np.zeros((3, 3))
+        self._odom: Pose | None = None
+        self._odom_at_x: Pose | None = None
+        self._misses = 0
+        self.rejected: Counter = Counter()
+
+    @property
+    def ready(self) -> bool:
+        """True once a GPS fix and a heading have placed the robot."""
+        return self.x is not None
+
+    @property
+    def pose(self) -> Pose:
+        """The base_link pose in the map frame (east m, north m, yaw rad)."""
+        if self.x is None:
+            raise RuntimeError("the pose filter has had no GPS fix and heading yet")
+        return float(self.x[0]), float(self.x[1]), float(self.x[2])
+
+    @property
+    def map_to_odom(self) -> Pose:
+        """The odom frame's origin in the map frame (REP 105's map → odom), once odometry is in."""
+        if self.x is None or self._odom_at_x is None:
+            raise RuntimeError("the map → odom transform needs a placed filter and an odometry pose")
+        return compose(self.pose, invert(self._odom_at_x))
+
+    def reset(self) -> None:
+        """Forget the pose (the next fix and heading place the robot afresh)."""
+        self.x, self._odom, self._odom_at_x, self._misses = None, None, None, 0
+
+    # ------------------------------------------------------------------ odometry
+    def predict(self, odom: Pose) -> None:
+        """Move by the increment since the last odometry pose (odom frame, m and rad)."""
+        if len(odom) != 3 or not all(math.isfinite(v) for v in odom):
+            self.rejected["odometry not finite"] += 1
+            return
+        odom = tuple(float(v) for v in odom)
+        prev, self._odom = self._odom, odom
+        if self.x is None:
+            return
+        self._odom_at_x = odom
+        if prev is None:
+            return
+        f, l, dyaw = pose_delta(prev, odom)
+        cfg = self.cfg
+        c, s = math.cos(self.x[2]), math.sin(self.x[2])
+        F = np.array([[1.0, 0.0, -s * f - c * l], [0.0, 1.0, c * f - s * l], [0.0, 0.0, 1.0]])
+        G = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        dist = math.hypot(f, l)
+        q = np.array([(cfg.odom_trans_sigma * f) ** 2 + cfg.slip_sigma_m ** 2,
+                      (cfg.odom_trans_sigma * l) ** 2 + cfg.slip_sigma_m ** 2,
+                      (cfg.odom_yaw_sigma_per_m * dist + cfg.odom_yaw_sigma_per_rad * abs(dyaw)) ** 2])
+        self.x = np.array(compose(self.pose, (f, l, dyaw)))
+        self.P = F @ self.P @ F.T + G @ np.diag(q) @ G.T
+
+    # ------------------------------------------------------------------ corrections
+    def _antenna(self, yaw: float) -> tuple[float, float]:
+        ax, ay = self.cfg.gps_antenna_m
+        c, s = math.cos(yaw), math.sin(yaw)
+        return c * ax - s * ay, s * ax + c * ay
+
+    def _correct(self, innovation: np.ndarray, H: np.ndarray, R: np.ndarray, gate: float | None) -> bool:
+        S = H @ self.P @ H.T + R
+        if gate is not None and float(innovation @ np.linalg.solve(S, innovation)) > gate:
+            return False
+        K = self.P @ H.T @ np.linalg.inv(S)
+        self.x = self.x + K @ innovation
+        self.x[2] = wrap_angle(self.x[2])
+        I_KH = np.eye(3) - K @ H
+        self.P = I_KH @ self.P @ I_KH.T + K @ R @ K.T  # Joseph form: stays symmetric, positive
+        return True
+
+    def update_gps(self, east: float, north: float, heading: float | None = None) -> bool:
+        """Correct with a GPS fix of the antenna (map frame, m); the first fix needs ``heading`` (rad)
+        to place the robot. Returns False when the fix was rejected (not finite, or beyond the gate)."""
+        if not (math.isfinite(east) and math.isfinite(north)):
+            self.rejected["GPS fix not finite"] += 1
+            return False
+        cfg = self.cfg
+        if self.x is None:
+            if heading is None or not math.isfinite(heading):
+                return False
+            ae, an = self._antenna(heading)
+            self.x = np.array([east - ae, north - an, wrap_angle(heading)])
+            self.P = np.diag([cfg.gps_sigma_m ** 2, cfg.gps_sigma_m ** 2, cfg.heading_sigma_rad ** 2])
+            self._odom_at_x, self._misses = self._odom, 0
+            return True
+        ax, ay = cfg.gps_antenna_m
+        yaw = self.x[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        ae, an = self._antenna(yaw)
+        innovation = np.array([east - (self.x[0] + ae), north - (self.x[1] + an)])
+        H = np.array([[1.0, 0.0, -s * ax - c * ay], [0.0, 1.0, c * ax - s * ay]])
+        if self._correct(innovation, H, np.eye(2) * cfg.gps_sigma_m ** 2, cfg.gate_chi2):
+            self._misses = 0
+            return True
+        self.rejected["GPS fix beyond the gate"] += 1
+        self._misses += 1
+        if self._misses >= cfg.max_rejections:  # lost: start again from the fixes
+            self.rejected["restarts"] += 1
+            odom = self._odom
+            self.reset()
+            self._odom = odom
+            return self.update_gps(east, north, heading)
+        return False
+
+    def update_heading(self, yaw: float) -> bool:
+        """Correct with a compass heading (rad, from east counter-clockwise)."""
+        if not math.isfinite(yaw):
+            self.rejected["heading not finite"] += 1
+            return False
+        if self.x is None:
+            return False
+        innovation = np.array([wrap_angle(yaw - self.x[2])])
+        H = np.array([[0.0, 0.0, 1.0]])
+        if self._correct(innovation, H, np.eye(1) * self.cfg.heading_sigma_rad ** 2, self.cfg.gate_chi2):
+            return True
+        self.rejected["heading beyond the gate"] += 1
+        return False
+
+    def step(self, odom: Pose | None, gps_en: tuple[float, float] | None, heading: float | None) -> Pose | None:
+        """One cycle: predict with ``odom`` (if any), then correct with the fix and the heading (if any);
+        returns the pose, or None while the robot is not placed yet."""
+        placed = self.ready
+        if odom is not None:
+            self.predict(odom)
+        if gps_en is not None:
+            self.update_gps(gps_en[0], gps_en[1], heading)
+        if heading is not None and placed:  # a heading that just placed the robot is not used twice
+            self.update_heading(heading)
+        return self.pose if self.x is not None else None

@@ -1,0 +1,235 @@
+"""Tracking and victim positions on exported drives (``sarbot victims track-eval``).
+
+Two passes: :func:`observe_drive` runs stereo and the detector once per frame and
+keeps each detection as seen from the robot (base_link: forward, left, m) with its
+range sigma; :func:`score_drive` places those in the map with one pose source and
+runs the tracker, so the pose sources are compared on the same detections:
+
+- ``fused``: the pose filter (wheel odometry predicts, GPS fix and compass correct;
+  :class:`sarbot.navigation.localization.PoseFilter`), what the robot knows;
+- ``gps``: each frame's GPS fix (the antenna offset taken off along the compass
+  heading) and heading alone;
+- ``truth``: the simulator's pose.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+POSE_SOURCES = ("fused", "gps", "truth")
+
+
+@dataclass
+class DriveObservations:
+    """One drive's per-frame detections in base_link and what the truth says was in view."""
+
+    root: Path
+    records: list[dict]
+    observations: list[list[tuple[float, float, str, float]]]  # per frame: (forward m, left m, kind, sigma m)
+    seen: dict[int, int] = field(default_factory=dict)  # person -> frames with a usable box
+    detected: dict[int, int] = field(default_factory=dict)  # person -> of those, frames with a detection on it (IoU ≥ 0.3)
+
+
+def read_poses(root: Path, limit: int | None = None) -> list[dict]:
+    """The frame records of an export's poses.jsonl (first ``limit``), with a clear error when one is malformed."""
+    out = []
+    for no, line in enumerate((root / "poses.jsonl").read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{root / 'poses.jsonl'} line {no}: not JSON ({e})") from None
+        missing = [k for k in ("frame", "image", "x", "y", "yaw", "boxes") if k not in rec]
+        if missing:
+            raise ValueError(f"{root / 'poses.jsonl'} line {no}: missing {', '.join(missing)}")
+        out.append(rec)
+        if limit and len(out) == limit:
+            break
+    return out
+
+
+def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveObservations:
+    """Detections of every frame of one drive, in base_link (the slow pass: stereo and detector)."""
+    import cv2
+
+    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.commands import guided_bands
+    from sarbot.victims.data import iou
+    from sarbot.victims.track import box_disparity, detection_in_robot_frame
+
+    cfg = full_cfg.victims
+    cam = StereoCamera.from_yaml(root / "calib.yaml")
+    est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
+    out = DriveObservations(root, read_poses(root, limit), [])
+    for rec in out.records:
+        left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
+        right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
+        if left is None or right is None:
+            raise ValueError(f"{root}: frame {rec['frame']} has no readable left or right image")
+        res = est.process(left, right)
+        bands = guided_bands(res.line, cam, cfg, det, res.disparity) if cfg.stereo_guided else (None, None)
+        dets = det.detect(left, *bands)
+        pitch = res.line.pitch_rad(cam) if res.line is not None else (cam.pitch_rad or 0.0)
+        obs = []
+        for d in dets:
+            if d.kind not in cfg.track_kinds:
+                continue
+            disp = box_disparity(res.disparity, d.box)
+            if disp is None:
+                continue
+            f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
+            if f > cfg.track_max_depth_m:
+                continue
+            sigma = cam.fx * cam.baseline_m * cfg.track_disparity_sigma_px / disp ** 2  # Z²·σ_d/(fx·B)
+            obs.append((f, l, d.kind, sigma))
+        out.observations.append(obs)
+        det_boxes = np.array([d.box for d in dets], np.float64).reshape(-1, 4)
+        for b in rec["boxes"]:
+            x0, y0, x1, y1 = b["box"]
+            if not b["truncated"] and x1 - x0 >= cfg.train.min_box_width_px and y1 - y0 >= cfg.train.min_box_height_px:
+                out.seen[b["person"]] = out.seen.get(b["person"], 0) + 1
+                if len(det_boxes) and iou(det_boxes, [[x0, y0, x1 - x0, y1 - y0]]).max() >= 0.3:
+                    out.detected[b["person"]] = out.detected.get(b["person"], 0) + 1
+    return out
+
+
+def robot_poses(records: list[dict], source: str, loc_cfg) -> list[tuple[float, float, float] | None]:
+    """The base_link pose (east m, north m, yaw rad; map frame) of each frame from ``source``
+    (:data:`POSE_SOURCES`); None where it is not known yet. Frames without odometry (``odom_*``:
+    carried, not driven) restart the filter."""
+    from sarbot.navigation.localization import PoseFilter
+
+    if source not in POSE_SOURCES:
+        raise ValueError(f"pose source must be one of {', '.join(POSE_SOURCES)}, got {source!r}")
+    if source == "truth":
+        return [(r["x"], r["y"], r["yaw"]) for r in records]
+    ax, ay = loc_cfg.gps_antenna_m
+    out: list = []
+    filt = PoseFilter(loc_cfg)
+    for r in records:
+        if "gps_east_m" not in r or "heading_rad" not in r:
+            raise ValueError(f"frame {r['frame']} has no GPS fix and heading (gps_east_m, gps_north_m, heading_rad)")
+        e, n, h = r["gps_east_m"], r["gps_north_m"], r["heading_rad"]
+        if source == "gps":
+            c, s = math.cos(h), math.sin(h)
+            out.append((e - (c * ax - s * ay), n - (s * ax + c * ay), h))
+            continue
+        odom = (r["odom_x"], r["odom_y"], r["odom_yaw"]) if "odom_x" in r else None
+        if odom is None:
+            filt.reset()
+        out.append(filt.step(odom, (e, n), h))
+    return out
+
+
+def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 2.0) -> dict:
+    """Track one drive's observations placed with pose ``source``; compare the reports to the truth."""
+    from sarbot.navigation.geodesy import LocalFrame
+    from sarbot.victims.track import VictimTracker, robot_to_map
+
+    cfg = full_cfg.victims
+    truth = json.loads((obs.root / "victims.json").read_text(encoding="utf-8"))
+    frame = LocalFrame(truth["datum"]["lat_deg"], truth["datum"]["lon_deg"], truth["datum"]["alt_m"])
+    tracker = VictimTracker(frame, cfg.track_k, cfg.track_n, cfg.track_gate_m)
+    for rec, pose, frame_obs in zip(obs.records, robot_poses(obs.records, source, full_cfg.navigation.localization),
+                                    obs.observations):
+        placed = [(*robot_to_map(f, l, pose), kind, sigma) for f, l, kind, sigma in frame_obs] if pose is not None else []
+        tracker.update(rec["frame"], placed)
+    people = {p["id"]: p for p in truth["people"]}
+    present = [pid for pid, c in obs.seen.items() if c >= cfg.track_k and pid in people and people[pid].get("victim", True)]
+    reps = tracker.reports
+    used: set[int] = set()
+    errors, rows, by_kind = [], [], {}
+    for pid in present:
+        p = people[pid]
+        dists = [(math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), i) for i, r in enumerate(reps) if i not in used]
+        kk = by_kind.setdefault(p.get("kind", "?"), {"present": 0, "found": 0})
+        kk["present"] += 1
+        hit = bool(dists) and min(dists)[0] <= match_m
+        if hit:
+            dmin, i = min(dists)
+            used.add(i)
+            kk["found"] += 1
+            errors.append(dmin)
+        rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": obs.seen[pid],
+                     "frames_detected": obs.detected.get(pid, 0), "found": hit, "error_m": round(dmin, 3) if hit else None})
+    false = dup = responder = unscored = 0
+    for i, r in enumerate(reps):
+        if i in used:
+            continue
+        near = min(((math.hypot(r.east_m - p["east_m"], r.north_m - p["north_m"]), p) for p in people.values()),
+                   key=lambda t: t[0], default=(1e9, None))
+        if near[0] > match_m:
+            false += 1
+        elif not near[1].get("victim", True):
+            responder += 1
+        elif near[1]["id"] in present:
+            dup += 1  # a second report of a victim
+        else:
+            unscored += 1  # a victim never in usable view for k frames (too small, cut by the border)
+    return {"dataset": obs.root.name, "frames": len(obs.records), "victims_present": len(present), "victims_found": len(used),
+            "false_reports": false, "duplicate_reports": dup, "responder_reports": responder,
+            "reports_of_victims_not_present": unscored, "reports": len(reps), "victims": rows,
+            "by_kind": by_kind, "errors": errors}
+
+
+_SUMS = ("victims_present", "victims_found", "false_reports", "duplicate_reports", "responder_reports",
+         "reports_of_victims_not_present", "frames", "reports")
+
+
+def _total(per: list[dict], match_m: float) -> dict:
+    tot = {k: sum(d[k] for d in per) for k in _SUMS}
+    errs = [e for d in per for e in d["errors"]]
+    by_kind: dict = {}
+    for d in per:
+        for k, v in d["by_kind"].items():
+            b = by_kind.setdefault(k, {"present": 0, "found": 0})
+            b["present"] += v["present"]
+            b["found"] += v["found"]
+    tot["by_kind"] = by_kind
+    tot["position_error_m"] = round(float(np.mean(errs)), 3) if errs else None
+    tot["found_share"] = round(tot["victims_found"] / tot["victims_present"], 4) if tot["victims_present"] else None
+    tot["match_radius_m"] = match_m
+    return tot
+
+
+def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=None,
+               poses: tuple[str, ...] = ("fused",), true_pose: bool = False) -> dict:
+    """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
+
+    A victim (``victim: true`` in victims.json: lying, curled, covered people) is
+    *present* when at least ``k`` frames hold a usable box of them (not cut by the
+    border, not smaller than the training minimum); *found* when a report lies
+    within ``match_m`` of their true position; a report near no person is a
+    *false report*; one near a victim already found a *duplicate report*; one near a
+    standing responder a *responder report*; one near a victim never in usable view
+    for ``k`` frames is counted apart. ``position_error_m`` is the mean distance of
+    the matched reports (horizontal, ENU).
+
+    ``poses`` names the pose sources (:data:`POSE_SOURCES`); the first gives the
+    top-level figures, each one's totals are under ``by_pose`` (``true_pose`` = only
+    ``truth``). Per-dataset rows (``datasets``) are the first source's.
+    """
+    poses = ("truth",) if true_pose else tuple(poses)
+    if not poses or any(p not in POSE_SOURCES for p in poses):
+        raise ValueError(f"pose sources must be among {', '.join(POSE_SOURCES)}, got {poses!r}")
+    scored: dict[str, list[dict]] = {p: [] for p in poses}
+    for root in datasets:
+        obs = observe_drive(det, root, full_cfg, limit)
+        for p in poses:
+            scored[p].append(score_drive(obs, full_cfg, p, match_m))
+        d = scored[poses[0]][-1]
+        print(f"{root.name}: {d['victims_found']}/{d['victims_present']} found, {d['false_reports']} false reports, "
+              f"{d['reports']} reports ({poses[0]} pose)", file=log or sys.stderr)
+    out = _total(scored[poses[0]], match_m)
+    out["pose"] = poses[0]
+    out["by_pose"] = {p: _total(scored[p], match_m) for p in poses}
+    out["datasets"] = [{k: v for k, v in d.items() if k != "errors"} for d in scored[poses[0]]]
+    return out
