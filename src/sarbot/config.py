@@ -465,7 +465,12 @@ class VictimsConfig(Section):
     stages and 3 neighbours); ``verify_threshold`` overrides its threshold. With
     ``use_network`` the centre-point ``network`` (null: the shipped one) looks first and
     the cascades (``use_cascade``, ``upper_body``) add only people it did not see; the
-    tracker takes the network's sightings from ``track_network_threshold`` on.
+    tracker takes the network's sightings from ``track_network_threshold`` on. With
+    ``network_gate`` the lying-body cascade searches only where the network's victim heat
+    reaches it (two cells around), and its verifier keeps windows from
+    ``verify_threshold_with_network`` on. With ``network_verify`` the ``network_verifier`` (null:
+    the shipped one) takes a second look at the network's victim boxes from its candidate
+    heat on and keeps those scoring ``network_verify_threshold`` (null: its own).
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections of ``track_kinds`` nearer than
@@ -489,6 +494,11 @@ class VictimsConfig(Section):
     network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # minimum peak heat; null: the network's own
     track_network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # the same for the tracker, which confirms
     # over frames and so can take weaker sightings; null: the network's own ("track_threshold" in its .json)
+    network_gate: float | None = Field(0.2, gt=0.0, lt=1.0)  # cascades search only where the network's victim heat reaches this; null: everywhere
+    verify_threshold_with_network: float | None = 0.0  # the cascade verifier's threshold when the network looks first; null: verify_threshold
+    network_verify: bool = True  # a second look (victims.verify) at the network's victim boxes
+    network_verifier: str | None = None  # its model (FileStorage XML, target network); null: the shipped one
+    network_verify_threshold: float | None = None  # null: that model's own threshold
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)

@@ -368,10 +368,22 @@ class CnnDetector:
 
     def detect(self, img: np.ndarray, threshold: float | None = None):
         """Detections (kinds per :data:`KINDS`, score = peak heat) in the image's own pixels."""
+        return self.detect_with_heat(img, threshold)[0]
+
+    def detect_with_heat(self, img: np.ndarray, threshold: float | None = None):
+        """Detections as :meth:`detect`, and the victim heat map (gh, gw) float32: per output cell
+        (``img`` width / gw px wide) the chance that a victim of any kind is centred there (:func:`victim_heat`)."""
         heat, size, off = self.raw(img)
         scale = (img.shape[1] / INPUT_SIZE[0], img.shape[0] / INPUT_SIZE[1])
-        return decode(heat, size, off, scale, self.threshold if threshold is None else threshold, self.nms_iou,
+        dets = decode(heat, size, off, scale, self.threshold if threshold is None else threshold, self.nms_iou,
                       (img.shape[1], img.shape[0]))
+        return dets, victim_heat(heat)
+
+
+def victim_heat(heat: np.ndarray) -> np.ndarray:
+    """The chance (gh, gw) float32 that a victim of any kind (head-left, head-right, other pose) is
+    centred in a cell, 1 − Π(1 − h_c), from the network's heat (C, gh, gw)."""
+    return (1.0 - np.prod(1.0 - np.asarray(heat[:3], np.float32), axis=0)).astype(np.float32)
 
 
 def decode(heat: np.ndarray, size: np.ndarray, off: np.ndarray, scale: tuple[float, float] = (1.0, 1.0),
@@ -390,13 +402,12 @@ def decode(heat: np.ndarray, size: np.ndarray, off: np.ndarray, scale: tuple[flo
     if heat.ndim != 3 or heat.shape[0] != len(CLASSES) or size.shape != (2, *heat.shape[1:]) or off.shape != size.shape:
         raise ValueError(f"need heat ({len(CLASSES)}, gh, gw) and size, offset (2, gh, gw); got {heat.shape}, {size.shape}, {off.shape}")
     heat = np.asarray(heat, np.float32)
-    lying = heat[:3]
-    maps = np.ascontiguousarray(np.stack([1.0 - np.prod(1.0 - lying, axis=0), heat[3]]))
+    maps = np.ascontiguousarray(np.stack([victim_heat(heat), heat[3]]))
     peaks = (maps >= threshold) & (maps == np.stack([cv2.dilate(m, np.ones((3, 3), np.uint8)) for m in maps]))
     m, iy, ix = np.nonzero(peaks)
     if len(m) == 0:
         return []
-    cls = np.where(m == 0, np.argmax(lying[:, iy, ix], axis=0), 3)
+    cls = np.where(m == 0, np.argmax(heat[:3, iy, ix], axis=0), 3)
     sx, sy = scale[0] * STRIDE, scale[1] * STRIDE
     score = maps[m, iy, ix]
     cx, cy = (ix + off[0, iy, ix]) * sx, (iy + off[1, iy, ix]) * sy

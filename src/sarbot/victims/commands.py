@@ -371,22 +371,27 @@ def _verifier_samples(job):
     from sarbot.victims.detect import detector_from_config
     from sarbot.victims.verify import VerifierSpec, candidate_samples
 
-    root, config, cascade, stages, min_neighbors, stereo, patch, context, classes = job
+    root, config, cascade, stages, min_neighbors, stereo, patch, context, classes, network, sample_threshold = job
     full = load_config(config)
     cfg = full.victims
-    det = detector_from_config(cfg, lying=cascade or cfg.cascade, upper_body=False, min_neighbors=min_neighbors,
-                               stages=stages, verifier=None)
+    if network:  # the network's boxes, unverified
+        det = detector_from_config(cfg, lying=False, verifier=None, upper_body=False, network=network, network_verifier=None)
+    else:
+        det = detector_from_config(cfg, lying=cascade or cfg.cascade, upper_body=False, min_neighbors=min_neighbors,
+                                   stages=stages, verifier=None, network=None, network_verifier=None)
     ds = read_yolo_dataset(root)
     bands = _stereo_bands_fn(Path(root), cfg, full, det) if stereo else None
     t0 = time.perf_counter()
     ids = tuple(ds.class_ids(classes.split(","))) if classes else None
-    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context), bands_fn=bands, classes=ids)
+    x, y, t, counts = candidate_samples(det, ds, VerifierSpec(patch, context), bands_fn=bands, classes=ids,
+                                        network_threshold=sample_threshold if network else None)
     counts["seconds"] = round(time.perf_counter() - t0, 1)
     return root, x, y, t, counts
 
 
 def _box_check(v, x, t) -> dict:
-    """Validation windows near a body (finite targets ``t``): body-box IoU, fixed aspect vs regressed."""
+    """Validation windows near a body (finite targets ``t``): body-box IoU, fixed aspect (the network's box
+    as it is) vs regressed."""
     from sarbot.victims.data import paired_iou
     from sarbot.victims.detect import VictimDetector
     from sarbot.victims.verify import apply_box_targets
@@ -397,9 +402,12 @@ def _box_check(v, x, t) -> dict:
     win = np.tile([0.0, 0.0, 100.0, 30.0], (int(near.sum()), 1))  # targets are relative: any window will do
     mirrored = np.zeros(len(win), bool)
     truth = apply_box_targets(win, t[near], mirrored)
-    fixed_h = np.log(100.0 / VictimDetector.lying_box_aspect / 30.0)  # the detector's body box without regression
-    fixed = apply_box_targets(win, np.tile([0.0, 0.0, 0.0, fixed_h], (len(win), 1)), mirrored)
-    out = {"windows": int(near.sum()), "iou_fixed_aspect": round(float(np.mean(paired_iou(fixed, truth))), 4)}
+    if v.target == "network":  # without regression the network's box stays as it is
+        out = {"windows": int(near.sum()), "iou_as_is": round(float(np.mean(paired_iou(win, truth))), 4)}
+    else:
+        fixed_h = np.log(100.0 / VictimDetector.lying_box_aspect / 30.0)  # the detector's body box without regression
+        fixed = apply_box_targets(win, np.tile([0.0, 0.0, 0.0, fixed_h], (len(win), 1)), mirrored)
+        out = {"windows": int(near.sum()), "iou_fixed_aspect": round(float(np.mean(paired_iou(fixed, truth))), 4)}
     if v.boxes is not None:
         reg = apply_box_targets(win, v.boxes.predict(x[near]), mirrored)
         out["iou_regressed"] = round(float(np.mean(paired_iou(reg, truth))), 4)
@@ -423,7 +431,17 @@ def _train_verifier(args: argparse.Namespace) -> int:
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context)
     mn = args.min_neighbors if args.min_neighbors is not None else (cfg.min_neighbors if cfg.min_neighbors is not None else 3)
-    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, args.classes) for d in args.dataset + args.validation]
+    network = None
+    if args.network is not None:  # --network [ONNX]: the network's boxes (FILE, config's, or the shipped one)
+        from sarbot.victims.detect import default_network
+
+        network = str(args.network or cfg.network or default_network())
+    sample_threshold = args.candidate_threshold if args.sample_threshold is None else args.sample_threshold
+    for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", sample_threshold)):
+        if network and not 0 < t < 1:
+            raise ValueError(f"{name} must be in (0, 1), got {t}")
+    jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, args.classes, network,
+             sample_threshold) for d in args.dataset + args.validation]
     key = json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])  # what the samples were collected with (config path aside)
     done = {}
     cache = Path(args.samples) if args.samples else None
@@ -460,6 +478,9 @@ def _train_verifier(args: argparse.Namespace) -> int:
     v.boxes = BoxRegressor.fit(x[near], t[near], args.ridge) if args.box_regression else None
     seconds = time.perf_counter() - t0
     v.cascade_stages, v.min_neighbors = args.stages, mn
+    if network:
+        v.cascade_stages, v.min_neighbors = None, None
+        v.target, v.candidate_threshold = "network", float(args.candidate_threshold)
     vx, vy, vt = stack(args.validation)
     s_val, y_val = v.scores_of(vx[vy >= 0]), vy[vy >= 0]
     v.threshold, kept = threshold_keeping(s_val, y_val, args.keep)
@@ -470,7 +491,10 @@ def _train_verifier(args: argparse.Namespace) -> int:
     report = {"out": str(args.out), "threshold": round(v.threshold, 4), "validation": kept, "validation_boxes": boxes,
               "training": {"bodies": int(np.sum(y == 1)), "not_bodies": int(np.sum(y == 0)),
                            "not_bodies_used": int(np.sum(y[use] == 0))},
-              "train_seconds": round(seconds, 1), "cascade": args.cascade or cfg.cascade or "shipped", "cascade_stages": args.stages, "min_neighbors": mn,
+              "train_seconds": round(seconds, 1), "target": v.target, "network": network, "candidate_threshold": v.candidate_threshold,
+              "sample_threshold": sample_threshold if network else None,
+              "cascade": None if network else (args.cascade or cfg.cascade or "shipped"),
+              "cascade_stages": None if network else args.stages, "min_neighbors": None if network else mn,
               "stereo_guided": bool(args.stereo), "weak": args.weak, "depth": args.depth,
               "patch": list(spec.patch), "context": spec.context, "classes": args.classes}
     if args.json:
@@ -484,11 +508,18 @@ def _train_verifier(args: argparse.Namespace) -> int:
 
 
 def _add_track(sub) -> None:
-    v = sub.add_parser("train-verifier", help="train the second look (HOG + colour, boosted trees) at lying-body windows")
+    v = sub.add_parser("train-verifier", help="train the second look (HOG + colour, boosted trees) at lying-body windows or the network's boxes")
     v.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports) to train on")
     v.add_argument("--validation", nargs="+", required=True, help="datasets the threshold is chosen on (not trained on)")
     v.add_argument("--out", required=True, help="model to write (OpenCV FileStorage XML)")
     v.add_argument("--cascade", help="lying-body cascade whose windows are verified (default: config, else the shipped one)")
+    v.add_argument("--network", nargs="?", const="", metavar="ONNX",
+                   help="verify the centre-point network's victim boxes instead (ONNX; no value: config's, else the shipped one)")
+    v.add_argument("--candidate-threshold", type=float, default=0.5,
+                   help="with --network: the heat the boxes it looks at start at (written into the model)")
+    v.add_argument("--sample-threshold", type=float,
+                   help="with --network: the heat training and validation boxes start at (default: --candidate-threshold; "
+                        "lower shows the trees more non-bodies)")
     v.add_argument("--stages", type=int, help="run only the cascade's first N stages (default: all)")
     v.add_argument("--min-neighbors", type=int, help="neighbours a window needs (default: config, else 3)")
     v.add_argument("--stereo", action="store_true", help="windows from the stereo-guided search (needs right/ and calib.yaml)")

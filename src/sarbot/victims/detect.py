@@ -180,6 +180,58 @@ class GroundPrior:
         return out
 
 
+@dataclass(frozen=True)
+class SearchGate:
+    """Where the network sees a victim: the lying-body cascade searches only there (beyond the chapter).
+
+    ``cells`` (gh, gw) bool: output cells of the network whose victim heat reached the gate
+    (already grown by the margin); each cell is ``cell_px`` (width, height) image px, image
+    origin top-left. A window is searched when its centre falls in such a cell;
+    :meth:`regions` gives, per window size, the image crops that hold those windows, one per
+    connected patch of cells, so a search costs about the gated area, not the frame.
+    """
+
+    cells: np.ndarray
+    cell_px: tuple[float, float]
+
+    @classmethod
+    def from_heat(cls, heat: np.ndarray, image_size: tuple[int, int], threshold: float, margin_cells: int = 2) -> "SearchGate":
+        """The gate of a heat map (gh, gw) in [0, 1] over an image ``image_size`` (width, height) px."""
+        if heat.ndim != 2 or not 0 < threshold < 1:
+            raise ValueError(f"need a 2-D heat map and a threshold in (0, 1), got shape {heat.shape}, {threshold}")
+        hot = (heat >= threshold).astype(np.uint8)
+        if margin_cells > 0:
+            hot = cv2.dilate(hot, np.ones((2 * margin_cells + 1, 2 * margin_cells + 1), np.uint8))
+        return cls(hot.astype(bool), (image_size[0] / heat.shape[1], image_size[1] / heat.shape[0]))
+
+    def mirrored(self) -> "SearchGate":
+        """The gate of the left-right mirrored image."""
+        return SearchGate(np.ascontiguousarray(self.cells[:, ::-1]), self.cell_px)
+
+    @cached_property
+    def _patches(self) -> list[tuple[int, int, int, int]]:
+        """Bounding boxes (c0, r0, c1, r1), exclusive ends, of the connected patches of gated cells."""
+        n, _, stats, _ = cv2.connectedComponentsWithStats(self.cells.astype(np.uint8), connectivity=8)
+        return [(int(x), int(y), int(x + w), int(y + h)) for x, y, w, h, _ in stats[1:n]]
+
+    @property
+    def share(self) -> float:
+        """The share of the image that is gated (0–1)."""
+        return float(self.cells.mean())
+
+    def regions(self, w: int, h: int, rows: tuple[int, int], width: int) -> list[tuple[int, int, int, int]]:
+        """Crops (x0, y0, x1, y1), image px, exclusive ends, inside ``rows`` (y0, y1) and an image
+        ``width`` px wide, holding every ``w`` × ``h`` window whose centre is in a gated cell."""
+        cw, ch = self.cell_px
+        out = []
+        for c0, r0, c1, r1 in self._patches:
+            x0, x1 = max(0, int(math.floor(c0 * cw - w / 2))), min(width, int(math.ceil(c1 * cw + w / 2)))
+            y0, y1 = max(rows[0], int(math.floor(r0 * ch - h / 2))), min(rows[1], int(math.ceil(r1 * ch + h / 2)))
+            if x1 - x0 >= w and y1 - y0 >= h:
+                out.append((x0, y0, x1, y1))
+        return out
+
+
 def one_per_body(dets: list[Detection], min_cover: float = 0.6, window_aspect: float = 0.3, merge: str = "best") -> list[Detection]:
     """Lying-body detections on one body (a head-left and a head-right box, or a fragment beside the
     main box) become one: where two overlap over ≥ ``min_cover`` of the smaller one, both taken
@@ -311,15 +363,21 @@ class VictimDetector:
     network: str | Path | None = None  # the centre-point network (victims.cnn, ONNX); None: none
     network_threshold: float | None = None  # minimum peak heat; None: the network's own (its .json), else 0.3
     for_tracking: bool = False  # the network's own threshold is then its "track_threshold" (k-of-n confirms)
+    network_gate: float | None = None  # the lying-body cascade searches only where the network's victim heat reaches this
+    network_verifier: str | Path | None = None  # a second look at the network's victim boxes (victims.verify, target network)
+    network_verify_threshold: float | None = None  # None: that verifier's own
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
     _network: object = field(default=None, repr=False)
+    _network_verifier: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if self.verifier:
             from sarbot.victims.verify import Verifier
 
             self._verifier = Verifier.load(self.verifier)
+            if self._verifier.target != "cascade":
+                raise ValueError(f"{self.verifier} verifies the network's boxes, not cascade windows; name it as network_verifier")
             if self.stages is None:
                 self.stages = self._verifier.cascade_stages
             if self.min_neighbors is None:
@@ -346,6 +404,13 @@ class VictimDetector:
             thr = self.network_threshold if self.network_threshold is not None else \
                 self._network.meta.get("track_threshold" if self.for_tracking else "threshold", 0.3)
             self._network.threshold = float(thr)
+            if self.network_verifier:
+                from sarbot.victims.verify import Verifier
+
+                self._network_verifier = Verifier.load(self.network_verifier)
+                if self._network_verifier.target != "network":
+                    raise ValueError(f"{self.network_verifier} verifies {self._network_verifier.target} windows, "
+                                     "not the network's boxes; train one with 'sarbot victims train-verifier --network'")
 
     @property
     def window(self) -> tuple[int, int]:
@@ -376,14 +441,16 @@ class VictimDetector:
                 yield img, s, sizes
             img, s = cv2.resize(img, (img.shape[1] // 2, img.shape[0] // 2), interpolation=cv2.INTER_AREA), s * 2
 
-    def _raw(self, key: str, grey: np.ndarray, prior: GroundPrior | None, mirror: bool = False) -> np.ndarray:
+    def _raw(self, key: str, grey: np.ndarray, prior: GroundPrior | None, mirror: bool = False,
+             gate: SearchGate | None = None) -> np.ndarray:
         """Raw (unmerged) windows (x, y, w, h) of one cascade in full-image pixels.
 
         The upper-body cascade searches the image shrunk by ``upper_downscale``.
         With a ground ``prior`` a lying-body cascade searches each window size only on
         its strips of rows (one ``detectMultiScale`` call per size and strip); the upper
-        body only from the prior's top row down. Windows inconsistent with the prior
-        are dropped.
+        body only from the prior's top row down. With a ``gate`` (of the unmirrored image)
+        a lying-body cascade searches each size only in the gate's regions (within the
+        strips). Windows inconsistent with the prior are dropped.
         """
         c = self._classifiers[key]
         H, W = grey.shape
@@ -391,7 +458,22 @@ class VictimDetector:
         scale = self.upper_downscale if key == "upper_body" else 1.0
         win = tuple(c.getOriginalWindowSize())
         parts = []
-        if prior is not None and key != "upper_body" and prior.rise_m == 0:
+        if gate is not None and key != "upper_body":
+            g = gate.mirrored() if mirror else gate
+            by_rows = prior is not None and prior.rise_m == 0
+            for level, s, sizes in self._levels(img, win, scale):
+                for w, h in sizes:
+                    fw, fh = int(round(w * s)), int(round(h * s))
+                    for strip in (prior.strips_for_window(fw, fh) if by_rows else [(0, H)]):
+                        for x0, y0, x1, y1 in g.regions(fw, fh, strip, W):
+                            lx0, ly0 = int(x0 // s), int(y0 // s)
+                            crop = level[ly0:int(math.ceil(y1 / s)), lx0:int(math.ceil(x1 / s))]
+                            if crop.shape[0] < h or crop.shape[1] < w:
+                                continue
+                            r = np.asarray(c.detectMultiScale(crop, scaleFactor=self.scale_factor, minNeighbors=0,
+                                                              minSize=(w, h), maxSize=(w, h)), np.float64).reshape(-1, 4)
+                            parts.append((r + [lx0, ly0, 0, 0]) * s)
+        elif prior is not None and key != "upper_body" and prior.rise_m == 0:
             for level, s, sizes in self._levels(img, win, scale):
                 for w, h in sizes:
                     fw, fh = int(round(w * s)), int(round(h * s))
@@ -417,12 +499,15 @@ class VictimDetector:
             r[:, 0] = W - r[:, 0] - r[:, 2]
         return r if prior is None else r[prior.keep(r)]
 
-    def lying_windows(self, grey: np.ndarray, bands: GroundPrior | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def lying_windows(self, grey: np.ndarray, bands: GroundPrior | None = None,
+                      gate: SearchGate | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Merged lying-body windows of both orientations on a grey image: boxes (n, 4: x, y, w, h
         px, the cascade window's shape), neighbour counts (n,) and ``mirrored`` (n,) bool (True =
-        head-right); with ``bands`` only those whose disparity fits a body."""
-        left = self._raw("lying", grey, bands)
-        right = self._raw("head_right", grey, bands) if "head_right" in self._classifiers else self._raw("lying", grey, bands, mirror=True)
+        head-right); with ``bands`` only those whose disparity fits a body; with ``gate`` only
+        where the network sees a victim."""
+        left = self._raw("lying", grey, bands, gate=gate)
+        right = self._raw("head_right", grey, bands, gate=gate) if "head_right" in self._classifiers else \
+            self._raw("lying", grey, bands, mirror=True, gate=gate)
         out = []
         for mirrored, raw in ((False, left), (True, right)):
             boxes, score = merge_same_kind(raw, self.min_neighbors)
@@ -448,38 +533,74 @@ class VictimDetector:
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
-        net = self._network_detections(image, bands) if self._network is not None else []  # its boxes come first
-        lying: list[Detection] = []
-        if "lying" in self._classifiers:
-            boxes, score, mirrored = self.lying_windows(grey, bands)
-            placed, ok = None, None
-            if self._verifier is not None and len(boxes):
-                bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
-                score, placed = self._verifier.assess(bgr, boxes, mirrored, score)
-                ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
-            if placed is not None:  # the verifier's box regression places the body
-                body = _clip_boxes(placed, grey.shape)
-            else:
-                body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
-            if ok is not None:
-                body, score, mirrored = body[ok], score[ok], mirrored[ok]
-            lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
-                     for b, sc, m in zip(body, score, mirrored)]
-            aspect = self.window[1] / self.window[0]
-            lying = one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
-        upper: list[Detection] = []
-        if "upper_body" in self._classifiers:
-            raw = self._raw("upper_body", grey, upper_bands)
-            boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
-            upper = [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
+        net, gate = self._network_detections(image, bands) if self._network is not None else ([], None)  # its boxes first
+        lying = self._lying_detections(image, grey, bands, gate) if "lying" in self._classifiers else []
+        upper = self._upper_detections(grey, upper_bands) if "upper_body" in self._classifiers else []
         dets = net + _not_seen_yet(lying, net)
         return dets + _not_seen_yet(upper, dets)
 
-    def _network_detections(self, image: np.ndarray, bands: GroundPrior | None) -> list[Detection]:
-        """The network's detections; with ``bands`` (a disparity map) lying bodies whose own disparity
-        does not make them a body's width are dropped, as the cascade's are."""
+    def _lying_detections(self, image: np.ndarray, grey: np.ndarray, bands: GroundPrior | None,
+                          gate: SearchGate | None) -> list[Detection]:
+        """The lying-body cascade's detections (both orientations), verified and one per body."""
+        boxes, score, mirrored = self.lying_windows(grey, bands, gate)
+        placed, ok = None, None
+        if self._verifier is not None and len(boxes):
+            bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+            score, placed = self._verifier.assess(bgr, boxes, mirrored, score)
+            ok = score >= (self._verifier.threshold if self.verify_threshold is None else self.verify_threshold)
+        if placed is not None:  # the verifier's box regression places the body
+            body = _clip_boxes(placed, grey.shape)
+        else:
+            body = np.array([self._body_box(b) for b in boxes], np.float64).reshape(-1, 4)
+        if ok is not None:
+            body, score, mirrored = body[ok], score[ok], mirrored[ok]
+        lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
+                 for b, sc, m in zip(body, score, mirrored)]
+        aspect = self.window[1] / self.window[0]
+        return one_per_body(lying, window_aspect=aspect, merge=self.body_merge) if self.one_per_body else lying
+
+    def _upper_detections(self, grey: np.ndarray, upper_bands: GroundPrior | None) -> list[Detection]:
+        """OpenCV's upper-body cascade's detections, same-kind neighbours merged."""
+        raw = self._raw("upper_body", grey, upper_bands)
+        boxes, score = merge_same_kind(raw, self.upper_min_neighbors)
+        return [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
+
+    def _network_detections(self, image: np.ndarray, bands: GroundPrior | None) -> tuple[list[Detection], SearchGate | None]:
+        """The network's detections and, with ``network_gate``, the cascade's search gate from its heat.
+
+        Without a network verifier a box is kept from the network's threshold on; with one, victim
+        boxes from its candidate threshold on are kept where the verifier scores them a body
+        (standing people still need the network's threshold)."""
         bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
-        dets = self._network.detect(bgr)
+        thr = self._network.threshold
+        v = self._network_verifier
+        cand = min(thr, v.candidate_threshold) if v is not None else thr
+        dets, heat = self._network.detect_with_heat(bgr, cand)
+        gate = SearchGate.from_heat(heat, (image.shape[1], image.shape[0]), self.network_gate) if self.network_gate else None
+        dets = self._disparity_checked(dets, bands)
+        if v is None:
+            return dets, gate
+        victims = [d for d in dets if d.kind != "standing" and d.score >= v.candidate_threshold]
+        kept = [d for d in dets if d.kind == "standing" and d.score >= thr]
+        if victims:
+            score = v.scores(bgr, np.array([d.box for d in victims], np.float64), np.array([d.kind == "head-right" for d in victims]),
+                             np.array([d.score for d in victims], np.float64))
+            t = v.threshold if self.network_verify_threshold is None else self.network_verify_threshold
+            kept += [d for d, sc in zip(victims, score) if sc >= t]
+        return sorted(kept, key=lambda d: -d.score), gate
+
+    def network_candidates(self, image: np.ndarray, bands: GroundPrior | None, threshold: float) -> list[Detection]:
+        """The network's victim boxes (standing people aside) from heat ``threshold`` on, unverified, lying
+        ones disparity-checked with ``bands``: what a network verifier is trained on and looks at."""
+        if self._network is None:
+            raise ValueError("this detector has no network")
+        bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+        return [d for d in self._disparity_checked(self._network.detect(bgr, threshold), bands) if d.kind != "standing"]
+
+    @staticmethod
+    def _disparity_checked(dets: list[Detection], bands: GroundPrior | None) -> list[Detection]:
+        """With ``bands`` (a disparity map) lying bodies whose own disparity does not make them a body's
+        width are dropped, as the cascade's are."""
         if bands is None or bands.disparity is None or not dets:
             return dets
         lying = [i for i, d in enumerate(dets) if d.kind in ("head-left", "head-right")]
@@ -490,8 +611,8 @@ class VictimDetector:
 
 def detector_from_config(cfg, **overrides) -> VictimDetector:
     """The detector a ``VictimsConfig`` describes (``overrides``: VictimDetector fields). A verifier
-    belongs to the cascade whose windows it was trained on: the shipped one to the shipped cascade,
-    so a cascade of one's own is verified only by a verifier named with it."""
+    belongs to the cascade (network) whose windows (boxes) it was trained on: the shipped one to the
+    shipped cascade (network), so one's own is verified only by a verifier named with it."""
     lying = overrides.get("lying", cfg.cascade)
     verifier = None
     if cfg.verify:
@@ -499,10 +620,18 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
     kw = dict(lying=cfg.cascade, upper_body=cfg.upper_body, octave_pyramid=cfg.octave_pyramid, scale_factor=cfg.scale_factor,
               min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
               stages=cfg.cascade_stages, verifier=verifier, verify_threshold=cfg.verify_threshold,
-              network=(cfg.network or default_network()) if cfg.use_network else None, network_threshold=cfg.network_threshold)
+              network=(cfg.network or default_network()) if cfg.use_network else None, network_threshold=cfg.network_threshold,
+              network_gate=cfg.network_gate, network_verify_threshold=cfg.network_verify_threshold)
     if not cfg.use_cascade:
         kw.update(lying=False, verifier=None)
     kw.update(overrides)
+    if kw["network"] and "verify_threshold" not in overrides and cfg.verify_threshold_with_network is not None:
+        kw["verify_threshold"] = cfg.verify_threshold_with_network  # the cascade refines the network's finds: surer windows only
+    if "network_verifier" not in overrides:  # the shipped one belongs to the shipped network (looked for only then)
+        net, kw["network_verifier"] = kw["network"], None
+        if net and cfg.network_verify:
+            kw["network_verifier"] = cfg.network_verifier or \
+                (default_network_verifier() if Path(net).resolve() == default_network().resolve() else None)
     return VictimDetector(**kw)
 
 
@@ -512,6 +641,15 @@ def default_network() -> Path:
     if not p.is_file() or not p.with_suffix(".json").is_file():
         raise FileNotFoundError(f"the shipped network {p} (or its .json) is missing; train one with 'sarbot victims train-cnn' "
                                 "or set victims.use_network: false")
+    return p
+
+
+def default_network_verifier() -> Path:
+    """The shipped second look at the shipped network's boxes."""
+    p = MODEL_DIR / "victims_cnn_verifier.xml"
+    if not p.is_file():
+        raise FileNotFoundError(f"the shipped network verifier {p} is missing; train one with 'sarbot victims train-verifier "
+                                "--network' or set victims.network_verify: false")
     return p
 
 

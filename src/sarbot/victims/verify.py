@@ -16,8 +16,14 @@ columns (where the body ends, for the box regression).
 A ridge regression on the same features (:class:`BoxRegressor`) places the body's
 box from the window, as R-CNN's box regression does.
 
+The same second look serves the centre-point network (``target`` "network"): its
+victim boxes from heat ``candidate_threshold`` on are the windows (head-right boxes
+mirrored, the heat in the neighbour count's place), so boxes the network is unsure
+of are kept when they look like a body.
+
 The model file is OpenCV FileStorage XML: ``patch``, ``context``, ``threshold``, the
-cascade settings it was trained on (``cascade_stages``, ``min_neighbors``), the box
+cascade settings it was trained on (``cascade_stages``, ``min_neighbors``) or, for the
+network, ``target`` and ``candidate_threshold``, the box
 regression (``box_mean``, ``box_scale``, ``box_weights``) and the boosted trees under
 ``boost`` (``cv2.ml.Boost_load(path, "boost")``).
 """
@@ -113,6 +119,8 @@ class Verifier:
     cascade_stages: int | None = None  # the cascade windows it was trained on: its first N stages (None: all) ...
     min_neighbors: int | None = None  # ... and the neighbours a window needed
     boxes: BoxRegressor | None = None  # body boxes from windows; None: the detector's fixed aspect
+    target: str = "cascade"  # whose windows it looks at: "cascade" (merged windows) or "network" (its boxes)
+    candidate_threshold: float | None = None  # network: the heat its candidate boxes start at
     source: str = field(default="", repr=False)
 
     @classmethod
@@ -140,13 +148,18 @@ class Verifier:
                 boxes.mean, boxes.scale = boxes.mean.ravel(), boxes.scale.ravel()
                 if boxes.weights.shape != (spec.size + 1, 4) or boxes.mean.shape != (spec.size,):
                     raise ValueError(f"{p}: box regression weights {boxes.weights.shape}, expected {(spec.size + 1, 4)}")
+            target = fs.getNode("target").string() if not fs.getNode("target").empty() else "cascade"
+            cand = float(fs.getNode("candidate_threshold").real()) if not fs.getNode("candidate_threshold").empty() else None
+            if target not in ("cascade", "network") or (target == "network" and not (cand is not None and 0 < cand < 1)):
+                raise ValueError(f"{p}: target {target!r} (candidate threshold {cand}); expected 'cascade', or 'network' "
+                                 "with a candidate threshold in (0, 1)")
         finally:
             fs.release()
         model = cv2.ml.Boost_load(str(p), "boost")
         if model is None or model.empty() or model.getVarCount() != spec.size:
             raise ValueError(f"{p}: boosted trees missing or for {0 if model is None else model.getVarCount()} features, "
                              f"expected {spec.size}")
-        return cls(spec, model, threshold, stages if stages > 0 else None, mn if mn >= 0 else None, boxes, str(p))
+        return cls(spec, model, threshold, stages if stages > 0 else None, mn if mn >= 0 else None, boxes, target, cand, str(p))
 
     def save(self, path: str | Path) -> None:
         """Write the model (FileStorage XML) atomically."""
@@ -159,6 +172,9 @@ class Verifier:
         fs.write("threshold", float(self.threshold))
         fs.write("cascade_stages", int(self.cascade_stages or 0))
         fs.write("min_neighbors", -1 if self.min_neighbors is None else int(self.min_neighbors))
+        fs.write("target", self.target)
+        if self.candidate_threshold is not None:
+            fs.write("candidate_threshold", float(self.candidate_threshold))
         if self.boxes is not None:
             for k in ("mean", "scale", "weights"):
                 fs.write(f"box_{k}", np.asarray(getattr(self.boxes, k), np.float64))
@@ -250,12 +266,24 @@ class BoxRegressor:
         return z @ self.weights[:-1] + self.weights[-1]
 
 
-def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640, 480), pos_iou: float = 0.5,
-                      neg_iou: float = 0.3, bands_fn=None, classes: tuple[int, ...] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
-    """Features, labels and box targets of the lying-body windows ``det`` (a ``VictimDetector``; its
-    verifier is not applied) finds on YOLO dataset ``ds``, images resized to ``size`` as in evaluation.
+def network_windows(det, img: np.ndarray, bands, threshold: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The network's victim boxes (n, 4: x, y, w, h px) from heat ``threshold`` on, their heat (n,) and
+    ``mirrored`` (n,) bool (head-right), on a BGR image; with ``bands`` (a disparity map) lying boxes
+    whose disparity does not make them body-wide are dropped, as in detection."""
+    dets = det.network_candidates(img, bands, threshold)
+    boxes = np.array([d.box for d in dets], np.float64).reshape(-1, 4)
+    return boxes, np.array([d.score for d in dets], np.float64), np.array([d.kind == "head-right" for d in dets], bool)
 
-    A window's body box (``det._body_box``) overlapping a labelled person with IoU ≥ ``pos_iou`` is a
+
+def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640, 480), pos_iou: float = 0.5,
+                      neg_iou: float = 0.3, bands_fn=None, classes: tuple[int, ...] | None = None,
+                      network_threshold: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+    """Features, labels and box targets of the lying-body windows ``det`` (a ``VictimDetector``; its
+    verifier is not applied) finds on YOLO dataset ``ds``, images resized to ``size`` as in evaluation;
+    with ``network_threshold`` the windows are instead the network's victim boxes from that heat on
+    (:func:`network_windows`).
+
+    A window's body box (``det._body_box``; the network's box itself) overlapping a labelled person with IoU ≥ ``pos_iou`` is a
     body (label 1); one overlapping every person with IoU < ``neg_iou`` is not (0); in between -1
     (not a sample for the classifier). Box targets (n, 4; :func:`box_targets`) are to the best-overlapping
     person where that IoU is ≥ ``neg_iou``, NaN elsewhere. With ``classes`` (class ids) only people of
@@ -274,12 +302,15 @@ def candidate_samples(det, ds, spec: VerifierSpec, size: tuple[int, int] = (640,
         if (img.shape[1], img.shape[0]) != size:
             img = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
         bands = bands_fn(im, img)[0] if bands_fn else None
-        boxes, score, mirrored = det.lying_windows(cv2.cvtColor(img, cv2.COLOR_BGR2GRAY), bands)
+        if network_threshold is None:
+            boxes, score, mirrored = det.lying_windows(cv2.cvtColor(img, cv2.COLOR_BGR2GRAY), bands)
+        else:
+            boxes, score, mirrored = network_windows(det, img, bands, network_threshold)
         counts["images"] += 1
         if not len(boxes):
             continue
         gt = np.array([(b.x0 * sx, b.y0 * sy, b.w * sx, b.h * sy) for b in im.boxes]).reshape(-1, 4)
-        body = np.array([det._body_box(b) for b in boxes])
+        body = np.array([det._body_box(b) for b in boxes]) if network_threshold is None else boxes
         m = iou(body, gt) if len(gt) else np.zeros((len(body), 1))
         best = m.max(1)
         wanted = np.ones(len(gt), bool) if classes is None else np.isin([b.cls for b in im.boxes], classes)
