@@ -124,26 +124,13 @@ def _network_args(p) -> None:
     p.add_argument("--no-cascade", action="store_true", help="without the lying-body cascade and its verifier")
 
 
-def guided_bands(line, camera, cfg, det, disparity=None):
-    """Stereo-guided search priors (lying body, upper body; None where that cascade is not used or
-    stereo gives nothing to go by) for detector ``det``. The lying body's comes from ``disparity``
-    (with ``cfg.disparity_check``; no ground line needed), else from the ground ``line``; the upper
-    body's from the line."""
-    from sarbot.victims.detect import GroundPrior
-
-    disp = disparity if cfg.disparity_check else None
-    lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp) \
-        if (det.window[0] or det.network) and (disp is not None or line is not None) else None
-    upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] and line is not None else None
-    return lying, upper
-
-
 def _stereo_bands_fn(ds_root: Path, cfg, full_cfg, det):
     """Per image: the ground line from its stereo pair (right/ and calib.yaml beside images/) → search bands."""
     import cv2
 
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.detect import guided_bands
 
     calib = ds_root / "calib.yaml"
     if not calib.is_file() or not (ds_root / "right").is_dir():
@@ -254,7 +241,7 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
 
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.detect import detector_from_config
+    from sarbot.victims.detect import detector_from_config, guided_bands
 
     cfg = full_cfg.victims
     cam = StereoCamera.from_yaml(dataset / "calib.yaml").scaled(640, 480)

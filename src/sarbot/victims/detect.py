@@ -609,6 +609,18 @@ class VictimDetector:
         return [d for d, k in zip(dets, ok) if k]
 
 
+def guided_bands(line, camera, cfg, det, disparity=None):
+    """Stereo-guided search priors (lying body, upper body; None where that cascade is not used or
+    stereo gives nothing to go by) for detector ``det``. The lying body's comes from ``disparity``
+    (with ``cfg.disparity_check``; no ground line needed), else from the ground ``line``; the upper
+    body's from the line."""
+    disp = disparity if cfg.disparity_check else None
+    lying = GroundPrior(line, camera, (cfg.body_min_m, cfg.body_max_m), cfg.max_depth_m, disparity=disp) \
+        if (det.window[0] or det.network) and (disp is not None or line is not None) else None
+    upper = GroundPrior(line, camera, (0.3, 0.9), cfg.max_depth_m, rise_m=0.9) if det.upper_window[0] and line is not None else None
+    return lying, upper
+
+
 def detector_from_config(cfg, **overrides) -> VictimDetector:
     """The detector a ``VictimsConfig`` describes (``overrides``: VictimDetector fields). A verifier
     belongs to the cascade (network) whose windows (boxes) it was trained on: the shipped one to the

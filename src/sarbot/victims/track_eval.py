@@ -61,8 +61,8 @@ def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveO
 
     from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.commands import guided_bands
     from sarbot.victims.data import iou
+    from sarbot.victims.detect import guided_bands
     from sarbot.victims.track import box_disparity, detection_in_robot_frame
 
     cfg = full_cfg.victims
