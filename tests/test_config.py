@@ -37,3 +37,13 @@ def test_not_yaml_and_not_mapping(tmp_path):
 def test_missing_file():
     with pytest.raises(ConfigError, match="cannot read config"):
         load_config("/nonexistent/sarbot.yaml")
+
+
+def test_the_tracker_takes_its_own_network_threshold_and_no_second_look_unless_asked():
+    from sarbot.config import VictimsConfig
+
+    c = VictimsConfig(network_threshold=0.7, track_network_threshold=0.5)
+    t = c.for_tracking()
+    assert t.network_threshold == 0.5 and not t.network_verify and c.network_verify
+    assert c.model_copy(update={"track_network_verify": True}).for_tracking().network_verify
+    assert not c.model_copy(update={"track_network_verify": True, "network_verify": False}).for_tracking().network_verify

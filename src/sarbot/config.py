@@ -470,7 +470,8 @@ class VictimsConfig(Section):
     reaches it (two cells around), and its verifier keeps windows from
     ``verify_threshold_with_network`` on. With ``network_verify`` the ``network_verifier`` (null:
     the shipped one) takes a second look at the network's victim boxes from its candidate
-    heat on and keeps those scoring ``network_verify_threshold`` (null: its own).
+    heat on and keeps those scoring ``network_verify_threshold`` (null: its own); the
+    tracker's detector only with ``track_network_verify``.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections of ``track_kinds`` nearer than
@@ -499,6 +500,7 @@ class VictimsConfig(Section):
     network_verify: bool = True  # a second look (victims.verify) at the network's victim boxes
     network_verifier: str | None = None  # its model (FileStorage XML, target network); null: the shipped one
     network_verify_threshold: float | None = None  # null: that model's own threshold
+    track_network_verify: bool = False  # the tracker's detector takes the second look too (off: it confirms over frames instead)
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)
@@ -520,6 +522,13 @@ class VictimsConfig(Section):
         if self.body_max_m <= self.body_min_m:
             raise ValueError("body_max_m must be larger than body_min_m")
         return self
+
+    def for_tracking(self) -> "VictimsConfig":
+        """The settings the tracker's detector runs with: its own network threshold and, unless
+        ``track_network_verify``, no second look at the network's boxes (it confirms victims over
+        frames, so it takes weaker sightings)."""
+        return self.model_copy(update={"network_threshold": self.track_network_threshold,
+                                       "network_verify": self.network_verify and self.track_network_verify})
 
 
 class Config(Section):

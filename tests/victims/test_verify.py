@@ -151,3 +151,19 @@ def test_only_the_named_classes_make_bodies(tiny_cascade_path, synth_dataset):
     has_t = np.all(np.isfinite(t_hl), 1)
     assert 0 < has_t.sum() < np.all(np.isfinite(t_all), 1).sum()  # box targets of head-left people only
     np.testing.assert_array_equal(t_hl[has_t], t_all[has_t])
+
+
+def test_features_depend_only_on_the_box_and_its_surround():
+    """Each box's features come from its own grown crop: the same with other boxes beside it and
+    with the image embedded in a larger one (boxes moved along)."""
+    rng = np.random.default_rng(3)
+    img = rng.integers(0, 255, (120, 160, 3), dtype=np.uint8)
+    boxes = np.array([[20, 30, 60, 12], [90, 70, 50, 20]], np.float64)
+    mirrored, scores = np.array([False, True]), np.array([3.0, 5.0])
+    both = SPEC.features(img, boxes, mirrored, scores)
+    for i in range(2):
+        assert np.array_equal(SPEC.features(img, boxes[i:i + 1], mirrored[i:i + 1], scores[i:i + 1])[0], both[i])
+    big = np.zeros((300, 400, 3), np.uint8)
+    big[50:170, 70:230] = img
+    moved = SPEC.features(big, boxes + [70, 50, 0, 0], mirrored, scores)
+    assert np.allclose(moved, both, atol=1e-4)

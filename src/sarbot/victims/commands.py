@@ -338,7 +338,7 @@ def _track_eval(args: argparse.Namespace) -> int:
     from sarbot.victims.track_eval import track_eval
 
     full = load_config(args.config)
-    det = _detector(args, full.victims.model_copy(update={"network_threshold": full.victims.track_network_threshold}),
+    det = _detector(args, full.victims.for_tracking(),
                     for_tracking=True)
     r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, poses=tuple(args.pose),
                    true_pose=args.true_pose)

@@ -83,25 +83,25 @@ class VerifierSpec:
         if n == 0:
             return out
         H, W = image.shape[:2]
-        grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
-        lab = cv2.cvtColor(image, cv2.COLOR_BGR2LAB).astype(np.float32)
         hog = self.hog
         for i, (b, m) in enumerate(zip(boxes, np.asarray(mirrored, bool))):
             x0, y0, x1, y1 = _grown(b, self.context, W, H)
-            patch = cv2.resize(grey[y0:y1, x0:x1], self.patch, interpolation=cv2.INTER_AREA)
+            crop = image[y0:y1, x0:x1]  # colour conversions are per pixel: only the grown box is converted
+            patch = cv2.resize(cv2.cvtColor(crop, cv2.COLOR_BGR2GRAY), self.patch, interpolation=cv2.INTER_AREA)
             if m:
                 patch = np.ascontiguousarray(patch[:, ::-1])
             h = hog.compute(patch).ravel()
-            ix0, iy0 = int(max(0, b[0])), int(max(0, b[1]))
-            ix1, iy1 = int(min(W, b[0] + b[2])), int(min(H, b[1] + b[3]))
-            inner = lab[iy0:max(iy1, iy0 + 1), ix0:max(ix1, ix0 + 1)].reshape(-1, 3)
-            outer = lab[y0:y1, x0:x1]
-            ring = np.ones(outer.shape[:2], bool)
-            ring[iy0 - y0:iy1 - y0, ix0 - x0:ix1 - x0] = False
-            ring_px = outer[ring] if ring.any() else inner
-            col = np.concatenate([inner.mean(0), inner.std(0), ring_px.mean(0), ring_px.std(0)])
+            outer = cv2.cvtColor(crop, cv2.COLOR_BGR2LAB).astype(np.float32)
+            ix0, iy0 = int(max(x0, b[0])), int(max(y0, b[1]))
+            ix1, iy1 = int(min(x1, b[0] + b[2])), int(min(y1, b[1] + b[3]))
+            inner = outer[iy0 - y0:max(iy1, iy0 + 1) - y0, ix0 - x0:max(ix1, ix0 + 1) - x0]
+            ring = np.ones(outer.shape[:2], np.uint8)
+            ring[iy0 - y0:iy1 - y0, ix0 - x0:ix1 - x0] = 0
+            m_in, s_in = cv2.meanStdDev(np.ascontiguousarray(inner))
+            m_ring, s_ring = cv2.meanStdDev(outer, mask=ring) if ring.any() else (m_in, s_in)
+            col = np.concatenate([m_in.ravel(), s_in.ravel(), m_ring.ravel(), s_ring.ravel()])
             # where the body's colour departs from the surround's, row by row and column by column
-            dist = np.linalg.norm(cv2.resize(outer, self.patch, interpolation=cv2.INTER_AREA) - ring_px.mean(0), axis=2)
+            dist = np.linalg.norm(cv2.resize(outer, self.patch, interpolation=cv2.INTER_AREA) - m_ring.ravel().astype(np.float32), axis=2)
             if m:
                 dist = dist[:, ::-1]
             rows, cols = dist.mean(1), dist.reshape(self.patch[1], self.patch[0] // 4, 4).mean((0, 2))
