@@ -227,7 +227,7 @@ def test_octave_pyramid_covers_every_window_size_at_a_2px_step(tiny_cascade_path
 
 def test_stereo_priors_need_no_ground_line_when_the_disparity_is_there(tiny_cascade_path):
     from sarbot.config import VictimsConfig
-    from sarbot.victims.commands import guided_bands
+    from sarbot.victims.detect import guided_bands
 
     det = VictimDetector(lying=tiny_cascade_path, upper_body=False)
     disp = np.full((CAM.height, CAM.width), 5.0, np.float32)
