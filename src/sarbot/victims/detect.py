@@ -647,39 +647,36 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
     return VictimDetector(**kw)
 
 
+def _shipped(name: str, what: str, remedy: str, beside: str | None = None) -> Path:
+    """A model file shipped in ``victims/models`` (with a ``beside`` suffix file next to it), or a
+    FileNotFoundError naming it and the ``remedy``."""
+    p = MODEL_DIR / name
+    if not p.is_file() or (beside and not p.with_suffix(beside).is_file()):
+        extra = f" (or its {beside})" if beside else ""
+        raise FileNotFoundError(f"the shipped {what} {p}{extra} is missing; {remedy}")
+    return p
+
+
 def default_network() -> Path:
     """The shipped centre-point network (ONNX, with its .json beside it)."""
-    p = MODEL_DIR / "victims_cnn.onnx"
-    if not p.is_file() or not p.with_suffix(".json").is_file():
-        raise FileNotFoundError(f"the shipped network {p} (or its .json) is missing; train one with 'sarbot victims train-cnn' "
-                                "or set victims.use_network: false")
-    return p
+    return _shipped("victims_cnn.onnx", "network", "train one with 'sarbot victims train-cnn' or set victims.use_network: false",
+                    beside=".json")
 
 
 def default_network_verifier() -> Path:
     """The shipped second look at the shipped network's boxes."""
-    p = MODEL_DIR / "victims_cnn_verifier.xml"
-    if not p.is_file():
-        raise FileNotFoundError(f"the shipped network verifier {p} is missing; train one with 'sarbot victims train-verifier "
-                                "--network' or set victims.network_verify: false")
-    return p
+    return _shipped("victims_cnn_verifier.xml", "network verifier",
+                    "train one with 'sarbot victims train-verifier --network' or set victims.network_verify: false")
 
 
 def default_verifier() -> Path:
     """The shipped verifier (trained on the shipped cascade's windows)."""
-    p = MODEL_DIR / "lying_verifier.xml"
-    if not p.is_file():
-        raise FileNotFoundError(f"the shipped verifier {p} is missing; train one with 'sarbot victims train-verifier' "
-                                "or set victims.verify: false")
-    return p
+    return _shipped("lying_verifier.xml", "verifier", "train one with 'sarbot victims train-verifier' or set victims.verify: false")
 
 
 def default_lying_cascade() -> Path:
     """The shipped head-left lying-body cascade."""
-    p = MODEL_DIR / "lying_head_left.xml"
-    if not p.is_file():
-        raise FileNotFoundError(f"the shipped cascade {p} is missing; train one with 'sarbot victims train'")
-    return p
+    return _shipped("lying_head_left.xml", "cascade", "train one with 'sarbot victims train'")
 
 
 def draw_detections(image: np.ndarray, dets: list[Detection]) -> np.ndarray:
