@@ -26,6 +26,12 @@ from sarbot.geometry import compose, invert, pose_delta, wrap_angle
 Pose = tuple[float, float, float]
 
 
+def antenna_offset(antenna_m: tuple[float, float], yaw: float) -> tuple[float, float]:
+    """(east, north) in metres from base_link to a GPS antenna ``antenna_m`` (forward, left) at ``yaw``."""
+    e, n, _ = compose((0.0, 0.0, yaw), (antenna_m[0], antenna_m[1], 0.0))
+    return e, n
+
+
 class PoseFilter:
     """EKF on (east, north, yaw); ``cfg`` a :class:`sarbot.config.LocalizationConfig`."""
 
@@ -88,9 +94,7 @@ class PoseFilter:
 
     # ------------------------------------------------------------------ corrections
     def _antenna(self, yaw: float) -> tuple[float, float]:
-        ax, ay = self.cfg.gps_antenna_m
-        c, s = math.cos(yaw), math.sin(yaw)
-        return c * ax - s * ay, s * ax + c * ay
+        return antenna_offset(self.cfg.gps_antenna_m, yaw)
 
     def _correct(self, innovation: np.ndarray, H: np.ndarray, R: np.ndarray, gate: float | None) -> bool:
         S = H @ self.P @ H.T + R

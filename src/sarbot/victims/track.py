@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sarbot.geometry import compose
 from sarbot.navigation.geodesy import LocalFrame
 
 
@@ -47,9 +48,8 @@ def detection_in_robot_frame(box, disparity_px: float, camera, pitch_rad: float,
 
 def robot_to_map(forward: float, left: float, pose: tuple[float, float, float]) -> tuple[float, float]:
     """(east, north) of a base_link point for robot pose (east, north, yaw)."""
-    e, n, yaw = pose
-    c, s = math.cos(yaw), math.sin(yaw)
-    return e + c * forward - s * left, n + s * forward + c * left
+    e, n, _ = compose(pose, (forward, left, 0.0))
+    return e, n
 
 
 @dataclass

@@ -32,6 +32,7 @@ class DriveObservations:
     root: Path
     records: list[dict]
     observations: list[list[tuple[float, float, str, float]]]  # per frame: (forward m, left m, kind, sigma m)
+    truth: dict = field(default_factory=dict)  # victims.json: datum and people
     seen: dict[int, int] = field(default_factory=dict)  # person -> frames with a usable box
     detected: dict[int, int] = field(default_factory=dict)  # person -> of those, frames with a detection on it (IoU ≥ 0.3)
 
@@ -68,7 +69,7 @@ def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveO
     cfg = full_cfg.victims
     cam = StereoCamera.from_yaml(root / "calib.yaml")
     est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
-    out = DriveObservations(root, read_poses(root, limit), [])
+    out = DriveObservations(root, read_poses(root, limit), [], json.loads((root / "victims.json").read_text(encoding="utf-8")))
     for rec in out.records:
         left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
         right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
@@ -105,13 +106,12 @@ def robot_poses(records: list[dict], source: str, loc_cfg) -> list[tuple[float, 
     """The base_link pose (east m, north m, yaw rad; map frame) of each frame from ``source``
     (:data:`POSE_SOURCES`); None where it is not known yet. Frames without odometry (``odom_*``:
     carried, not driven) restart the filter."""
-    from sarbot.navigation.localization import PoseFilter
+    from sarbot.navigation.localization import PoseFilter, antenna_offset
 
     if source not in POSE_SOURCES:
         raise ValueError(f"pose source must be one of {', '.join(POSE_SOURCES)}, got {source!r}")
     if source == "truth":
         return [(r["x"], r["y"], r["yaw"]) for r in records]
-    ax, ay = loc_cfg.gps_antenna_m
     out: list = []
     filt = PoseFilter(loc_cfg)
     for r in records:
@@ -119,8 +119,8 @@ def robot_poses(records: list[dict], source: str, loc_cfg) -> list[tuple[float, 
             raise ValueError(f"frame {r['frame']} has no GPS fix and heading (gps_east_m, gps_north_m, heading_rad)")
         e, n, h = r["gps_east_m"], r["gps_north_m"], r["heading_rad"]
         if source == "gps":
-            c, s = math.cos(h), math.sin(h)
-            out.append((e - (c * ax - s * ay), n - (s * ax + c * ay), h))
+            ae, an = antenna_offset(loc_cfg.gps_antenna_m, h)
+            out.append((e - ae, n - an, h))
             continue
         odom = (r["odom_x"], r["odom_y"], r["odom_yaw"]) if "odom_x" in r else None
         if odom is None:
@@ -135,7 +135,7 @@ def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 
     from sarbot.victims.track import VictimTracker, robot_to_map
 
     cfg = full_cfg.victims
-    truth = json.loads((obs.root / "victims.json").read_text(encoding="utf-8"))
+    truth = obs.truth
     frame = LocalFrame(truth["datum"]["lat_deg"], truth["datum"]["lon_deg"], truth["datum"]["alt_m"])
     tracker = VictimTracker(frame, cfg.track_k, cfg.track_n, cfg.track_gate_m)
     for rec, pose, frame_obs in zip(obs.records, robot_poses(obs.records, source, full_cfg.navigation.localization),
