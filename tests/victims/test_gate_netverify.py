@@ -111,20 +111,6 @@ def test_the_network_verifier_decides_which_victim_boxes_stay(network_verifier, 
     assert [d for d in keep_none.detect(img) if d.kind != "standing"] == []
 
 
-@pytest.fixture(scope="module")
-def sim_frames(tmp_path_factory):
-    """Frames of a short simulated drive past victims (field, seed 3, 320 x 240)."""
-    import os
-
-    os.environ.setdefault("MUJOCO_GL", "egl")
-    from sarbot.cli import main
-
-    out = tmp_path_factory.mktemp("drive") / "field_3"
-    assert main(["sim", "export-victims", str(out), "--scenario", "field", "--seed", "3", "--frames", "12",
-                 "--width", "320", "--height", "240"]) == 0
-    return out
-
-
 def _frames(drive):
     return [cv2.imread(str(p)) for p in sorted((drive / "images").iterdir())]
 

@@ -559,6 +559,76 @@ def _add_track(sub) -> None:
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
+    r = sub.add_parser("train-box-head", help="train the second stage at the network's boxes (a small CNN on full-resolution "
+                                              "crops: class and refined box; PyTorch, writes ONNX)")
+    r.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports, classes by name) to train on")
+    r.add_argument("--out", required=True, help="head to write (HEAD.onnx, with HEAD.json beside it)")
+    r.add_argument("--validation", nargs="*", default=[], help="datasets for the validation loss and accuracy each epoch")
+    r.add_argument("--network", help="the centre-point network whose boxes it looks at (ONNX; default: config's, else the shipped one)")
+    r.add_argument("--sample-threshold", type=float, default=0.1, help="the network heat training boxes start at")
+    r.add_argument("--jitter", type=int, default=3, help="loosely placed copies of each labelled person's box per frame")
+    r.add_argument("--background", type=int, default=3, help="random background boxes per frame")
+    r.add_argument("--every", type=int, default=1, help="take every N-th frame")
+    r.add_argument("--samples", help="NPZ cache of the training crops: read if it exists, else written (validation: NAME.val.npz)")
+    # defaults: victims.roi.TrainSettings
+    r.add_argument("--epochs", type=int)
+    r.add_argument("--batch", type=int)
+    r.add_argument("--lr", type=float)
+    r.add_argument("--width", type=int, help="channels of the first layer (x2, x4 deeper)")
+    r.add_argument("--seed", type=int)
+    r.add_argument("--threads", type=int)
+    r.add_argument("--json", action="store_true")
+    r.set_defaults(func=_train_box_head)
+
+
+def _train_box_head(args: argparse.Namespace) -> int:
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        raise SystemExit("train-box-head needs PyTorch: pip install -e '.[train]'") from None
+    from sarbot.config import load_config
+    from sarbot.victims import roi
+    from sarbot.victims.cnn import CnnDetector
+    from sarbot.victims.detect import default_network
+
+    given = {k: getattr(args, k) for k in ("epochs", "batch", "lr", "width", "seed", "threads") if getattr(args, k) is not None}
+    settings = roi.TrainSettings(**given)
+    if args.every < 1 or settings.epochs < 1 or settings.batch < 1 or args.jitter < 0 or args.background < 0:
+        raise ValueError("--every, --epochs and --batch must be >= 1, --jitter and --background >= 0")
+    if not 0 < args.sample_threshold < 1:
+        raise ValueError(f"--sample-threshold must be in (0, 1), got {args.sample_threshold}")
+    network = Path(args.network or load_config(args.config).victims.network or default_network())
+    det = CnnDetector(network)
+
+    def samples(roots, cache):
+        made_of = {"datasets": [str(Path(d).resolve()) for d in roots], "network": str(network.resolve()),
+                   "sample_threshold": args.sample_threshold, "jitter": args.jitter, "background": args.background,
+                   "seed": settings.seed, "every": args.every, "crop": list(roi.CROP), "context": roi.CONTEXT}
+        if cache and cache.is_file():
+            print(f"reading crops from {cache}", file=sys.stderr, flush=True)
+            return roi.Samples.load(cache, made_of)
+        s = roi.collect([Path(d) for d in roots], det, args.sample_threshold, args.jitter, args.background,
+                        settings.seed, args.every)
+        if cache:
+            s.save(cache, made_of)
+        return s
+
+    cache = Path(args.samples) if args.samples else None
+    train = samples(args.dataset, cache)
+    val = samples(args.validation, cache.with_suffix(".val.npz") if cache else None) if args.validation else None
+    counts = {n: int((train.cls == i).sum()) for i, n in enumerate(roi.CLASSES)}
+    print(f"{len(train)} training crops {counts}" + (f"; {len(val)} validation crops" if val else ""), file=sys.stderr, flush=True)
+    info = {"network": str(network), "sample_threshold": args.sample_threshold, "datasets": [str(d) for d in args.dataset],
+            "validation": [str(d) for d in args.validation], "every": args.every, "jitter": args.jitter,
+            "background": args.background, "class_counts": counts}
+    report = {**roi.train(train, Path(args.out), settings, val, info=info), **info}
+    if args.json:
+        from sarbot.cli import print_json
+
+        print_json(report)
+    else:
+        print(f"wrote {args.out}: {settings.epochs} epochs, {report['seconds']:.0f} s")
+    return 0
 
 
 def _train_cnn(args: argparse.Namespace) -> int:

@@ -366,10 +366,13 @@ class VictimDetector:
     network_gate: float | None = None  # the lying-body cascade searches only where the network's victim heat reaches this
     network_verifier: str | Path | None = None  # a second look at the network's victim boxes (victims.verify, target network)
     network_verify_threshold: float | None = None  # None: that verifier's own
+    box_head: str | Path | None = None  # the second stage at the network's victim boxes (victims.roi; instead of network_verifier)
+    box_head_threshold: float | None = None  # victim probability a refined box needs; None: the head's own
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
     _network: object = field(default=None, repr=False)
     _network_verifier: object = field(default=None, repr=False)
+    _box_head: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if self.verifier:
@@ -411,6 +414,14 @@ class VictimDetector:
                 if self._network_verifier.target != "network":
                     raise ValueError(f"{self.network_verifier} verifies {self._network_verifier.target} windows, "
                                      "not the network's boxes; train one with 'sarbot victims train-verifier --network'")
+            if self.box_head:
+                if self.network_verifier:
+                    raise ValueError("a box head and a network verifier both take the second look at the network's boxes; name one")
+                from sarbot.victims.roi import RoiHead
+
+                self._box_head = RoiHead(self.box_head, self.box_head_threshold)
+        elif self.box_head or self.network_verifier:
+            raise ValueError("a box head or network verifier needs the network it looks after")
 
     @property
     def window(self) -> tuple[int, int]:
@@ -574,9 +585,15 @@ class VictimDetector:
         bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
         thr = self._network.threshold
         v = self._network_verifier
-        cand = min(thr, v.candidate_threshold) if v is not None else thr
+        head = self._box_head
+        cand = min(thr, v.candidate_threshold) if v is not None else \
+            min(thr, head.candidate_threshold) if head is not None else thr
         dets, heat = self._network.detect_with_heat(bgr, cand)
         gate = SearchGate.from_heat(heat, (image.shape[1], image.shape[0]), self.network_gate) if self.network_gate else None
+        if head is not None:
+            kept = [d for d in dets if d.kind == "standing" and d.score >= thr]
+            victims = head.refine(bgr, [d for d in dets if d.kind != "standing"])
+            return sorted(self._disparity_checked(kept + victims, bands), key=lambda d: -d.score), gate
         dets = self._disparity_checked(dets, bands)
         if v is None:
             return dets, gate
@@ -639,11 +656,16 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
     kw.update(overrides)
     if kw["network"] and "verify_threshold" not in overrides and cfg.verify_threshold_with_network is not None:
         kw["verify_threshold"] = cfg.verify_threshold_with_network  # the cascade refines the network's finds: surer windows only
-    if "network_verifier" not in overrides:  # the shipped one belongs to the shipped network (looked for only then)
-        net, kw["network_verifier"] = kw["network"], None
-        if net and cfg.network_verify:
-            kw["network_verifier"] = cfg.network_verifier or \
-                (default_network_verifier() if Path(net).resolve() == default_network().resolve() else None)
+    shipped_net = bool(kw["network"]) and Path(kw["network"]).resolve() == default_network().resolve()
+    if "box_head" not in overrides:  # the shipped head belongs to the shipped network, as the verifier
+        kw["box_head"] = (cfg.box_head_model or (default_box_head() if shipped_net else None)) \
+            if kw["network"] and cfg.box_head else None
+        kw.setdefault("box_head_threshold", cfg.box_head_threshold)
+    if kw["box_head"]:  # it takes the second look instead of the verifier
+        kw["network_verifier"] = None
+    elif "network_verifier" not in overrides:  # the shipped one belongs to the shipped network (looked for only then)
+        kw["network_verifier"] = (cfg.network_verifier or (default_network_verifier() if shipped_net else None)) \
+            if kw["network"] and cfg.network_verify else None
     return VictimDetector(**kw)
 
 
@@ -661,6 +683,12 @@ def default_network() -> Path:
     """The shipped centre-point network (ONNX, with its .json beside it)."""
     return _shipped("victims_cnn.onnx", "network", "train one with 'sarbot victims train-cnn' or set victims.use_network: false",
                     beside=".json")
+
+
+def default_box_head() -> Path:
+    """The shipped second stage at the shipped network's boxes (ONNX, with its .json beside it)."""
+    return _shipped("victims_cnn_box_head.onnx", "box head",
+                    "train one with 'sarbot victims train-box-head' or set victims.box_head: false", beside=".json")
 
 
 def default_network_verifier() -> Path:

@@ -1,0 +1,193 @@
+"""The network's second stage (victims.roi): crops, labels, training, the exported head in OpenCV."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from sarbot.victims import roi
+from sarbot.victims.detection import Detection
+
+
+def test_crops_are_centred_on_the_box_with_room_for_a_loosely_placed_body():
+    r = roi.crop_rects(np.array([[100, 200, 60, 12], [0, 0, 10, 10], [50, 50, 20, 40]]))
+    np.testing.assert_allclose(r[0], [130 - 54, 206 - 27, 108, 54])  # 1.8 x the width, the crop's aspect
+    assert r[1, 2] == roi.MIN_CROP_W  # a tiny box still shows its surroundings
+    assert r[2, 2] == pytest.approx(1.8 * 2 * 40)  # a high box: the crop is twice as wide as its height allows
+    np.testing.assert_allclose(r[:, 2] / r[:, 3], roi.CROP[0] / roi.CROP[1])
+
+
+def test_encode_and_decode_are_inverse_and_in_crop_units():
+    boxes = np.array([[100.0, 200, 60, 12], [5, 7, 30, 20]])
+    rects = roi.crop_rects(boxes + [[3, -2, 10, 4], [0, 0, 0, 0]])
+    c = roi.encode(boxes, rects)
+    assert np.all((c > 0) & (c < 1))  # inside their crops
+    np.testing.assert_allclose(roi.decode(c, rects), boxes)
+    # a head predicting x1 < x0 gives an empty box, not a negative width
+    assert roi.decode(np.array([[0.6, 0.4, 0.5, 0.6]]), rects[:1])[0, 2] == 0
+
+
+def test_a_crop_shows_the_image_there_and_grey_outside_it():
+    img = np.zeros((480, 640, 3), np.uint8)
+    img[200:212, 100:160] = (0, 0, 255)  # a red bar
+    x = roi.crops(img, roi.crop_rects(np.array([[100, 200, 60, 12], [-30, -30, 40, 20]])))
+    assert x.shape == (2, roi.CROP[1], roi.CROP[0], 3)
+    h, w = roi.CROP[1], roi.CROP[0]
+    assert tuple(x[0, h // 2, w // 2]) == (0, 0, 255)  # the bar at the crop's centre
+    assert tuple(x[0, 2, 2]) == (0, 0, 0)  # the dark image around it
+    assert tuple(x[1, 1, 1]) == (roi.GREY,) * 3  # outside the frame
+    big = roi.crops(img, roi.crop_rects(np.array([[0, 100, 600, 120]])))  # shrinking 10x: averaged, not sampled
+    assert 0 < big[0, :, :, 2].max() < 255
+    with pytest.raises(ValueError, match="uint8 BGR"):
+        roi.crops(img[..., 0], np.zeros((1, 4)))
+
+
+def test_labels_by_overlap_with_the_people_in_the_frame():
+    gt = np.array([[100, 100, 80, 16], [400, 300, 30, 60]], float)
+    cls = np.array([1, 4])  # head-left, standing
+    cands = np.array([[102, 101, 78, 15], [150, 100, 80, 16], [400, 300, 30, 60], [0, 0, 50, 10]], float)
+    c, j = roi.label(cands, gt, cls)
+    assert c.tolist() == [1, -1, 4, 0]  # the second overlaps too little to say (IoU 0.23)
+    assert j.tolist() == [0, 0, 1, -1]
+    c, j = roi.label(cands, np.zeros((0, 4)), np.zeros(0, int))
+    assert c.tolist() == [0, 0, 0, 0] and j.tolist() == [-1] * 4
+
+
+def test_jittered_boxes_scatter_around_the_true_box():
+    rng = np.random.default_rng(0)
+    j = roi.jittered(np.array([[100, 100, 80, 16]]), rng, 2000)
+    cx = j[:, 0] + j[:, 2] / 2
+    assert abs(np.median(cx) - 140) < 2 and abs(np.median(np.log(j[:, 2] / 80))) < 0.03
+    assert 0.25 < np.std(np.log(j[:, 3] / 16)) < 0.35
+
+
+def _synthetic(n, rng):
+    """BGR frames 480 x 640 with bars: head-left (red end left), head-right (red end right), and grey blocks (background)."""
+    imgs, gts = [], []
+    for _ in range(n):
+        img = np.full((480, 640, 3), 90, np.uint8) + rng.integers(0, 20, (480, 640, 1), dtype=np.uint8)
+        bs = []
+        for k in range(2):
+            w = int(rng.integers(50, 150)); h = w // 5
+            x, y = int(rng.integers(0, 640 - w)), int(rng.integers(240 * k, 240 * k + 240 - h))
+            img[y:y + h, x:x + w] = (230, 160, 40)
+            right = bool(rng.random() < 0.5)
+            img[y:y + h, (x + w - h if right else x):(x + w if right else x + h)] = (30, 30, 230)
+            bs.append((2 if right else 1, x, y, w, h))
+        bx, by = int(rng.integers(0, 560)), int(rng.integers(0, 450))
+        img[by:by + 25, bx:bx + 70] = (60, 60, 60)
+        imgs.append(img)
+        gts.append(np.array(bs, float))
+    return imgs, gts
+
+
+def _samples(imgs, gts, rng):
+    xs, cl, tg, hb = [], [], [], []
+    for img, g in zip(imgs, gts):
+        boxes = np.concatenate([roi.jittered(g[:, 1:], rng, 6), roi.random_boxes(rng, 6)])
+        c, j = roi.label(boxes, g[:, 1:], g[:, 0].astype(int))
+        rects = roi.crop_rects(boxes)
+        xs.append(roi.crops(img, rects)); cl.append(c)
+        t = np.zeros((len(boxes), 4), np.float32)
+        t[j >= 0] = roi.encode(g[j[j >= 0], 1:], rects[j >= 0])
+        tg.append(t); hb.append(j >= 0)
+    return roi.Samples(np.concatenate(xs), np.concatenate(cl), np.concatenate(tg), np.concatenate(hb))
+
+
+@pytest.fixture(scope="module")
+def tiny_head(tmp_path_factory):
+    """A width-8 head trained for 8 epochs on crops of 40 synthetic frames: (path, report)."""
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    rng = np.random.default_rng(0)
+    s = _samples(*_synthetic(40, rng), rng)
+    out = tmp_path_factory.mktemp("head") / "h.onnx"
+    rep = roi.train(s, out, roi.TrainSettings(epochs=8, batch=64, lr=5e-3, width=8), val=s, log=None)
+    return out, rep
+
+
+def test_the_head_learns_the_class_and_box_and_opencv_runs_it(tiny_head, tmp_path):
+    out, rep = tiny_head
+    h = rep["history"]
+    assert h[-1]["cls"] < 0.5 * h[0]["cls"] and h[-1]["box"] < 0.7 * h[0]["box"]
+    assert json.loads(out.with_suffix(".json").read_text())["classes"] == list(roi.CLASSES)
+    head = roi.RoiHead(out, threshold=0.5, candidate_threshold=0.3)
+    imgs, gts = _synthetic(6, np.random.default_rng(9))
+    from sarbot.victims.data import iou
+
+    before, after, kind_right, n = [], [], 0, 0
+    rng = np.random.default_rng(1)
+    for img, g in zip(imgs, gts):
+        loose = roi.jittered(g[:, 1:], rng, 1, shift=0.1, log_scale=0.2)
+        dets = head.refine(img, [Detection("head-left", *(int(v) for v in b), 0.5) for b in loose])
+        before += list(np.diag(iou(loose, g[:, 1:])))
+        m = iou(np.array([d.box for d in dets], float).reshape(-1, 4), g[:, 1:])
+        for j in range(len(g)):
+            n += 1
+            if len(dets) and m[:, j].max() > 0.3:
+                i = int(m[:, j].argmax())
+                after.append(m[i, j])
+                kind_right += dets[i].kind == roi.CLASSES[int(g[j, 0])]
+    assert len(after) >= 0.8 * n  # the bars are kept
+    assert np.median(after) > np.median(before)  # and their boxes placed better than the loose candidates
+    assert kind_right >= 0.8 * len(after)  # the red end says which way the head lies
+    # the grey block alone is not a victim
+    assert head.refine(imgs[0], [Detection("head-left", 0, 0, 8, 8, 0.2)]) == []  # below the candidate threshold
+    assert head.assess(imgs[0], np.zeros((0, 4)))[0].shape == (0, len(roi.CLASSES))
+
+
+def test_a_head_file_must_match_this_sarbots_crops(tiny_head, tmp_path):
+    out, _ = tiny_head
+    (tmp_path / "h.onnx").write_bytes(out.read_bytes())
+    meta = json.loads(out.with_suffix(".json").read_text())
+    (tmp_path / "h.json").write_text(json.dumps({**meta, "crop": [96, 48]}))
+    with pytest.raises(ValueError, match="crop"):
+        roi.RoiHead(tmp_path / "h.onnx")
+    (tmp_path / "h.json").unlink()
+    with pytest.raises(FileNotFoundError, match="h.json"):
+        roi.RoiHead(tmp_path / "h.onnx")
+    with pytest.raises(ValueError, match="threshold must be in"):
+        roi.RoiHead(out, threshold=1.5)
+
+
+def test_a_crop_cache_of_other_data_is_refused(tmp_path):
+    s = roi.Samples(np.zeros((2, roi.CROP[1], roi.CROP[0], 3), np.uint8), np.array([0, 1]), np.zeros((2, 4), np.float32),
+                    np.array([False, True]))
+    s.save(tmp_path / "c.npz", {"datasets": ["a"]})
+    assert roi.Samples.load(tmp_path / "c.npz", {"datasets": ["a"]}).cls.tolist() == [0, 1]
+    with pytest.raises(ValueError, match="holds crops of"):
+        roi.Samples.load(tmp_path / "c.npz", {"datasets": ["b"]})
+
+
+def test_a_box_head_needs_the_network_and_is_not_a_second_verifier(tiny_head):
+    from sarbot.victims.detect import VictimDetector
+
+    with pytest.raises(ValueError, match="needs the network"):
+        VictimDetector(lying=False, upper_body=False, box_head=tiny_head[0])
+
+
+def test_train_box_head_learns_from_a_drive_and_the_detector_uses_it(sim_frames, tmp_path, capsys):
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    from sarbot.cli import main
+    from sarbot.config import load_config
+    from sarbot.victims.detect import detector_from_config
+
+    head = tmp_path / "h.onnx"
+    args = ["victims", "train-box-head", str(sim_frames), "--validation", str(sim_frames), "--out", str(head),
+            "--samples", str(tmp_path / "c.npz"), "--epochs", "2", "--width", "4", "--batch", "64", "--json"]
+    assert main(args) == 0
+    rep = json.loads(capsys.readouterr().out)
+    counts = rep["class_counts"]
+    assert counts["background"] > 0 and counts["head-left"] + counts["head-right"] + counts["other-pose"] > 0
+    assert len(rep["history"]) == 2 and (tmp_path / "c.npz").is_file() and (tmp_path / "c.val.npz").is_file()
+    assert main(args[:-3] + ["--background", "5", "--epochs", "1"]) == 2  # the cache is of other settings
+    assert "holds crops of" in capsys.readouterr().err
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"victims:\n  box_head: true\n  box_head_model: {head}\n  box_head_threshold: 0.01\n")
+    det = detector_from_config(load_config(cfg).victims)
+    assert det._box_head is not None and det._network_verifier is None  # the head takes the second look instead
+    img = cv2.imread(str(sorted((sim_frames / "images").iterdir())[6]))
+    dets = det.detect(img)
+    assert all(d.kind in ("head-left", "head-right", "other-pose", "standing", "upper-body") for d in dets)
+    assert main(["victims", "train-box-head", str(sim_frames), "--out", str(head), "--sample-threshold", "1.5"]) == 2
+    assert "--sample-threshold must be in (0, 1)" in capsys.readouterr().err
