@@ -471,11 +471,12 @@ class VictimsConfig(Section):
     ``verify_threshold_with_network`` on. With ``network_verify`` the ``network_verifier`` (null:
     the shipped one) takes a second look at the network's victim boxes from its candidate
     heat on and keeps those scoring ``network_verify_threshold`` (null: its own); the
-    tracker's detector only with ``track_network_verify``. With ``box_head`` the network's second
-    stage instead (``box_head_model``, null: the shipped one, for the shipped network only) looks
-    at each victim box at full resolution, keeps it from victim probability
-    ``box_head_threshold`` on (null: the head's own) and places its box; the tracker's detector
-    only with ``track_box_head``.
+    tracker's detector only with ``track_network_verify``. With ``box_head`` (the default) the
+    network's second stage takes that look instead (``box_head_model``, null: the shipped one,
+    for the shipped network only): at full resolution it looks at each of the network's victim
+    boxes and the cascade's windows, keeps those from victim probability ``box_head_threshold``
+    on (null: the head's own) and places their boxes; the tracker's detector too with
+    ``track_box_head``.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
     ``track_disparity_sigma_px``); only detections of ``track_kinds`` nearer than
@@ -505,10 +506,10 @@ class VictimsConfig(Section):
     network_verifier: str | None = None  # its model (FileStorage XML, target network); null: the shipped one
     network_verify_threshold: float | None = None  # null: that model's own threshold
     track_network_verify: bool = False  # the tracker's detector takes the second look too (off: it confirms over frames instead)
-    box_head: bool = False  # the network's second stage (victims.roi) at its victim boxes, instead of network_verify
+    box_head: bool = True  # the network's second stage (victims.roi) at its and the cascade's victim boxes, instead of network_verify
     box_head_model: str | None = None  # its ONNX file (HEAD.json beside it); null: the shipped one
     box_head_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # victim probability kept; null: the head's own
-    track_box_head: bool = False  # the tracker's detector uses the box head too
+    track_box_head: bool = True  # the tracker's detector uses the box head too
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)
     body_max_m: float = Field(2.2, gt=0.0)

@@ -191,3 +191,25 @@ def test_train_box_head_learns_from_a_drive_and_the_detector_uses_it(sim_frames,
     assert all(d.kind in ("head-left", "head-right", "other-pose", "standing", "upper-body") for d in dets)
     assert main(["victims", "train-box-head", str(sim_frames), "--out", str(head), "--sample-threshold", "1.5"]) == 2
     assert "--sample-threshold must be in (0, 1)" in capsys.readouterr().err
+
+
+def test_the_shipped_box_head_decides_which_victim_boxes_stay_and_places_them(sim_frames):
+    from sarbot.victims.detect import VictimDetector, default_box_head, default_network
+
+    plain = VictimDetector(lying=False, upper_body=False, network=default_network(), network_threshold=0.3)
+    img = max((cv2.imread(str(p)) for p in sorted((sim_frames / "images").iterdir())),
+              key=lambda f: len([d for d in plain.detect(f) if d.kind != "standing"]))
+    cands = [d for d in plain.detect(img) if d.kind != "standing"]
+    assert cands, "the shipped network sees someone on the drive"
+
+    def head(t):
+        return VictimDetector(lying=False, upper_body=False, network=default_network(), network_threshold=0.9,
+                              box_head=default_box_head(), box_head_threshold=t)
+
+    got = head(1e-6).detect(img)
+    victims = [d for d in got if d.kind != "standing"]
+    # victims come from the head's candidate heat (0.3) on, not the network's 0.9; refined, so placed anew
+    assert 0 < len(victims) <= len(cands) and all(0 < d.score <= 1 for d in victims)
+    assert all(d.kind in ("head-left", "head-right", "other-pose") for d in victims)
+    assert all(d.score >= 0.9 for d in got if d.kind == "standing")
+    assert [d for d in head(1 - 1e-6).detect(img) if d.kind != "standing"] == []

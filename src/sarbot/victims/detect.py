@@ -547,6 +547,11 @@ class VictimDetector:
         net, gate = self._network_detections(image, bands) if self._network is not None else ([], None)  # its boxes first
         lying = self._lying_detections(image, grey, bands, gate) if "lying" in self._classifiers else []
         upper = self._upper_detections(grey, upper_bands) if "upper_body" in self._classifiers else []
+        if self._box_head is not None:  # the head looks at the network's and the cascade's boxes alike
+            bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+            standing = [d for d in net if d.kind == "standing"]
+            victims = self._box_head.refine(bgr, [d for d in net if d.kind != "standing"] + lying)
+            net, lying = sorted(standing + self._disparity_checked(victims, bands), key=lambda d: -d.score), []
         dets = net + _not_seen_yet(lying, net)
         return dets + _not_seen_yet(upper, dets)
 
@@ -579,6 +584,8 @@ class VictimDetector:
     def _network_detections(self, image: np.ndarray, bands: GroundPrior | None) -> tuple[list[Detection], SearchGate | None]:
         """The network's detections and, with ``network_gate``, the cascade's search gate from its heat.
 
+        With a box head the victim boxes are its candidates (from its candidate threshold on, unchecked:
+        :meth:`detect` checks the boxes the head places).
         Without a network verifier a box is kept from the network's threshold on; with one, victim
         boxes from its candidate threshold on are kept where the verifier scores them a body
         (standing people still need the network's threshold)."""
@@ -590,10 +597,8 @@ class VictimDetector:
             min(thr, head.candidate_threshold) if head is not None else thr
         dets, heat = self._network.detect_with_heat(bgr, cand)
         gate = SearchGate.from_heat(heat, (image.shape[1], image.shape[0]), self.network_gate) if self.network_gate else None
-        if head is not None:
-            kept = [d for d in dets if d.kind == "standing" and d.score >= thr]
-            victims = head.refine(bgr, [d for d in dets if d.kind != "standing"])
-            return sorted(self._disparity_checked(kept + victims, bands), key=lambda d: -d.score), gate
+        if head is not None:  # standing people from the network's threshold on; victim candidates for the head (detect)
+            return [d for d in dets if d.score >= (thr if d.kind == "standing" else head.candidate_threshold)], gate
         dets = self._disparity_checked(dets, bands)
         if v is None:
             return dets, gate

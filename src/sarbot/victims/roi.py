@@ -412,13 +412,14 @@ class RoiHead:
         return p / p.sum(axis=1, keepdims=True), decode(corners, rects)
 
     def refine(self, image: np.ndarray, candidates: list) -> list:
-        """The victims among the network's ``candidates`` (:class:`~sarbot.victims.detection.Detection` s,
-        those from :attr:`candidate_threshold` on): each crop's kind (the likeliest victim class), its
-        refined box clipped to the image and its score, the victim probability; kept from :attr:`threshold`
-        on; refined boxes overlapping more than :attr:`nms_iou` keep the likeliest. Best first."""
+        """The victims among ``candidates`` (:class:`~sarbot.victims.detection.Detection` s: the network's
+        from :attr:`candidate_threshold` on, the cascade's): each crop's kind (the likeliest victim class),
+        its refined box clipped to the image and its score, the victim probability; kept from
+        :attr:`threshold` on; refined boxes overlapping more than :attr:`nms_iou` keep the likeliest
+        (two candidates on one body end on one box). Best first."""
         from sarbot.victims.detection import Detection
 
-        cands = [d for d in candidates if d.score >= self.candidate_threshold]
+        cands = list(candidates)
         if not cands:
             return []
         p, boxes = self.assess(image, np.array([d.box for d in cands], np.float64))
