@@ -213,3 +213,13 @@ def test_the_shipped_box_head_decides_which_victim_boxes_stay_and_places_them(si
     assert all(d.kind in ("head-left", "head-right", "other-pose") for d in victims)
     assert all(d.score >= 0.9 for d in got if d.kind == "standing")
     assert [d for d in head(1 - 1e-6).detect(img) if d.kind != "standing"] == []
+
+
+def test_box_head_settings_are_validated_and_the_tracker_follows_them():
+    from sarbot.config import ConfigError, config_from_dict
+
+    with pytest.raises(ConfigError, match=r"victims\.box_head_threshold"):
+        config_from_dict({"victims": {"box_head_threshold": 1.5}})
+    cfg = config_from_dict({"victims": {"track_box_head": False}}).victims
+    assert cfg.box_head and not cfg.for_tracking().box_head
+    assert config_from_dict({}).victims.for_tracking().box_head  # by default the tracker's detector uses it too
