@@ -24,12 +24,10 @@ are in the caller's image pixels.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import sys
 import time
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -314,18 +312,11 @@ def export_onnx(net, out: Path, info: dict) -> None:
     """Write the network as ONNX (input ``image`` 1 × 3 × H × W) and ``out.json`` beside it, atomically."""
     import torch
 
-    net.eval()
+    from sarbot.victims.onnx_model import write_model
+
     W, H = INPUT_SIZE
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp.onnx")
-    with warnings.catch_warnings():  # the TorchScript exporter: no onnxscript needed, and OpenCV reads opset 13
-        warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(net, torch.zeros(1, 3, H, W), str(tmp), input_names=["image"],
-                          output_names=["heat", "size", "offset"], opset_version=13, dynamo=False)
     meta = {"format": FORMAT, "classes": list(CLASSES), "input_size": list(INPUT_SIZE), "stride": STRIDE, **info}
-    out.with_suffix(".json.tmp").write_text(json.dumps(meta, indent=1), encoding="utf-8")
-    os.replace(tmp, out)
-    os.replace(out.with_suffix(".json.tmp"), out.with_suffix(".json"))
+    write_model(net, torch.zeros(1, 3, H, W), out, ["image"], ["heat", "size", "offset"], meta)
 
 
 # ---------------------------------------------------------------- detection (OpenCV DNN, no PyTorch)
@@ -345,15 +336,9 @@ class CnnDetector:
     meta: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
-        p = Path(self.path)
-        side = p.with_suffix(".json")
-        if not p.is_file() or not side.is_file():
-            raise FileNotFoundError(f"victim network {p} or its {side.name} is missing")
-        self.meta = json.loads(side.read_text(encoding="utf-8"))
-        if self.meta.get("format") != FORMAT or tuple(self.meta.get("input_size", ())) != INPUT_SIZE:
-            raise ValueError(f"{side}: format {self.meta.get('format')} / input {self.meta.get('input_size')}, "
-                             f"expected format {FORMAT}, input {list(INPUT_SIZE)}")
-        self._net = cv2.dnn.readNetFromONNX(str(p))
+        from sarbot.victims.onnx_model import read_model
+
+        self.meta, self._net = read_model(self.path, "victim network", {"format": FORMAT, "input_size": list(INPUT_SIZE)})
         if not 0 < self.threshold < 1:
             raise ValueError(f"threshold must be in (0, 1), got {self.threshold}")
 

@@ -22,7 +22,6 @@ import math
 import os
 import sys
 import time
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -347,19 +346,12 @@ def export_onnx(net, out: Path, info: dict) -> None:
     """Write the head as ONNX (input ``crops`` N × 3 × CROP h × CROP w, any N) and ``out.json`` beside it, atomically."""
     import torch
 
-    net.eval()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp.onnx")
-    with warnings.catch_warnings():  # the TorchScript exporter, as victims.cnn
-        warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(net, torch.zeros(2, 3, CROP[1], CROP[0]), str(tmp), input_names=["crops"],
-                          output_names=["logits", "corners"], opset_version=13, dynamo=False,
-                          dynamic_axes={"crops": {0: "n"}, "logits": {0: "n"}, "corners": {0: "n"}})
+    from sarbot.victims.onnx_model import write_model
+
     meta = {"format": FORMAT, "classes": list(CLASSES), "crop": list(CROP), "context": CONTEXT, "min_crop_w": MIN_CROP_W,
             "threshold": 0.5, **info}
-    out.with_suffix(".json.tmp").write_text(json.dumps(meta, indent=1), encoding="utf-8")
-    os.replace(tmp, out)
-    os.replace(out.with_suffix(".json.tmp"), out.with_suffix(".json"))
+    write_model(net, torch.zeros(2, 3, CROP[1], CROP[0]), out, ["crops"], ["logits", "corners"], meta,
+                {"crops": {0: "n"}, "logits": {0: "n"}, "corners": {0: "n"}})
 
 
 # ---------------------------------------------------------------- running it (OpenCV DNN, no PyTorch)
@@ -379,15 +371,10 @@ class RoiHead:
     _net: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
-        p = Path(self.path)
-        side = p.with_suffix(".json")
-        if not p.is_file() or not side.is_file():
-            raise FileNotFoundError(f"box head {p} or its {side.name} is missing")
-        self.meta = json.loads(side.read_text(encoding="utf-8"))
-        want = {"format": FORMAT, "classes": list(CLASSES), "crop": list(CROP), "context": CONTEXT, "min_crop_w": MIN_CROP_W}
-        bad = {k: self.meta.get(k) for k, v in want.items() if self.meta.get(k) != v}
-        if bad:
-            raise ValueError(f"{side}: {bad} do not match this sarbot's box head {want}")
+        from sarbot.victims.onnx_model import read_model
+
+        self.meta, self._net = read_model(self.path, "box head", {"format": FORMAT, "classes": list(CLASSES), "crop": list(CROP),
+                                                                  "context": CONTEXT, "min_crop_w": MIN_CROP_W})
         if self.threshold is None:
             self.threshold = float(self.meta.get("threshold", 0.5))
         if self.candidate_threshold is None:
@@ -395,7 +382,6 @@ class RoiHead:
         for name in ("threshold", "candidate_threshold"):
             if not 0 < getattr(self, name) < 1:
                 raise ValueError(f"box head {name} must be in (0, 1), got {getattr(self, name)}")
-        self._net = cv2.dnn.readNetFromONNX(str(p))
 
     def assess(self, image: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Class probabilities (N, len(CLASSES)) and refined boxes (N, 4) (x, y, w, h, image px, not
