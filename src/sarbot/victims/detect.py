@@ -7,6 +7,11 @@ trained on head-left bodies; head-right bodies are found by running it on the
 mirrored image (or by a cascade of their own). Each detection's ``score`` is the
 number of raw windows merged into it (OpenCV's neighbour count).
 
+Beyond the chapter, a centre-point network (:mod:`sarbot.victims.cnn`) looks first and gates
+the cascade's search; with a box head (:mod:`sarbot.victims.roi`) a second stage then looks at
+every victim candidate, the network's and the cascade's, at full resolution, keeps the victims
+and places their boxes (its score: the victim probability).
+
 Stereo-guided search (beyond the chapter, :class:`GroundPrior`): each window size
 is searched only on the rows whose disparities fit a body that wide (width =
 metres · d / B), and a detection is kept only if its own disparity makes it a
@@ -366,7 +371,7 @@ class VictimDetector:
     network_gate: float | None = None  # the lying-body cascade searches only where the network's victim heat reaches this
     network_verifier: str | Path | None = None  # a second look at the network's victim boxes (victims.verify, target network)
     network_verify_threshold: float | None = None  # None: that verifier's own
-    box_head: str | Path | None = None  # the second stage at the network's victim boxes (victims.roi; instead of network_verifier)
+    box_head: str | Path | None = None  # the second stage at the network's victim boxes and the cascade's windows (victims.roi; instead of network_verifier)
     box_head_threshold: float | None = None  # victim probability a refined box needs; None: the head's own
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
@@ -665,7 +670,7 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
     if "box_head" not in overrides:  # the shipped head belongs to the shipped network, as the verifier
         kw["box_head"] = (cfg.box_head_model or (default_box_head() if shipped_net else None)) \
             if kw["network"] and cfg.box_head else None
-        kw.setdefault("box_head_threshold", cfg.box_head_threshold)
+    kw.setdefault("box_head_threshold", cfg.box_head_threshold)
     if kw["box_head"]:  # it takes the second look instead of the verifier
         kw["network_verifier"] = None
     elif "network_verifier" not in overrides:  # the shipped one belongs to the shipped network (looked for only then)
