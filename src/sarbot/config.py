@@ -475,7 +475,8 @@ class VictimsConfig(Section):
     network's second stage takes that look instead (``box_head_model``, null: the shipped one,
     for the shipped network only): at full resolution it looks at each of the network's victim
     boxes and the cascade's windows, keeps those from victim probability ``box_head_threshold``
-    on (null: the head's own) and places their boxes; the tracker's detector too with
+    on (null: the head's own) and places their boxes, looking ``box_head_passes`` times (each at
+    the box it placed before, null: the head's own); the tracker's detector too with
     ``track_box_head``.
     Tracking reports a victim seen in ``track_k`` of the last ``track_n`` frames
     within ``track_gate_m`` of its track (wider far away: 3 × the range error from
@@ -509,6 +510,7 @@ class VictimsConfig(Section):
     box_head: bool = True  # the network's second stage (victims.roi) at its and the cascade's victim boxes, instead of network_verify
     box_head_model: str | None = None  # its ONNX file (HEAD.json beside it); null: the shipped one
     box_head_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # victim probability kept; null: the head's own
+    box_head_passes: int | None = Field(None, ge=1, le=4)  # looks at each box, each at the box placed before; null: the head's own
     track_box_head: bool = True  # the tracker's detector uses the box head too
     stereo_guided: bool = True
     body_min_m: float = Field(0.8, gt=0.0)

@@ -223,3 +223,36 @@ def test_box_head_settings_are_validated_and_the_tracker_follows_them():
     cfg = config_from_dict({"victims": {"track_box_head": False}}).victims
     assert cfg.box_head and not cfg.for_tracking().box_head
     assert config_from_dict({}).victims.for_tracking().box_head  # by default the tracker's detector uses it too
+
+
+def test_a_second_look_is_at_the_placed_box_and_scores_the_mean_of_both(sim_frames):
+    from sarbot.victims.detect import default_box_head
+
+    img = cv2.imread(str(sorted((sim_frames / "images").iterdir())[len(list((sim_frames / "images").iterdir())) // 2]))
+    boxes = np.concatenate([roi.random_boxes(np.random.default_rng(3), 6), [[200.0, 250, 90, 20], [400, 300, 60, 14]]])
+    once = roi.RoiHead(default_box_head(), threshold=1e-6, passes=1)
+    p1, b1 = once.assess(img, boxes)
+    q, c = once.assess(img, b1)
+    p, b = roi.RoiHead(default_box_head(), threshold=1e-6, passes=2).looks(img, boxes)
+    np.testing.assert_allclose(p, (p1 + q) / 2, atol=1e-5)
+    np.testing.assert_allclose(b, c, atol=1e-3)  # the second look places the box anew
+    # a box that cannot reach the threshold even if the second look were sure is not looked at again
+    v1 = p1[:, list(roi.VICTIM)].sum(axis=1)
+    lowest = int(np.argmin(v1))
+    t = min(0.999, (v1[lowest] + 1) / 2 + 1e-4)
+    p, b = roi.RoiHead(default_box_head(), threshold=t, passes=2).looks(img, boxes)
+    np.testing.assert_allclose(p[lowest], p1[lowest], atol=1e-6)
+    np.testing.assert_allclose(b[lowest], b1[lowest], atol=1e-6)
+    assert p[lowest, list(roi.VICTIM)].sum() < t
+    with pytest.raises(ValueError, match="passes must be an integer in 1..4"):
+        roi.RoiHead(default_box_head(), passes=0)
+
+
+def test_box_head_passes_are_validated_and_reach_the_head():
+    from sarbot.config import ConfigError, config_from_dict
+    from sarbot.victims.detect import detector_from_config
+
+    with pytest.raises(ConfigError, match=r"victims\.box_head_passes"):
+        config_from_dict({"victims": {"box_head_passes": 5}})
+    det = detector_from_config(config_from_dict({"victims": {"box_head_passes": 2, "use_cascade": False}}).victims)
+    assert det._box_head.passes == 2

@@ -373,6 +373,7 @@ class VictimDetector:
     network_verify_threshold: float | None = None  # None: that verifier's own
     box_head: str | Path | None = None  # the second stage at the network's victim boxes and the cascade's windows (victims.roi; instead of network_verifier)
     box_head_threshold: float | None = None  # victim probability a refined box needs; None: the head's own
+    box_head_passes: int | None = None  # looks of the head, each at the box it placed before; None: the head's own
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
     _network: object = field(default=None, repr=False)
@@ -424,7 +425,7 @@ class VictimDetector:
                     raise ValueError("a box head and a network verifier both take the second look at the network's boxes; name one")
                 from sarbot.victims.roi import RoiHead
 
-                self._box_head = RoiHead(self.box_head, self.box_head_threshold)
+                self._box_head = RoiHead(self.box_head, self.box_head_threshold, passes=self.box_head_passes)
         elif self.box_head or self.network_verifier:
             raise ValueError("a box head or network verifier needs the network it looks after")
 
@@ -671,6 +672,7 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
         kw["box_head"] = (cfg.box_head_model or (default_box_head() if shipped_net else None)) \
             if kw["network"] and cfg.box_head else None
     kw.setdefault("box_head_threshold", cfg.box_head_threshold)
+    kw.setdefault("box_head_passes", cfg.box_head_passes)
     if kw["box_head"]:  # it takes the second look instead of the verifier
         kw["network_verifier"] = None
     elif "network_verifier" not in overrides:  # the shipped one belongs to the shipped network (looked for only then)

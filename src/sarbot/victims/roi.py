@@ -360,13 +360,16 @@ def export_onnx(net, out: Path, info: dict) -> None:
 @dataclass
 class RoiHead:
     """The exported head, run with OpenCV's DNN module. ``threshold``: the victim probability a refined
-    box needs; ``candidate_threshold``: the network heat the boxes it looks at start at (None: the
-    model's own, from its ``.json``)."""
+    box needs; ``candidate_threshold``: the network heat the boxes it looks at start at; ``passes``:
+    how often the head looks, each time at the box it placed the time before (iterative refinement,
+    as a cascaded box head; the score is the mean over the looks). None: the model's own, from its
+    ``.json`` (1 pass if it names none)."""
 
     path: str | Path
     threshold: float | None = None
     candidate_threshold: float | None = None
     nms_iou: float = 0.5
+    passes: int | None = None
     meta: dict = field(default_factory=dict, repr=False)
     _net: object = field(default=None, repr=False)
 
@@ -382,6 +385,10 @@ class RoiHead:
         for name in ("threshold", "candidate_threshold"):
             if not 0 < getattr(self, name) < 1:
                 raise ValueError(f"box head {name} must be in (0, 1), got {getattr(self, name)}")
+        if self.passes is None:
+            self.passes = int(self.meta.get("passes", 1))
+        if not (isinstance(self.passes, int) and 1 <= self.passes <= 4):
+            raise ValueError(f"box head passes must be an integer in 1..4, got {self.passes!r}")
 
     def assess(self, image: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Class probabilities (N, len(CLASSES)) and refined boxes (N, 4) (x, y, w, h, image px, not
@@ -397,10 +404,28 @@ class RoiHead:
         p = np.exp(z)
         return p / p.sum(axis=1, keepdims=True), decode(corners, rects)
 
+    def looks(self, image: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`assess` :attr:`passes` times, each at the boxes the look before placed: class
+        probabilities (N, len(CLASSES)) averaged over the looks and the last look's boxes (N, 4).
+        A box that cannot reach :attr:`threshold` any more (even if every later look were sure) is
+        not looked at again; its probabilities stay the mean so far, below the threshold."""
+        p, b = self.assess(image, boxes)
+        total, n = p.copy(), np.ones(len(p))
+        for k in range(1, self.passes):
+            best_possible = (total[:, list(VICTIM)].sum(axis=1) + (self.passes - k)) / self.passes
+            again = np.flatnonzero(best_possible >= self.threshold)
+            if len(again) == 0:
+                break
+            q, b[again] = self.assess(image, b[again])
+            total[again] += q
+            n[again] += 1
+        return total / n[:, None], b
+
     def refine(self, image: np.ndarray, candidates: list) -> list:
         """The victims among ``candidates`` (:class:`~sarbot.victims.detection.Detection` s: the network's
-        from :attr:`candidate_threshold` on, the cascade's): each crop's kind (the likeliest victim class),
-        its refined box clipped to the image and its score, the victim probability; kept from
+        from :attr:`candidate_threshold` on, the cascade's), each seen :attr:`passes` times (:meth:`looks`):
+        its kind (the likeliest victim class), its refined box clipped to the image and its score, the
+        victim probability; kept from
         :attr:`threshold` on; refined boxes overlapping more than :attr:`nms_iou` keep the likeliest
         (two candidates on one body end on one box). Best first."""
         from sarbot.victims.detection import Detection
@@ -408,7 +433,7 @@ class RoiHead:
         cands = list(candidates)
         if not cands:
             return []
-        p, boxes = self.assess(image, np.array([d.box for d in cands], np.float64))
+        p, boxes = self.looks(image, np.array([d.box for d in cands], np.float64))
         victim = p[:, list(VICTIM)].sum(axis=1)
         kind = np.asarray(VICTIM)[p[:, list(VICTIM)].argmax(axis=1)]
         H, W = image.shape[:2]
