@@ -11,8 +11,8 @@ predicts the class of what it sees (:data:`CLASSES`, background first) and the b
 as the crop-normalised corners (x0, y0, x1, y1) ∈ [0, 1].
 
 Training (:func:`collect` samples, :func:`train`) needs PyTorch (the ``train`` extra) and
-writes ONNX with a ``.json`` beside it (classes, crop, threshold); :class:`RoiHead` runs it
-with OpenCV's DNN module. Images BGR, origin top-left; boxes (x, y, w, h) in image px.
+writes ONNX with a ``.json`` beside it (classes, crop, threshold, passes); :class:`RoiHead` runs it
+with OpenCV's DNN module, looking ``passes`` times, each time at the box it placed before. Images BGR, origin top-left; boxes (x, y, w, h) in image px.
 """
 
 from __future__ import annotations
