@@ -1,3 +1,4 @@
+import io
 import math
 
 import cv2
@@ -117,8 +118,12 @@ def test_windows_are_searched_where_the_disparity_fits_a_body_and_kept_if_body_w
 def test_detector_finds_synthetic_bodies_with_a_tiny_cascade(tiny_cascade_path, synth_dataset):
     det = VictimDetector(lying=tiny_cascade_path, upper_body=False, min_neighbors=1)
     ds = read_yolo_dataset(synth_dataset)
-    r = evaluate(det, ds, size=(160, 120), min_width=20, min_height=6)
+    log = io.StringIO()
+    r = evaluate(det, ds, size=(160, 120), min_width=20, min_height=6, log=log, every=2)
     assert r["images"] == len(ds.images)
+    lines = log.getvalue().splitlines()  # progress: every 2 images and at the end, the last with the final recall
+    assert len(lines) == (len(ds.images) + 1) // 2 and lines[-1].startswith(f"eval {len(ds.images)}/{len(ds.images)} images")
+    assert f"recall {r['recall']:.3f}" in lines[-1]
     assert r["iou30"]["recall"] >= 0.5  # a 3-stage cascade: found, not yet clean
     assert set(r) >= {"images", "recall", "precision", "fp_per_image", "iou30", "ms_per_frame"}
     img = cv2.imread(str(ds.images[0].path))

@@ -191,7 +191,8 @@ def _eval(args: argparse.Namespace) -> int:
     ds = read_yolo_dataset(args.dataset)
     det = _detector(args, cfg)
     bands = _stereo_bands_fn(Path(args.dataset), cfg, full, det) if args.stereo else None
-    r = evaluate(det, ds, bands_fn=bands, limit=args.limit, min_width=cfg.train.min_box_width_px, min_height=cfg.train.min_box_height_px)
+    r = evaluate(det, ds, bands_fn=bands, limit=args.limit, min_width=cfg.train.min_box_width_px, min_height=cfg.train.min_box_height_px,
+                 log=sys.stderr)
     r["stereo_guided"] = bool(args.stereo)
     r["upper_body"] = "upper_body" in det._classifiers
     r["lying_cascade"] = str(det.lying) if det.lying else None

@@ -32,13 +32,15 @@ class _Counts:
 
 
 def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = (640, 480), min_width: float = 30.0,
-             min_height: float = 8.0, bands_fn=None, limit: int | None = None) -> dict:
-    """Figures at IoU ≥ 0.5 (top level) and ≥ 0.3 (``iou30``), per class, and ``ms_per_frame`` (median)."""
+             min_height: float = 8.0, bands_fn=None, limit: int | None = None, log=None, every: int = 100) -> dict:
+    """Figures at IoU ≥ 0.5 (top level) and ≥ 0.3 (``iou30``), per class, and ``ms_per_frame`` (median).
+    With ``log`` (a text stream) a progress line every ``every`` images: images done, recall so far, time."""
     names = ds.classes or [str(i) for i in sorted({b.cls for im in ds.images for b in im.boxes})]
     res = {t: {"tp": 0, "fp": 0, "classes": {n: _Counts() for n in names}} for t in (0.5, 0.3)}
     times = []
     images = ds.images[:limit] if limit else ds.images
-    for im in images:
+    start = time.perf_counter()
+    for no, im in enumerate(images, 1):
         img = cv2.imread(str(im.path), cv2.IMREAD_COLOR)
         sx, sy = size[0] / img.shape[1], size[1] / img.shape[0]
         if (img.shape[1], img.shape[0]) != size:
@@ -72,6 +74,12 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
                     r["tp"] += int(not all(ignore[j] for j in np.flatnonzero(m[i] >= t)))
                 else:
                     r["fp"] += 1
+        if log is not None and (no % every == 0 or no == len(images)):
+            r = res[0.5]
+            gt_n = sum(c.gt for c in r["classes"].values())
+            found = sum(c.found for c in r["classes"].values())
+            print(f"eval {no}/{len(images)} images: recall {found / gt_n if gt_n else float('nan'):.3f}, "
+                  f"{r['fp'] / no:.3f} FP/image, {time.perf_counter() - start:.0f} s", file=log, flush=True)
 
     def summary(r):
         gt = sum(c.gt for c in r["classes"].values())
