@@ -499,7 +499,6 @@ class VictimsConfig(Section):
     use_cascade: bool = True  # the lying-body cascade (and its verifier); the upper-body cascade is ``upper_body``
     network: str | None = None  # network ONNX file (MODEL.json beside it); null: the shipped one
     network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # minimum peak heat; null: the network's own
-    network_flip: bool = False  # the network also sees the mirrored frame, its outputs averaged (flip test)
     track_network_threshold: float | None = Field(None, gt=0.0, lt=1.0)  # the same for the tracker, which confirms
     # over frames and so can take weaker sightings; null: the network's own ("track_threshold" in its .json)
     network_gate: float | None = Field(0.2, gt=0.0, lt=1.0)  # cascades search only where the network's victim heat reaches this; null: everywhere

@@ -187,25 +187,3 @@ def test_train_cnn_names_a_bad_zoom_before_reading_any_frame(tmp_path):
 
     with pytest.raises(SystemExit, match=r"--zoom needs 0.25 <= LO <= HI <= 4, got \[2.0, 1.0\]"):
         main(["victims", "train-cnn", str(tmp_path / "no-such-dataset"), "--out", str(tmp_path / "n.onnx"), "--zoom", "2", "1"])
-
-
-def test_the_flip_test_sees_a_mirrored_frame_as_the_mirror_of_the_frame():
-    """Averaged with its mirror, the network's output for a mirrored frame is the mirrored output:
-    maps flipped back, head-left and head-right swapped, cell offsets 1 - o (cells along x)."""
-    from sarbot.victims.detect import default_network
-
-    img = np.random.default_rng(3).integers(0, 255, (480, 640, 3), np.uint8)
-    cv2.rectangle(img, (200, 300), (330, 330), (40, 60, 200), -1)  # something body-shaped to put heat on
-    plain = cnn.CnnDetector(default_network())
-    flip = cnn.CnnDetector(default_network(), flip=True)
-    h, s, o = flip.raw(img)
-    mh, ms, mo = flip.raw(np.ascontiguousarray(img[:, ::-1]))
-    left, right = cnn.CLASSES.index("head-left"), cnn.CLASSES.index("head-right")
-    assert np.allclose(h[left], mh[right][:, ::-1], atol=1e-6) and np.allclose(h[3], mh[3][:, ::-1], atol=1e-6)
-    assert np.allclose(s, ms[:, :, ::-1], atol=1e-6)
-    assert np.allclose(o[0], 1.0 - mo[0][:, ::-1], atol=1e-6) and np.allclose(o[1], mo[1][:, ::-1], atol=1e-6)
-    # and it is the mean of the frame's and the mirror's outputs, not the frame's alone
-    ph, _, _ = plain.raw(img)
-    pmh, _, _ = plain.raw(np.ascontiguousarray(img[:, ::-1]))
-    assert np.allclose(h[left], (ph[left] + pmh[right][:, ::-1]) / 2, atol=1e-6)
-    assert not np.allclose(h, ph, atol=1e-4)

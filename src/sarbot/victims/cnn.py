@@ -41,7 +41,6 @@ KINDS = {"head-left": "head-left", "head-right": "head-right", "other-pose": "ot
 FLIP_CLASS = {0: 1, 1: 0, 2: 2, 3: 3}  # a mirrored head-left body lies head-right
 INPUT_SIZE = (320, 240)  # network input (width, height) px: the 640 × 480 frame halved
 STRIDE = 4  # output cell size in input px
-_MIRROR_CLASS = [CLASSES.index({"head-left": "head-right", "head-right": "head-left"}.get(c, c)) for c in CLASSES]
 FORMAT = 1
 
 
@@ -328,14 +327,11 @@ class CnnDetector:
     """Runs an exported network with OpenCV's DNN module and decodes its peaks into boxes.
 
     ``threshold``: minimum heat (0–1) of a peak; ``nms_iou``: boxes of any class
-    overlapping more than this keep the highest-scoring one. With ``flip`` the network also
-    sees the mirrored frame and the two outputs are averaged (CenterNet's flip test: the
-    mirrored heat maps flipped back, head-left and head-right swapped), at twice the cost."""
+    overlapping more than this keep the highest-scoring one."""
 
     path: str | Path
     threshold: float = 0.3
     nms_iou: float = 0.5
-    flip: bool = False
     _net: object = field(default=None, repr=False)
     meta: dict = field(default_factory=dict, repr=False)
 
@@ -350,19 +346,7 @@ class CnnDetector:
         """Network outputs for a BGR image of any size: heat (C, gh, gw), size (2, gh, gw), offset (2, gh, gw)."""
         if img.ndim != 3 or img.shape[2] != 3:
             raise ValueError(f"need a BGR image (H, W, 3), got shape {img.shape}")
-        small = cv2.resize(img, INPUT_SIZE, interpolation=cv2.INTER_LINEAR)
-        heat, size, off = self._forward(small)
-        if not self.flip:
-            return heat, size, off
-        fh, fs, fo = (a[:, :, ::-1] for a in self._forward(small[:, ::-1]))
-        fh = fh[_MIRROR_CLASS]  # the mirror's head-left is a head-right
-        # a centre at cell x + o in the mirror is at (gw - 1 - x) + (1 - o) here
-        fo = np.stack([1.0 - fo[0], fo[1]])
-        return (heat + fh) / 2, (size + fs) / 2, (off + fo) / 2
-
-    def _forward(self, small: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The network's outputs for a BGR image already at :data:`INPUT_SIZE`."""
-        blob = cv2.dnn.blobFromImage(np.ascontiguousarray(small), 1 / 255.0, swapRB=True, crop=False)
+        blob = cv2.dnn.blobFromImage(img, 1 / 255.0, INPUT_SIZE, swapRB=True, crop=False)
         self._net.setInput(blob)
         heat, size, off = self._net.forward(["heat", "size", "offset"])
         return heat[0], size[0], off[0]

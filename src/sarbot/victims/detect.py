@@ -367,7 +367,6 @@ class VictimDetector:
     verify_threshold: float | None = None  # None: the verifier model's own
     network: str | Path | None = None  # the centre-point network (victims.cnn, ONNX); None: none
     network_threshold: float | None = None  # minimum peak heat; None: the network's own (its .json), else 0.3
-    network_flip: bool = False  # the network also sees the mirrored frame, outputs averaged (CnnDetector.flip)
     for_tracking: bool = False  # the network's own threshold is then its "track_threshold" (k-of-n confirms)
     network_gate: float | None = None  # the lying-body cascade searches only where the network's victim heat reaches this
     network_verifier: str | Path | None = None  # a second look at the network's victim boxes (victims.verify, target network)
@@ -410,7 +409,7 @@ class VictimDetector:
         if self.network:
             from sarbot.victims.cnn import CnnDetector
 
-            self._network = CnnDetector(self.network, flip=self.network_flip)
+            self._network = CnnDetector(self.network)
             thr = self.network_threshold if self.network_threshold is not None else \
                 self._network.meta.get("track_threshold" if self.for_tracking else "threshold", 0.3)
             self._network.threshold = float(thr)
@@ -662,7 +661,7 @@ def detector_from_config(cfg, **overrides) -> VictimDetector:
               min_neighbors=cfg.min_neighbors, upper_min_neighbors=cfg.upper_min_neighbors, upper_downscale=cfg.upper_downscale,
               stages=cfg.cascade_stages, verifier=verifier, verify_threshold=cfg.verify_threshold,
               network=(cfg.network or default_network()) if cfg.use_network else None, network_threshold=cfg.network_threshold,
-              network_flip=cfg.network_flip, network_gate=cfg.network_gate, network_verify_threshold=cfg.network_verify_threshold)
+              network_gate=cfg.network_gate, network_verify_threshold=cfg.network_verify_threshold)
     if not cfg.use_cascade:
         kw.update(lying=False, verifier=None)
     kw.update(overrides)
