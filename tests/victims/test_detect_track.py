@@ -14,6 +14,7 @@ from sarbot.perception.victims import (
     box_disparity,
     detection_in_robot_frame,
     merge_same_kind,
+    nearest_surface_disparity,
     robot_to_map,
 )
 from sarbot.victims.data import iou, paired_iou, read_yolo_dataset
@@ -59,6 +60,22 @@ def test_box_disparity_ignores_invalid_pixels():
     disp[15, 15] = 200.0  # one outlier
     assert box_disparity(disp, (10, 10, 20, 20)) == 12.0
     assert box_disparity(np.full((50, 50), np.nan), (10, 10, 20, 20)) is None
+
+
+def test_a_person_in_front_of_a_wall_is_placed_at_the_person_not_the_wall():
+    rng = np.random.default_rng(0)
+    disp = np.full((100, 100), 10.0) + rng.normal(0, 0.1, (100, 100))  # a wall at 10 px
+    disp[30:70, 45:55] = 20.0 + rng.normal(0, 0.2, (40, 10))  # a sitting person at 20 px fills 40 % of the centre
+    box = (25, 25, 50, 50)
+    assert box_disparity(disp, box) == pytest.approx(10.0, abs=0.3)  # the median takes the wall
+    assert nearest_surface_disparity(disp, box) == pytest.approx(20.0, abs=0.2)
+    disp[38:41, 38:41] = 40.0  # a few nearer speckles are not a surface
+    assert nearest_surface_disparity(disp, box) == pytest.approx(20.0, abs=0.2)
+    flat = np.full((100, 100), 7.5)
+    assert nearest_surface_disparity(flat, box) == 7.5  # one surface: its value
+    assert nearest_surface_disparity(np.full((100, 100), np.nan), box) is None
+    with pytest.raises(ValueError, match="min_share"):
+        nearest_surface_disparity(flat, box, min_share=0.0)
 
 
 def test_tracker_reports_k_of_n_once_and_drops_flicker():

@@ -18,6 +18,7 @@ from sarbot.victims.track import (
                                    VictimTracker,
                                    box_disparity,
                                    detection_in_robot_frame,
+                                   nearest_surface_disparity,
                                    robot_to_map,
 )
 
@@ -32,6 +33,7 @@ __all__ = [
                                    "detection_in_robot_frame",
                                    "draw_detections",
                                    "merge_same_kind",
+                                   "nearest_surface_disparity",
                                    "robot_to_map",
                                    "stock_upper_body_path",
 ]

@@ -33,6 +33,36 @@ def box_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_val
     return float(np.median(vals))
 
 
+def nearest_surface_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_valid: int = 5,
+                              spread: float = 0.2, min_share: float = 0.25) -> float | None:
+    """Disparity (px) of the nearest surface filling much of a box: what a person in the box is at.
+
+    A sitting or curled person fills only part of their box, so the median of the box mixes in
+    what lies behind them (a wall, far ground: placed metres too far). Of the valid (finite,
+    > 0) values in the box's central half, histogrammed by log disparity (bins ``spread`` / 2
+    wide, smoothed), the peak nearest the camera holding at least ``min_share`` of the largest
+    peak is taken; the result is the median of the values within ``spread`` (relative) of it.
+    ``None`` with fewer than ``min_valid`` values."""
+    if disparity.ndim != 2:
+        raise ValueError(f"disparity must be 2-D, got shape {disparity.shape}")
+    if not (spread > 0 and 0 < min_share <= 1):
+        raise ValueError(f"need spread > 0 and 0 < min_share <= 1, got {spread}, {min_share}")
+    x, y, w, h = box
+    patch = disparity[max(0, y + h // 4):min(disparity.shape[0], y + h - h // 4),
+                      max(0, x + w // 4):min(disparity.shape[1], x + w - w // 4)]
+    vals = patch[np.isfinite(patch) & (patch > 0)]
+    if vals.size < min_valid:
+        return None
+    lv = np.log(vals.astype(np.float64))
+    nbins = max(1, int(np.ceil((lv.max() - lv.min()) / (spread / 2))))
+    hist, edges = np.histogram(lv, bins=nbins, range=(lv.min(), lv.min() + nbins * spread / 2))
+    smooth = np.convolve(np.pad(hist, 1), [1, 2, 1], mode="valid")
+    padded = np.pad(smooth, 1, constant_values=-1)
+    peaks = np.flatnonzero((smooth >= padded[:-2]) & (smooth >= padded[2:]) & (smooth >= min_share * smooth.max()))
+    centre = (edges[peaks[-1]] + edges[peaks[-1] + 1]) / 2  # the nearest: largest disparity
+    return float(np.median(vals[np.abs(lv - centre) <= spread]))
+
+
 def detection_in_robot_frame(box, disparity_px: float, camera, pitch_rad: float, camera_x_m: float = 0.0) -> tuple[float, float]:
     """(forward, left) in metres, in base_link, of the box centre at ``disparity_px``."""
     if not disparity_px > 0:

@@ -64,7 +64,7 @@ def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveO
     from sarbot.perception.traversability import TraversabilityEstimator
     from sarbot.victims.data import iou
     from sarbot.victims.detect import guided_bands
-    from sarbot.victims.track import box_disparity, detection_in_robot_frame
+    from sarbot.victims.track import detection_in_robot_frame, nearest_surface_disparity
 
     cfg = full_cfg.victims
     cam = StereoCamera.from_yaml(root / "calib.yaml")
@@ -83,7 +83,7 @@ def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveO
         for d in dets:
             if d.kind not in cfg.track_kinds:
                 continue
-            disp = box_disparity(res.disparity, d.box)
+            disp = nearest_surface_disparity(res.disparity, d.box)
             if disp is None:
                 continue
             f, l = detection_in_robot_frame(d.box, disp, cam, pitch, full_cfg.sim.camera_x_m)
