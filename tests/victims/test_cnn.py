@@ -104,6 +104,10 @@ def test_a_network_file_needs_its_description(tmp_path):
     (tmp_path / "n.json").write_text(json.dumps({"format": 99, "input_size": [320, 240]}))
     with pytest.raises(ValueError, match="format 99"):
         cnn.CnnDetector(tmp_path / "n.onnx")
+    (tmp_path / "n.json").write_text(json.dumps({"format": cnn.FORMAT, "input_size": list(cnn.INPUT_SIZE)}))
+    (tmp_path / "n.onnx").write_bytes(b"not an onnx file")  # a corrupt model file is named, not a crash in the runtime
+    with pytest.raises(ValueError, match="n.onnx: not a model ONNX Runtime can run"):
+        cnn.CnnDetector(tmp_path / "n.onnx")
 
 
 def _synthetic(n, rng):
@@ -135,7 +139,7 @@ def tiny_network(tmp_path_factory):
     return out, cnn.train(imgs, boxes, out, cnn.TrainSettings(**SETTINGS), log=None), imgs, boxes
 
 
-def test_training_learns_and_opencv_runs_the_exported_network_as_pytorch_does(tiny_network):
+def test_training_learns_and_onnx_runtime_runs_the_exported_network_as_pytorch_does(tiny_network):
     import torch
 
     out, rep, imgs, boxes = tiny_network
@@ -149,7 +153,7 @@ def test_training_learns_and_opencv_runs_the_exported_network_as_pytorch_does(ti
     with torch.no_grad():
         ref = [t[0].numpy() for t in net(torch.from_numpy(test_imgs[0].transpose(2, 0, 1)[None].copy()).float() / 255)]
     det = cnn.CnnDetector(out, threshold=0.2)
-    for a, b in zip(det.raw(cv2.cvtColor(test_imgs[0], cv2.COLOR_RGB2BGR)), ref):  # OpenCV's DNN gives PyTorch's outputs
+    for a, b in zip(det.raw(cv2.cvtColor(test_imgs[0], cv2.COLOR_RGB2BGR)), ref):  # ONNX Runtime gives PyTorch's outputs
         assert np.abs(a - b).max() < 1e-3
     # a resumed run with the same settings starts after the last epoch: nothing changes
     assert cnn.train(imgs, boxes, out, cnn.TrainSettings(**SETTINGS), log=None)["history"] == hist

@@ -131,3 +131,23 @@ def test_train_verifier_learns_from_the_network_boxes(sim_frames, tmp_path, caps
     assert v.target == "network" and v.candidate_threshold == pytest.approx(0.4) and v.cascade_stages is None
     assert main(args[:-1] + ["--candidate-threshold", "1.5", "--json"]) == 2
     assert "--candidate-threshold must be in (0, 1)" in capsys.readouterr().err
+
+
+def test_the_second_thread_changes_no_detection(sim_frames):
+    """The mirrored lying-body search and the upper body run in a second thread: the same windows and
+    detections as one thread, frame by frame (each thread with its own cascade object)."""
+    from sarbot.config import VictimsConfig
+    from sarbot.victims.detect import detector_from_config
+
+    frames = [cv2.resize(f, (640, 480), interpolation=cv2.INTER_LINEAR) for f in _frames(sim_frames)]
+    one = detector_from_config(VictimsConfig(), parallel=False)
+    two = detector_from_config(VictimsConfig())
+    assert two.parallel and "lying_mirror" in two._classifiers and "lying_mirror" not in one._classifiers
+    windows, mirrored = 0, 0
+    for f in frames:
+        grey = cv2.cvtColor(f, cv2.COLOR_BGR2GRAY)
+        a, b = one.lying_windows(grey), two.lying_windows(grey)
+        assert all(np.array_equal(x, y) for x, y in zip(a, b))
+        windows, mirrored = windows + len(a[0]), mirrored + int(a[2].sum())
+        assert one.detect(f) == two.detect(f)
+    assert 0 < mirrored < windows  # both orientations found something to compare

@@ -106,7 +106,7 @@ def tiny_head(tmp_path_factory):
     return out, rep
 
 
-def test_the_head_learns_the_class_and_box_and_opencv_runs_it(tiny_head, tmp_path):
+def test_the_head_learns_the_class_and_box_and_onnx_runtime_runs_it(tiny_head, tmp_path):
     out, rep = tiny_head
     h = rep["history"]
     assert h[-1]["cls"] < 0.5 * h[0]["cls"] and h[-1]["box"] < 0.7 * h[0]["box"]

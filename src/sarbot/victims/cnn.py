@@ -14,7 +14,7 @@ their detection kinds are head-left, head-right, other-pose and standing (a pers
 their feet: a responder or a walking survivor, not reported as a victim by the tracker).
 
 Training uses PyTorch (the ``train`` extra) and writes ONNX; detection reads the
-ONNX file with OpenCV's DNN module, so a robot needs no PyTorch. Beside
+ONNX file with ONNX Runtime, so a robot needs no PyTorch. Beside
 ``MODEL.onnx`` lies ``MODEL.json`` with the classes, input size and stride.
 
 Images: BGR, origin top-left; the network input is the frame resized to
@@ -319,12 +319,12 @@ def export_onnx(net, out: Path, info: dict) -> None:
     write_model(net, torch.zeros(1, 3, H, W), out, ["image"], ["heat", "size", "offset"], meta)
 
 
-# ---------------------------------------------------------------- detection (OpenCV DNN, no PyTorch)
+# ---------------------------------------------------------------- detection (ONNX Runtime, no PyTorch)
 
 
 @dataclass
 class CnnDetector:
-    """Runs an exported network with OpenCV's DNN module and decodes its peaks into boxes.
+    """Runs an exported network with ONNX Runtime and decodes its peaks into boxes.
 
     ``threshold``: minimum heat (0–1) of a peak; ``nms_iou``: boxes of any class
     overlapping more than this keep the highest-scoring one."""
@@ -347,8 +347,7 @@ class CnnDetector:
         if img.ndim != 3 or img.shape[2] != 3:
             raise ValueError(f"need a BGR image (H, W, 3), got shape {img.shape}")
         blob = cv2.dnn.blobFromImage(img, 1 / 255.0, INPUT_SIZE, swapRB=True, crop=False)
-        self._net.setInput(blob)
-        heat, size, off = self._net.forward(["heat", "size", "offset"])
+        heat, size, off = self._net.run(["heat", "size", "offset"], blob)
         return heat[0], size[0], off[0]
 
     def detect(self, img: np.ndarray, threshold: float | None = None):

@@ -543,7 +543,7 @@ def _add_track(sub) -> None:
     _network_args(t)
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_track_eval)
-    c = sub.add_parser("train-cnn", help="train the centre-point network (PyTorch; writes ONNX for OpenCV's DNN module)")
+    c = sub.add_parser("train-cnn", help="train the centre-point network (PyTorch; writes ONNX, run by ONNX Runtime)")
     c.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports, classes by name) to train on")
     c.add_argument("--out", required=True, help="network to write (MODEL.onnx, with MODEL.json beside it)")
     c.add_argument("--validation", nargs="*", default=[], help="datasets for the validation loss each epoch")

@@ -21,6 +21,7 @@ body's width.
 from __future__ import annotations
 
 import math
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -374,11 +375,13 @@ class VictimDetector:
     box_head: str | Path | None = None  # the second stage at the network's victim boxes and the cascade's windows (victims.roi; instead of network_verifier)
     box_head_threshold: float | None = None  # victim probability a refined box needs; None: the head's own
     box_head_passes: int | None = None  # looks of the head, each at the box it placed before; None: the head's own
+    parallel: bool = True  # the mirrored lying-body search and the upper body run in a second thread (same detections)
     _classifiers: dict = field(default_factory=dict, repr=False)
     _verifier: object = field(default=None, repr=False)
     _network: object = field(default=None, repr=False)
     _network_verifier: object = field(default=None, repr=False)
     _box_head: object = field(default=None, repr=False)
+    _pool: object = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if self.verifier:
@@ -404,6 +407,9 @@ class VictimDetector:
                 if c.empty():
                     raise ValueError(f"cannot load cascade {path} ({key})")
                 self._classifiers[key] = c
+        if self.parallel and "lying" in self._classifiers and "head_right" not in self._classifiers:
+            # a CascadeClassifier is not safe to share between threads: the mirrored search has its own
+            self._classifiers["lying_mirror"] = _load_cascade(self.lying, self.stages)
         if self.scale_factor <= 1.0:
             raise ValueError(f"scale_factor must be > 1, got {self.scale_factor}")
         if self.network:
@@ -522,9 +528,12 @@ class VictimDetector:
         px, the cascade window's shape), neighbour counts (n,) and ``mirrored`` (n,) bool (True =
         head-right); with ``bands`` only those whose disparity fits a body; with ``gate`` only
         where the network sees a victim."""
+        if "head_right" in self._classifiers:
+            right = self._submit(self._raw, "head_right", grey, bands, gate=gate)
+        else:
+            right = self._submit(self._raw, "lying_mirror" if self.parallel else "lying", grey, bands, mirror=True, gate=gate)
         left = self._raw("lying", grey, bands, gate=gate)
-        right = self._raw("head_right", grey, bands, gate=gate) if "head_right" in self._classifiers else \
-            self._raw("lying", grey, bands, mirror=True, gate=gate)
+        right = right.result()
         out = []
         for mirrored, raw in ((False, left), (True, right)):
             boxes, score = merge_same_kind(raw, self.min_neighbors)
@@ -550,9 +559,10 @@ class VictimDetector:
         if not isinstance(image, np.ndarray) or image.dtype != np.uint8 or image.ndim not in (2, 3):
             raise ValueError(f"image must be a uint8 grey or BGR array, got {getattr(image, 'dtype', type(image))}")
         grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
+        upper = self._submit(self._upper_detections, grey, upper_bands) if "upper_body" in self._classifiers else None
         net, gate = self._network_detections(image, bands) if self._network is not None else ([], None)  # its boxes first
         lying = self._lying_detections(image, grey, bands, gate) if "lying" in self._classifiers else []
-        upper = self._upper_detections(grey, upper_bands) if "upper_body" in self._classifiers else []
+        upper = upper.result() if upper is not None else []
         if self._box_head is not None:  # the head looks at the network's and the cascade's boxes alike
             bgr = image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
             standing = [d for d in net if d.kind == "standing"]
@@ -560,6 +570,17 @@ class VictimDetector:
             net, lying = sorted(standing + self._disparity_checked(victims, bands), key=lambda d: -d.score), []
         dets = net + _not_seen_yet(lying, net)
         return dets + _not_seen_yet(upper, dets)
+
+    def _submit(self, fn, *args, **kwargs):
+        """``fn(*args, **kwargs)`` in the detector's second thread with :attr:`parallel`, else now; a
+        future either way (OpenCV releases the GIL, so the two cores search at once)."""
+        if not self.parallel:
+            done = Future()
+            done.set_result(fn(*args, **kwargs))
+            return done
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="victims")
+        return self._pool.submit(fn, *args, **kwargs)
 
     def _lying_detections(self, image: np.ndarray, grey: np.ndarray, bands: GroundPrior | None,
                           gate: SearchGate | None) -> list[Detection]:

@@ -1,5 +1,5 @@
 """ONNX models with a JSON description beside them (``MODEL.onnx`` + ``MODEL.json``): written
-atomically from PyTorch, read with OpenCV's DNN module (a robot needs no PyTorch)."""
+atomically from PyTorch, run with ONNX Runtime (a robot needs no PyTorch)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,31 @@ import os
 import warnings
 from pathlib import Path
 
-import cv2
+import numpy as np
+
+
+class OnnxModel:
+    """An ONNX file run by ONNX Runtime on the CPU (``threads`` intra-op threads; 0: one per core).
+    Its single input takes an NCHW float32 blob; :meth:`run` gives the named outputs."""
+
+    def __init__(self, path: str | Path, threads: int = 0):
+        import onnxruntime as ort
+
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads = threads
+        opts.log_severity_level = 3  # errors only
+        # no busy-waiting between runs: the cascades need the cores right after the network
+        opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
+        try:
+            self._session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+        except Exception as e:  # ONNX Runtime's own exception types: a corrupt or foreign file
+            raise ValueError(f"{path}: not a model ONNX Runtime can run ({e})") from None
+        self.input = self._session.get_inputs()[0].name
+        self.outputs = [o.name for o in self._session.get_outputs()]
+
+    def run(self, outputs: list[str], blob: np.ndarray) -> list[np.ndarray]:
+        """The named outputs for an (N, C, H, W) float32 input."""
+        return self._session.run(outputs, {self.input: np.ascontiguousarray(blob, np.float32)})
 
 
 def write_model(net, example, out: Path, inputs: list[str], outputs: list[str], meta: dict,
@@ -28,8 +52,8 @@ def write_model(net, example, out: Path, inputs: list[str], outputs: list[str], 
     os.replace(out.with_suffix(".json.tmp"), out.with_suffix(".json"))
 
 
-def read_model(path: str | Path, what: str, want: dict) -> tuple[dict, object]:
-    """(description, OpenCV DNN net) of ``path``; a missing file or a description whose ``want``
+def read_model(path: str | Path, what: str, want: dict) -> tuple[dict, OnnxModel]:
+    """(description, :class:`OnnxModel`) of ``path``; a missing file or a description whose ``want``
     keys differ is an error naming ``what`` and the keys."""
     p = Path(path)
     side = p.with_suffix(".json")
@@ -40,4 +64,4 @@ def read_model(path: str | Path, what: str, want: dict) -> tuple[dict, object]:
     if bad:
         said = ", ".join(f"{k} {v}" for k, v in bad.items())
         raise ValueError(f"{side}: {said}; this sarbot's {what} needs " + ", ".join(f"{k} {v}" for k, v in want.items()))
-    return meta, cv2.dnn.readNetFromONNX(str(p))
+    return meta, OnnxModel(p)

@@ -12,7 +12,7 @@ as the crop-normalised corners (x0, y0, x1, y1) ∈ [0, 1].
 
 Training (:func:`collect` samples, :func:`train`) needs PyTorch (the ``train`` extra) and
 writes ONNX with a ``.json`` beside it (classes, crop, threshold, passes); :class:`RoiHead` runs it
-with OpenCV's DNN module, looking ``passes`` times, each time at the box it placed before. Images BGR, origin top-left; boxes (x, y, w, h) in image px.
+with ONNX Runtime, looking ``passes`` times, each time at the box it placed before. Images BGR, origin top-left; boxes (x, y, w, h) in image px.
 """
 
 from __future__ import annotations
@@ -354,12 +354,12 @@ def export_onnx(net, out: Path, info: dict) -> None:
                 {"crops": {0: "n"}, "logits": {0: "n"}, "corners": {0: "n"}})
 
 
-# ---------------------------------------------------------------- running it (OpenCV DNN, no PyTorch)
+# ---------------------------------------------------------------- running it (ONNX Runtime, no PyTorch)
 
 
 @dataclass
 class RoiHead:
-    """The exported head, run with OpenCV's DNN module. ``threshold``: the victim probability a refined
+    """The exported head, run with ONNX Runtime. ``threshold``: the victim probability a refined
     box needs; ``candidate_threshold``: the network heat the boxes it looks at start at; ``passes``:
     how often the head looks, each time at the box it placed the time before (iterative refinement,
     as a cascaded box head; the score is the mean over the looks). None: the model's own, from its
@@ -398,8 +398,7 @@ class RoiHead:
             return np.zeros((0, len(CLASSES))), np.zeros((0, 4))
         rects = crop_rects(b)
         blob = cv2.dnn.blobFromImages(list(crops(image, rects)), 1 / 255.0, CROP, swapRB=True, crop=False)
-        self._net.setInput(blob)
-        logits, corners = self._net.forward(["logits", "corners"])
+        logits, corners = self._net.run(["logits", "corners"], blob)
         z = logits - logits.max(axis=1, keepdims=True)
         p = np.exp(z)
         return p / p.sum(axis=1, keepdims=True), decode(corners, rects)
