@@ -50,6 +50,20 @@ def test_a_perfect_detector_finds_every_victim_in_view_and_places_it(drive):
     assert all(v["found"] and v["frames_detected"] == v["frames_usable"] for v in rows)
 
 
+def test_each_report_is_listed_with_its_verdict_and_drawn_on_the_drive_map(drive, tmp_path):
+    import cv2
+
+    r = track_eval(TruthBoxes(drive), [drive], Config(), true_pose=True, out_dir=tmp_path)
+    row = r["datasets"][0]
+    verdicts = [v["verdict"] for v in row["victim_reports"]]
+    assert len(verdicts) == row["reports"] and verdicts.count("found") == row["victims_found"] >= 1
+    assert verdicts.count("false") == row["false_reports"]
+    assert all(-90 <= v["lat_deg"] <= 90 and -180 <= v["lon_deg"] <= 180 for v in row["victim_reports"])
+    assert not any(k.startswith("_") for k in row)  # the paths drawn stay out of the JSON
+    img = cv2.imread(str(tmp_path / f"{drive.name}_map.png"))
+    assert img is not None and img.shape[0] > 400 and img.shape[1] > 400
+
+
 def test_a_blind_detector_reports_nothing(drive):
     r = track_eval(TruthBoxes(drive, blind=True), [drive], Config(), true_pose=True)
     assert r["victims_found"] == 0 and r["reports"] == 0 and r["position_error_m"] is None

@@ -342,7 +342,7 @@ def _track_eval(args: argparse.Namespace) -> int:
     det = _detector(args, full.victims.for_tracking(),
                     for_tracking=True)
     r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, poses=tuple(args.pose),
-                   true_pose=args.true_pose)
+                   true_pose=args.true_pose, out_dir=Path(args.out) if args.out else None)
     if args.json:
         from sarbot.cli import print_json
 
@@ -540,6 +540,7 @@ def _add_track(sub) -> None:
                         "the top-level figures): fused = odometry, GPS and compass filtered (default); gps = each fix and "
                         "heading alone; truth = the simulator's")
     t.add_argument("--true-pose", action="store_true", help="the same as --pose truth")
+    t.add_argument("--out", metavar="DIR", help="write a map of each drive there (DRIVE_map.png: paths, people, reports)")
     _network_args(t)
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_track_eval)

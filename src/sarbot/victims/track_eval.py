@@ -138,8 +138,8 @@ def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 
     truth = obs.truth
     frame = LocalFrame(truth["datum"]["lat_deg"], truth["datum"]["lon_deg"], truth["datum"]["alt_m"])
     tracker = VictimTracker(frame, cfg.track_k, cfg.track_n, cfg.track_gate_m)
-    for rec, pose, frame_obs in zip(obs.records, robot_poses(obs.records, source, full_cfg.navigation.localization),
-                                    obs.observations):
+    poses = robot_poses(obs.records, source, full_cfg.navigation.localization)
+    for rec, pose, frame_obs in zip(obs.records, poses, obs.observations):
         placed = [(*robot_to_map(f, l, pose), kind, sigma) for f, l, kind, sigma in frame_obs] if pose is not None else []
         tracker.update(rec["frame"], placed)
     people = {p["id"]: p for p in truth["people"]}
@@ -161,6 +161,7 @@ def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 
         rows.append({"person": pid, "kind": p.get("kind", "?"), "frames_usable": obs.seen[pid],
                      "frames_detected": obs.detected.get(pid, 0), "found": hit, "error_m": round(dmin, 3) if hit else None})
     false = dup = responder = unscored = 0
+    verdicts = {i: "found" for i in used}
     for i, r in enumerate(reps):
         if i in used:
             continue
@@ -168,16 +169,25 @@ def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 
                    key=lambda t: t[0], default=(1e9, None))
         if near[0] > match_m:
             false += 1
+            verdicts[i] = "false"
         elif not near[1].get("victim", True):
             responder += 1
+            verdicts[i] = "responder"
         elif near[1]["id"] in present:
             dup += 1  # a second report of a victim
+            verdicts[i] = "duplicate"
         else:
             unscored += 1  # a victim never in usable view for k frames (too small, cut by the border)
+            verdicts[i] = "victim not present"
+    listed = [{"east_m": r.east_m, "north_m": r.north_m, "lat_deg": round(r.lat_deg, 8), "lon_deg": round(r.lon_deg, 8),
+               "kind": r.kind, "frames_seen": r.frames_seen, "first_frame": r.first_frame, "verdict": verdicts[i]}
+              for i, r in enumerate(reps)]
     return {"dataset": obs.root.name, "frames": len(obs.records), "victims_present": len(present), "victims_found": len(used),
             "false_reports": false, "duplicate_reports": dup, "responder_reports": responder,
             "reports_of_victims_not_present": unscored, "reports": len(reps), "victims": rows,
-            "by_kind": by_kind, "errors": errors}
+            "victim_reports": listed, "by_kind": by_kind, "errors": errors,
+            "_path": [(p[0], p[1]) for p in poses if p is not None], "_true_path": [(r["x"], r["y"]) for r in obs.records],
+            "_people": truth["people"], "_pose": source}
 
 
 _SUMS = ("victims_present", "victims_found", "false_reports", "duplicate_reports", "responder_reports",
@@ -201,7 +211,7 @@ def _total(per: list[dict], match_m: float) -> dict:
 
 
 def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit: int | None = None, log=None,
-               poses: tuple[str, ...] = ("fused",), true_pose: bool = False) -> dict:
+               poses: tuple[str, ...] = ("fused",), true_pose: bool = False, out_dir: Path | None = None) -> dict:
     """Run detector, stereo positions and the tracker over exported drives; compare reports to the truth.
 
     A victim (``victim: true`` in victims.json: lying, curled, covered people) is
@@ -215,7 +225,9 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
 
     ``poses`` names the pose sources (:data:`POSE_SOURCES`); the first gives the
     top-level figures, each one's totals are under ``by_pose`` (``true_pose`` = only
-    ``truth``). Per-dataset rows (``datasets``) are the first source's.
+    ``truth``). Per-dataset rows (``datasets``) are the first source's, with each report
+    (``victim_reports``: ENU, lat/lon, verdict). With ``out_dir`` a map of each drive is
+    written there (``DRIVE_map.png``: paths, people, reports; the first source's).
     """
     poses = ("truth",) if true_pose else tuple(poses)
     if not poses or any(p not in POSE_SOURCES for p in poses):
@@ -226,10 +238,14 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
         for p in poses:
             scored[p].append(score_drive(obs, full_cfg, p, match_m))
         d = scored[poses[0]][-1]
+        if out_dir is not None:
+            from sarbot.victims.maps import draw_drive_map
+
+            draw_drive_map(d, Path(out_dir) / f"{root.name}_map.png", match_m)
         print(f"{root.name}: {d['victims_found']}/{d['victims_present']} found, {d['false_reports']} false reports, "
               f"{d['reports']} reports ({poses[0]} pose)", file=log or sys.stderr)
     out = _total(scored[poses[0]], match_m)
     out["pose"] = poses[0]
     out["by_pose"] = {p: _total(scored[p], match_m) for p in poses}
-    out["datasets"] = [{k: v for k, v in d.items() if k != "errors"} for d in scored[poses[0]]]
+    out["datasets"] = [{k: v for k, v in d.items() if k != "errors" and not k.startswith("_")} for d in scored[poses[0]]]
     return out
