@@ -75,11 +75,11 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
                 else:
                     r["fp"] += 1
         if log is not None and (no % every == 0 or no == len(images)):
-            r = res[0.5]
-            gt_n = sum(c.gt for c in r["classes"].values())
-            found = sum(c.found for c in r["classes"].values())
+            at50 = res[0.5]
+            gt_n = sum(c.gt for c in at50["classes"].values())
+            found = sum(c.found for c in at50["classes"].values())
             print(f"eval {no}/{len(images)} images: recall {found / gt_n if gt_n else float('nan'):.3f}, "
-                  f"{r['fp'] / no:.3f} FP/image, {time.perf_counter() - start:.0f} s", file=log, flush=True)
+                  f"{at50['fp'] / no:.3f} FP/image, {time.perf_counter() - start:.0f} s", file=log, flush=True)
 
     def summary(r):
         gt = sum(c.gt for c in r["classes"].values())

@@ -28,7 +28,6 @@ class OnnxModel:
         except Exception as e:  # ONNX Runtime's own exception types: a corrupt or foreign file
             raise ValueError(f"{path}: not a model ONNX Runtime can run ({e})") from None
         self.input = self._session.get_inputs()[0].name
-        self.outputs = [o.name for o in self._session.get_outputs()]
 
     def run(self, outputs: list[str], blob: np.ndarray) -> list[np.ndarray]:
         """The named outputs for an (N, C, H, W) float32 input."""
