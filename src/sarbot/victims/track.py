@@ -21,16 +21,19 @@ from sarbot.navigation.geodesy import LocalFrame
 def box_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_valid: int = 5) -> float | None:
     """Robust disparity (px) of a box: the median of the valid (finite, > 0) values in its central half,
     or ``None`` with fewer than ``min_valid`` of them."""
+    vals = _central_valid(disparity, box)
+    return float(np.median(vals)) if vals.size >= min_valid else None
+
+
+def _central_valid(disparity: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
+    """The valid (finite, > 0) disparities (px) of a box's central half (x, y, w, h; image px)."""
     if disparity.ndim != 2:
         raise ValueError(f"disparity must be 2-D, got shape {disparity.shape}")
     x, y, w, h = box
     x0, x1 = max(0, x + w // 4), min(disparity.shape[1], x + w - w // 4)
     y0, y1 = max(0, y + h // 4), min(disparity.shape[0], y + h - h // 4)
     patch = disparity[y0:y1, x0:x1]
-    vals = patch[np.isfinite(patch) & (patch > 0)]
-    if vals.size < min_valid:
-        return None
-    return float(np.median(vals))
+    return patch[np.isfinite(patch) & (patch > 0)]
 
 
 def nearest_surface_disparity(disparity: np.ndarray, box: tuple[int, int, int, int], min_valid: int = 5,
@@ -43,14 +46,9 @@ def nearest_surface_disparity(disparity: np.ndarray, box: tuple[int, int, int, i
     wide, smoothed), the peak nearest the camera holding at least ``min_share`` of the largest
     peak is taken; the result is the median of the values within ``spread`` (relative) of it.
     ``None`` with fewer than ``min_valid`` values."""
-    if disparity.ndim != 2:
-        raise ValueError(f"disparity must be 2-D, got shape {disparity.shape}")
     if not (spread > 0 and 0 < min_share <= 1):
         raise ValueError(f"need spread > 0 and 0 < min_share <= 1, got {spread}, {min_share}")
-    x, y, w, h = box
-    patch = disparity[max(0, y + h // 4):min(disparity.shape[0], y + h - h // 4),
-                      max(0, x + w // 4):min(disparity.shape[1], x + w - w // 4)]
-    vals = patch[np.isfinite(patch) & (patch > 0)]
+    vals = _central_valid(disparity, box)
     if vals.size < min_valid:
         return None
     lv = np.log(vals.astype(np.float64))

@@ -185,7 +185,7 @@ def score_drive(obs: DriveObservations, full_cfg, source: str, match_m: float = 
     return {"dataset": obs.root.name, "frames": len(obs.records), "victims_present": len(present), "victims_found": len(used),
             "false_reports": false, "duplicate_reports": dup, "responder_reports": responder,
             "reports_of_victims_not_present": unscored, "reports": len(reps), "victims": rows,
-            "victim_reports": listed, "by_kind": by_kind, "errors": errors,
+            "victim_reports": listed, "by_kind": by_kind, "_errors": errors,
             "_path": [(p[0], p[1]) for p in poses if p is not None], "_true_path": [(r["x"], r["y"]) for r in obs.records],
             "_people": truth["people"], "_pose": source}
 
@@ -196,7 +196,7 @@ _SUMS = ("victims_present", "victims_found", "false_reports", "duplicate_reports
 
 def _total(per: list[dict], match_m: float) -> dict:
     tot = {k: sum(d[k] for d in per) for k in _SUMS}
-    errs = [e for d in per for e in d["errors"]]
+    errs = [e for d in per for e in d["_errors"]]
     by_kind: dict = {}
     for d in per:
         for k, v in d["by_kind"].items():
@@ -247,5 +247,5 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     out = _total(scored[poses[0]], match_m)
     out["pose"] = poses[0]
     out["by_pose"] = {p: _total(scored[p], match_m) for p in poses}
-    out["datasets"] = [{k: v for k, v in d.items() if k != "errors" and not k.startswith("_")} for d in scored[poses[0]]]
+    out["datasets"] = [{k: v for k, v in d.items() if not k.startswith("_")} for d in scored[poses[0]]]  # drawn, not listed
     return out
