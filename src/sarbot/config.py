@@ -333,7 +333,9 @@ class PlannerConfig(Section):
 
     Cells closer than ``inflate_m`` to an obstacle are blocked; within
     ``inflate_m + margin_m`` they cost up to ``margin_cost`` extra per metre.
-    The go-to-goal target is the first path point at least ``lookahead_m`` ahead.
+    The go-to-goal target is the first path point at least ``lookahead_m`` ahead. Every reported
+    victim blocks and costs like an obstacle of radius ``victim_clearance_m`` around its report
+    (a body is up to 1.8 m long and the report about 1 m off): the robot plans around people.
     """
 
     resolution_m: float = Field(0.25, gt=0.0)
@@ -343,6 +345,7 @@ class PlannerConfig(Section):
     lookahead_m: float = Field(1.5, gt=0.0)
     replan_period_s: float = Field(1.0, gt=0.0)
     size_m: float = Field(80.0, gt=0.0)
+    victim_clearance_m: float = Field(1.0, ge=0.0)
 
 
 class LocalizationConfig(Section):
@@ -404,6 +407,10 @@ class SimConfig(Section):
     shadow_size: int = Field(1024, ge=0, le=8192)
     shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
     mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)
+    # Camera renders skip geoms whose bounding sphere lies more than this outside the camera's view
+    # frustum (software GL is vertex-bound on the site's ~440 geoms); the margin keeps whatever can
+    # cast a shadow into view (walls up to 2.6 m at the lowest sun, 0.45 rad: 5.4 m). null: draw all.
+    render_cull_margin_m: float | None = Field(6.0, ge=0.0)
     terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
     ground_texture_m: float = Field(4.0, gt=0.0)  # one ground texture tile spans this many metres
     gps_sigma_m: float = Field(0.5, ge=0.0)
@@ -644,7 +651,7 @@ class MissionConfig(Section):
     """One robot's mission as the nodes run it (``sarbot run``): the simulated sensors' rates and the
     nodes' rates (Hz of simulated time; in lockstep each runs on whole physics ticks of
     ``sim.control_period_s``, so choose rates that divide the tick rate), when a headless mission
-    stops, and the robot's name on the bus (keys ``sarbot/<robot_name>/<topic>``).
+    stops, how it is scored, and the robot's name on the bus (keys ``sarbot/<robot_name>/<topic>``).
 
     A mission stops when every waypoint is reached, after ``time_limit_s`` of simulated time, or when
     the robot is stuck: it moved less than ``stuck_distance_m`` in the last ``stuck_time_s``. A victim
@@ -665,6 +672,9 @@ class MissionConfig(Section):
     stuck_time_s: float = Field(30.0, gt=0.0)
     stuck_distance_m: float = Field(0.5, ge=0.0)
     match_radius_m: float = Field(2.0, gt=0.0)
+    # the score's waypoint: reached when the true path passes within this radius (the robot itself
+    # drives on until its own pose is within navigation.reach_radius_m, less, to absorb its GPS error)
+    waypoint_radius_m: float = Field(1.5, gt=0.0)
     # obstacle points go on the navigation map only within this range of the robot (stereo depth error
     # grows with the square of the range) and once a cell was hit in this many camera frames
     map_range_m: float = Field(6.0, gt=0.0)

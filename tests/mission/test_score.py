@@ -38,6 +38,12 @@ def test_waypoints_count_in_order_only():
     assert waypoints_reached(path, [(10, 5), (5, 0)], 1.0) == 1
 
 
+def test_a_missed_waypoint_does_not_void_the_ones_after_it():
+    path = np.array([[0, 0], [5, 0], [10, 0], [10, 5]], float)
+    assert waypoints_reached(path, [(5, 3.0), (10, 0.5), (10, 5)], 1.0) == 2  # (5, 3) missed by 2 m
+    assert waypoints_reached(path, [(10, 0), (5, 0), (10, 5)], 1.0) == 2  # (5, 0) only before (10, 0)
+
+
 def test_contacts_with_one_object_close_in_time_are_one_collision():
     ev = [{"time_s": t, "with": w, "index": i} for t, w, i in
           [(1.0, "obstacle", 4), (1.5, "obstacle", 4), (2.4, "obstacle", 4), (2.5, "person", 0), (5.0, "obstacle", 4)]]

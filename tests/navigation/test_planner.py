@@ -59,3 +59,20 @@ def test_lookahead_point_along_the_path():
     assert p.lookahead_point(0.0, 0.0, 1.5) == pytest.approx((1.5, 0.0, 8.0))
     assert p.lookahead_point(3.5, 0.2, 1.5) == pytest.approx((4.0, 1.0, 4.5))
     assert p.lookahead_point(4.0, 3.9, 1.5) == pytest.approx((4.0, 4.0, 0.1))
+
+
+def test_a_keepout_disc_blocks_like_an_obstacle_of_its_radius_and_can_move():
+    g = OccupancyGrid(40.0, 0.25)
+    pl = PathPlanner(g, inflate_m=0.5, margin_m=0.0, margin_cost=4.0)
+    straight = pl.plan((0.0, 0.0), (14.0, 0.0))
+    assert g.set_keepout("victim 1", 7.0, 0.0, 1.0)
+    assert not g.set_keepout("victim 1", 7.1, 0.0, 1.0)  # less than a cell: not worth a new plan
+    assert pl.blocked(straight)
+    around = pl.plan((0.0, 0.0), (14.0, 0.0))
+    dense = np.vstack([np.linspace(a, b, 20) for a, b in zip(around.points[:-1], around.points[1:])])
+    assert np.hypot(dense[:, 0] - 7.0, dense[:, 1]).min() > 1.0 + 0.5 - 0.25  # disc + inflation, within a cell
+    assert not g.occupied.any()  # a keep-out is not an obstacle seen
+    assert g.set_keepout("victim 1", 7.0, 10.0, 1.0)  # the report moved away: the straight line is open again
+    assert not pl.blocked(straight)
+    with pytest.raises(ValueError, match="keep-out"):
+        g.set_keepout("victim 2", float("nan"), 0.0, 1.0)

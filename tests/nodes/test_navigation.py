@@ -113,3 +113,20 @@ def test_a_cell_needs_hits_in_two_frames_and_far_points_stay_off_the_map():
         g = node.navigator.planner.grid
         assert g.occupied[g.cell(2.1, 0.1)] == (k == 1)
     assert not g.occupied[g.cell(8.1, 0.1)] and int(g.occupied.sum()) == 1
+
+
+def test_the_path_goes_around_a_reported_victim():
+    cfg = NavigationConfig()
+    node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, ONE_HIT)
+    box = Inbox(node.subscribes)
+    box.put("localization/pose", _pose(0.0, 0.0, 0.0))
+    first = _by_topic(node.step(0, box))["navigation/path"][0].points_m
+    assert np.abs(first[:, 1]).max() < 0.2  # nothing known: straight east
+    box.put("victims/reports", msgs.VictimReport(victim_id=3, kind="head-left", east_m=10.0, north_m=0.2, lat_deg=0.0,
+                                                 lon_deg=0.0, confidence=0.9, first_seen_ns=0, last_seen_ns=0, sightings=2,
+                                                 stamp_ns=int(0.05 * NS)))
+    box.put("localization/pose", _pose(0.0, 0.0, 0.0, 0.1))
+    path = _by_topic(node.step(int(0.1 * NS), box))["navigation/path"][0].points_m
+    dense = np.vstack([np.linspace(a, b, 30) for a, b in zip(path[:-1], path[1:])])
+    clear = cfg.planner.victim_clearance_m + cfg.planner.inflate_m
+    assert np.hypot(dense[:, 0] - 10.0, dense[:, 1] - 0.2).min() > clear - cfg.planner.resolution_m

@@ -145,3 +145,23 @@ def test_camera_noise_is_seeded():
     np.testing.assert_array_equal(pairs[0][0], pairs[1][0])
     diff = pairs[0][0].astype(float) - clean
     assert 2.0 < diff.std() < 4.0  # about the configured sigma (clipping aside)
+
+
+@pytest.mark.parametrize("name", ["field", "rubble"])
+def test_culling_geoms_outside_the_view_changes_no_pixel(name):
+    """Leaving out the geoms outside each camera's frustum (plus the shadow margin) renders the same
+    images, shadows included (rubble's sun casts them), and leaves out a good share of the site."""
+    from sarbot.sim.world import Simulator
+
+    base = Config()
+    off = base.model_copy(update={"sim": base.sim.model_copy(update={"render_cull_margin_m": None})})
+    culled, full = Simulator(name, base, 160, 120).reset(3), Simulator(name, off, 160, 120).reset(3)
+    left_out = []
+    for x, y, yaw in [(0.0, 0.0, 0.0), (8.0, -6.0, 2.2), (-12.0, 10.0, -1.0)]:
+        for s in (culled, full):
+            s.place_robot(x, y, yaw)
+        np.testing.assert_array_equal(culled.render("left"), full.render("left"))
+        np.testing.assert_array_equal(culled.render("right", "depth"), full.render("right", "depth"))
+        left_out.append(culled._culled("left").mean())
+        assert not full._culled("left").any()
+    assert max(left_out) > 0.3

@@ -163,7 +163,7 @@ class MissionResult:
             "scenario": self.spec.scenario, "seed": self.spec.seed, "strategy": self.strategy, "lambda": self.lam,
             "resolution": f"{cfg.camera.width}x{cfg.camera.height}",
             "waypoints_total": len(t["waypoints"]),
-            "waypoints_reached": waypoints_reached(traj[:, 1:3], t["waypoints"], cfg.navigation.reach_radius_m),
+            "waypoints_reached": waypoints_reached(traj[:, 1:3], t["waypoints"], cfg.mission.waypoint_radius_m),
             "waypoints_reached_robot": self.waypoints_reached_robot,
             "collisions_obstacle": sum(c["with"] == "obstacle" for c in col),
             "collisions_person": sum(c["with"] == "person" for c in col),

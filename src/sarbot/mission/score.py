@@ -56,15 +56,16 @@ def score_victims(reports: list[dict], people: list[dict], match_m: float = 2.0)
 
 def waypoints_reached(trajectory_xy: np.ndarray, waypoints: list[tuple[float, float]], radius_m: float) -> int:
     """How many waypoints the true path reached in order: the k-th counts when the path comes within
-    ``radius_m`` of it after it reached the (k−1)-th."""
+    ``radius_m`` of it after the last waypoint that counted; one it passed too far from counts not,
+    and the next are looked for from the same place on."""
     xy = np.asarray(trajectory_xy, dtype=float).reshape(-1, 2)
-    start = 0
-    for k, (wx, wy) in enumerate(waypoints):
+    start, reached = 0, 0
+    for wx, wy in waypoints:
         near = np.nonzero(np.hypot(xy[start:, 0] - wx, xy[start:, 1] - wy) <= radius_m)[0]
-        if not near.size:
-            return k
-        start += int(near[0])
-    return len(waypoints)
+        if near.size:
+            start += int(near[0])
+            reached += 1
+    return reached
 
 
 def collision_episodes(events: list[dict], gap_s: float = 1.0) -> list[dict]:

@@ -127,7 +127,8 @@ class OccupancyGrid:
         self.x0 = center_m[0] - self.n * self.res / 2
         self.y0 = center_m[1] - self.n * self.res / 2
         self.occupied = np.zeros((self.n, self.n), dtype=bool)
-        self.version = 0  # bumped whenever a new cell becomes occupied
+        self.keepout: dict[object, tuple[float, float, float]] = {}  # key -> (x m, y m, radius m)
+        self.version = 0  # bumped whenever a new cell becomes occupied or a keep-out disc changes
 
     def cell(self, x_m: float, y_m: float) -> tuple[int, int]:
         """(row, col) of a map point, clipped into the grid."""
@@ -153,12 +154,39 @@ class OccupancyGrid:
             self.version += 1
         return new
 
+    def set_keepout(self, key, x_m: float, y_m: float, radius_m: float) -> bool:
+        """Put (or move) keep-out disc ``key`` (a victim: nobody drives over a person) at (x, y) with
+        ``radius_m``; it blocks and costs like an obstacle of that radius. True when it changed by at
+        least a cell (smaller moves are not worth a new plan)."""
+        if not (math.isfinite(x_m) and math.isfinite(y_m) and math.isfinite(radius_m) and radius_m >= 0):
+            raise ValueError(f"a keep-out disc needs finite x, y and radius >= 0 m, got {x_m}, {y_m}, {radius_m}")
+        old = self.keepout.get(key)
+        if old is not None and math.hypot(old[0] - x_m, old[1] - y_m) < self.res and abs(old[2] - radius_m) < 1e-9:
+            return False
+        self.keepout[key] = (float(x_m), float(y_m), float(radius_m))
+        self.version += 1
+        return True
+
+    def obstacle_distance(self) -> np.ndarray:
+        """Metres from each cell centre to the nearest occupied cell or keep-out disc (inf: none)."""
+        dist = np.full(self.occupied.shape, np.inf)
+        if self.occupied.any():
+            free = (~self.occupied).astype(np.uint8)
+            dist = cv2.distanceTransform(free, cv2.DIST_L2, 5).astype(float) * self.res
+        if self.keepout:
+            xs = self.x0 + (np.arange(self.n) + 0.5) * self.res
+            ys = self.y0 + (np.arange(self.n) + 0.5) * self.res
+            for x, y, r in self.keepout.values():
+                d = np.maximum(np.hypot(xs[None, :] - x, ys[:, None] - y) - r, 0.0)
+                np.minimum(dist, d, out=dist)
+        return dist
+
     def cost_map(self, inflate_m: float, margin_m: float, margin_cost: float) -> np.ndarray:
-        """Cost per cell: inf within ``inflate_m`` of an obstacle, 1 + up to ``margin_cost`` in the margin."""
-        if not self.occupied.any():
+        """Cost per cell: inf within ``inflate_m`` of an obstacle or keep-out disc, 1 + up to
+        ``margin_cost`` in the margin beyond."""
+        if not self.occupied.any() and not self.keepout:
             return np.ones(self.occupied.shape)
-        free = (~self.occupied).astype(np.uint8)
-        dist = cv2.distanceTransform(free, cv2.DIST_L2, 5) * self.res  # m to the nearest occupied cell
+        dist = self.obstacle_distance()  # m to the nearest obstacle
         cost = np.ones(dist.shape)
         if margin_m > 0:
             t = np.clip((inflate_m + margin_m - dist) / margin_m, 0.0, 1.0)

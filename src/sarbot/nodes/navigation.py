@@ -4,8 +4,9 @@ Subscribes ``localization/pose`` (map frame), ``perception/obstacles`` (ground p
 base_link, placed in the map frame with the pose nearest their stamp; a cell goes on the map once
 points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_hits`` frames, so
 one frame's far, noisy stereo does not wall the robot in), ``operator/waypoints``
-(a new list replaces the mission; the map is kept) and ``operator/control`` (mode and e-stop, for
-the mission state). Publishes ``navigation/goal`` (:class:`~sarbot.msgs.Goal`) each step while
+(a new list replaces the mission; the map is kept), ``victims/reports`` (each reported victim is a
+keep-out disc of ``planner.victim_clearance_m`` on the map: the path goes around people) and
+``operator/control`` (mode and e-stop, for the mission state). Publishes ``navigation/goal`` (:class:`~sarbot.msgs.Goal`) each step while
 there is a waypoint to go to, ``navigation/path`` when the path is replanned,
 ``navigation/grid`` (the occupancy grid, large) every ``grid_period_s`` and
 ``mission/state`` on every change and at least every ``state_period_s``.
@@ -53,7 +54,7 @@ class NavigationNode(Node):
     ``operator/waypoints``); ``nav`` the navigation section; ``mission`` the rates."""
 
     name = "navigation"
-    subscribes = ("localization/pose", "perception/obstacles", "operator/waypoints", "operator/control")
+    subscribes = ("localization/pose", "perception/obstacles", "victims/reports", "operator/waypoints", "operator/control")
     publishes = ("navigation/goal", "navigation/path", "navigation/grid", "mission/state")
 
     def __init__(self, waypoints: msgs.WaypointList | None = None, nav: NavigationConfig | None = None,
@@ -71,6 +72,7 @@ class NavigationNode(Node):
         self.map_range_m = float(m.map_range_m)
         self.min_hits = int(m.map_min_hits)
         self._hits: Counter[tuple[int, int]] = Counter()  # frames that hit each cell (of the planner's size)
+        self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
         self._state_at: int | None = None
         self._state: tuple | None = None
@@ -115,7 +117,13 @@ class NavigationNode(Node):
         for wl in inbox.new("operator/waypoints"):
             self.set_waypoints(wl)
         self._poses.extend(inbox.new("localization/pose"))
+        for rep in inbox.new("victims/reports"):
+            self._victims[rep.victim_id] = (rep.east_m, rep.north_m)
         nav = self.navigator
+        if nav is not None:
+            for vid, (e, n) in self._victims.items():
+                if math.isfinite(e) and math.isfinite(n):
+                    nav.planner.grid.set_keepout(("victim", vid), e, n, self.nav_cfg.planner.victim_clearance_m)
         pts = []
         cell_m = self.nav_cfg.planner.resolution_m
         for obs in inbox.new("perception/obstacles"):

@@ -59,6 +59,9 @@ class StepInfo:
     warnings: dict[str, int] = field(default_factory=dict)
 
 
+_CULLED_GROUP = 5  # a geom group MuJoCo's default render options hide (groups 3-5 are off)
+
+
 def _rgb(c) -> str:
     return " ".join(f"{float(v):.3g}" for v in c)
 
@@ -415,8 +418,16 @@ class Simulator:
     # ------------------------------------------------------------------ rendering
     def renderer(self) -> mujoco.Renderer:
         if self._renderer is None:
-            self._renderer = gl.renderer(self.model, self.rig.height, self.rig.width)
+            self._renderer = self._new_renderer(self.rig.height, self.rig.width)
         return self._renderer
+
+    def _new_renderer(self, height: int, width: int) -> mujoco.Renderer:
+        # MuJoCo sizes a renderer's offscreen buffer (multisampled, cleared and resolved on every
+        # render) from the model's offwidth/offheight when it is made: make each one just as big as it
+        # needs rather than all as big as the 1024-px site map
+        g = self.model.vis.global_
+        g.offwidth, g.offheight = width, height
+        return gl.renderer(self.model, height, width)
 
     def render(self, camera: str = "left", mode: str = "rgb") -> np.ndarray:
         """One image of ``camera`` ('left', 'right'): ``rgb`` (H, W, 3) uint8 RGB, ``depth`` (H, W) float32 m
@@ -436,13 +447,40 @@ class Simulator:
             r.enable_segmentation_rendering()
         else:
             raise ValueError(f"mode must be 'rgb', 'depth' or 'segmentation', got {mode!r}")
-        r.update_scene(self.data, camera=camera)
+        groups = self.model.geom_group.copy()
+        try:
+            self.model.geom_group[self._culled(camera)] = _CULLED_GROUP
+            r.update_scene(self.data, camera=camera)
+        finally:
+            self.model.geom_group[:] = groups
         img = r.render()
         if mode == "segmentation":
             ids = img[..., 0].astype(np.int32)
             ids[img[..., 1] != int(mujoco.mjtObj.mjOBJ_GEOM)] = -1
             return ids
         return img.copy()
+
+    def _culled(self, camera: str) -> np.ndarray:
+        """Geoms (bool, ngeom) whose bounding sphere lies more than ``sim.render_cull_margin_m``
+        outside ``camera``'s view frustum: leaving them out changes no pixel (the margin covers
+        shadows cast into view) and saves most of the software renderer's vertex work."""
+        margin = self.sim_cfg.render_cull_margin_m
+        m, d = self.model, self.data
+        if margin is None:
+            return np.zeros(m.ngeom, dtype=bool)
+        cid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+        R = d.cam_xmat[cid].reshape(3, 3)  # columns: camera x (right), y (up), z (backwards) in world
+        c = (d.geom_xpos - d.cam_xpos[cid]) @ R
+        x, y, depth = c[:, 0], c[:, 1], -c[:, 2]
+        ty = math.tan(math.radians(m.cam_fovy[cid]) / 2.0)
+        tx = ty * self.rig.width / self.rig.height
+        r = m.geom_rbound + margin
+        # a sphere is outside a frustum plane through the optical centre with unit normal n when
+        # n·c > r; the side planes' normals are (±1, 0, −t)/√(1+t²) in (x, y, depth)
+        out = (depth < -r) | (np.abs(x) - tx * depth > r * math.hypot(1.0, tx)) \
+            | (np.abs(y) - ty * depth > r * math.hypot(1.0, ty))
+        out &= m.geom_rbound > 0  # planes and height fields have no bounding sphere (rbound 0): always drawn
+        return out
 
     def render_stereo(self) -> tuple[np.ndarray, np.ndarray]:
         """Left and right images, 8-bit BGR (OpenCV order), with sensor noise of ``image_noise_sigma``
@@ -461,7 +499,7 @@ class Simulator:
         """Top-down orthographic RGB view of the whole site, north up; pixel (u, v) ↔ map (x, y) via :meth:`map_pixel`."""
         self._require()
         if self._map_renderer is None:
-            self._map_renderer = gl.renderer(self.model, size_px, size_px)
+            self._map_renderer = self._new_renderer(size_px, size_px)
         r = self._map_renderer
         r.update_scene(self.data, camera="topdown")
         return r.render().copy()
