@@ -109,3 +109,24 @@ def test_the_live_run_refuses_bad_flags_before_starting_anything(capsys, argv, s
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert says in err and "Traceback" not in err
+
+
+def test_the_table_runs_lambda_only_where_a_strategy_has_one_and_resumes_from_its_reports(tmp_path, capsys):
+    from sarbot.mission.bench import run_missions_table
+
+    short = MissionSpec("field", 5, None, None, (160, 120), 1.0)
+    args = (["field"], [5], ["weighted-sum", "combined"], [0.2, 0.8], short.resolution, short.time_limit_s, CFG)
+    rows = run_missions_table(*args, builder=_builder, out_dir=tmp_path)
+    assert [(r["strategy"], r["lambda"]) for r in rows] == [("weighted-sum", None), ("combined", 0.2), ("combined", 0.8)]
+    stems = sorted(p.name for p in tmp_path.iterdir())
+    assert stems == sorted(f"field-5-{s}-{lam}-160x120.{ext}" for s, lam in
+                           [("weighted-sum", "default"), ("combined", "0.2"), ("combined", "0.8")] for ext in ("json", "png"))
+    capsys.readouterr()
+    again = run_missions_table(*args, builder=_builder, out_dir=tmp_path)
+    assert again == rows and capsys.readouterr().err.count("already in") == 3
+    # another time limit is another run: nothing is reused
+    other = run_missions_table(["field"], [5], ["weighted-sum"], [None], short.resolution, 0.5, CFG, builder=_builder,
+                               out_dir=tmp_path)
+    assert "already in" not in capsys.readouterr().err and other[0]["sim_time_s"] == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="unknown fusion strategy 'nope'"):
+        run_missions_table(["field"], [5], ["nope"], [None], cfg=CFG, builder=_builder)

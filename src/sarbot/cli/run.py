@@ -137,7 +137,7 @@ def _bench(args: argparse.Namespace) -> int:
     if args.time_limit is not None and not args.time_limit > 0:
         raise ValueError(f"--time-limit must be > 0 s, got {args.time_limit}")
     rows = run_missions_table(args.scenarios, args.seeds, strategies, lambdas, _resolution(args.resolution),
-                              args.time_limit, load_config(args.config))
+                              args.time_limit, load_config(args.config), out_dir=args.out)
     if args.json:
         print_json({"benchmark": "missions", "rows": rows})
     else:
@@ -155,6 +155,9 @@ def add_bench(bsub) -> None:
     b.add_argument("--resolution", default=None, metavar="WxH", help="camera image size (default: the camera section's)")
     b.add_argument("--time-limit", dest="time_limit", type=float, default=None, metavar="S",
                    help="simulated-time limit per mission in s (default mission.time_limit_s)")
+    b.add_argument("--out", default=None, metavar="DIR",
+                   help="write each mission's report (JSON) and map (PNG) here as it ends; missions already "
+                        "there with the same config are read, not run again")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.set_defaults(func=_bench)
 

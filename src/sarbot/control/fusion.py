@@ -152,6 +152,7 @@ class FusionStrategy:
     """Base class: ``choose(O, ctx)`` with O the (K, N) objectives of the active behaviours."""
 
     name = "base"
+    uses_lambda = False  # whether ``FusionConfig.lam`` changes what it chooses
 
     def __init__(self, cfg: FusionConfig) -> None:
         self.cfg = cfg
@@ -285,6 +286,7 @@ class Combined(FusionStrategy):
     """
 
     name = "combined"
+    uses_lambda = True
 
     def __init__(self, cfg):
         super().__init__(cfg)

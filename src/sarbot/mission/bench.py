@@ -14,18 +14,61 @@ COLUMNS = ("scenario", "seed", "strategy", "lambda", "resolution", "waypoints_re
            "real_time_factor", "stopped_reason")
 
 
+def mission_name(scenario: str, seed: int, strategy: str | None, lam: float | None, resolution) -> str:
+    """File stem of one mission's report and map in ``--out``."""
+    res = "default" if resolution is None else f"{resolution[0]}x{resolution[1]}"
+    return f"{scenario}-{seed}-{strategy or 'default'}-{'default' if lam is None else f'{lam:g}'}-{res}"
+
+
 def run_missions_table(scenarios, seeds, strategies, lambdas=(None,), resolution=None, time_limit_s=None,
-                       cfg: Config | None = None, builder=None, log=None) -> list[dict]:
+                       cfg: Config | None = None, builder=None, log=None, out_dir=None) -> list[dict]:
     """The rows (each a mission's report without its per-report and per-collision lists), in the order
-    scenario, seed, strategy, λ. ``strategies`` entries may be None (the config's)."""
+    scenario, seed, strategy, λ. ``strategies`` entries may be None (the config's); a strategy that
+    has no λ runs once per scenario and seed, not once per λ. With ``out_dir`` each mission's full
+    report (JSON) and map (PNG) are written there as it ends, and a mission whose report is already
+    there (same config, time limit and resolution) is read instead of run again: a long table resumes."""
+    import json
+    from pathlib import Path
+
+    from sarbot.control.fusion import STRATEGIES
+
+    cfg = cfg or Config()
     rows = []
-    combos = list(itertools.product(scenarios, seeds, strategies, lambdas))
+    combos = []
+    unknown = [s for s in strategies if s is not None and s not in STRATEGIES]
+    if unknown:  # before hours of missions, not after
+        raise ValueError(f"unknown fusion strategy {unknown[0]!r}; expected one of {', '.join(sorted(STRATEGIES))}")
+    for scn, seed, strat, lam in itertools.product(scenarios, seeds, strategies, lambdas):
+        if not STRATEGIES[strat or cfg.control.fusion.strategy].uses_lambda:
+            lam = None
+        if (scn, seed, strat, lam) not in combos:
+            combos.append((scn, seed, strat, lam))
+    out = None if out_dir is None else Path(out_dir)
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    stamp = {"config": cfg.model_dump(mode="json", by_alias=True), "time_limit_s": time_limit_s}
     for k, (scn, seed, strat, lam) in enumerate(combos, 1):
         spec = MissionSpec(scn, int(seed), strat, lam, resolution, time_limit_s)
-        print(f"mission {k}/{len(combos)}: {scn} seed {seed} {strat or 'default'}"
-              + ("" if lam is None else f" lambda {lam:g}"), file=log or sys.stderr, flush=True)
-        kw = {} if builder is None else {"builder": builder}
-        rep = run_mission(spec, cfg, log=log, **kw).report()
+        head = f"mission {k}/{len(combos)}: {scn} seed {seed} {strat or 'default'}" + ("" if lam is None else f" lambda {lam:g}")
+        name = mission_name(scn, int(seed), strat, lam, resolution)
+        report_path, map_path = (None, None) if out is None else (out / f"{name}.json", out / f"{name}.png")
+        rep = None
+        if report_path is not None and report_path.exists():
+            try:
+                old = json.loads(report_path.read_text())
+                rep = old["report"] if old.get("run") == stamp else None
+            except (ValueError, KeyError, TypeError):
+                rep = None
+            if rep is not None:
+                print(f"{head}: already in {report_path}", file=log or sys.stderr, flush=True)
+        if rep is None:
+            print(head, file=log or sys.stderr, flush=True)
+            kw = {} if builder is None else {"builder": builder}
+            rep = run_mission(spec, cfg, log=log, map_path=map_path, **kw).report()
+            if report_path is not None:
+                tmp = out / f"{name}.json.part"
+                tmp.write_text(json.dumps({"run": stamp, "report": rep}, indent=1))
+                tmp.replace(report_path)  # never a half-written report
         rows.append({k2: v for k2, v in rep.items() if k2 not in ("victim_reports", "collisions", "messages")})
     return rows
 
