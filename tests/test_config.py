@@ -24,6 +24,12 @@ def test_band_distances_must_be_ordered():
         config_from_dict({"traversability": {"stop_distance_m": 5.0, "free_distance_m": 2.0}})
 
 
+def test_the_goal_must_slow_down_inside_the_reach_radius_not_before_it():
+    with pytest.raises(ConfigError, match=r"slow_distance_m \(0.5\) must be below navigation.reach_radius_m \(0.4\)"):
+        config_from_dict({"navigation": {"reach_radius_m": 0.4}})
+    assert config_from_dict({"navigation": {"reach_radius_m": 0.4}, "control": {"goal": {"slow_distance_m": 0.3}}})
+
+
 def test_not_yaml_and_not_mapping(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("stereo: [unclosed")

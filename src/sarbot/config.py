@@ -210,7 +210,7 @@ class GoalConfig(Section):
     """Go to goal (eqs. 4.7–4.9): o = 1/(1 + ((α−θ)/β)²) · o^v(v)."""
 
     beta_rad: float = Field(0.5, gt=0.0)
-    slow_distance_m: float = Field(1.0, ge=0.0)
+    slow_distance_m: float = Field(0.5, ge=0.0)  # below navigation.reach_radius_m (checked), else it stops short
     timeout_s: float = Field(1.0, gt=0.0)
 
 
@@ -380,7 +380,9 @@ class NavigationConfig(Section):
     datum_lon_deg: float = Field(4.3960, ge=-180.0, le=180.0)
     datum_alt_m: float = 0.0
     max_radius_m: float = Field(2000.0, gt=0.0)
-    reach_radius_m: float = Field(1.5, gt=0.0)
+    # the robot counts a waypoint reached when its own pose is this close: tighter than the score's
+    # mission.waypoint_radius_m (1.5 m) because its pose is ~1 m off (the GPS bias); chosen on field seed 0
+    reach_radius_m: float = Field(0.75, gt=0.0)
     min_separation_m: float = Field(0.5, ge=0.0)
     planner: PlannerConfig = PlannerConfig()
     localization: LocalizationConfig = LocalizationConfig()
@@ -706,6 +708,14 @@ class Config(Section):
     victims: VictimsConfig = VictimsConfig()
     mission: MissionConfig = MissionConfig()
     station: StationConfig = StationConfig()
+
+    @model_validator(mode="after")
+    def _check(self) -> "Config":
+        slow, reach = self.control.goal.slow_distance_m, self.navigation.reach_radius_m
+        if slow >= reach:  # near the goal go-to-goal prefers v = 0: the robot would stop short of every waypoint
+            raise ValueError(f"control.goal.slow_distance_m ({slow}) must be below navigation.reach_radius_m "
+                             f"({reach})")
+        return self
 
 
 class ConfigError(ValueError):
