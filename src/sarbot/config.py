@@ -682,6 +682,12 @@ class MissionConfig(Section):
     map_range_m: float = Field(6.0, gt=0.0)
     map_min_hits: int = Field(2, ge=1)
     progress_period_s: float = Field(10.0, gt=0.0)  # a progress line on stderr every this much simulated time
+    # the traversability node sends obstacle ground points within this range of the camera, at most this many
+    obstacle_points_range_m: float = Field(15.0, gt=0.0)
+    obstacle_points_max: int = Field(300, ge=0)
+    # the victims node places a frame's detections with the pose nearest the frame, if at most this old
+    victim_pose_age_s: float = Field(0.5, ge=0.0)
+    snapshot_width_px: int = Field(160, ge=16, le=1024)  # JPEG crop in each victim report, at most this wide
 
 
 class StationConfig(Section):

@@ -118,9 +118,9 @@ def test_a_far_victim_is_not_placed_and_bad_frames_are_counted_not_raised():
 
 def test_snapshot_is_clipped_to_the_image_and_shrunk_to_its_width():
     img = np.zeros((480, 640, 3), np.uint8)
-    big = cv2.imdecode(np.frombuffer(snapshot_jpeg(img, (0, 0, 400, 100)), np.uint8), cv2.IMREAD_COLOR)
+    big = cv2.imdecode(np.frombuffer(snapshot_jpeg(img, (0, 0, 400, 100), 160), np.uint8), cv2.IMREAD_COLOR)
     assert big.shape[1] == 160 and big.shape[0] == round(125 * 160 / 500)  # 100 px right and 25 px below of margin
-    assert snapshot_jpeg(img, (700, 10, 20, 10)) == b""
+    assert snapshot_jpeg(img, (700, 10, 20, 10), 160) == b""
 
 
 # --- the same reports as sarbot eval tracking ---------------------------------------------------

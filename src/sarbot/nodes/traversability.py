@@ -82,7 +82,8 @@ class TraversabilityNode(Node):
 
     ``camera_x_m``: the camera's offset ahead of base_link (m); obstacles are gathered per
     ``cell_m`` (default: the planner's grid resolution), within ``max_range_m`` of the camera, at most
-    ``max_points`` of them (:func:`obstacle_ground_points`). When several frames wait, the newest
+    ``max_points`` of them (:func:`obstacle_ground_points`; defaults ``mission.obstacle_points_range_m``
+    and ``mission.obstacle_points_max``). When several frames wait, the newest
     is processed and the others are counted as skipped.
     """
 
@@ -91,8 +92,11 @@ class TraversabilityNode(Node):
     publishes = ("perception/traversability", "perception/disparity", "perception/obstacles")
     trigger = "camera/stereo"
 
-    def __init__(self, config: Config, camera_x_m: float, *, cell_m: float | None = None, max_range_m: float = 15.0,
-                 max_points: int = 300):
+    def __init__(self, config: Config, camera_x_m: float, *, cell_m: float | None = None, max_range_m: float | None = None,
+                 max_points: int | None = None):
+        m = config.mission
+        max_range_m = m.obstacle_points_range_m if max_range_m is None else max_range_m
+        max_points = m.obstacle_points_max if max_points is None else max_points
         if not (math.isfinite(camera_x_m) and max_range_m > 0 and max_points >= 0):
             raise ValueError(f"need a finite camera_x_m, max_range_m > 0 and max_points >= 0, got {camera_x_m}, "
                              f"{max_range_m}, {max_points}")

@@ -29,7 +29,7 @@ from sarbot.victims.detect import build_detector
 from sarbot.victims.track import VictimTracker, robot_frame_observations, robot_to_map
 
 
-def snapshot_jpeg(image: np.ndarray, box: tuple[int, int, int, int], max_width_px: int = 160, margin: float = 0.25,
+def snapshot_jpeg(image: np.ndarray, box: tuple[int, int, int, int], max_width_px: int, margin: float = 0.25,
                   quality: int = 80) -> bytes:
     """A JPEG of the box (x, y, w, h; image px) with ``margin`` of its size around it, clipped to the
     image, shrunk to at most ``max_width_px`` wide (never enlarged); b"" if nothing is left."""
@@ -58,7 +58,8 @@ class VictimsNode(Node):
     stamp is nearest the frame's, if within ``max_pose_age_s`` of it; without one the frame's
     detections go out but are not placed (the frame still counts for k of n). Each report carries
     a JPEG crop of the victim's latest sighting (:func:`snapshot_jpeg`, ``snapshot_width_px`` wide
-    at most). ``detector`` replaces the built one (tests). :meth:`close` stops the detector's threads.
+    at most; defaults ``mission.victim_pose_age_s`` and ``mission.snapshot_width_px``). ``detector``
+    replaces the built one (tests). :meth:`close` stops the detector's threads.
     """
 
     name = "victims"
@@ -69,8 +70,11 @@ class VictimsNode(Node):
     KEEP_FRAMES = 8  # stereo frames kept waiting for their disparity
     KEEP_POSES = 64
 
-    def __init__(self, config: Config, camera_x_m: float, *, max_pose_age_s: float = 0.5, snapshot_width_px: int = 160,
-                 detector=None):
+    def __init__(self, config: Config, camera_x_m: float, *, max_pose_age_s: float | None = None,
+                 snapshot_width_px: int | None = None, detector=None):
+        m = config.mission
+        max_pose_age_s = m.victim_pose_age_s if max_pose_age_s is None else max_pose_age_s
+        snapshot_width_px = m.snapshot_width_px if snapshot_width_px is None else snapshot_width_px
         if not (math.isfinite(camera_x_m) and max_pose_age_s >= 0 and snapshot_width_px >= 1):
             raise ValueError(f"need a finite camera_x_m, max_pose_age_s >= 0 and snapshot_width_px >= 1, got "
                              f"{camera_x_m}, {max_pose_age_s}, {snapshot_width_px}")
