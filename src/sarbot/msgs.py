@@ -31,7 +31,7 @@ __all__ = [
     "MessageError", "Message", "CameraInfo", "StereoFrame", "Traversability", "Joystick", "Goal", "FusedCommand",
     "MotorCommand", "GnssFix", "Odometry", "Pose", "Detection", "Detections", "VictimReport", "GeoPoint",
     "WaypointList", "MissionState", "NmeaSentence", "Heading", "Disparity", "ObstaclePoints", "Path", "GroundLineFit",
-    "OccupancyGrid", "OperatorControl", "TOPICS", "encode", "decode", "encode_json", "decode_json", "json_schema",
+    "OccupancyGrid", "OperatorControl", "Clock", "TOPICS", "encode", "decode", "encode_json", "decode_json", "json_schema",
     "topic_type", "NS_PER_S",
 ]
 
@@ -484,6 +484,14 @@ class OperatorControl(Message, frozen=True, kw_only=True, tag="sarbot.OperatorCo
             raise MessageError(f"OperatorControl.lam must lie in [0, 1], got {self.lam}")
 
 
+class Clock(Message, frozen=True, kw_only=True, tag="sarbot.Clock/1"):
+    """The robot's clock: ``stamp_ns`` is its (simulated) time now. ``sarbot robot`` puts one on ``clock``
+    every tick; a node in another process run on it (``sarbot node NAME --sim-time``) takes the latest
+    as its ``now``, so what it stamps compares with the robot's own stamps. No frame (``frame_id`` empty)."""
+
+    frame_id: str = ""
+
+
 # --- topics and encoding --------------------------------------------------------------------------
 
 TOPICS: dict[str, type[Message]] = {
@@ -507,6 +515,7 @@ TOPICS: dict[str, type[Message]] = {
     "navigation/path": Path,
     "navigation/grid": OccupancyGrid,
     "operator/control": OperatorControl,
+    "clock": Clock,
 }
 
 _ENCODER = msgspec.msgpack.Encoder(enc_hook=_enc_hook)

@@ -1,5 +1,6 @@
-"""``sarbot robot --listen ENDPOINT`` (the robot on the bus) and ``sarbot node NAME --connect ENDPOINT``
-(one of its nodes in a process of its own)."""
+"""``sarbot robot --listen ENDPOINT`` (the robot on the bus; ``--external NAME ...`` leaves those nodes
+to other processes) and ``sarbot node NAME --connect ENDPOINT`` (one of its nodes in a process of its
+own; ``--sim-time`` runs it on the robot's clock, as a node the robot takes as external must)."""
 
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ def _interrupt(signum, frame) -> None:
 
 
 def _robot(args: argparse.Namespace) -> int:
-    from sarbot.launch.robot import run_robot
+    from sarbot.launch.robot import check_external, run_robot
     from sarbot.mission import MissionSpec
     from sarbot.sim.scenarios import check_scenario_name
 
@@ -30,12 +31,16 @@ def _robot(args: argparse.Namespace) -> int:
         raise ValueError(f"--seed must be >= 0, got {args.seed}")
     _check_strategy(args.strategy)
     _check_lambda(args.lam)
+    external = check_external(args.external)
+    if external and args.fast:
+        raise ValueError("--external needs real time, not --fast: the robot does not wait for the nodes in other "
+                         "processes, so as fast as it can it would run ahead of their messages")
     report = _writable(args.report, "--report")
     spec = MissionSpec(args.scenario, args.seed, args.strategy, args.lam, _resolution(args.resolution), args.time_limit)
     signal.signal(signal.SIGTERM, _interrupt)  # a stop from the launcher ends the mission as Ctrl-C does
     res = run_robot(spec, load_config(args.config), listen=args.listen, connect=args.connect,
                     realtime=not args.fast, map_path=_writable(args.map, "--map"), record=_writable(args.record, "--record"),
-                    linger_s=args.linger)
+                    linger_s=args.linger, external=external)
     text = json.dumps(res.report(), indent=2, allow_nan=False)
     if report is not None:
         report.write_text(text + "\n", encoding="utf-8")
@@ -55,9 +60,10 @@ def _node(args: argparse.Namespace) -> int:
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     with Bus(args.robot or cfg.mission.robot_name, connect=args.connect, listen=args.listen) as bus:
-        print(f"sarbot node {args.name}: on the bus as robot {bus.robot}", file=sys.stderr, flush=True)
+        clock = "the robot's clock (topic clock)" if args.sim_time else "the wall clock"
+        print(f"sarbot node {args.name}: on the bus as robot {bus.robot}, on {clock}", file=sys.stderr, flush=True)
         try:
-            counts = run_node(node, bus, stop)
+            counts = run_node(node, bus, stop, sim_time=args.sim_time)
         except KeyboardInterrupt:
             counts = {}
     print(f"sarbot node {args.name}: stopped {counts}", file=sys.stderr)
@@ -70,7 +76,8 @@ def _nodes(args: argparse.Namespace) -> int:
     if not args.connect:
         raise ValueError("--connect: the node processes need the robot's Zenoh endpoint, e.g. tcp/127.0.0.1:7447")
     extra = (["--config", args.config] if args.config else [])
-    commands = {name: [sys.executable, "-m", "sarbot", *extra, "node", name, *sum((["--connect", e] for e in args.connect), [])] for name in args.names}
+    flags = [*sum((["--connect", e] for e in args.connect), []), *(["--sim-time"] if args.sim_time else [])]
+    commands = {name: [sys.executable, "-m", "sarbot", *extra, "node", name, *flags] for name in args.names}
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     with Launcher(commands):
@@ -100,6 +107,9 @@ def add_commands(sub) -> None:
     p.add_argument("--record", metavar="LOG.mcap", help="record every topic to an MCAP file")
     p.add_argument("--fast", action="store_true", help="as fast as the machine allows (default: real time)")
     p.add_argument("--linger", type=float, default=0.0, metavar="S", help="keep serving the victim reports this long after the end")
+    p.add_argument("--external", nargs="+", default=[], metavar="NAME",
+                   help=f"leave these nodes ({', '.join(NODE_NAMES)}) out of the graph and take their messages from "
+                        "the bus, from `sarbot node NAME --sim-time` in other processes (real time only)")
     p.set_defaults(func=_robot)
 
     n = sub.add_parser("node", help="one of the robot's nodes in a process of its own, on the bus")
@@ -107,11 +117,15 @@ def add_commands(sub) -> None:
     n.add_argument("--connect", action="append", default=[], metavar="ENDPOINT", help="Zenoh endpoint of the robot")
     n.add_argument("--listen", action="append", default=[], metavar="ENDPOINT")
     n.add_argument("--robot", default=None, help="robot name on the bus (default: config mission.robot_name)")
+    n.add_argument("--sim-time", dest="sim_time", action="store_true",
+                   help="run on the robot's clock (its simulated time, topic clock) instead of the wall clock: "
+                        "what a robot started with --external NAME needs")
     n.set_defaults(func=_node)
 
     ns = sub.add_parser("nodes", help="several of the robot's nodes, each in its own process, restarted when one dies")
     ns.add_argument("names", nargs="+", choices=NODE_NAMES)
     ns.add_argument("--connect", action="append", default=[], metavar="ENDPOINT", help="Zenoh endpoint of the robot")
+    ns.add_argument("--sim-time", dest="sim_time", action="store_true", help="each node on the robot's clock (see sarbot node)")
     ns.set_defaults(func=_nodes)
 
 

@@ -1,43 +1,145 @@
 """The robot as one process on the bus: the mission's nodes in lockstep, every message out on Zenoh,
-the operator's messages in, every victim report served to a station that starts late or restarts.
+the operator's messages in, every victim report served to a station that starts late or restarts;
+or, split across processes, with some of its nodes running elsewhere on the bus.
 
 The world and the robot's nodes run as in a headless mission (:func:`sarbot.mission.runner.run_mission`);
-an :class:`OperatorLink` node right after the world hands them what came from the bus since the
-last tick and, in real time, holds each tick until the wall clock reaches it. A :class:`BusTap`
-puts every message on the bus; the latest report of each victim is kept for ``bus.serve``.
+an :class:`OperatorLink` node right after the world, in real time, holds each tick until the wall
+clock reaches it, puts the robot's time on ``clock`` (a :class:`~sarbot.msgs.Clock` every tick, for
+nodes in other processes run on it) and hands the graph what the operator sent since the last tick.
+A :class:`BusTap` puts every message the graph makes on the bus; the latest report of each victim is
+kept for ``bus.serve``.
+
+Split (``external``): the named nodes (of :data:`~sarbot.nodes.build.NODE_NAMES`) are left out of
+the graph and run in other processes (``sarbot node NAME --connect ENDPOINT --sim-time``); an
+:class:`ExternalLink` right after the operator's hands the graph, at each tick, what they published
+since the last one, as it came from the bus. What came in from the bus never goes back out on it.
 """
 
 from __future__ import annotations
 
+import importlib
 import queue
 import sys
 import threading
 import time
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass, field, fields
 
 from sarbot import msgs
 from sarbot.bus import Bus
 from sarbot.config import Config
-from sarbot.mission.runner import MissionResult, MissionSpec, default_nodes, run_mission
+from sarbot.mission.runner import (
+    MissionResult,
+    MissionSpec,
+    default_nodes,
+    robot_nodes,
+    run_mission,
+)
 from sarbot.nodes.base import Inbox, Node, Outbox
+from sarbot.nodes.build import NODE_NAMES, build_node
 
 OPERATOR_TOPICS = ("operator/joystick", "operator/control", "operator/waypoints")
 
+# the class of each node that can run in another process (its topics, without building it)
+_NODE_CLASSES = {
+    "traversability": ("sarbot.nodes.traversability", "TraversabilityNode"),
+    "victims": ("sarbot.nodes.victims", "VictimsNode"),
+    "localization": ("sarbot.nodes.localization", "LocalizationNode"),
+    "navigation": ("sarbot.nodes.navigation", "NavigationNode"),
+    "control": ("sarbot.nodes.control", "ControlNode"),
+}
 
-class OperatorLink(Node):
+
+def check_external(names: Iterable[str]) -> tuple[str, ...]:
+    """The node names for ``external``, each once, in the graph's order; a name that cannot run in
+    another process (``world`` and ``motors`` hold the simulator) or is no node raises ValueError."""
+    names = list(names)
+    for n in names:
+        if n in ("world", "motors"):
+            raise ValueError(f"--external: {n} cannot run in another process (world and motors hold the simulator); "
+                             f"expected some of {', '.join(NODE_NAMES)}")
+        if n not in NODE_NAMES:
+            raise ValueError(f"--external: no node {n!r}; expected some of {', '.join(NODE_NAMES)}")
+    return tuple(n for n in NODE_NAMES if n in names)
+
+
+def external_topics(names: Iterable[str]) -> dict[str, tuple[str, ...]]:
+    """What each named node publishes (the topics that come from the bus when it runs elsewhere)."""
+    out = {}
+    for n in check_external(names):
+        module, cls = _NODE_CLASSES[n]
+        out[n] = tuple(getattr(importlib.import_module(module), cls).publishes)
+    return out
+
+
+class _FromBus(Node):
+    """Messages on ``topics`` from the bus into the graph at each tick, in the order they arrived.
+    ``handed`` holds what the last step handed in (the tap does not send those back out); what the
+    robot itself put on one of the topics (:meth:`sending`) is not taken back in."""
+
+    def __init__(self, bus: Bus, topics: Iterable[str]):
+        self.topics = tuple(topics)
+        self.counts: Counter[str] = Counter()
+        self.handed: dict[int, msgs.Message] = {}  # id -> message (kept alive, so no id is reused meanwhile)
+        self._queue: queue.SimpleQueue[tuple[str, msgs.Message]] = queue.SimpleQueue()
+        self._own: Counter[tuple[str, bytes]] = Counter()  # sent by this robot, to drop when it comes back
+        self._own_lock = threading.Lock()
+        for t in self.topics:
+            bus.subscribe(t, lambda m, t=t: self._arrived(t, m))
+
+    def sending(self, topic: str, msg: msgs.Message) -> None:
+        """The robot puts ``msg`` on ``topic``: its copy that the bus brings back here is dropped."""
+        with self._own_lock:
+            self._own[topic, msgs.encode(msg)] += 1
+
+    def _arrived(self, topic: str, msg: msgs.Message) -> None:
+        if self._own:
+            key = (topic, msgs.encode(msg))
+            with self._own_lock:
+                n = self._own.get(key, 0)
+                if n:
+                    if n == 1:
+                        del self._own[key]
+                    else:
+                        self._own[key] = n - 1
+                    return
+        self._queue.put((topic, msg))
+
+    def _drain(self) -> Outbox:
+        out: Outbox = []
+        while True:
+            try:
+                out.append(self._queue.get_nowait())
+            except queue.Empty:
+                break
+        self.handed = {id(m): m for _, m in out}
+        for t, _ in out:
+            self.counts[t] += 1
+        return out
+
+    def came_from_bus(self, msg: msgs.Message) -> bool:
+        return self.handed.get(id(msg)) is msg
+
+
+class OperatorLink(_FromBus):
     """Messages from the operator (over ``bus``) into the robot's graph, at each tick; with ``realtime``
-    each tick waits until its time has come on the wall clock (else the robot runs as fast as it can)."""
+    each tick waits until its time has come on the wall clock (else the robot runs as fast as it can).
+    Then the tick's time goes on ``clock`` (the robot's clock for the nodes in other processes)."""
 
     name = "operator_link"
     publishes = OPERATOR_TOPICS
 
     def __init__(self, bus: Bus, realtime: bool):
+        super().__init__(bus, OPERATOR_TOPICS)
+        self.bus = bus
         self.realtime = realtime
-        self.received = 0
-        self._queue: queue.SimpleQueue[tuple[str, msgs.Message]] = queue.SimpleQueue()
         self._t0: float | None = None
         self.late_s = 0.0  # how far behind the wall clock the robot ran at most
-        for t in OPERATOR_TOPICS:
-            bus.subscribe(t, lambda m, t=t: self._queue.put((t, m)))
+
+    @property
+    def received(self) -> int:
+        return sum(self.counts.values())
 
     def step(self, now_ns: int, inbox: Inbox) -> Outbox:
         if self.realtime:
@@ -52,23 +154,40 @@ class OperatorLink(Node):
                     print(f"sarbot: this machine cannot keep real time: {now_ns / 1e9:.1f} s simulated in {wall:.1f} s; "
                           "the robot runs as fast as it can", file=sys.stderr, flush=True)
                 self.late_s = max(self.late_s, -ahead)
-        out: Outbox = []
-        while True:
-            try:
-                out.append(self._queue.get_nowait())
-            except queue.Empty:
-                return out
+        self.bus.publish("clock", msgs.Clock(stamp_ns=int(now_ns)))
+        return self._drain()
 
     def status(self) -> dict:
         return {"realtime": self.realtime, "late_s": round(self.late_s, 3)}
 
 
-class BusTap:
-    """Every message the graph publishes goes on the bus (the operator's own come from it), and the
-    latest report of each victim is kept for :meth:`reports` (what the robot serves)."""
+class ExternalLink(_FromBus):
+    """What the nodes running in other processes publish (``topics``: node name -> its topics), from
+    the bus into the robot's graph at each tick, as it arrived since the last one."""
 
-    def __init__(self, bus: Bus):
+    name = "external_link"
+
+    def __init__(self, bus: Bus, topics: dict[str, tuple[str, ...]]):
+        self.nodes = tuple(topics)
+        self.publishes = tuple(dict.fromkeys(t for ts in topics.values() for t in ts))
+        super().__init__(bus, self.publishes)
+
+    def step(self, now_ns: int, inbox: Inbox) -> Outbox:
+        return self._drain()
+
+    def status(self) -> dict:
+        return {"nodes": list(self.nodes), "received": dict(sorted(self.counts.items()))}
+
+
+class BusTap:
+    """Every message the graph makes goes on the bus, except what came in from it (what ``links``
+    handed in, and the topics in ``skip``: those the external nodes publish themselves), so nothing
+    echoes back; the latest report of each victim is kept for :meth:`reports` (what the robot serves)."""
+
+    def __init__(self, bus: Bus, links: Iterable[_FromBus] = (), skip: Iterable[str] = ()):
         self.bus = bus
+        self.links = list(links)
+        self.skip = frozenset(skip) | {"operator/joystick", "operator/control"}  # the operator's come from the bus
         self._reports: dict[int, msgs.VictimReport] = {}
         self._lock = threading.Lock()
 
@@ -76,28 +195,72 @@ class BusTap:
         if topic == "victims/reports":
             with self._lock:
                 self._reports[msg.victim_id] = msg
-        if topic not in OPERATOR_TOPICS or topic == "operator/waypoints":
-            self.bus.publish(topic, msg)
+        if topic in self.skip or any(link.came_from_bus(msg) for link in self.links):
+            return
+        for link in self.links:
+            if topic in link.topics:  # the robot's own message (the mission's waypoints) on a topic it takes in
+                link.sending(topic, msg)
+        self.bus.publish(topic, msg)
 
     def reports(self) -> list[msgs.VictimReport]:
         with self._lock:
             return [self._reports[k] for k in sorted(self._reports)]
 
 
+@dataclass
+class RobotResult(MissionResult):
+    """A finished mission of the robot on the bus; split, its report says which nodes ran in the graph
+    and what came from the external ones (``external``: nodes, graph_nodes, received per topic)."""
+
+    external: dict = field(default_factory=dict)
+
+    def report(self) -> dict:
+        rep = super().report()
+        if self.external:
+            rep["external"] = self.external
+        return rep
+
+
 def run_robot(spec: MissionSpec, cfg: Config, listen=(), connect=(), realtime: bool = True,
-              map_path=None, record=None, log=None, linger_s: float = 0.0) -> MissionResult:
+              map_path=None, record=None, log=None, linger_s: float = 0.0, external: Iterable[str] = ()) -> RobotResult:
     """Run the mission of ``spec`` as the robot on the bus (robot name ``mission.robot_name``) until it
-    ends; then keep serving the victim reports for ``linger_s`` (so a station can collect them)."""
+    ends; then keep serving the victim reports for ``linger_s`` (so a station can collect them).
+    ``external``: names of nodes left out of the graph, their messages taken from the bus (see the module);
+    they need ``realtime`` (a robot as fast as it can would not wait for them). The robot does not wait
+    for them either: start them first (they connect once it listens); what goes out once, as the
+    mission's waypoints at time 0 for an external navigation, reaches only the nodes already up."""
+    topics = external_topics(external)
+    if topics and not realtime:
+        raise ValueError("external nodes need the robot in real time: as fast as it can, it would not wait for them")
     with Bus(cfg.mission.robot_name, listen=listen, connect=connect) as bus:
-        tap = BusTap(bus)
-        bus.serve("victims/reports", tap.reports)
         link = OperatorLink(bus, realtime)
+        ext = ExternalLink(bus, topics) if topics else None
+        tap = BusTap(bus, [link, *([ext] if ext else [])], skip=ext.publishes if ext else ())
+        bus.serve("victims/reports", tap.reports)
+        graph_nodes: list[str] = []
 
         def builder(world, c, s):
-            nodes = default_nodes(world, c, s)
-            return [nodes[0], link, *nodes[1:]]
+            if ext is None:
+                nodes = default_nodes(world, c, s)
+            else:
+                perception = [build_node(n, c) for n in ("traversability", "victims") if n not in topics]
+                nodes = []
+                for n in robot_nodes(world, c, s, perception):
+                    if n.name in topics:
+                        n.close()  # runs in another process
+                    else:
+                        nodes.append(n)
+            nodes = [nodes[0], link, *([ext] if ext else []), *nodes[1:]]
+            graph_nodes[:] = [n.name for n in nodes]
+            if ext is not None:
+                print(f"sarbot robot: the graph runs {', '.join(graph_nodes)}; from the bus: "
+                      + "; ".join(f"{n} ({', '.join(ts)})" for n, ts in topics.items()), file=sys.stderr, flush=True)
+            return nodes
 
-        result = run_mission(spec, cfg, builder=builder, taps=[tap], map_path=map_path, record=record, log=log)
+        res = run_mission(spec, cfg, builder=builder, taps=[tap], map_path=map_path, record=record, log=log)
+        info = ({"nodes": list(topics), "graph_nodes": graph_nodes, "received": dict(sorted(ext.counts.items()))}
+                if ext else {})
+        result = RobotResult(**{f.name: getattr(res, f.name) for f in fields(MissionResult)}, external=info)
         if linger_s > 0:
             time.sleep(linger_s)
         return result

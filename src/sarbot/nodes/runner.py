@@ -1,4 +1,5 @@
-"""One node on the bus (its own process, or a thread beside others): Zenoh in, Zenoh out, wall clock."""
+"""One node on the bus (its own process, or a thread beside others): Zenoh in, Zenoh out, on the wall
+clock or, with ``sim_time``, on the robot's clock (the ``clock`` topic)."""
 
 from __future__ import annotations
 
@@ -11,14 +12,26 @@ from sarbot.bus import Bus
 from sarbot.nodes.base import Inbox, Node
 
 
-def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005) -> dict:
+def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005, sim_time: bool = False) -> dict:
     """Run ``node`` on ``bus`` until ``stop`` is set: each subscribed topic feeds its inbox (a message
     that does not decode is dropped and counted by the bus); when the node is due (its period on the
-    wall clock, or a new ``trigger`` message) it steps and its messages go on the bus, stamped by
-    itself. A step that raises is reported on stderr and counted; the node goes on. Returns counts."""
+    clock, or a new ``trigger`` message) it steps and its messages go on the bus, stamped by itself
+    with the ``now`` it was given. A step that raises is reported on stderr and counted; the node goes
+    on. Returns counts.
+
+    The clock is the wall clock (``time.time_ns()``, epoch ns) unless ``sim_time``: then ``now`` is
+    the robot's time, the stamp of the latest :class:`~sarbot.msgs.Clock` heard on ``clock``
+    (``sarbot robot`` sends one every tick of its simulated time), so what the node stamps compares
+    with the stamps of the robot's own nodes (navigation places obstacle points with the pose of the
+    same stamp; the motors drop commands older than ``control.safety.command_timeout_s``). On that
+    clock the node does not step before the first clock is heard (its inputs wait in the inbox), a
+    periodic node runs at most once per clock message, and a clock that goes back (the robot started
+    again) starts its schedule anew. Hearing a clock does not switch a node to it: which clock a node
+    runs on is chosen at its start (``sarbot node NAME --sim-time``), so its stamps never mix two clocks."""
     inbox = Inbox(node.subscribes)
     lock = threading.Lock()
     wake = threading.Event()
+    clock: list[int] = []  # the latest clock heard (sim_time)
 
     def deliver(topic: str):
         def put(msg: msgs.Message) -> None:
@@ -28,15 +41,30 @@ def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005)
                 wake.set()
         return put
 
+    def tick(msg: msgs.Clock) -> None:
+        with lock:
+            clock[:] = [msg.stamp_ns]
+        wake.set()
+
+    if sim_time:
+        bus.subscribe("clock", tick)
     for t in node.subscribes:
         bus.subscribe(t, deliver(t))
     last: int | None = None
-    steps = errors = 0
+    steps = errors = restarts = 0
     while not stop.is_set():
         wake.wait(poll_s if node.trigger else min(poll_s, node.period_s or poll_s))
         wake.clear()
-        now = time.time_ns()
         with lock:
+            if sim_time:
+                if not clock:
+                    continue
+                now = clock[0]
+                if last is not None and now < last:  # the robot's clock went back: a new run
+                    last = None
+                    restarts += 1
+            else:
+                now = time.time_ns()
             if not node.due(now, last, inbox):
                 continue
             snapshot = inbox.take()
@@ -51,4 +79,7 @@ def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005)
         for topic, msg in out:
             bus.publish(topic, msg)
     node.close()
-    return {"steps": steps, "errors": errors, "dropped": dict(bus.dropped), "received": dict(bus.received)}
+    counts = {"steps": steps, "errors": errors, "dropped": dict(bus.dropped), "received": dict(bus.received)}
+    if sim_time:
+        counts.update(clock_ns=clock[0] if clock else None, clock_restarts=restarts)
+    return counts
