@@ -44,6 +44,7 @@ def examples() -> list[m.Message]:
         m.Path(stamp_ns=18, points_m=np.array([[0.0, 0.0], [3.0, 4.0]]), waypoint_index=1),
         m.OccupancyGrid(stamp_ns=19, cells=np.zeros((4, 5), np.uint8), resolution_m=0.25, origin_m=(-1.0, -2.0)),
         m.OperatorControl(stamp_ns=20, mode="teleoperation", estop=True, strategy="combined", lam=0.3),
+        m.Clock(stamp_ns=21),
     ]
 
 

@@ -40,6 +40,7 @@ def sample_messages(t: int) -> list[tuple[str, msgs.Message]]:
     ok, jpg = cv2.imencode(".jpg", f.left[10:26, 17:29])
     out = {
         "camera/stereo": f,
+        "clock": msgs.Clock(stamp_ns=t),
         "perception/traversability": msgs.Traversability(stamp_ns=t, alpha_rad=np.linspace(0.5, -0.5, 8), f=np.ones(8),
                                                          nearest_m=np.full(8, np.inf), obstacle_image=obstacles),
         "operator/joystick": msgs.Joystick(stamp_ns=t, v_mps=0.4, alpha_rad=-0.1),
