@@ -302,7 +302,7 @@ class SafetyConfig(Section):
     """
 
     decel_mps2: float = Field(0.6, gt=0.0)
-    stop_distance_m: float = Field(0.7, ge=0.0)
+    stop_distance_m: float = Field(0.9, ge=0.0)  # from the centre: the front (0.6 m out) stops 0.3 m short
     window_rad: float = Field(0.12, ge=0.0)
     v_unknown_mps: float = Field(0.3, ge=0.0)
     command_timeout_s: float = Field(0.3, gt=0.0)
@@ -312,6 +312,9 @@ class SafetyConfig(Section):
     memory_distance_m: float = Field(20.0, ge=0.0)  # forget after driving this far (odometry drift)
     memory_radius_m: float = Field(4.0, gt=0.0)
     memory_cell_m: float = Field(0.25, gt=0.0)  # one remembered point per cell of this size
+    # held still by an obstacle ahead, the robot turns in place towards its goal when nothing seen or
+    # remembered is this near its centre (turning sweeps the 1.2 x 0.8 m footprint's corners, 0.72 m out)
+    turn_clearance_m: float = Field(0.8, ge=0.0)
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
 
 

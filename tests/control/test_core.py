@@ -63,3 +63,33 @@ def test_a_point_seen_earlier_and_now_out_of_view_still_caps_the_speed():
     # once the robot has driven memory_distance_m further, the point is forgotten
     later = ControlInputs(t, traversability=_free(t), goal=goal, pose=pose, odometer_m=1.0 + s.memory_distance_m + 0.1)
     assert core.step(later).motor.v_mps == 1.0
+
+
+def _held_by(core, cfg, ahead_m, goal_xy):
+    """The robot at (0, 0) facing east remembers an obstacle ``ahead_m`` straight ahead; its goal is at ``goal_xy``."""
+    pose = Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0, stamp_ns=0)
+    goal = Goal(x_m=0.0, y_m=0.0, yaw_rad=0.0, target_x_m=goal_xy[0], target_y_m=goal_xy[1],
+                distance_m=float(np.hypot(*goal_xy)), stamp_ns=0)
+    out = None
+    for _ in range(cfg.safety.memory_min_hits):
+        out = core.step(ControlInputs(0, traversability=_free(0), goal=goal, pose=pose, odometer_m=0.0,
+                                      obstacle_points=np.array([[ahead_m, 0.0]])))
+    return out
+
+
+def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_when_there_is_room():
+    cfg = ControlConfig()
+    s = cfg.safety
+    # the obstacle within the stop distance ahead caps every direction to 0 (the heading's corridor):
+    # the fusion stands still and, at v = 0, turns nowhere; the goal lies to the left
+    assert s.turn_clearance_m < 0.85 < s.stop_distance_m
+    out = _held_by(ControlCore(cfg), cfg, 0.85, (0.0, 10.0))
+    assert out.motor.v_mps == 0.0
+    assert out.motor.alpha_rad == pytest.approx(np.pi / 2) and "turning in place" in out.motor.reason
+    # too close to turn without sweeping into it: it stays put, α untouched
+    close = _held_by(ControlCore(cfg), cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
+    assert close.motor.v_mps == 0.0 and "turning in place" not in close.motor.reason
+    assert close.motor.alpha_rad == close.fused.alpha_rad
+    # the goal straight ahead behind the obstacle: nothing to turn towards
+    ahead = _held_by(ControlCore(cfg), cfg, 0.85, (10.0, 0.0))
+    assert ahead.motor.v_mps == 0.0 and "turning in place" not in ahead.motor.reason
