@@ -315,6 +315,7 @@ class SafetyConfig(Section):
     # held still by an obstacle ahead, the robot turns in place towards its goal when nothing seen or
     # remembered is this near its centre (turning sweeps the 1.2 x 0.8 m footprint's corners, 0.72 m out)
     turn_clearance_m: float = Field(0.8, ge=0.0)
+    backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
 
 

@@ -77,7 +77,7 @@ def _held_by(core, cfg, ahead_m, goal_xy):
     return out
 
 
-def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_when_there_is_room():
+def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_off_when_too_close():
     cfg = ControlConfig()
     s = cfg.safety
     # the obstacle within the stop distance ahead caps every direction to 0 (the heading's corridor):
@@ -86,10 +86,18 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_when_there
     out = _held_by(ControlCore(cfg), cfg, 0.85, (0.0, 10.0))
     assert out.motor.v_mps == 0.0
     assert out.motor.alpha_rad == pytest.approx(np.pi / 2) and "turning in place" in out.motor.reason
-    # too close to turn without sweeping into it: it stays put, α untouched
-    close = _held_by(ControlCore(cfg), cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
-    assert close.motor.v_mps == 0.0 and "turning in place" not in close.motor.reason
-    assert close.motor.alpha_rad == close.fused.alpha_rad
+    # too close to turn without sweeping into it: it backs off straight
+    core = ControlCore(cfg)
+    close = _held_by(core, cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
+    assert close.motor.v_mps == -s.backup_speed_mps and close.motor.alpha_rad == 0.0 and "backing off" in close.motor.reason
+    assert core.command_at(int(0.05 * NS)).v_mps == -s.backup_speed_mps  # between ticks too, until stale
+    assert core.command_at(int(1.0 * NS)).v_mps == 0.0
+    # ... unless it remembers something behind it as well: then it stays put
+    boxed = ControlCore(cfg)
+    for _ in range(s.memory_min_hits):
+        boxed.memory.add(np.array([[-(s.stop_distance_m - 0.1), 0.0]]), 0.0)
+    held = _held_by(boxed, cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
+    assert held.motor.v_mps == 0.0 and "backing" not in held.motor.reason and "turning" not in held.motor.reason
     # the goal straight ahead behind the obstacle: nothing to turn towards
     ahead = _held_by(ControlCore(cfg), cfg, 0.85, (10.0, 0.0))
     assert ahead.motor.v_mps == 0.0 and "turning in place" not in ahead.motor.reason

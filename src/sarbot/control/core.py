@@ -31,7 +31,7 @@ import numpy as np
 
 from sarbot.control.fusion import FusionResult, fusion_from_config
 from sarbot.geometry import wrap_angle
-from sarbot.control.safety import ObstacleMemory, SafetyLayer
+from sarbot.control.safety import ObstacleMemory, SafetyLayer, nearest_in_corridor
 from sarbot.msgs import FusedCommand, Goal, Joystick, MotorCommand, Pose, Traversability
 
 
@@ -80,8 +80,9 @@ class ControlCore:
         self.last: ControlOutputs | None = None
         self._traversability: Traversability | None = None
         self._known = np.zeros((0, 2))
-        self._hold_alpha: float | None = None
+        self._hold: tuple[float, float, str] | None = None  # (v, α, what) while unholding
         self.turn_clearance = float(cfg.safety.turn_clearance_m)
+        self.backup_speed = float(cfg.safety.backup_speed_mps)
         self.alpha_max = float(cfg.grid.alpha_max_rad)
 
     def set_strategy(self, name: str, lam: float | None = None) -> None:
@@ -105,37 +106,46 @@ class ControlCore:
                                now, keep_maps=inputs.keep_maps,
                                speed_limit=lambda a: self.safety.speed_limits(a, trav, now, known))
         motor = self.safety.apply(res.v_mps, res.alpha_rad, now, trav, now, known)
-        self._hold_alpha = None
+        self._hold = None
         if motor.v_mps <= 0.0 and res.weights.get("obey_joystick", 0.0) <= 0.0:
-            self._hold_alpha = self._turn_towards_goal(inputs.goal, trav, known)
-            if self._hold_alpha is not None:
-                motor = msgspec.structs.replace(motor, alpha_rad=self._hold_alpha, reason=f"{motor.reason or 'held'}: "
-                                                "turning in place towards the goal")
+            self._hold = self._unhold(inputs.goal, trav, known)
+            if self._hold is not None:
+                v, a, what = self._hold
+                motor = msgspec.structs.replace(motor, v_mps=v, alpha_rad=a, reason=f"{motor.reason or 'held'}: {what}")
         self._traversability, self._known = trav, known
         self.last = ControlOutputs(motor, res.to_msg(now), res)
         return self.last
 
-    def _turn_towards_goal(self, goal: Goal | None, trav: Traversability | None, known: np.ndarray) -> float | None:
-        """α (rad) to turn in place towards the goal while held still, or None. The fusion's best action
-        at v = 0 turns nowhere (every behaviour scores v = 0 alike whatever α), so a robot held by an
-        obstacle ahead would stay held for good; it turns in place towards its goal instead, but only
-        when nothing seen or remembered is within ``safety.turn_clearance_m`` of its centre (turning
-        sweeps the footprint's corners) and the goal is off its heading by more than ``window_rad``."""
+    def _unhold(self, goal: Goal | None, trav: Traversability | None, known: np.ndarray) -> tuple[float, float, str] | None:
+        """(v m/s, α rad, what) to get a robot held still by an obstacle going again, or None.
+
+        The fusion's best action at v = 0 turns nowhere (every behaviour scores v = 0 alike whatever
+        α), so a robot held by an obstacle ahead would stay held for good. It turns in place towards
+        its goal when the goal is off its heading by more than ``window_rad`` and nothing seen or
+        remembered is within ``safety.turn_clearance_m`` of its centre (turning sweeps the footprint's
+        corners); too close to turn, it backs off at ``safety.backup_speed_mps`` if nothing remembered
+        lies behind within ``safety.stop_distance_m`` (the camera looks forward: behind is what it
+        drove through)."""
         if goal is None:
             return None
         theta = wrap_angle(math.atan2(goal.target_y_m - goal.y_m, goal.target_x_m - goal.x_m) - goal.yaw_rad)
-        if not math.isfinite(theta) or abs(theta) <= self.safety.window:
+        if not math.isfinite(theta):
             return None
         near = float(np.hypot(known[:, 0], known[:, 1]).min()) if len(known) else math.inf
         if trav is not None:
             seen = np.asarray(trav.nearest_m, dtype=float)
-            if seen.size and not np.all(np.isfinite(seen) | np.isinf(seen)):
-                return None  # unreadable columns: do not turn blind
+            if seen.size and np.isnan(seen).any():
+                return None  # unreadable columns: do not move blind
             if seen.size:
                 near = min(near, float(seen.min()))
-        if near <= self.turn_clearance:
-            return None
-        return float(np.clip(theta, -self.alpha_max, self.alpha_max))
+        if near > self.turn_clearance:
+            if abs(theta) <= self.safety.window:
+                return None
+            return 0.0, float(np.clip(theta, -self.alpha_max, self.alpha_max)), "turning in place towards the goal"
+        behind = nearest_in_corridor(known, math.pi, self.safety.corridor) if len(known) else math.inf
+        if behind > self.safety.stop and self.backup_speed > 0:
+            return -self.backup_speed, 0.0, "backing off to turn"
+        return None
 
     def command_at(self, now_ns: int) -> MotorCommand:
         """The last command as the motors may use it at ``now_ns`` (zero speed once stale or before any tick)."""
@@ -143,6 +153,6 @@ class ControlCore:
             return MotorCommand(v_mps=0.0, alpha_rad=0.0, cap_mps=0.0, reason="no command yet", stamp_ns=int(now_ns))
         f = self.last.fused
         cmd = self.safety.apply(f.v_mps, f.alpha_rad, f.stamp_ns, self._traversability, int(now_ns), self._known)
-        if self._hold_alpha is not None and cmd.v_mps <= 0.0 and cmd.reason != "command stale":
-            cmd = msgspec.structs.replace(cmd, alpha_rad=self._hold_alpha, reason=self.last.motor.reason)
+        if self._hold is not None and cmd.v_mps <= 0.0 and cmd.reason != "command stale":
+            cmd = msgspec.structs.replace(cmd, v_mps=self._hold[0], alpha_rad=self._hold[1], reason=self.last.motor.reason)
         return cmd
