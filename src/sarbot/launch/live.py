@@ -16,7 +16,9 @@ from sarbot.bus import Bus
 from sarbot.config import Config
 from sarbot.launch.robot import run_robot
 from sarbot.mission.runner import MissionResult, MissionSpec
+from sarbot.navigation.geodesy import LocalFrame
 from sarbot.station.bridge import StationBridge
+from sarbot.station.commands import Limits
 from sarbot.station.server import StationServer
 from sarbot.station.store import VictimStore
 
@@ -36,7 +38,8 @@ def run_live(spec: MissionSpec, cfg: Config, token: str, port: int | None = None
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     store = VictimStore(db_path or st.db_path)
     with Bus(cfg.mission.robot_name, listen=[endpoint]) as station_bus:  # the station waits for the robot
-        bridge = StationBridge(station_bus, store, resync_s=st.resync_s)
+        bridge = StationBridge(station_bus, store, resync_s=st.resync_s, frame=LocalFrame.from_config(cfg.navigation),
+                               limits=Limits.from_config(cfg))
         server = StationServer(bridge, token, host=host or st.host, port=st.port if port is None else port).start()
         try:
             print(f"sarbot: the station's page: {server.url}", flush=True)

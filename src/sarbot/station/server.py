@@ -1,88 +1,381 @@
-"""The station's web server (FastAPI on uvicorn): a plain live status page and its JSON.
+"""The station's web server (FastAPI on uvicorn): the operator console, its live WebSocket and its API.
 
-Every request needs the token (``?token=…`` or ``Authorization: Bearer …``): without it, or with a
-wrong one, HTTP 401 and no page. The server binds to 127.0.0.1 unless told otherwise.
+Every request needs the token (``?token=…``, ``Authorization: Bearer …``, or the cookie the page
+sets once it was opened with the token): without it, or with a wrong one, HTTP 401 and no page; the
+WebSocket's handshake is refused with 401 too. The server binds to 127.0.0.1 unless told otherwise.
+Every asset is served from the package (``station/web``, the vendored libraries in ``web/vendor``):
+nothing is fetched from outside.
 
-Routes: ``/`` the page (camera with the victim boxes, a map with the robot's track, its planned
-path, the waypoints and the victims), ``/api/state`` what the page draws, ``/api/camera.jpg`` the
-latest left image with boxes, ``/api/victims`` every stored report, ``/api/victims/{id}/snapshot.jpg``.
+Routes:
+
+- ``/`` the console (``web/index.html``), ``/static/…`` its scripts, styles and vendored libraries;
+- ``/ws`` the live WebSocket: a ``hello`` first (robot, limits, datum, colours), then a ``state``
+  about every ``push_s`` (pose, track, path, waypoints, mission state, motors, fused weights and
+  their history, the station's switches, camera and detections, obstacle grid, victims, the robot
+  link); the page sends commands (:mod:`sarbot.station.commands`) and is answered ``ack`` or
+  ``refused`` with the reason (and ``pong`` to a ``ping``);
+- ``/api/state`` the same state as JSON, ``/api/command`` (POST) one command;
+- ``/api/camera.jpg`` the latest left image with the victim boxes (``boxes=0``: without) and the
+  obstacle overlay (``overlay=1``), ``/api/grid.png`` the obstacles seen (map frame);
+- ``/api/victims`` every stored report with the operator's decision, ``/api/victims.csv``,
+  ``/api/victims.geojson``, ``/api/victims/{id}/snapshot.jpg``, ``/api/victims/{id}/decision`` (POST).
 """
 
 from __future__ import annotations
 
+import asyncio
+import csv
 import hmac
+import io
+import json
+import math
 import threading
 import time
+from datetime import datetime, timezone
+from importlib import resources
 
 import cv2
+import numpy as np
 import uvicorn
-from fastapi import FastAPI, HTTPException, Request
+from uvicorn.config import WS_PROTOCOLS
+from fastapi import FastAPI, HTTPException, Request, WebSocket
 from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
 
-from sarbot.station.bridge import StationBridge
-from sarbot.victims.detect.pipeline import draw_detections
+from sarbot import msgs
+from sarbot.station import commands as cmds
+from sarbot.station.bridge import BEHAVIOURS, StationBridge
+
+COOKIE = "sarbot_token"
+# each detection kind's colour (RGB), on the camera image, the map and the victim list
+KIND_COLOURS = {"head-left": (230, 30, 30), "head-right": (245, 200, 0), "other-pose": (220, 0, 220),
+                "upper-body": (0, 140, 255), "standing": (0, 180, 90)}
+_OTHER_COLOUR = (255, 255, 255)
 
 
-def _victim_json(r) -> dict:
-    return {"victim_id": r.victim_id, "kind": r.kind, "east_m": r.east_m, "north_m": r.north_m, "lat_deg": r.lat_deg,
-            "lon_deg": r.lon_deg, "confidence": r.confidence, "first_seen_ns": r.first_seen_ns,
-            "last_seen_ns": r.last_seen_ns, "sightings": r.sightings}
+def _web_dir():
+    return resources.files("sarbot.station") / "web"
 
 
-def make_app(bridge: StationBridge, token: str) -> FastAPI:
+def _f(x, nd: int = 3):
+    """A float for JSON (rounded; None when not finite)."""
+    if x is None:
+        return None
+    x = float(x)
+    return round(x, nd) if math.isfinite(x) else None
+
+
+def _time_text(ns: int | None) -> str:
+    """A stamp as text: UTC time for a wall-clock stamp, else seconds of mission time."""
+    if ns is None:
+        return ""
+    if ns > 10**18:  # after 2001: a wall clock
+        return datetime.fromtimestamp(ns / 1e9, tz=timezone.utc).isoformat(timespec="seconds")
+    return f"t+{ns / 1e9:.1f} s"
+
+
+def victims_json(bridge: StationBridge) -> list[dict]:
+    """Every stored victim report of the robot with the operator's decision (no snapshot bytes)."""
+    decided = bridge.store.decisions(bridge.robot)
+    received = bridge.store.received(bridge.robot)
+    out = []
+    for r in bridge.store.reports(bridge.robot):
+        d, when = decided.get(r.victim_id, (None, None))
+        out.append({"victim_id": r.victim_id, "kind": r.kind, "east_m": r.east_m, "north_m": r.north_m,
+                    "lat_deg": r.lat_deg, "lon_deg": r.lon_deg, "confidence": r.confidence,
+                    "first_seen_ns": r.first_seen_ns, "last_seen_ns": r.last_seen_ns, "sightings": r.sightings,
+                    "position_sigma_m": r.position_sigma_m, "first_seen": _time_text(r.first_seen_ns),
+                    "received": _time_text(received.get(r.victim_id)), "decision": d, "decided_ns": when,
+                    "decided": _time_text(when), "has_snapshot": bool(r.snapshot),
+                    "snapshot": f"/api/victims/{r.victim_id}/snapshot.jpg?v={r.last_seen_ns}"})
+    return out
+
+
+class _Cache:
+    """What several page loads share: the victims' JSON by version, the JPEG of a frame, the grid's PNG."""
+
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.victims: tuple[int, list[dict]] = (-1, [])
+        self.camera: dict[tuple, tuple[bytes, int]] = {}
+        self.grid: tuple[int, bytes] | None = None
+
+
+def _victims_cached(bridge: StationBridge, cache: _Cache) -> list[dict]:
+    v = bridge.victims_version
+    with cache.lock:
+        if cache.victims[0] == v:
+            return cache.victims[1]
+    out = victims_json(bridge)
+    with cache.lock:
+        cache.victims = (v, out)
+    return out
+
+
+def _camera_choice(bridge: StationBridge):
+    """The frame to show and its detections: the newest frame the detector has answered for (boxes
+    match the image), unless the newest frame is more than 1 s newer (then it, without boxes)."""
+    snap = bridge.snapshot()
+    latest = snap["latest"].get("camera/stereo")
+    if latest is None:
+        return None, None, snap
+    dets = snap["latest"].get("victims/detections")
+    if dets is not None:
+        frames = bridge.recent_of("camera/stereo")
+        f = frames.get(dets.stamp_ns)
+        if f is not None and latest.stamp_ns - f.stamp_ns <= msgs.NS_PER_S:
+            return f, dets, snap
+    return latest, None, snap
+
+
+def state_json(bridge: StationBridge, cache: _Cache) -> dict:
+    """What the console draws, as plain JSON."""
+    frame, dets, snap = _camera_choice(bridge)
+    latest, rec, now = snap["latest"], snap["received_ns"], time.time_ns()
+    pose, mission, path = latest.get("localization/pose"), latest.get("mission/state"), latest.get("navigation/path")
+    waypoints, motors, fused = latest.get("operator/waypoints"), latest.get("control/motors"), latest.get("control/fused")
+    grid = latest.get("navigation/grid")
+    track = snap["track"]
+    step = max(1, math.ceil(len(track) / 800))
+    track = track[::step] + ([track[-1]] if track and (len(track) - 1) % step else [])
+    wps = []
+    if waypoints is not None:
+        for w in waypoints.waypoints:
+            e, n, _ = bridge.frame.to_enu(w.lat_deg, w.lon_deg)
+            wps.append({"lat_deg": w.lat_deg, "lon_deg": w.lon_deg, "east_m": _f(e), "north_m": _f(n)})
+    times = snap["frame_times"]
+    fps = (len(times) - 1) / ((times[-1] - times[0]) / 1e9) if len(times) > 2 and times[-1] > times[0] else None
+    weights = snap["weights"]
+    wstep = max(1, math.ceil(len(weights) / 300))
+    heard = snap["heard_ns"]
+    camera = None
+    if frame is not None:
+        got = bridge.recent_of("camera/stereo")
+        camera = {"stamp_ns": frame.stamp_ns, "width": frame.camera.width, "height": frame.camera.height,
+                  "age_s": _f((now - rec["camera/stereo"]) / 1e9 + ((latest["camera/stereo"].stamp_ns - frame.stamp_ns) / 1e9
+                                                                   if frame.stamp_ns in got else 0.0), 2),
+                  "fps": _f(fps, 1)}
+    return {
+        "type": "state",
+        "robot": bridge.robot,
+        "server_ns": now,
+        "robot_clock_s": None if snap["robot_clock_ns"] is None else _f(snap["robot_clock_ns"] / 1e9, 2),
+        "link": {"robot_heard_s_ago": None if heard is None else _f((now - heard) / 1e9, 2)},
+        "pose": None if pose is None else {"x_m": _f(pose.x_m), "y_m": _f(pose.y_m), "yaw_rad": _f(pose.yaw_rad, 4)},
+        "track": [[_f(x, 2), _f(y, 2)] for x, y in track],
+        "path": [] if path is None else [[_f(x, 2), _f(y, 2)] for x, y in path.points_m.tolist()],
+        "waypoints": wps,
+        "mission": None if mission is None else {
+            "mode": mission.mode, "waypoint_index": mission.waypoint_index, "waypoints_total": mission.waypoints_total,
+            "done": mission.done, "estop": mission.estop, "status": mission.status,
+            "restored": "mission/state" not in rec},
+        "motors": None if motors is None else {"v_mps": _f(motors.v_mps), "alpha_rad": _f(motors.alpha_rad),
+                                               "reason": motors.reason},
+        "fused": None if fused is None else {"strategy": fused.strategy, "lam": _f(fused.lam), "v_mps": _f(fused.v_mps),
+                                             "alpha_rad": _f(fused.alpha_rad),
+                                             "weights": {b: _f(fused.weights.get(b, 0.0)) for b in BEHAVIOURS}},
+        "weights": [[_f(t, 2), *[_f(w[b]) for b in BEHAVIOURS]] for t, w in weights[::wstep]],
+        "control": snap["control"],
+        "camera": camera,
+        "detections": [] if dets is None else [{"kind": d.kind, "x": d.x, "y": d.y, "w": d.w, "h": d.h, "score": _f(d.score)}
+                                               for d in dets.detections],
+        "grid": None if grid is None else {
+            "stamp_ns": grid.stamp_ns,
+            "bounds": [[grid.origin_m[1], grid.origin_m[0]],
+                       [grid.origin_m[1] + grid.cells.shape[0] * grid.resolution_m,
+                        grid.origin_m[0] + grid.cells.shape[1] * grid.resolution_m]],
+            "occupied": int(np.count_nonzero(grid.cells))},
+        "victims_version": bridge.victims_version,
+        "victims": _victims_cached(bridge, cache),
+        "refusals": [[t, r] for t, r in snap["refusals"][-5:]],
+    }
+
+
+def render_camera(bridge: StationBridge, cache: _Cache, boxes: bool = True, overlay: bool = False) -> tuple[bytes, int] | None:
+    """The JPEG of the frame to show (boxes in their kind's colour, obstacles tinted red) and its stamp."""
+    frame, dets, _ = _camera_choice(bridge)
+    if frame is None:
+        return None
+    key = (frame.stamp_ns, dets is not None and boxes, overlay)
+    with cache.lock:
+        if key in cache.camera:
+            return cache.camera[key]
+    img = frame.left
+    img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR) if img.ndim == 2 else img.copy()
+    h, w = img.shape[:2]
+    if overlay:
+        travs = bridge.recent_of("perception/traversability")
+        trav = travs.get(frame.stamp_ns) or (travs[max(travs)] if travs else None)
+        if trav is not None and trav.obstacle_image is not None:
+            ob = trav.obstacle_image
+            if ob.shape != (h, w):
+                ob = cv2.resize(ob, (w, h), interpolation=cv2.INTER_NEAREST)
+            red = np.zeros_like(img)
+            red[:] = (0, 0, 255)
+            mask = ob == 255
+            img[mask] = (0.55 * img[mask] + 0.45 * red[mask]).astype(np.uint8)
+            unk = ob == 128
+            img[unk] = (0.7 * img[unk]).astype(np.uint8)
+    if boxes and dets is not None:
+        scale = max(0.3, w / 900)
+        thick = max(1, round(w / 200))
+        for d in dets.detections:
+            r, g, b = KIND_COLOURS.get(d.kind, _OTHER_COLOUR)
+            cv2.rectangle(img, (d.x, d.y), (d.x + d.w, d.y + d.h), (b, g, r), thick)
+            cv2.putText(img, d.kind, (d.x, max(10, d.y - 3)), cv2.FONT_HERSHEY_SIMPLEX, scale, (b, g, r), 1, cv2.LINE_AA)
+    ok, jpg = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 80])
+    out = (jpg.tobytes(), frame.stamp_ns)
+    with cache.lock:
+        if len(cache.camera) > 8:
+            cache.camera.clear()
+        cache.camera[key] = out
+    return out
+
+
+def render_grid(bridge: StationBridge, cache: _Cache) -> bytes | None:
+    """The obstacles seen as a PNG (north up; occupied dark, the rest transparent)."""
+    grid = bridge.snapshot()["latest"].get("navigation/grid")
+    if grid is None:
+        return None
+    with cache.lock:
+        if cache.grid is not None and cache.grid[0] == grid.stamp_ns:
+            return cache.grid[1]
+    occ = np.flipud(grid.cells > 0)
+    rgba = np.zeros(occ.shape + (4,), np.uint8)
+    rgba[occ] = (40, 40, 60, 230)  # BGRA
+    ok, png = cv2.imencode(".png", rgba)
+    with cache.lock:
+        cache.grid = (grid.stamp_ns, png.tobytes())
+    return png.tobytes()
+
+
+def victims_csv(bridge: StationBridge) -> str:
+    """Every victim report with the operator's decision, one CSV row each."""
+    cols = ["robot", "victim_id", "kind", "lat_deg", "lon_deg", "east_m", "north_m", "position_sigma_m", "confidence",
+            "sightings", "first_seen", "first_seen_ns", "last_seen_ns", "decision", "decided"]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for v in victims_json(bridge):
+        v = {**v, "robot": bridge.robot, "decision": v["decision"] or "", "position_sigma_m": "" if v["position_sigma_m"] is None
+             else v["position_sigma_m"]}
+        w.writerow([v[c] for c in cols])
+    return buf.getvalue()
+
+
+def victims_geojson(bridge: StationBridge) -> dict:
+    """Every victim report as a GeoJSON FeatureCollection of points (lon, lat; RFC 7946)."""
+    feats = []
+    for v in victims_json(bridge):
+        props = {k: v[k] for k in ("victim_id", "kind", "confidence", "sightings", "first_seen", "first_seen_ns",
+                                   "last_seen_ns", "east_m", "north_m", "position_sigma_m", "decision", "decided")}
+        props["robot"] = bridge.robot
+        feats.append({"type": "Feature", "id": v["victim_id"],
+                      "geometry": {"type": "Point", "coordinates": [v["lon_deg"], v["lat_deg"]]}, "properties": props})
+    return {"type": "FeatureCollection", "features": feats}
+
+
+def _given_token(params, headers, cookies) -> str:
+    return (params.get("token") or headers.get("authorization", "").removeprefix("Bearer ").strip()
+            or cookies.get(COOKIE, ""))
+
+
+def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI:
     """The station's ASGI app over ``bridge``; every route checks ``token``."""
     if not token:
         raise ValueError("the station needs a non-empty token")
     app = FastAPI(title="sarbot station", docs_url=None, redoc_url=None, openapi_url=None)
+    cache = _Cache()
+    web = _web_dir()
+
+    def valid(given: str) -> bool:
+        return hmac.compare_digest(given.encode(), token.encode())
 
     @app.middleware("http")
     async def check_token(request: Request, call_next):
-        given = request.query_params.get("token") or request.headers.get("authorization", "").removeprefix("Bearer ").strip()
-        if not hmac.compare_digest(given.encode(), token.encode()):
+        if not valid(_given_token(request.query_params, request.headers, request.cookies)):
             return JSONResponse({"error": "a valid token is needed (?token=...)"}, status_code=401)
         return await call_next(request)
 
+    def command(obj, source: str) -> dict:
+        """Check and carry out one command: the reply for the page (``ack`` or ``refused``)."""
+        kind = obj.get("type") if isinstance(obj, dict) else None
+        ident = obj.get("id") if isinstance(obj, dict) and isinstance(obj.get("id"), (int, str)) else None
+        try:
+            cmd = cmds.parse_command(obj, bridge.limits, bridge.frame)
+            result = bridge.execute(cmd)
+        except cmds.CommandError as err:
+            bridge.refuse(str(err), source)
+            return {"type": "refused", "id": ident, "command": kind, "reason": str(err)}
+        except Exception as err:  # noqa: BLE001 - a command must never take the station down
+            bridge.refuse(f"{kind}: could not be carried out: {err}", source)
+            return {"type": "refused", "id": ident, "command": kind, "reason": f"{kind}: could not be carried out: {err}"}
+        if isinstance(cmd, cmds.Ping):
+            return {"type": "pong", "id": ident, "t": cmd.t, "server_ns": time.time_ns()}
+        return {"type": "ack", "id": ident, "command": kind, **result}
+
     @app.get("/", response_class=HTMLResponse)
-    def page() -> str:
-        return _PAGE
+    def page(request: Request) -> Response:
+        html = (web / "index.html").read_text(encoding="utf-8")
+        resp = HTMLResponse(html, headers={"Cache-Control": "no-store"})
+        if request.query_params.get("token"):
+            resp.set_cookie(COOKIE, token, httponly=True, samesite="strict")
+        return resp
+
+    app.mount("/static", StaticFiles(directory=str(web)), name="static")
 
     @app.get("/api/state")
     def state() -> dict:
-        snap = bridge.snapshot()
-        latest, now = snap["latest"], time.time_ns()
-        pose, mission, path = latest.get("localization/pose"), latest.get("mission/state"), latest.get("navigation/path")
-        waypoints = latest.get("operator/waypoints")
-        motors = latest.get("control/motors")
-        frame_ns = snap["received_ns"].get("camera/stereo")
-        return {
-            "robot": bridge.robot,
-            "pose": None if pose is None else {"x_m": pose.x_m, "y_m": pose.y_m, "yaw_rad": pose.yaw_rad},
-            "track": snap["track"][::5],
-            "path": [] if path is None else path.points_m.tolist(),
-            "waypoints": [] if waypoints is None else [[w.lat_deg, w.lon_deg] for w in waypoints.waypoints],
-            "mission": None if mission is None else {"mode": mission.mode, "waypoint_index": mission.waypoint_index,
-                                                      "waypoints_total": mission.waypoints_total, "done": mission.done,
-                                                      "estop": mission.estop, "status": mission.status},
-            "motors": None if motors is None else {"v_mps": motors.v_mps, "alpha_rad": motors.alpha_rad, "reason": motors.reason},
-            "camera_age_s": None if frame_ns is None else (now - frame_ns) / 1e9,
-            "victims": [_victim_json(r) for r in bridge.store.reports(bridge.robot)],
-        }
+        return state_json(bridge, cache)
+
+    @app.post("/api/command")
+    async def post_command(request: Request) -> JSONResponse:
+        try:
+            obj = json.loads(await request.body())
+        except ValueError:
+            reason = "the body must be one JSON command object with a type"
+            bridge.refuse(reason, "api")
+            return JSONResponse({"type": "refused", "command": None, "reason": reason}, status_code=400)
+        reply = await asyncio.to_thread(command, obj, "api")
+        return JSONResponse(reply, status_code=400 if reply["type"] == "refused" else 200)
+
+    @app.post("/api/victims/{victim_id}/decision")
+    async def decide(victim_id: int, request: Request) -> JSONResponse:
+        try:
+            body = json.loads(await request.body() or b"{}")
+        except ValueError:
+            body = None
+        obj = {"type": "decision", "victim_id": victim_id, "decision": body.get("decision") if isinstance(body, dict) else body}
+        reply = await asyncio.to_thread(command, obj, "api")
+        return JSONResponse(reply, status_code=400 if reply["type"] == "refused" else 200)
 
     @app.get("/api/camera.jpg")
-    def camera() -> Response:
-        snap = bridge.snapshot()["latest"]
-        frame, dets = snap.get("camera/stereo"), snap.get("victims/detections")
-        if frame is None:
+    def camera(boxes: int = 1, overlay: int = 0) -> Response:
+        got = render_camera(bridge, cache, boxes=bool(boxes), overlay=bool(overlay))
+        if got is None:
             raise HTTPException(404, "no camera image yet")
-        img = frame.left
-        if dets is not None and dets.stamp_ns == frame.stamp_ns:
-            img = draw_detections(img, list(dets.detections))
-        ok, jpg = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 80])
-        return Response(jpg.tobytes(), media_type="image/jpeg", headers={"Cache-Control": "no-store"})
+        return Response(got[0], media_type="image/jpeg", headers={"Cache-Control": "no-store", "X-Frame-Stamp-Ns": str(got[1])})
+
+    @app.get("/api/grid.png")
+    def grid_png() -> Response:
+        png = render_grid(bridge, cache)
+        if png is None:
+            raise HTTPException(404, "no obstacle grid yet")
+        return Response(png, media_type="image/png", headers={"Cache-Control": "no-store"})
 
     @app.get("/api/victims")
     def victims() -> list[dict]:
-        return [_victim_json(r) for r in bridge.store.reports(bridge.robot)]
+        return victims_json(bridge)
+
+    @app.get("/api/victims.csv")
+    def victims_csv_route() -> Response:
+        return Response(victims_csv(bridge), media_type="text/csv; charset=utf-8",
+                        headers={"Content-Disposition": f'attachment; filename="victims-{bridge.robot}.csv"'})
+
+    @app.get("/api/victims.geojson")
+    def victims_geojson_route() -> Response:
+        return Response(json.dumps(victims_geojson(bridge), indent=1), media_type="application/geo+json",
+                        headers={"Content-Disposition": f'attachment; filename="victims-{bridge.robot}.geojson"'})
 
     @app.get("/api/victims/{victim_id}/snapshot.jpg")
     def snapshot(victim_id: int) -> Response:
@@ -91,6 +384,56 @@ def make_app(bridge: StationBridge, token: str) -> FastAPI:
             raise HTTPException(404, f"no snapshot of victim {victim_id}")
         return Response(jpg, media_type="image/jpeg")
 
+    @app.websocket("/ws")
+    async def live(ws: WebSocket) -> None:
+        if not valid(_given_token(ws.query_params, ws.headers, ws.cookies)):
+            try:
+                await ws.send_denial_response(JSONResponse({"error": "a valid token is needed (?token=...)"}, status_code=401))
+            except RuntimeError:  # a server without the denial extension: refuse the handshake
+                await ws.close(code=1008)
+            return
+        await ws.accept()
+        lock = asyncio.Lock()
+
+        async def send(obj: dict) -> None:
+            async with lock:
+                await ws.send_text(json.dumps(obj, allow_nan=False))
+
+        await send({"type": "hello", "robot": bridge.robot, "limits": bridge.limits.as_json(),
+                    "datum": {"lat_deg": bridge.frame.lat0_deg, "lon_deg": bridge.frame.lon0_deg},
+                    "colours": {k: "#%02x%02x%02x" % c for k, c in KIND_COLOURS.items()},
+                    "behaviours": list(BEHAVIOURS), "push_s": push_s})
+
+        async def push() -> None:
+            while True:
+                await send(await asyncio.to_thread(state_json, bridge, cache))
+                await asyncio.sleep(push_s)
+
+        pusher = asyncio.create_task(push())
+        try:
+            while True:
+                msg = await ws.receive()
+                if msg["type"] == "websocket.disconnect":
+                    break
+                text = msg.get("text")
+                if text is None or len(text) > 65536:
+                    reason = "a command must be one JSON text message of at most 64 KiB"
+                    bridge.refuse(reason, "console")
+                    await send({"type": "refused", "id": None, "command": None, "reason": reason})
+                    continue
+                try:
+                    obj = json.loads(text)
+                except ValueError:
+                    reason = "a command must be JSON: " + text[:60]
+                    bridge.refuse(reason, "console")
+                    await send({"type": "refused", "id": None, "command": None, "reason": reason})
+                    continue
+                await send(await asyncio.to_thread(command, obj, "console"))
+        except Exception:  # noqa: BLE001 - the page went away mid-send
+            pass
+        finally:
+            pusher.cancel()
+
     return app
 
 
@@ -98,7 +441,8 @@ class StationServer:
     """uvicorn serving :func:`make_app` in a background thread on ``host``:``port`` (``port`` 0: any free one)."""
 
     def __init__(self, bridge: StationBridge, token: str, host: str = "127.0.0.1", port: int = 8080):
-        self.config = uvicorn.Config(make_app(bridge, token), host=host, port=port, log_level="warning", access_log=False)
+        self.config = uvicorn.Config(make_app(bridge, token), host=host, port=port, log_level="warning", access_log=False,
+                                     ws="websockets-sansio" if "websockets-sansio" in WS_PROTOCOLS else "auto")
         self.server = uvicorn.Server(self.config)
         self.token = token
         self._thread = threading.Thread(target=self.server.run, name="station-http", daemon=True)
@@ -123,60 +467,3 @@ class StationServer:
     def stop(self) -> None:
         self.server.should_exit = True
         self._thread.join(timeout=10)
-
-
-_PAGE = """<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>sarbot station</title>
-<style>
-body{font-family:sans-serif;margin:12px;background:#f4f4f4}
-h1{font-size:18px;margin:0 0 8px}
-.row{display:flex;gap:12px;flex-wrap:wrap}
-.card{background:#fff;border:1px solid #ccc;padding:8px}
-#cam{width:640px;max-width:100%;background:#222}
-#map{background:#fff;border:1px solid #999}
-table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}
-#status{font-size:13px}
-</style></head><body>
-<h1>sarbot station — <span id="robot"></span></h1>
-<div id="status">connecting…</div>
-<div class="row">
- <div class="card"><img id="cam" alt="left camera"><div id="camage"></div></div>
- <div class="card"><canvas id="map" width="480" height="480"></canvas><div>map frame (ENU): north up; robot blue, path green, victims red</div></div>
-</div>
-<div class="card"><table><thead><tr><th>#</th><th>kind</th><th>lat</th><th>lon</th><th>confidence</th><th>seen</th><th>snapshot</th></tr></thead><tbody id="victims"></tbody></table></div>
-<script>
-const token = new URLSearchParams(location.search).get("token") || "";
-const q = "?token=" + encodeURIComponent(token);
-function draw(s){
-  const c = document.getElementById("map"), g = c.getContext("2d");
-  g.clearRect(0,0,c.width,c.height);
-  const pts = s.track.concat(s.path, s.victims.map(v=>[v.east_m,v.north_m]));
-  if (s.pose) pts.push([s.pose.x_m, s.pose.y_m]);
-  if (!pts.length) return;
-  let x0=Math.min(...pts.map(p=>p[0]))-5, x1=Math.max(...pts.map(p=>p[0]))+5;
-  let y0=Math.min(...pts.map(p=>p[1]))-5, y1=Math.max(...pts.map(p=>p[1]))+5;
-  const k = Math.min(c.width/(x1-x0), c.height/(y1-y0));
-  const X = x => (x-x0)*k, Y = y => c.height-(y-y0)*k;
-  function line(p, col){ if(p.length<2) return; g.strokeStyle=col; g.beginPath(); g.moveTo(X(p[0][0]),Y(p[0][1])); p.forEach(q=>g.lineTo(X(q[0]),Y(q[1]))); g.stroke(); }
-  line(s.track, "#36c"); line(s.path, "#2a2");
-  s.victims.forEach(v=>{ g.fillStyle="#d22"; g.beginPath(); g.arc(X(v.east_m),Y(v.north_m),5,0,7); g.fill(); g.fillText("#"+v.victim_id, X(v.east_m)+6, Y(v.north_m)-6); });
-  if (s.pose){ const x=X(s.pose.x_m), y=Y(s.pose.y_m), a=s.pose.yaw_rad; g.fillStyle="#036";
-    g.beginPath(); g.moveTo(x+10*Math.cos(a), y-10*Math.sin(a)); g.lineTo(x+6*Math.cos(a+2.4), y-6*Math.sin(a+2.4)); g.lineTo(x+6*Math.cos(a-2.4), y-6*Math.sin(a-2.4)); g.fill(); }
-  const m = 10*k; g.strokeStyle="#000"; g.beginPath(); g.moveTo(10,c.height-10); g.lineTo(10+m,c.height-10); g.stroke(); g.fillStyle="#000"; g.fillText("10 m", 12, c.height-14);
-}
-async function tick(){
-  try {
-    const r = await fetch("/api/state"+q); if (!r.ok) throw new Error("HTTP "+r.status);
-    const s = await r.json();
-    document.getElementById("robot").textContent = s.robot;
-    const m = s.mission;
-    document.getElementById("status").textContent = m ? `${m.mode} · waypoint ${Math.min(m.waypoint_index+1,m.waypoints_total)}/${m.waypoints_total}` + (m.done?" · done":"") + (m.estop?" · E-STOP":"") + (s.motors?` · v ${s.motors.v_mps.toFixed(2)} m/s ${s.motors.reason}`:"") : "no mission state yet";
-    document.getElementById("camage").textContent = s.camera_age_s===null ? "no image yet" : `image ${s.camera_age_s.toFixed(1)} s old`;
-    document.getElementById("cam").src = "/api/camera.jpg"+q+"&t="+Date.now();
-    document.getElementById("victims").innerHTML = s.victims.map(v=>`<tr><td>${v.victim_id}</td><td>${v.kind}</td><td>${v.lat_deg.toFixed(6)}</td><td>${v.lon_deg.toFixed(6)}</td><td>${v.confidence.toFixed(2)}</td><td>${v.sightings}</td><td><img height="40" src="/api/victims/${v.victim_id}/snapshot.jpg${q}"></td></tr>`).join("");
-    draw(s);
-  } catch(e) { document.getElementById("status").textContent = "link lost: " + e.message; }
-}
-tick(); setInterval(tick, 1000);
-</script></body></html>
-"""

@@ -4,6 +4,11 @@ One row per (robot, victim): a later report of the same victim (refined as the r
 the row only if it is newer (``last_seen_ns``, then ``stamp_ns``), so reports arriving again after a
 reconnection neither double nor roll back a victim. Writes are committed at once (WAL, synchronous
 FULL): a report the station has acknowledged is on disk.
+
+The operator's decision on each victim (``confirmed`` or ``dismissed``, and when) is a row of its own
+(``decisions``), so a refined report never undoes it; the mission's last state, the waypoints the
+operator sent last and the operator's switches (mode, e-stop, fusion) are kept per robot
+(``mission``), so a restarted station shows them again and keeps an e-stop latched.
 """
 
 from __future__ import annotations
@@ -33,7 +38,23 @@ CREATE TABLE IF NOT EXISTS victims (
     received_ns INTEGER NOT NULL,
     PRIMARY KEY (robot, victim_id)
 );
+CREATE TABLE IF NOT EXISTS decisions (
+    robot TEXT NOT NULL,
+    victim_id INTEGER NOT NULL,
+    decision TEXT NOT NULL CHECK (decision IN ('confirmed', 'dismissed')),
+    decided_ns INTEGER NOT NULL,
+    PRIMARY KEY (robot, victim_id)
+);
+CREATE TABLE IF NOT EXISTS mission (
+    robot TEXT NOT NULL,
+    key TEXT NOT NULL,
+    value TEXT NOT NULL,
+    updated_ns INTEGER NOT NULL,
+    PRIMARY KEY (robot, key)
+);
 """
+
+DECISIONS = ("confirmed", "dismissed")
 
 _FIELDS = ("stamp_ns", "kind", "east_m", "north_m", "lat_deg", "lon_deg", "confidence", "first_seen_ns", "last_seen_ns",
            "sightings", "position_sigma_m", "snapshot")
@@ -84,6 +105,46 @@ class VictimStore:
         with self._lock:
             row = self._db.execute("SELECT snapshot FROM victims WHERE robot = ? AND victim_id = ?", [robot, victim_id]).fetchone()
         return None if row is None else row[0]
+
+    def decide(self, robot: str, victim_id: int, decision: str | None, decided_ns: int) -> None:
+        """The operator's decision on a victim: ``confirmed``, ``dismissed``, or None (undecided again).
+        A victim the store has no report of raises KeyError; another decision ValueError."""
+        if decision is not None and decision not in DECISIONS:
+            raise ValueError(f"a decision must be one of {', '.join(DECISIONS)} (or none), got {decision!r}")
+        with self._lock:
+            if self._db.execute("SELECT 1 FROM victims WHERE robot = ? AND victim_id = ?", [robot, victim_id]).fetchone() is None:
+                raise KeyError(f"no victim {victim_id} of robot {robot}")
+            if decision is None:
+                self._db.execute("DELETE FROM decisions WHERE robot = ? AND victim_id = ?", [robot, victim_id])
+            else:
+                self._db.execute("INSERT INTO decisions (robot, victim_id, decision, decided_ns) VALUES (?, ?, ?, ?) "
+                                 "ON CONFLICT (robot, victim_id) DO UPDATE SET decision = excluded.decision, "
+                                 "decided_ns = excluded.decided_ns", [robot, victim_id, decision, int(decided_ns)])
+
+    def decisions(self, robot: str) -> dict[int, tuple[str, int]]:
+        """Each decided victim of ``robot``: victim id -> (decision, when in ns)."""
+        with self._lock:
+            rows = self._db.execute("SELECT victim_id, decision, decided_ns FROM decisions WHERE robot = ?", [robot]).fetchall()
+        return {r[0]: (r[1], r[2]) for r in rows}
+
+    def received(self, robot: str) -> dict[int, int]:
+        """When the station stored each victim's latest report (ns, its own clock)."""
+        with self._lock:
+            rows = self._db.execute("SELECT victim_id, received_ns FROM victims WHERE robot = ?", [robot]).fetchall()
+        return dict(rows)
+
+    def put_mission(self, robot: str, key: str, value: str, updated_ns: int) -> None:
+        """Keep one piece of the mission (``key``: e.g. ``state``, ``waypoints``, ``control``) as text (JSON)."""
+        with self._lock:
+            self._db.execute("INSERT INTO mission (robot, key, value, updated_ns) VALUES (?, ?, ?, ?) "
+                             "ON CONFLICT (robot, key) DO UPDATE SET value = excluded.value, updated_ns = excluded.updated_ns",
+                             [robot, key, value, int(updated_ns)])
+
+    def mission(self, robot: str) -> dict[str, str]:
+        """Every kept piece of the mission of ``robot``: key -> text."""
+        with self._lock:
+            rows = self._db.execute("SELECT key, value FROM mission WHERE robot = ?", [robot]).fetchall()
+        return dict(rows)
 
     def close(self) -> None:
         with self._lock:
