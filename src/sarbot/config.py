@@ -685,6 +685,10 @@ class MissionConfig(Section):
     # grows with the square of the range) and once a cell was hit in this many camera frames
     map_range_m: float = Field(6.0, gt=0.0)
     map_min_hits: int = Field(2, ge=1)
+    # a camera frame that sees free ground along a column's ray (up to its nearest obstacle, within
+    # map_range_m) takes one hit off each cell there, from this far ahead of base_link on (nearer,
+    # the camera does not see the ground); a cell below map_min_hits leaves the map again
+    map_clear_from_m: float = Field(2.0, ge=0.0)
     progress_period_s: float = Field(10.0, gt=0.0)  # a progress line on stderr every this much simulated time
     # the traversability node sends obstacle ground points within this range of the camera, at most this many
     obstacle_points_range_m: float = Field(15.0, gt=0.0)

@@ -130,3 +130,37 @@ def test_the_path_goes_around_a_reported_victim():
     dense = np.vstack([np.linspace(a, b, 30) for a, b in zip(path[:-1], path[1:])])
     clear = cfg.planner.victim_clearance_m + cfg.planner.inflate_m
     assert np.hypot(dense[:, 0] - 10.0, dense[:, 1] - 0.2).min() > clear - cfg.planner.resolution_m
+
+
+def _trav(nearest_m, t_ns, f=1.0):
+    a = np.linspace(0.57, -0.57, 61)
+    return msgs.Traversability(alpha_rad=a, f=np.full(61, f), nearest_m=np.full(61, nearest_m), stamp_ns=t_ns)
+
+
+def test_a_cell_seen_through_leaves_the_map_and_one_behind_the_nearest_obstacle_stays():
+    cfg, m = NavigationConfig(), MissionConfig()  # map_min_hits 2: two frames put a cell on the map
+
+    def noise_then(frames):
+        node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, m, camera_x_m=0.5)
+        box = Inbox(node.subscribes)
+        for k in range(m.map_min_hits):  # stereo noise 4 m ahead, seen in two frames
+            t = int(k * 0.1 * NS)
+            box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+            box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[4.0, 0.0]]), stamp_ns=t))
+            node.step(t, box.take())
+        g = node.navigator.planner.grid
+        assert g.occupied[g.cell(4.0, 0.0)]
+        for k, (nearest, f) in enumerate(frames, start=m.map_min_hits):
+            t = int(k * 0.1 * NS)
+            box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+            box.put("perception/traversability", _trav(nearest, t, f))
+            node.step(t, box.take())
+        return node, bool(g.occupied[g.cell(4.0, 0.0)])
+
+    # every column sees an obstacle 3 m ahead of the camera: the cell behind it stays
+    assert noise_then([(3.0, 1.0)])[1]
+    # no obstacle in any column and the ground seen (f = 1): the cell is seen through and leaves
+    node, occupied = noise_then([(3.0, 1.0), (np.inf, 1.0)])
+    assert not occupied and node.counts["cells cleared"] == 1
+    # no obstacle but not known free (f < 1: too few disparities): nothing is cleared
+    assert noise_then([(np.inf, 0.5), (np.inf, 0.5)])[1]

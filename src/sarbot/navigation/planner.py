@@ -154,6 +154,22 @@ class OccupancyGrid:
             self.version += 1
         return new
 
+    def clear(self, points_xy: np.ndarray) -> int:
+        """Unmark the cells under points (K, 2) in the map frame (seen free again); returns how many
+        were occupied."""
+        pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+        if pts.size == 0:
+            return 0
+        cols = np.floor((pts[:, 0] - self.x0) / self.res).astype(int)
+        rows = np.floor((pts[:, 1] - self.y0) / self.res).astype(int)
+        ok = (rows >= 0) & (rows < self.n) & (cols >= 0) & (cols < self.n)
+        rows, cols = rows[ok], cols[ok]
+        gone = int(self.occupied[rows, cols].sum())
+        if gone:
+            self.occupied[rows, cols] = False
+            self.version += 1
+        return gone
+
     def set_keepout(self, key, x_m: float, y_m: float, radius_m: float) -> bool:
         """Put (or move) keep-out disc ``key`` (a victim: nobody drives over a person) at (x, y) with
         ``radius_m``; it blocks and costs like an obstacle of that radius. True when it changed by at

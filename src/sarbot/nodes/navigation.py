@@ -4,7 +4,10 @@ Subscribes ``localization/pose`` (map frame), ``perception/obstacles`` (ground p
 base_link, placed in the map frame with the pose nearest their stamp; a cell goes on the map once
 points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_hits`` frames, so
 one frame's far, noisy stereo does not wall the robot in), ``operator/waypoints``
-(a new list replaces the mission; the map is kept), ``victims/reports`` (each reported victim is a
+(a new list replaces the mission; the map is kept), ``perception/traversability`` (each column's
+ray up to its nearest obstacle was seen free: a frame takes a hit off each cell there, so a cell of
+stereo noise, say in a doorway, leaves the map again once seen through; ``mission.map_clear_from_m``),
+``victims/reports`` (each reported victim is a
 keep-out disc of ``planner.victim_clearance_m`` on the map: the path goes around people) and
 ``operator/control`` (mode and e-stop, for the mission state). Publishes ``navigation/goal`` (:class:`~sarbot.msgs.Goal`) each step while
 there is a waypoint to go to, ``navigation/path`` when the path is replanned,
@@ -54,11 +57,12 @@ class NavigationNode(Node):
     ``operator/waypoints``); ``nav`` the navigation section; ``mission`` the rates."""
 
     name = "navigation"
-    subscribes = ("localization/pose", "perception/obstacles", "victims/reports", "operator/waypoints", "operator/control")
+    subscribes = ("localization/pose", "perception/obstacles", "perception/traversability", "victims/reports",
+                  "operator/waypoints", "operator/control")
     publishes = ("navigation/goal", "navigation/path", "navigation/grid", "mission/state")
 
     def __init__(self, waypoints: msgs.WaypointList | None = None, nav: NavigationConfig | None = None,
-                 mission: MissionConfig | None = None):
+                 mission: MissionConfig | None = None, camera_x_m: float = 0.0):
         self.nav_cfg = nav or NavigationConfig()
         m = mission or MissionConfig()
         self.period_s = 1.0 / m.navigation_rate_hz
@@ -71,6 +75,8 @@ class NavigationNode(Node):
         self._poses: deque[msgs.Pose] = deque(maxlen=64)
         self.map_range_m = float(m.map_range_m)
         self.min_hits = int(m.map_min_hits)
+        self.clear_from_m = float(m.map_clear_from_m)
+        self.camera_x_m = float(camera_x_m)
         self._hits: Counter[tuple[int, int]] = Counter()  # frames that hit each cell (of the planner's size)
         self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
@@ -107,6 +113,31 @@ class NavigationNode(Node):
         self.status_text = f"{len(nav.waypoints)} waypoints"
         return True
 
+    def _free_cells(self, tr: msgs.Traversability, pose: tuple[float, float, float]) -> set[tuple[int, int]]:
+        """Cells (keys of ``planner.resolution_m``) a frame saw free: along each column's ray, from
+        ``map_clear_from_m`` ahead of base_link to half a cell short of the column's nearest obstacle
+        (its depth taken as the distance along the ray), within ``map_range_m``. A column with no
+        obstacle counts only if it is fully free (f = 1: its ground was seen); others are unknown."""
+        a = np.asarray(tr.alpha_rad, dtype=float)
+        d = np.asarray(tr.nearest_m, dtype=float)
+        f = np.asarray(tr.f, dtype=float)
+        cell = self.nav_cfg.planner.resolution_m
+        known = np.isfinite(d) | (np.isinf(d) & (f >= 1.0))
+        end = np.minimum(np.where(np.isfinite(d), d - 0.5 * cell, np.inf), self.map_range_m)
+        keep = known & np.isfinite(a) & ~np.isnan(d) & (end > self.clear_from_m - self.camera_x_m)
+        if not keep.any():
+            return set()
+        a, end = a[keep][::2], end[keep][::2]  # every other column: rays 1-2 px apart say nothing more
+        r = np.arange(0.0, self.map_range_m + cell, 0.5 * cell)
+        start = max(self.clear_from_m - self.camera_x_m, 0.0)
+        rr = np.broadcast_to(r[None, :], (a.size, r.size))
+        sel = (rr >= start) & (rr <= end[:, None])
+        # points along the rays in base_link (from the camera, camera_x_m ahead), then the map frame
+        bx = self.camera_x_m + (rr * np.cos(a)[:, None])[sel]
+        by = (rr * np.sin(a)[:, None])[sel]
+        p = to_map(np.column_stack([bx, by]), pose)
+        return set(map(tuple, np.floor(p / cell).astype(np.int64).tolist()))
+
     def _pose_at(self, stamp_ns: int) -> msgs.Pose | None:
         if not self._poses:
             return None
@@ -125,6 +156,7 @@ class NavigationNode(Node):
                 if math.isfinite(e) and math.isfinite(n):
                     nav.planner.grid.set_keepout(("victim", vid), e, n, self.nav_cfg.planner.victim_clearance_m)
         pts = []
+        hit_now: set[tuple[int, int]] = set()
         cell_m = self.nav_cfg.planner.resolution_m
         for obs in inbox.new("perception/obstacles"):
             pose = self._pose_at(obs.stamp_ns)
@@ -134,10 +166,25 @@ class NavigationNode(Node):
             p = to_map(near, (pose.x_m, pose.y_m, pose.yaw_rad))
             p = p[np.all(np.isfinite(p), axis=1)]
             for key in sorted(set(map(tuple, np.floor(p / cell_m).astype(np.int64).tolist()))):  # one hit per cell and frame
+                hit_now.add(key)
                 self._hits[key] += 1
                 if self._hits[key] == self.min_hits:
                     pts.append((np.array(key, dtype=float) + 0.5) * cell_m)
         points = np.array(pts).reshape(-1, 2) if pts else None
+        cleared = []
+        for tr in inbox.new("perception/traversability"):
+            pose = self._pose_at(tr.stamp_ns)
+            if pose is None or not tr.ground_line_found:
+                continue
+            for key in self._free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad)) - hit_now:
+                n = self._hits.get(key, 0)
+                if n <= 0:
+                    continue
+                self._hits[key] = n - 1
+                if n == self.min_hits:  # it was on the map: it leaves it
+                    cleared.append((np.array(key, dtype=float) + 0.5) * cell_m)
+        if cleared and nav is not None:
+            self.counts["cells cleared"] += nav.planner.grid.clear(np.array(cleared))
         out: Outbox = []
         pose = inbox.latest("localization/pose")
         ctl = inbox.latest("operator/control")
