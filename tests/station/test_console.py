@@ -25,39 +25,13 @@ from sarbot.station import commands as cmds
 from sarbot.station.bridge import StationBridge
 from sarbot.station.server import make_app
 from sarbot.station.store import VictimStore
+from tests.station.fake_robot import FakeBus
 from tests.station.test_store import report
 
 TOKEN = "s3cret-token"
 FRAME = LocalFrame(50.0, 4.0)
 LIMITS = cmds.Limits(v_max_mps=1.0, alpha_max_rad=math.pi, strategies=("combined", "weighted-sum"),
                      lambda_strategies=("combined",), max_waypoints=10, max_range_m=300.0)
-
-
-class FakeBus:
-    """The bridge's view of the bus: what it publishes is kept; ``deliver`` plays the robot."""
-
-    def __init__(self, robot: str = "r1"):
-        self.robot = robot
-        self.published: list[tuple[str, msgs.Message]] = []
-        self.subs: dict[str, list] = {}
-        self.answers: list[msgs.Message] = []
-
-    def subscribe(self, topic, callback):
-        self.subs.setdefault(topic, []).append(callback)
-
-    def publish(self, topic, msg):
-        msgs.encode(msg)  # it must go on the wire
-        self.published.append((topic, msg))
-
-    def query(self, topic, timeout_s=2.0):
-        return list(self.answers)
-
-    def deliver(self, topic, msg):
-        for cb in self.subs.get(topic, []):
-            cb(msg)
-
-    def on(self, topic):
-        return [m for t, m in self.published if t == topic]
 
 
 @pytest.fixture

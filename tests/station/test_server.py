@@ -79,3 +79,23 @@ def test_the_page_and_the_api_need_the_token(link):
         assert server.url.endswith("?token=s3cret")
     finally:
         server.stop()
+
+
+def test_the_operators_commands_reach_the_robot_as_its_typed_messages(link):
+    from sarbot.station import commands as cmds
+
+    robot, _, bridge = link
+    got: dict[str, list] = {"operator/joystick": [], "operator/waypoints": [], "operator/control": []}
+    for topic, kept in got.items():
+        robot.subscribe(topic, kept.append)
+    robot.publish("clock", msgs.Clock(stamp_ns=42_000_000_000))
+    assert _wait(lambda: bridge.robot_now_ns() == 42_000_000_000)
+    time.sleep(0.3)
+    bridge.execute(cmds.Joystick(0.4, 0.2))
+    bridge.execute(cmds.Waypoints(((50.0001, 4.0001), (50.0002, 4.0))))
+    bridge.execute(cmds.EStop(True))
+    assert _wait(lambda: all(got.values()))
+    [j], [wl], [ctl] = got["operator/joystick"], got["operator/waypoints"], got["operator/control"][:1]
+    assert isinstance(j, msgs.Joystick) and (j.v_mps, j.alpha_rad, j.stamp_ns) == (0.4, 0.2, 42_000_000_000)
+    assert [(p.lat_deg, p.lon_deg) for p in wl.waypoints] == [(50.0001, 4.0001), (50.0002, 4.0)]
+    assert isinstance(ctl, msgs.OperatorControl) and ctl.estop and ctl.mode == "autonomous"

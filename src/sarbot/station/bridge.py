@@ -75,6 +75,7 @@ class StationBridge:
         self._track_points = track_points
         self._state_key: tuple | None = None
         self._victims_version = 0
+        self._datum_checked = False
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._restore()
@@ -148,8 +149,25 @@ class StationBridge:
         self.robot_clock_ns = msg.stamp_ns
         self.heard_ns = time.time_ns()
 
+    def _check_datum(self, report: msgs.VictimReport) -> None:
+        """Say once if the robot's reports place victims elsewhere than this station's datum would
+        (the station converts the operator's waypoints with it)."""
+        if self._datum_checked:
+            return
+        self._datum_checked = True
+        try:
+            e, n, _ = self.frame.to_enu(report.lat_deg, report.lon_deg)
+        except ValueError:
+            return
+        off = ((e - report.east_m) ** 2 + (n - report.north_m) ** 2) ** 0.5
+        if off > 1.0:
+            log.warning("station: the robot's map frame is %.0f m off this station's datum (%.6f, %.6f): its waypoints "
+                        "would land elsewhere; give the station the robot's navigation config", off,
+                        self.frame.lat0_deg, self.frame.lon0_deg)
+
     def _on_report(self, report: msgs.VictimReport) -> None:
         self.heard_ns = time.time_ns()
+        self._check_datum(report)
         if self.store.upsert(self.robot, report, time.time_ns()):
             self._victims_version += 1
 

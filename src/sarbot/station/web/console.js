@@ -10,7 +10,9 @@
 
   let hello = null, state = null, ws = null, connected = false, lastMsgAt = 0, rtt = null, nextId = 1;
   const pending = {}; // command id -> callback(reply)
-  window.sarbotConsole = { get state() { return state; }, get connected() { return connected; }, get rtt() { return rtt; } };
+  // what a test (or the browser's console) may look at: the latest state, the link, the map
+  const exposed = { get state() { return state; }, get connected() { return connected; }, get rtt() { return rtt; } };
+  window.sarbotConsole = exposed;
 
   // ---------------------------------------------------------------- the link
   function connect() {
@@ -70,6 +72,8 @@
   // ---------------------------------------------------------------- the map (map frame in metres: lat = north, lng = east)
   const map = L.map("map", { crs: L.CRS.Simple, minZoom: -4, maxZoom: 6, zoomSnap: 0.25, attributionControl: false });
   map.setView([0, 0], 2);
+  exposed.map = map;
+  exposed.point = (east, north) => { const p = map.latLngToContainerPoint([north, east]); return [p.x, p.y]; };
   L.control.scale({ imperial: false, maxWidth: 160, position: "bottomleft" }).addTo(map);
   const gridLayer = L.imageOverlay("", [[0, 0], [1, 1]], { opacity: 0.85, interactive: false }).addTo(map);
   let gridStamp = null;
@@ -82,7 +86,8 @@
     html: `<svg width="30" height="30" viewBox="-15 -15 30 30"><g transform="rotate(${(-yaw * 180 / Math.PI).toFixed(1)})">` +
       `<circle r="11" fill="#1f5fa8" fill-opacity="0.25" stroke="#1f5fa8"/><path d="M13,0 L-7,-8 L-3,0 L-7,8 Z" fill="#1f5fa8" stroke="#fff" stroke-width="1.5"/></g></svg>` });
   let robotMarker = null;
-  let userMoved = false;
+  let userMoved = false; // the operator moved the map: it no longer follows the robot (until "fit")
+  exposed.follow = (on) => { userMoved = !on; };
   map.getContainer().addEventListener("mousedown", () => { userMoved = true; });
   map.getContainer().addEventListener("wheel", () => { userMoved = true; }, { passive: true });
   const FitControl = L.Control.extend({

@@ -1,0 +1,282 @@
+"""The operator console in a real browser (Chromium through Playwright).
+
+Two stations: one in this process over a stand-in robot (:mod:`tests.station.fake_robot`: quick, every
+part of the page), and a whole ``sarbot run`` (the simulated site, the robot and its station) at
+320×240. Screenshots go to the test's ``tmp_path`` and are copied into ``build/screenshots/``.
+Needs Debian's Chromium at ``/usr/bin/chromium`` (Playwright's own browser download is not used).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from sarbot.config import Config
+from sarbot.navigation.geodesy import LocalFrame
+from sarbot.station import commands as cmds
+from sarbot.station.bridge import StationBridge
+from sarbot.station.server import StationServer
+from sarbot.station.store import VictimStore
+from tests.station.fake_robot import FakeBus, FakeRobot
+
+CHROMIUM = "/usr/bin/chromium"
+if not os.path.exists(CHROMIUM):
+    pytest.skip(f"no Chromium at {CHROMIUM} (Debian: apt install chromium); the console's browser tests need it",
+                allow_module_level=True)
+sync_api = pytest.importorskip("playwright.sync_api", reason="the browser tests need playwright (pip install -e '.[test]')")
+
+REPO = Path(__file__).resolve().parents[2]
+SHOTS = REPO / "build" / "screenshots"
+SARBOT = str(Path(sys.executable).with_name("sarbot"))
+TOKEN = "browser-test-token"
+VIEWPORT = {"width": 1440, "height": 1000}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _shot(page, tmp_path: Path, name: str) -> Path:
+    path = tmp_path / f"{name}.png"
+    page.screenshot(path=str(path), full_page=True)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    shutil.copy(path, SHOTS / path.name)
+    return path
+
+
+def _wait(cond, timeout_s: float, what: str, poll_s: float = 0.2):
+    end = time.monotonic() + timeout_s
+    while True:
+        got = cond()
+        if got:
+            return got
+        if time.monotonic() > end:
+            raise AssertionError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+        time.sleep(poll_s)
+
+
+def _state(page) -> dict | None:
+    return page.evaluate("window.sarbotConsole && window.sarbotConsole.state")
+
+
+def _click_map(page, east: float, north: float) -> None:
+    x, y = page.evaluate(f"window.sarbotConsole.point({east}, {north})")
+    box = page.locator("#map").bounding_box()
+    assert 0 <= x <= box["width"] and 0 <= y <= box["height"], f"({east}, {north}) m is off the map's view"
+    page.mouse.click(box["x"] + x, box["y"] + y)
+
+
+def _show(page, points) -> None:
+    """Put these map points (east, north) in the map's view, and stop it following the robot meanwhile."""
+    page.evaluate("(pts) => { const c = window.sarbotConsole; c.follow(false); "
+                  "c.map.fitBounds(pts.map((p) => [p[1], p[0]]), {padding: [60, 60], animate: false, maxZoom: 4}); }",
+                  [list(p) for p in points])
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=["--disable-gpu", "--disable-dev-shm-usage"])
+        yield b
+        b.close()
+
+
+# --- the page over a stand-in robot ------------------------------------------------------------------
+
+@pytest.fixture
+def fake_station(tmp_path):
+    frame = LocalFrame(50.0, 4.0)
+    bus = FakeBus("r1")
+    store = VictimStore(tmp_path / "station.db")
+    bridge = StationBridge(bus, store, frame=frame, limits=cmds.Limits.from_config(Config()), control_period_s=1.0)
+    robot = FakeRobot(bus, frame, victim_after_s=1.0).start()
+    server = StationServer(bridge, TOKEN, port=0).start()
+    yield server, bus, bridge, robot
+    robot.stop()
+    server.stop()
+    bridge.close()
+    store.close()
+
+
+def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
+    server, bus, bridge, robot = fake_station
+    base = f"http://127.0.0.1:{server.port}/"
+    page = browser.new_page(viewport=VIEWPORT)
+    # no token, a wrong one: 401 and no page
+    for url in (base, base + "?token=wrong"):
+        resp = page.goto(url)
+        assert resp.status == 401 and "sarbot station" not in page.content()
+    t0 = time.monotonic()
+    assert page.goto(server.url).status == 200
+    page.wait_for_function("document.getElementById('link').textContent.includes('connected')", timeout=10_000)
+    page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=10_000)
+    # what the robot sees: the image with its boxes, its rate and age
+    page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=10_000)
+    info = page.locator("#caminfo").inner_text()
+    assert re.search(r"320×240 · [0-9.]+ fps · [0-9.]+ s old · 2 detections", info), info
+    # a victim appears, with its snapshot; confirmed, it stays on the map
+    card = page.locator(".victim[data-id='1']")
+    card.wait_for(timeout=10_000)
+    assert "head-left" in card.inner_text() and "confidence 0.87" in card.inner_text()
+    page.wait_for_function("document.querySelector(\".victim[data-id='1'] img\").naturalWidth > 0", timeout=5_000)
+    card.get_by_role("button", name="Confirm").click()
+    page.wait_for_function("document.querySelector(\".victim[data-id='1']\").classList.contains('confirmed')", timeout=5_000)
+    assert bridge.store.decisions("r1")[1][0] == "confirmed"
+    assert page.locator(".vicon.confirmed").count() == 1
+    page.locator("#overlay").check()
+    page.wait_for_timeout(800)
+    _shot(page, tmp_path, "console-stand-in-robot")
+    # the operator's waypoints: click to add, send; an empty list is refused with the reason
+    page.get_by_role("button", name="Clear").click()
+    page.get_by_role("button", name="Send to robot").click()
+    page.wait_for_function("document.getElementById('wpmsg').textContent.startsWith('refused: waypoints: expected a non-empty list')",
+                           timeout=5_000)
+    pose = _state(page)["pose"]
+    targets = [(pose["x_m"] - 2.0, pose["y_m"] - 2.0), (pose["x_m"] - 3.0, pose["y_m"] + 1.0)]
+    _show(page, targets + [(pose["x_m"], pose["y_m"])])
+    for e, n in targets:
+        _click_map(page, e, n)
+    assert page.locator("#wplist li[data-i]").count() == 2
+    assert "(edited, not sent yet)" in page.locator("#wpstate").inner_text()
+    page.get_by_role("button", name="Send to robot").click()
+    page.wait_for_function("document.getElementById('wpmsg').textContent === 'sent 2 waypoints'", timeout=5_000)
+    sent = bus.on("operator/waypoints")[-1]
+    frame = bridge.frame
+    for (e, n), p in zip(targets, sent.waypoints):
+        pe, pn, _ = frame.to_enu(p.lat_deg, p.lon_deg)
+        assert math.hypot(pe - e, pn - n) < 0.5  # where the operator clicked (within a few pixels)
+    _wait(lambda: _state(page)["mission"]["waypoints_total"] == 2, 5, "the robot to take the new list")
+    start = _state(page)["pose"]
+    _wait(lambda: math.hypot(_state(page)["pose"]["x_m"] - start["x_m"], _state(page)["pose"]["y_m"] - start["y_m"]) > 1.0, 10,
+          "the robot to drive towards the new waypoints")
+    page.wait_for_selector(".wpicon.current", timeout=5_000)
+    # mode, fusion and the joystick reach the bus as the robot's messages
+    page.get_by_role("button", name="Teleoperation").click()
+    _wait(lambda: bus.on("operator/control") and bus.on("operator/control")[-1].mode == "teleoperation", 5, "teleoperation")
+    page.select_option("#strategy", "combined")
+    page.locator("#lam").evaluate("(el) => { el.value = '0.3'; el.dispatchEvent(new Event('input')); }")
+    page.get_by_role("button", name="Apply").click()
+    _wait(lambda: (bus.on("operator/control")[-1].strategy, bus.on("operator/control")[-1].lam) == ("combined", 0.3), 5,
+          "the fusion switch")
+    page.locator("body").click(position={"x": 5, "y": 990})
+    page.keyboard.down("ArrowUp")
+    page.wait_for_timeout(600)
+    page.keyboard.up("ArrowUp")
+    sticks = _wait(lambda: bus.on("operator/joystick"), 5, "a joystick message")
+    assert any(abs(j.v_mps - 0.7) < 1e-6 and j.alpha_rad == 0.0 for j in sticks)  # forward at 0.7 of 1 m/s
+    _wait(lambda: bus.on("operator/joystick")[-1].v_mps == 0.0, 5, "the stop when the key is released")
+    # the e-stop: latched, the robot stops, until released
+    page.locator("#estop").click()
+    page.wait_for_function("document.getElementById('estop').textContent.startsWith('E-STOP LATCHED')", timeout=5_000)
+    _wait(lambda: robot.estop, 5, "the e-stop to reach the robot")
+    a = _state(page)["pose"]
+    page.wait_for_timeout(1000)
+    b = _state(page)["pose"]
+    assert math.hypot(b["x_m"] - a["x_m"], b["y_m"] - a["y_m"]) < 0.05
+    assert _state(page)["motors"]["reason"] == "e-stop"
+    _shot(page, tmp_path, "console-stand-in-estop")
+    page.locator("#estop").click()
+    _wait(lambda: not robot.estop, 5, "the release")
+    # the link drops: the page says so at once
+    server.stop()
+    page.wait_for_function("!document.getElementById('banner').hidden && "
+                           "document.getElementById('banner').textContent.includes('Link to the station lost')", timeout=3_000)
+    _shot(page, tmp_path, "console-stand-in-link-lost")
+    page.close()
+    assert time.monotonic() - t0 < 90
+
+
+# --- the page over sarbot run ----------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def live_run(tmp_path_factory):
+    work = tmp_path_factory.mktemp("live")
+    port = _free_port()
+    log = (work / "run.log").open("wb")
+    proc = subprocess.Popen([SARBOT, "run", "--scenario", "field", "--seed", "0", "--resolution", "320x240", "--fast",
+                             "--port", str(port), "--token", TOKEN, "--linger", "120", "--time-limit", "400"],
+                            cwd=work, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}/?token={TOKEN}"
+    try:
+        _wait(lambda: proc.poll() is not None or _up(url), 120, "the station's page of sarbot run")
+        assert proc.poll() is None, (work / "run.log").read_text()[-3000:]
+        yield url, work
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        log.close()
+
+
+def _up(url: str) -> bool:
+    try:
+        return httpx.get(url, timeout=2).status_code == 200
+    except httpx.HTTPError:
+        return False
+
+
+def test_console_over_sarbot_run(browser, live_run, tmp_path):
+    url, work = live_run
+    base = url.split("?")[0]
+    page = browser.new_page(viewport=VIEWPORT)
+    assert page.goto(base).status == 401 and "sarbot station" not in page.content()
+    assert page.goto(url).status == 200
+    page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=60_000)
+    page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=60_000)
+    _shot(page, tmp_path, "console-live-start")
+    # a victim appears (the robot on the scenario's own route) and the operator confirms it
+    card = page.locator(".victim").first
+    card.wait_for(timeout=400_000)
+    vid = int(card.get_attribute("data-id"))
+    card.get_by_role("button", name="Confirm").click()
+    page.wait_for_function(f"document.querySelector(\".victim[data-id='{vid}']\").classList.contains('confirmed')", timeout=10_000)
+    got = {v["victim_id"]: v for v in httpx.get(url.replace("/?", "/api/victims?")).json()}
+    assert got[vid]["decision"] == "confirmed"
+    _shot(page, tmp_path, "console-live-victim")
+    # new waypoints: the robot's current target and the one after (or 4 m ahead), clicked on the map
+    s = _state(page)
+    assert not s["mission"]["done"], "the mission ended before the waypoints could be changed"
+    wps, i = s["waypoints"], s["mission"]["waypoint_index"]
+    pose = s["pose"]
+    targets = [(w["east_m"], w["north_m"]) for w in wps[i:i + 2]] or [
+        (pose["x_m"] + 4 * math.cos(pose["yaw_rad"]), pose["y_m"] + 4 * math.sin(pose["yaw_rad"]))]
+    page.get_by_role("button", name="Clear").click()
+    _show(page, targets + [(pose["x_m"], pose["y_m"])])
+    for e, n in targets:
+        _click_map(page, e, n)
+    page.get_by_role("button", name="Send to robot").click()
+    page.wait_for_function(f"document.getElementById('wpmsg').textContent === 'sent {len(targets)} waypoints'", timeout=10_000)
+    _wait(lambda: _state(page)["mission"]["waypoints_total"] == len(targets) and _state(page)["mission"]["waypoint_index"] == 0,
+          60, "the robot to take the new waypoints")
+    start = _state(page)["pose"]
+    _wait(lambda: math.hypot(_state(page)["pose"]["x_m"] - start["x_m"], _state(page)["pose"]["y_m"] - start["y_m"]) > 1.0, 120,
+          "the robot to drive towards the new waypoints")
+    _shot(page, tmp_path, "console-live-waypoints")
+    # the e-stop stops it
+    page.locator("#estop").click()
+    _wait(lambda: (_state(page)["mission"] or {}).get("estop"), 30, "the robot to report the e-stop")
+    t_a, a = _state(page)["robot_clock_s"], _state(page)["pose"]
+    _wait(lambda: _state(page)["robot_clock_s"] - t_a > 1.0, 60, "1 s of the robot's time")  # it brakes
+    t_b, b = _state(page)["robot_clock_s"], _state(page)["pose"]
+    _wait(lambda: _state(page)["robot_clock_s"] - t_b > 2.0, 60, "2 s more of the robot's time")
+    c = _state(page)["pose"]
+    assert math.hypot(c["x_m"] - b["x_m"], c["y_m"] - b["y_m"]) < 0.3, (a, b, c)  # standing (the pose filter jitters a little)
+    assert "E-STOP LATCHED" in page.locator("#estop").inner_text()
+    _shot(page, tmp_path, "console-live-estop")
+    page.locator("#estop").click()
+    _wait(lambda: not _state(page)["control"]["estop"], 10, "the release")
+    page.close()
