@@ -170,7 +170,7 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     page.get_by_role("button", name="Apply").click()
     _wait(lambda: (bus.on("operator/control")[-1].strategy, bus.on("operator/control")[-1].lam) == ("combined", 0.3), 5,
           "the fusion switch")
-    page.locator("body").click(position={"x": 5, "y": 990})
+    page.locator("#stickinfo").click()  # the focus off the form: the keys drive
     page.keyboard.down("ArrowUp")
     page.wait_for_timeout(600)
     page.keyboard.up("ArrowUp")

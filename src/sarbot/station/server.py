@@ -44,7 +44,7 @@ from fastapi.staticfiles import StaticFiles
 
 from sarbot import msgs
 from sarbot.station import commands as cmds
-from sarbot.station.bridge import BEHAVIOURS, StationBridge
+from sarbot.station.bridge import BEHAVIOURS, StationBridge, log
 
 COOKIE = "sarbot_token"
 # each detection kind's colour (RGB), on the camera image, the map and the victim list
@@ -405,8 +405,16 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI
                     "behaviours": list(BEHAVIOURS), "push_s": push_s})
 
         async def push() -> None:
+            warned = False
             while True:
-                await send(await asyncio.to_thread(state_json, bridge, cache))
+                try:
+                    await send(await asyncio.to_thread(state_json, bridge, cache))
+                except (ValueError, TypeError) as err:  # one bad value must not end the live state
+                    if not warned:
+                        log.warning("station: a state could not be sent to the page: %s", err)
+                        warned = True
+                except Exception:  # noqa: BLE001 - the page went away
+                    return
                 await asyncio.sleep(push_s)
 
         pusher = asyncio.create_task(push())

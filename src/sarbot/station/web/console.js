@@ -75,8 +75,7 @@
   exposed.map = map;
   exposed.point = (east, north) => { const p = map.latLngToContainerPoint([north, east]); return [p.x, p.y]; };
   L.control.scale({ imperial: false, maxWidth: 160, position: "bottomleft" }).addTo(map);
-  const gridLayer = L.imageOverlay("", [[0, 0], [1, 1]], { opacity: 0.85, interactive: false }).addTo(map);
-  let gridStamp = null;
+  let gridLayer = null, gridStamp = null; // the obstacles seen, an image over the map frame (made with the first grid)
   const trackLine = L.polyline([], { color: "#4a90d9", weight: 3, opacity: 0.9, interactive: false }).addTo(map);
   const pathLine = L.polyline([], { color: "#1f9d3a", weight: 3, dashArray: "7 5", interactive: false }).addTo(map);
   const routeLine = L.polyline([], { color: "#ff8c00", weight: 2, dashArray: "2 6", interactive: false }).addTo(map);
@@ -207,7 +206,8 @@
         ? `<button class="good" data-act="confirmed">Confirm</button><button data-act="dismissed">Dismiss</button>`
         : `<button data-act="undo">Undo ${v.decision === "confirmed" ? "confirm" : "dismiss"}</button>`;
       return `<div class="victim ${v.decision || ""}" data-id="${v.victim_id}" style="border-left-color:${colour(v.kind)}">${img}<div class="facts">` +
-        `<b>#${v.victim_id} ${esc(v.kind)}</b> ${tag}<br>first seen ${esc(v.first_seen)} · ${v.sightings} sightings<br>` +
+        `<b>#${v.victim_id} ${esc(v.kind)}</b> ${tag}<br>first seen ${esc(v.first_seen)} · ${v.sightings} sightings` +
+        `${v.received ? ` · updated ${esc(v.received.slice(11, 19))} UTC` : ""}<br>` +
         `${geoText(v.lat_deg, v.lon_deg)}${v.position_sigma_m !== null ? ` (±${fmt(v.position_sigma_m, 1)} m)` : ""}<br>` +
         `E ${fmt(v.east_m, 1)} N ${fmt(v.north_m, 1)} m · confidence ${fmt(v.confidence, 2)}` +
         `<div class="acts">${acts}</div></div></div>`;
@@ -296,7 +296,7 @@
     }
     const m = state.mission;
     $("mission").textContent = m ? `${m.mode} · ${m.done ? "all waypoints reached" : `waypoint ${Math.min(m.waypoint_index + 1, m.waypoints_total)}/${m.waypoints_total}`}` +
-      `${m.status ? " · " + m.status : ""}${m.estop ? " · E-STOP" : ""}${m.restored ? " (last known)" : ""}` : "no mission state yet";
+      `${m.status && !m.status.startsWith("to waypoint") ? " · " + m.status : ""}${m.estop ? " · E-STOP" : ""}${m.restored ? " (last known)" : ""}` : "no mission state yet";
     $("mission").className = "chip" + (m && m.estop ? " bad" : "");
     const mo = state.motors;
     $("speed").textContent = mo ? `v ${fmt(mo.v_mps, 2)} m/s${mo.reason ? " · " + mo.reason : ""}` : "";
@@ -414,8 +414,9 @@
     }
     if (state.grid && state.grid.stamp_ns !== gridStamp) {
       gridStamp = state.grid.stamp_ns;
-      gridLayer.setBounds(L.latLngBounds(state.grid.bounds));
-      gridLayer.setUrl(withTok(`api/grid.png?s=${gridStamp}`));
+      const url = withTok(`api/grid.png?s=${gridStamp}`), bounds = L.latLngBounds(state.grid.bounds);
+      if (!gridLayer) { gridLayer = L.imageOverlay(url, bounds, { opacity: 0.85, interactive: false }).addTo(map); gridLayer.bringToBack(); }
+      else { gridLayer.setBounds(bounds); gridLayer.setUrl(url); }
     }
     syncDraft();
     renderVictims();
