@@ -1,5 +1,9 @@
-"""The operator's station: victim reports kept in SQLite, the robot's live state over the bus, a web page.
+"""The operator's station: victim reports kept in SQLite, the robot's live state over the bus, the console.
 
-``store`` (SQLite, survives restarts), ``bridge`` (bus → latest state and store; asks the robot
-for every report at start and again periodically), ``server`` (FastAPI on uvicorn, token required).
+``store`` (SQLite, survives restarts: reports, the operator's decisions, the mission's state and
+switches), ``bridge`` (bus → latest state and store; asks the robot for every report at start and
+again periodically; the operator's commands → the robot's typed messages), ``commands`` (what the
+console may send, checked before anything goes on the bus), ``server`` (FastAPI on uvicorn, token
+required: the console page, its WebSocket, the camera image, the exports). The page's files are in
+``web/``; its libraries (Leaflet) are vendored from npm in ``web/vendor/`` (``scripts/vendor-web.sh``).
 """
