@@ -410,6 +410,9 @@ class SimConfig(Section):
     max_yaw_rate_radps: float = Field(1.0, gt=0.0)
     turn_time_constant_s: float = Field(0.6, gt=0.0)
     camera_x_m: float = 0.48  # stereo rig ahead of base_link
+    # multisampling of the offscreen renders (MuJoCo's default 4): with 0 a stereo pair renders 2-3x
+    # faster on the CPU (more so under the sun's shadows) but edges alias
+    render_samples: int = Field(4, ge=0, le=16)
     shadow_size: int = Field(1024, ge=0, le=8192)
     shadow_clip: float = Field(0.25, gt=0.0, le=1.0)  # shadow-map half-size around the robot / site size
     mesh_slices: int = Field(12, ge=6, le=64)  # tessellation of round geoms (MuJoCo's default 28)

@@ -165,3 +165,14 @@ def test_culling_geoms_outside_the_view_changes_no_pixel(name):
         left_out.append(culled._culled("left").mean())
         assert not full._culled("left").any()
     assert max(left_out) > 0.3
+
+
+def test_render_samples_set_the_offscreen_multisampling():
+    base = Config()
+    none = base.model_copy(update={"sim": base.sim.model_copy(update={"render_samples": 0})})
+    a, b = Simulator("field", base, 160, 120).reset(0), Simulator("field", none, 160, 120).reset(0)
+    assert (a.model.vis.quality.offsamples, b.model.vis.quality.offsamples) == (4, 0)
+    la, lb = a.render("left"), b.render("left")
+    # the same scene, edges drawn without their sub-pixel coverage: close, not equal
+    assert la.shape == lb.shape and not np.array_equal(la, lb)
+    assert np.abs(la.astype(int) - lb.astype(int)).mean() < 3.0

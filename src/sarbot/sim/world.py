@@ -124,7 +124,7 @@ def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1
   <statistic center="0 0 0" extent="{2 * half:.1f}"/>
   <visual>
     <global offwidth="{off}" offheight="{off}"/>
-    <quality shadowsize="{sim.shadow_size}" numslices="{sim.mesh_slices}" numstacks="{max(4, sim.mesh_slices // 2)}" numquads="1"/>
+    <quality offsamples="{sim.render_samples}" shadowsize="{sim.shadow_size}" numslices="{sim.mesh_slices}" numstacks="{max(4, sim.mesh_slices // 2)}" numquads="1"/>
     <map znear="{0.05 / (2 * half):.6f}" zfar="2.0" shadowclip="{sim.shadow_clip}"/>
     <headlight ambient="{ambient:.3f} {ambient:.3f} {ambient:.3f}" diffuse="0 0 0" specular="0 0 0"/>
   </visual>
