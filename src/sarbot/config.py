@@ -689,9 +689,11 @@ class MissionConfig(Section):
     map_range_m: float = Field(6.0, gt=0.0)
     map_min_hits: int = Field(2, ge=1)
     # a camera frame that sees free ground along a column's ray (up to its nearest obstacle, within
-    # map_range_m) takes one hit off each cell there, from this far ahead of base_link on (nearer,
-    # the camera does not see the ground); a cell below map_min_hits leaves the map again
+    # map_range_m) takes map_miss_weight of a hit off each cell there, from map_clear_from_m ahead of
+    # base_link on (nearer, the camera does not see the ground); a cell below map_min_hits leaves the
+    # map again. Seeing free counts less than a hit: a small obstacle is not in every frame's columns
     map_clear_from_m: float = Field(2.0, ge=0.0)
+    map_miss_weight: float = Field(0.5, ge=0.0)
     progress_period_s: float = Field(10.0, gt=0.0)  # a progress line on stderr every this much simulated time
     # the traversability node sends obstacle ground points within this range of the camera, at most this many
     obstacle_points_range_m: float = Field(15.0, gt=0.0)

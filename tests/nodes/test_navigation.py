@@ -140,17 +140,17 @@ def _trav(nearest_m, t_ns, f=1.0):
 def test_a_cell_seen_through_leaves_the_map_and_one_behind_the_nearest_obstacle_stays():
     cfg, m = NavigationConfig(), MissionConfig()  # map_min_hits 2: two frames put a cell on the map
 
-    def noise_then(frames):
+    def noise_then(frames, noise=m.map_min_hits):
         node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, m, camera_x_m=0.5)
         box = Inbox(node.subscribes)
-        for k in range(m.map_min_hits):  # stereo noise 4 m ahead, seen in two frames
+        for k in range(noise):  # stereo noise 4 m ahead, seen in `noise` frames
             t = int(k * 0.1 * NS)
             box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
             box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[4.0, 0.0]]), stamp_ns=t))
             node.step(t, box.take())
         g = node.navigator.planner.grid
         assert g.occupied[g.cell(4.0, 0.0)]
-        for k, (nearest, f) in enumerate(frames, start=m.map_min_hits):
+        for k, (nearest, f) in enumerate(frames, start=noise):
             t = int(k * 0.1 * NS)
             box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
             box.put("perception/traversability", _trav(nearest, t, f))
@@ -160,7 +160,12 @@ def test_a_cell_seen_through_leaves_the_map_and_one_behind_the_nearest_obstacle_
     # every column sees an obstacle 3 m ahead of the camera: the cell behind it stays
     assert noise_then([(3.0, 1.0)])[1]
     # no obstacle in any column and the ground seen (f = 1): the cell is seen through and leaves
-    node, occupied = noise_then([(3.0, 1.0), (np.inf, 1.0)])
+    # once its evidence (+1 a hit, -map_miss_weight seen free) is below map_min_hits: seen in 3
+    # frames (3.0), it stays after two free frames (2.0) and leaves after three (1.5)
+    assert (m.map_min_hits, m.map_miss_weight) == (2, 0.5)
+    free = (np.inf, 1.0)
+    assert noise_then([free, free], noise=3)[1]
+    node, occupied = noise_then([(3.0, 1.0), free, free, free], noise=3)
     assert not occupied and node.counts["cells cleared"] == 1
     # no obstacle but not known free (f < 1: too few disparities): nothing is cleared
     assert noise_then([(np.inf, 0.5), (np.inf, 0.5)])[1]

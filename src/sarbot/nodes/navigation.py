@@ -5,7 +5,8 @@ base_link, placed in the map frame with the pose nearest their stamp; a cell goe
 points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_hits`` frames, so
 one frame's far, noisy stereo does not wall the robot in), ``operator/waypoints``
 (a new list replaces the mission; the map is kept), ``perception/traversability`` (each column's
-ray up to its nearest obstacle was seen free: a frame takes a hit off each cell there, so a cell of
+ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of a hit off
+each cell there, so a cell of
 stereo noise, say in a doorway, leaves the map again once seen through; ``mission.map_clear_from_m``),
 ``victims/reports`` (each reported victim is a
 keep-out disc of ``planner.victim_clearance_m`` on the map: the path goes around people) and
@@ -76,8 +77,9 @@ class NavigationNode(Node):
         self.map_range_m = float(m.map_range_m)
         self.min_hits = int(m.map_min_hits)
         self.clear_from_m = float(m.map_clear_from_m)
+        self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
-        self._hits: Counter[tuple[int, int]] = Counter()  # frames that hit each cell (of the planner's size)
+        self._hits: Counter[tuple[int, int]] = Counter()  # evidence per cell (of the planner's size): +1 a hit, -miss_weight seen free
         self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
         self._state_at: int | None = None
@@ -167,8 +169,9 @@ class NavigationNode(Node):
             p = p[np.all(np.isfinite(p), axis=1)]
             for key in sorted(set(map(tuple, np.floor(p / cell_m).astype(np.int64).tolist()))):  # one hit per cell and frame
                 hit_now.add(key)
-                self._hits[key] += 1
-                if self._hits[key] == self.min_hits:
+                before = self._hits[key]
+                self._hits[key] = before + 1.0
+                if before < self.min_hits <= before + 1.0:  # (again) on the map
                     pts.append((np.array(key, dtype=float) + 0.5) * cell_m)
         points = np.array(pts).reshape(-1, 2) if pts else None
         cleared = []
@@ -177,11 +180,11 @@ class NavigationNode(Node):
             if pose is None or not tr.ground_line_found:
                 continue
             for key in self._free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad)) - hit_now:
-                n = self._hits.get(key, 0)
+                n = self._hits.get(key, 0.0)
                 if n <= 0:
                     continue
-                self._hits[key] = n - 1
-                if n == self.min_hits:  # it was on the map: it leaves it
+                self._hits[key] = max(n - self.miss_weight, 0.0)
+                if self._hits[key] < self.min_hits <= n:  # it was on the map: it leaves it
                     cleared.append((np.array(key, dtype=float) + 0.5) * cell_m)
         if cleared and nav is not None:
             self.counts["cells cleared"] += nav.planner.grid.clear(np.array(cleared))
