@@ -316,6 +316,7 @@ class SafetyConfig(Section):
     # remembered is this near its centre (turning sweeps the 1.2 x 0.8 m footprint's corners, 0.72 m out)
     turn_clearance_m: float = Field(0.8, ge=0.0)
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
+    backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
 
 

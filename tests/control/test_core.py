@@ -92,6 +92,18 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_o
     assert close.motor.v_mps == -s.backup_speed_mps and close.motor.alpha_rad == 0.0 and "backing off" in close.motor.reason
     assert core.command_at(int(0.05 * NS)).v_mps == -s.backup_speed_mps  # between ticks too, until stale
     assert core.command_at(int(1.0 * NS)).v_mps == 0.0
+    # once begun, the back-off goes on for backup_time_s though the way ahead looks free again
+    # (0.3 m back the obstacle is 1.0 m ahead: beyond the stop distance and the turning clearance)
+    pose = Pose(x_m=-0.3, y_m=0.0, yaw_rad=0.0, stamp_ns=0)
+    goal = Goal(x_m=-0.3, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=0)
+    t_in, t_after = int(0.5 * s.backup_time_s * NS), int(1.1 * s.backup_time_s * NS)
+    on = core.step(ControlInputs(t_in, traversability=_free(t_in), goal=goal, pose=pose, odometer_m=0.3))
+    assert on.motor.v_mps == -s.backup_speed_mps
+    # after it, 0.4 m further back, there is room to turn
+    pose = Pose(x_m=-0.5, y_m=0.0, yaw_rad=0.0, stamp_ns=t_after)
+    goal = Goal(x_m=-0.5, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=t_after)
+    after = core.step(ControlInputs(t_after, traversability=_free(t_after), goal=goal, pose=pose, odometer_m=0.5))
+    assert after.motor.v_mps >= 0.0 and "backing" not in after.motor.reason
     # ... unless it remembers something behind it as well: then it stays put
     boxed = ControlCore(cfg)
     for _ in range(s.memory_min_hits):

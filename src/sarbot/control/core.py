@@ -83,6 +83,8 @@ class ControlCore:
         self._hold: tuple[float, float, str] | None = None  # (v, α, what) while unholding
         self.turn_clearance = float(cfg.safety.turn_clearance_m)
         self.backup_speed = float(cfg.safety.backup_speed_mps)
+        self.backup_time_s = float(cfg.safety.backup_time_s)
+        self._backing_until: int | None = None  # ns: a back-off under way goes on until then
         self.alpha_max = float(cfg.grid.alpha_max_rad)
 
     def set_strategy(self, name: str, lam: float | None = None) -> None:
@@ -107,11 +109,22 @@ class ControlCore:
                                speed_limit=lambda a: self.safety.speed_limits(a, trav, now, known))
         motor = self.safety.apply(res.v_mps, res.alpha_rad, now, trav, now, known)
         self._hold = None
-        if motor.v_mps <= 0.0 and res.weights.get("obey_joystick", 0.0) <= 0.0:
-            self._hold = self._unhold(inputs.goal, trav, known)
-            if self._hold is not None:
-                v, a, what = self._hold
-                motor = msgspec.structs.replace(motor, v_mps=v, alpha_rad=a, reason=f"{motor.reason or 'held'}: {what}")
+        teleop = res.weights.get("obey_joystick", 0.0) > 0.0
+        if teleop:
+            self._backing_until = None
+        elif self._backing_until is not None and now < self._backing_until and self._clear_behind(known):
+            # a back-off goes on for backup_time_s once begun: one tick back and the next forward
+            # again would rock the robot in place for good
+            self._hold = (-self.backup_speed, 0.0, "backing off to turn")
+        else:
+            self._backing_until = None
+            if motor.v_mps <= 0.0:
+                self._hold = self._unhold(inputs.goal, trav, known)
+                if self._hold is not None and self._hold[0] < 0.0:
+                    self._backing_until = now + int(round(self.backup_time_s * 1e9))
+        if self._hold is not None:
+            v, a, what = self._hold
+            motor = msgspec.structs.replace(motor, v_mps=v, alpha_rad=a, reason=f"{motor.reason or 'held'}: {what}")
         self._traversability, self._known = trav, known
         self.last = ControlOutputs(motor, res.to_msg(now), res)
         return self.last
@@ -123,9 +136,9 @@ class ControlCore:
         α), so a robot held by an obstacle ahead would stay held for good. It turns in place towards
         its goal when the goal is off its heading by more than ``window_rad`` and nothing seen or
         remembered is within ``safety.turn_clearance_m`` of its centre (turning sweeps the footprint's
-        corners); too close to turn, it backs off at ``safety.backup_speed_mps`` if nothing remembered
-        lies behind within ``safety.stop_distance_m`` (the camera looks forward: behind is what it
-        drove through)."""
+        corners); too close to turn, it backs off at ``safety.backup_speed_mps`` (for
+        ``safety.backup_time_s``, see :meth:`step`) if nothing remembered lies behind within
+        ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through)."""
         if goal is None:
             return None
         theta = wrap_angle(math.atan2(goal.target_y_m - goal.y_m, goal.target_x_m - goal.x_m) - goal.yaw_rad)
@@ -142,10 +155,14 @@ class ControlCore:
             if abs(theta) <= self.safety.window:
                 return None
             return 0.0, float(np.clip(theta, -self.alpha_max, self.alpha_max)), "turning in place towards the goal"
-        behind = nearest_in_corridor(known, math.pi, self.safety.corridor) if len(known) else math.inf
-        if behind > self.safety.stop and self.backup_speed > 0:
+        if self.backup_speed > 0 and self._clear_behind(known):
             return -self.backup_speed, 0.0, "backing off to turn"
         return None
+
+    def _clear_behind(self, known: np.ndarray) -> bool:
+        """Nothing remembered behind within the stop distance (the camera looks forward: behind is
+        what the robot drove through)."""
+        return not len(known) or nearest_in_corridor(known, math.pi, self.safety.corridor) > self.safety.stop
 
     def command_at(self, now_ns: int) -> MotorCommand:
         """The last command as the motors may use it at ``now_ns`` (zero speed once stale or before any tick)."""
