@@ -11,8 +11,10 @@ cd "$(dirname "$0")/.."
 extras=""
 [ "${1:-}" = "--test" ] && extras="[test,train]"  # train: PyTorch for the network trainer and its tests
 
-# Debian packages: headless OpenGL for MuJoCo rendering (EGL, OSMesa).
+# Debian packages: headless OpenGL for MuJoCo rendering (EGL, OSMesa); for the tests also
+# Chromium, the browser the operator console's end-to-end tests drive (through Playwright).
 DEB_PACKAGES=(libegl1 libgl1 libgl1-mesa-dri libopengl0 libosmesa6)
+[ "${1:-}" = "--test" ] && DEB_PACKAGES+=(chromium)
 
 PY=${PYTHON:-python3}
 if ! command -v "$PY" >/dev/null; then
