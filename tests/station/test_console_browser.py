@@ -193,6 +193,7 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     server.stop()
     page.wait_for_function("!document.getElementById('banner').hidden && "
                            "document.getElementById('banner').textContent.includes('Link to the station lost')", timeout=3_000)
+    assert page.locator("#robotlink").inner_text() == "robot: unknown (no link to the station)"  # not the old news
     _shot(page, tmp_path, "console-stand-in-link-lost")
     page.close()
     assert time.monotonic() - t0 < 90

@@ -222,7 +222,11 @@ def render_camera(bridge: StationBridge, cache: _Cache, boxes: bool = True, over
         for d in dets.detections:
             r, g, b = KIND_COLOURS.get(d.kind, _OTHER_COLOUR)
             cv2.rectangle(img, (d.x, d.y), (d.x + d.w, d.y + d.h), (b, g, r), thick)
-            cv2.putText(img, d.kind, (d.x, max(10, d.y - 3)), cv2.FONT_HERSHEY_SIMPLEX, scale, (b, g, r), 1, cv2.LINE_AA)
+            (tw, th), base = cv2.getTextSize(d.kind, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
+            y0 = d.y - th - base - 2 if d.y - th - base - 2 >= 0 else d.y + d.h  # the label above the box, else below
+            cv2.rectangle(img, (d.x, y0), (d.x + tw + 4, y0 + th + base + 2), (b, g, r), -1)
+            ink = (0, 0, 0) if (0.299 * r + 0.587 * g + 0.114 * b) > 140 else (255, 255, 255)
+            cv2.putText(img, d.kind, (d.x + 2, y0 + th + 1), cv2.FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv2.LINE_AA)
     ok, jpg = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 80])
     out = (jpg.tobytes(), frame.stamp_ns)
     with cache.lock:

@@ -51,7 +51,8 @@
     else if (silent > 1.5) { chip($("link"), "bad", `station: no data for ${silent.toFixed(0)} s`); msg = `No data from the station for ${silent.toFixed(0)} s`; }
     else chip($("link"), "ok", "station: connected" + (rtt !== null ? ` · ${rtt.toFixed(0)} ms` : ""));
     const heard = state && state.link ? state.link.robot_heard_s_ago : null;
-    if (!state || heard === null) { chip($("robotlink"), "bad", "robot: not heard yet"); if (!msg && connected) { msg = "The robot has not been heard yet"; warn = true; } }
+    if (!connected) chip($("robotlink"), "bad", "robot: unknown (no link to the station)");
+    else if (!state || heard === null) { chip($("robotlink"), "bad", "robot: not heard yet"); if (!msg && connected) { msg = "The robot has not been heard yet"; warn = true; } }
     else if (heard > 2) { chip($("robotlink"), "bad", `robot: silent for ${heard.toFixed(0)} s`); if (!msg) msg = `No data from the robot for ${heard.toFixed(0)} s — link to the robot lost?`; }
     else chip($("robotlink"), "ok", `robot: heard ${heard.toFixed(1)} s ago`);
     banner.hidden = !msg;
@@ -110,7 +111,8 @@
     drawWaypoints();
   });
 
-  function fit(force) {
+  let fitted = false;
+  function fit(force) { // follow: everything in view, zoomed in as far as that allows (at least 16 m across)
     if (!state || (userMoved && !force)) return;
     const pts = [];
     state.track.forEach((p) => pts.push([p[1], p[0]]));
@@ -118,8 +120,14 @@
     state.victims.forEach((v) => pts.push([v.north_m, v.east_m]));
     if (state.pose) pts.push([state.pose.y_m, state.pose.x_m]);
     if (!pts.length) return;
-    const b = L.latLngBounds(pts).pad(0.12);
-    if (force || !map.getBounds().contains(b)) map.fitBounds(b, { animate: false, maxZoom: 4 });
+    let b = L.latLngBounds(pts);
+    const c = b.getCenter(), half = 8;
+    b = b.extend([c.lat - half, c.lng - half]).extend([c.lat + half, c.lng + half]).pad(0.1);
+    const view = map.getBounds(), span = (x) => Math.max(x.getNorth() - x.getSouth(), x.getEast() - x.getWest());
+    if (force || !fitted || !view.contains(b) || span(b) < 0.5 * span(view)) {
+      map.fitBounds(b, { animate: false, maxZoom: 5 });
+      fitted = true;
+    }
   }
 
   // ---------------------------------------------------------------- waypoints (a draft the operator edits, then sends)
@@ -299,7 +307,10 @@
       `${m.status && !m.status.startsWith("to waypoint") ? " · " + m.status : ""}${m.estop ? " · E-STOP" : ""}${m.restored ? " (last known)" : ""}` : "no mission state yet";
     $("mission").className = "chip" + (m && m.estop ? " bad" : "");
     const mo = state.motors;
-    $("speed").textContent = mo ? `v ${fmt(mo.v_mps, 2)} m/s${mo.reason ? " · " + mo.reason : ""}` : "";
+    const held = state.control.estop || (m && m.estop);
+    $("speed").textContent = !mo ? "" : held ? `motors held by the e-stop (control asks ${fmt(mo.v_mps, 2)} m/s)`
+      : `command v ${fmt(mo.v_mps, 2)} m/s${mo.reason ? " · " + mo.reason : ""}`;
+    $("speed").className = "chip" + (held ? " bad" : "");
     $("speed").hidden = !mo;
     $("refusals").innerHTML = state.refusals.length ? state.refusals.slice().reverse().map((r) =>
       `<div>${new Date(r[0] / 1e6).toLocaleTimeString()} · ${esc(r[1])}</div>`).join("") : "none";
@@ -377,8 +388,8 @@
     [0, 0.5, 1].forEach((v) => { const y = H - B - v * (H - B - 4); g.beginPath(); g.moveTo(L0, y); g.lineTo(W, y); g.stroke(); g.fillText(v.toFixed(1), 2, y + 3); });
     const ws_ = state.weights;
     if (!ws_.length) { g.fillText("no fused command yet", L0 + 10, H / 2); return; }
-    const t1 = ws_[ws_.length - 1][0], span = 120;
-    g.fillText(`−${span} s`, L0, H - 2); g.fillText("now", W - 22, H - 2);
+    const t1 = ws_[ws_.length - 1][0], span = Math.max(20, Math.min(120, Math.ceil((t1 - ws_[0][0]) / 10) * 10));
+    g.fillText(`−${span} s`, L0, H - 2); g.fillText("now (robot's clock)", W - 100, H - 2);
     hello.behaviours.forEach((b, k) => {
       g.strokeStyle = WCOL[b] || "#333"; g.lineWidth = 2; g.beginPath();
       ws_.forEach((p, i) => {
