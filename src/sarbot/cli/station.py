@@ -22,7 +22,9 @@ def station_token(flag: str | None, configured: str | None) -> str:
 
 def _station(args: argparse.Namespace) -> int:
     from sarbot.bus import Bus
+    from sarbot.navigation.geodesy import LocalFrame
     from sarbot.station.bridge import StationBridge
+    from sarbot.station.commands import Limits
     from sarbot.station.server import StationServer
     from sarbot.station.store import VictimStore
 
@@ -34,7 +36,8 @@ def _station(args: argparse.Namespace) -> int:
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     with Bus(robot, connect=args.connect, listen=args.listen) as bus:
-        bridge = StationBridge(bus, store, resync_s=st.resync_s)
+        bridge = StationBridge(bus, store, resync_s=st.resync_s, frame=LocalFrame.from_config(cfg.navigation),
+                               limits=Limits.from_config(cfg))
         server = StationServer(bridge, token, host=args.host or st.host,
                                port=st.port if args.port is None else args.port).start()
         print(f"sarbot station: {server.url}", flush=True)
