@@ -7,7 +7,6 @@ from __future__ import annotations
 import ast
 import json
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -21,22 +20,12 @@ from sarbot.bus import Bus
 from sarbot.cli import main
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.nodes.runner import run_node
+from tests.launch.helpers import free_port, wait_until
 
 SARBOT = [sys.executable, "-m", "sarbot"]
 MS = 1_000_000
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _wait(cond, timeout_s: float) -> bool:
-    end = time.monotonic() + timeout_s
-    while time.monotonic() < end and not cond():
-        time.sleep(0.05)
-    return cond()
 
 
 # --- run_node on the robot's clock -------------------------------------------------------------------
@@ -84,7 +73,7 @@ def test_a_periodic_node_on_the_robots_clock_steps_and_stamps_by_it():
             def clock(ms: int, then: list[int]) -> None:
                 bus.publish("clock", msgs.Clock(stamp_ns=ms * MS))
                 if len(then) > len(got):
-                    assert _wait(lambda: len(got) == len(then), 10), (ms, got)
+                    assert wait_until(lambda: len(got) == len(then), 10), (ms, got)
                 else:
                     time.sleep(0.2)
                 assert got == [t * MS for t in then], (ms, got)
@@ -114,7 +103,7 @@ def test_a_triggered_node_waits_for_the_clock_and_stamps_by_it_and_on_the_wall_c
             time.sleep(0.3)
             assert got == []  # the message waits for a clock
             bus.publish("clock", msgs.Clock(stamp_ns=7_000 * MS))
-            assert _wait(lambda: got == [7_000 * MS], 10), got
+            assert wait_until(lambda: got == [7_000 * MS], 10), got
         finally:
             stop.set()
             thread.join(10)
@@ -124,7 +113,7 @@ def test_a_triggered_node_waits_for_the_clock_and_stamps_by_it_and_on_the_wall_c
             time.sleep(0.2)
             before = time.time_ns()
             bus.publish("sensors/compass", msgs.Heading(yaw_rad=0.0, stamp_ns=1))
-            assert _wait(lambda: len(got) == 1, 10), got
+            assert wait_until(lambda: len(got) == 1, 10), got
             assert before <= got[0] <= time.time_ns()  # the wall clock (epoch ns), the clock not listened to
         finally:
             stop.set()
@@ -179,11 +168,11 @@ def _stop(proc: subprocess.Popen) -> int:
 
 def _split_run(tmp_path: Path, node_argv: list[str], external: list[str], time_limit_s: float) -> tuple[dict, str]:
     """The node process(es) up first, then the robot to its time limit; the robot's report and the node log."""
-    endpoint = f"tcp/127.0.0.1:{_free_port()}"
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
     node_log, robot_log, report = tmp_path / "node.log", tmp_path / "robot.log", tmp_path / "robot.json"
     node = _start([*SARBOT, *node_argv, "--connect", endpoint, "--sim-time"], node_log)
     try:
-        assert _wait(lambda: "on the bus as robot robot, on the robot's clock" in node_log.read_text(), 90), node_log.read_text()
+        assert wait_until(lambda: "on the bus as robot robot, on the robot's clock" in node_log.read_text(), 90), node_log.read_text()
         with robot_log.open("wb") as out:
             robot = subprocess.run([*SARBOT, "robot", "--listen", endpoint, "--external", *external,
                                     "--resolution", "160x120", "--time-limit", str(time_limit_s), "--report", str(report)],

@@ -30,10 +30,10 @@ from sarbot.station.store import VictimStore
 from tests.station.fake_robot import FakeBus, FakeRobot
 
 CHROMIUM = "/usr/bin/chromium"
-if not os.path.exists(CHROMIUM):
-    pytest.skip(f"no Chromium at {CHROMIUM} (Debian: apt install chromium); the console's browser tests need it",
-                allow_module_level=True)
-sync_api = pytest.importorskip("playwright.sync_api", reason="the browser tests need playwright (pip install -e '.[test]')")
+if not os.path.exists(CHROMIUM):  # scripts/test.sh installs it: missing, the set-up failed, not the console
+    pytest.fail(f"no Chromium at {CHROMIUM}; the console's browser tests need it (scripts/setup.sh --test installs "
+                "the Debian package chromium)", pytrace=False)
+from playwright import sync_api  # noqa: E402 - in the test extra that scripts/test.sh installs
 
 REPO = Path(__file__).resolve().parents[2]
 SHOTS = REPO / "build" / "screenshots"

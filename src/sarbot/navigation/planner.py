@@ -139,15 +139,17 @@ class OccupancyGrid:
     def center(self, r: int, c: int) -> tuple[float, float]:
         return self.x0 + (c + 0.5) * self.res, self.y0 + (r + 0.5) * self.res
 
-    def mark(self, points_xy: np.ndarray) -> int:
-        """Mark obstacle points (K, 2) in the map frame; returns how many cells were new."""
+    def _cells_under(self, points_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, cols) of the grid cells under map points (K, 2); points off the grid are left out."""
         pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-        if pts.size == 0:
-            return 0
         cols = np.floor((pts[:, 0] - self.x0) / self.res).astype(int)
         rows = np.floor((pts[:, 1] - self.y0) / self.res).astype(int)
         ok = (rows >= 0) & (rows < self.n) & (cols >= 0) & (cols < self.n)
-        rows, cols = rows[ok], cols[ok]
+        return rows[ok], cols[ok]
+
+    def mark(self, points_xy: np.ndarray) -> int:
+        """Mark obstacle points (K, 2) in the map frame; returns how many cells were new."""
+        rows, cols = self._cells_under(points_xy)
         new = int((~self.occupied[rows, cols]).sum())
         if new:
             self.occupied[rows, cols] = True
@@ -157,13 +159,7 @@ class OccupancyGrid:
     def clear(self, points_xy: np.ndarray) -> int:
         """Unmark the cells under points (K, 2) in the map frame (seen free again); returns how many
         were occupied."""
-        pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-        if pts.size == 0:
-            return 0
-        cols = np.floor((pts[:, 0] - self.x0) / self.res).astype(int)
-        rows = np.floor((pts[:, 1] - self.y0) / self.res).astype(int)
-        ok = (rows >= 0) & (rows < self.n) & (cols >= 0) & (cols < self.n)
-        rows, cols = rows[ok], cols[ok]
+        rows, cols = self._cells_under(points_xy)
         gone = int(self.occupied[rows, cols].sum())
         if gone:
             self.occupied[rows, cols] = False

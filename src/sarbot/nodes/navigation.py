@@ -3,15 +3,16 @@
 Subscribes ``localization/pose`` (map frame), ``perception/obstacles`` (ground points in
 base_link, placed in the map frame with the pose nearest their stamp; a cell goes on the map once
 points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_hits`` frames, so
-one frame's far, noisy stereo does not wall the robot in), ``operator/waypoints``
-(a new list replaces the mission; the map is kept), ``perception/traversability`` (each column's
-ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of a hit off
-each cell there, so a cell of
-stereo noise, say in a doorway, leaves the map again once seen through; ``mission.map_clear_from_m``),
-``victims/reports`` (each reported victim is a
-keep-out disc of ``planner.victim_clearance_m`` on the map: the path goes around people) and
-``operator/control`` (mode and e-stop, for the mission state). Publishes ``navigation/goal`` (:class:`~sarbot.msgs.Goal`) each step while
-there is a waypoint to go to, ``navigation/path`` when the path is replanned,
+one frame's far, noisy stereo does not wall the robot in), ``perception/traversability`` (each
+column's ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of
+a hit off each cell there from ``mission.map_clear_from_m`` on, so stereo noise, say in a doorway,
+leaves the map again once seen through), ``victims/reports`` (each reported victim is a keep-out
+disc of ``planner.victim_clearance_m`` on the map: the path goes around people),
+``operator/waypoints`` (a new list replaces the mission; the map is kept) and ``operator/control``
+(mode and e-stop, for the mission state).
+
+Publishes ``navigation/goal`` (:class:`~sarbot.msgs.Goal`) each step while there is a waypoint to
+go to, ``navigation/path`` when the path is replanned,
 ``navigation/grid`` (the occupancy grid, large) every ``grid_period_s`` and
 ``mission/state`` on every change and at least every ``state_period_s``.
 
