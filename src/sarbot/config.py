@@ -707,13 +707,33 @@ class MissionConfig(Section):
 class StationConfig(Section):
     """The operator's station (``sarbot station``, ``sarbot run``): where its page is served, the
     token it needs (null: ``$SARBOT_TOKEN``, else a new random one each start), the SQLite file that
-    keeps the victim reports, and how often it asks the robot for every report again."""
+    keeps the victim reports, and how often it asks the robot for every report again.
+
+    The map's background (no tiles from outside: crisis sites have no internet): ``background``, a
+    top-down picture of the site (PNG or JPEG: a drone or aerial photo, north up), and
+    ``background_bounds``, where its edges lie in the map frame (west, south, east, north; metres, ENU
+    at the datum); both or neither (null: the map has no picture under it). ``sarbot run`` draws the
+    simulated site's own top-down picture, ``site_picture_px`` square, unless a background is given."""
 
     host: str = "127.0.0.1"
     port: int = Field(8080, ge=0, le=65535)
     token: str | None = Field(None, min_length=8)
     db_path: str = "sarbot-station.db"
     resync_s: float = Field(2.0, gt=0.0)
+    background: str | None = None
+    background_bounds: tuple[float, float, float, float] | None = None
+    site_picture_px: int = Field(1024, ge=64, le=4096)
+
+    @model_validator(mode="after")
+    def _check_background(self) -> "StationConfig":
+        if (self.background is None) != (self.background_bounds is None):
+            raise ValueError("station.background and station.background_bounds go together: give both or neither")
+        if self.background_bounds is not None:
+            w, s, e, n = self.background_bounds
+            if not all(-1e9 < v < 1e9 for v in self.background_bounds) or not (w < e and s < n):  # NaN fails too
+                raise ValueError(f"station.background_bounds must be west < east and south < north (finite metres), "
+                                 f"got {list(self.background_bounds)}")
+        return self
 
 
 class Config(Section):

@@ -330,3 +330,45 @@ def test_commands_parse_checks():
                      ({"type": "ping"}, "t is missing")]:
         with pytest.raises(cmds.CommandError, match=why):
             p(bad)
+
+
+def test_the_site_picture_under_the_map_is_served_with_its_bounds(tmp_path):
+    import cv2
+
+    from sarbot.station.background import from_image
+    from tests.station.fake_robot import SITE_BOUNDS, site_picture
+
+    bg = from_image(site_picture(), SITE_BOUNDS, "a test picture")
+    bus = FakeBus()
+    store = VictimStore(tmp_path / "station.db")
+    bridge = StationBridge(bus, store, resync_s=60.0, frame=FRAME, limits=LIMITS, control_period_s=60.0)
+    client = TestClient(make_app(bridge, TOKEN, background=bg))
+    try:
+        with _ws(client) as ws:
+            hello = ws.receive_json()
+        got = hello["background"]
+        assert got["bounds"] == [[-10.0, -10.0], [10.0, 10.0]] and (got["width_px"], got["height_px"]) == (400, 400)
+        assert got["url"].startswith("api/background?v=") and got["source"] == "a test picture"
+        assert client.get("/" + got["url"]).status_code == 401  # token-protected like everything else
+        r = client.get(f"/{got['url']}&token={TOKEN}")
+        assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+        img = cv2.imdecode(np.frombuffer(r.content, np.uint8), cv2.IMREAD_COLOR)
+        # the wall (x 0..3 m, y 4..5.5 m): north up, so 4.5..6 m below the top edge, 10..13 m from the west one
+        assert tuple(img[int((10 - 4.7) * 20), int((10 + 1.5) * 20)]) == (150, 150, 150)
+        assert tuple(img[int((10 - 3.0) * 20), int((10 + 1.5) * 20)]) == (60, 130, 80)
+    finally:
+        client.close()
+        bridge.close()
+        store.close()
+    bus2 = FakeBus()  # none given: the map has no picture and there is none to fetch
+    store = VictimStore(":memory:")
+    bridge = StationBridge(bus2, store, resync_s=60.0, frame=FRAME, limits=LIMITS, control_period_s=60.0)
+    client = TestClient(make_app(bridge, TOKEN))
+    try:
+        with _ws(client) as ws:
+            assert ws.receive_json()["background"] is None
+        assert client.get(f"/api/background?token={TOKEN}").status_code == 404
+    finally:
+        client.close()
+        bridge.close()
+        store.close()

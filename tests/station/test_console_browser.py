@@ -27,7 +27,8 @@ from sarbot.station import commands as cmds
 from sarbot.station.bridge import StationBridge
 from sarbot.station.server import StationServer
 from sarbot.station.store import VictimStore
-from tests.station.fake_robot import FakeBus, FakeRobot
+from sarbot.station.background import from_image
+from tests.station.fake_robot import SITE_BOUNDS, FakeBus, FakeRobot, site_picture
 
 CHROMIUM = "/usr/bin/chromium"
 if not os.path.exists(CHROMIUM):  # scripts/test.sh installs it: missing, the set-up failed, not the console
@@ -78,6 +79,16 @@ def _click_map(page, east: float, north: float) -> None:
     page.mouse.click(box["x"] + x, box["y"] + y)
 
 
+def _check_background_placed(page, bounds) -> None:
+    w, s, e, n = bounds
+    rect = page.evaluate("(() => { const r = document.querySelector('.leaflet-image-layer.sitebg').getBoundingClientRect(); "
+                         "const m = document.getElementById('map').getBoundingClientRect(); "
+                         "return [r.left - m.left, r.top - m.top, r.right - m.left, r.bottom - m.top]; })()")
+    nw = page.evaluate(f"window.sarbotConsole.point({w}, {n})")
+    se = page.evaluate(f"window.sarbotConsole.point({e}, {s})")
+    assert max(abs(rect[0] - nw[0]), abs(rect[1] - nw[1]), abs(rect[2] - se[0]), abs(rect[3] - se[1])) < 1.5, (rect, nw, se)
+
+
 def _show(page, points) -> None:
     """Put these map points (east, north) in the map's view, and stop it following the robot meanwhile."""
     page.evaluate("(pts) => { const c = window.sarbotConsole; c.follow(false); "
@@ -102,7 +113,8 @@ def fake_station(tmp_path):
     store = VictimStore(tmp_path / "station.db")
     bridge = StationBridge(bus, store, frame=frame, limits=cmds.Limits.from_config(Config()), control_period_s=1.0)
     robot = FakeRobot(bus, frame, victim_after_s=1.0).start()
-    server = StationServer(bridge, TOKEN, port=0).start()
+    server = StationServer(bridge, TOKEN, port=0,
+                           background=from_image(site_picture(), SITE_BOUNDS, "the stand-in's site from above")).start()
     yield server, bus, bridge, robot
     robot.stop()
     server.stop()
@@ -122,6 +134,10 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     assert page.goto(server.url).status == 200
     page.wait_for_function("document.getElementById('link').textContent.includes('connected')", timeout=10_000)
     page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=10_000)
+    # the site's picture under the map, where its bounds say: its corners on the map's west-north and east-south points
+    page.wait_for_function("window.sarbotConsole.background() && window.sarbotConsole.background().loaded", timeout=10_000)
+    _check_background_placed(page, SITE_BOUNDS)
+    assert "the stand-in's site from above, 20×20 m" in page.locator("#bginfo").inner_text()
     # what the robot sees: the image with its boxes, its rate and age
     page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=10_000)
     info = page.locator("#caminfo").inner_text()
@@ -238,6 +254,11 @@ def test_console_over_sarbot_run(browser, live_run, tmp_path):
     assert page.goto(url).status == 200
     page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=60_000)
     page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=60_000)
+    # the simulated site's own top-down picture under the map, over the site's 50 m square (field: ±25 m)
+    page.wait_for_function("window.sarbotConsole.background() && window.sarbotConsole.background().loaded", timeout=30_000)
+    _check_background_placed(page, (-25.0, -25.0, 25.0, 25.0))
+    assert "top-down picture of field seed 0" in page.locator("#bginfo").inner_text()
+    assert list(work.glob("sarbot-site-field-0-*.png"))  # drawn once, kept for the next run
     _shot(page, tmp_path, "console-live-start")
     # a victim appears (the robot on the scenario's own route) and the operator confirms it
     card = page.locator(".victim").first

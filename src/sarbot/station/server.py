@@ -9,12 +9,14 @@ nothing is fetched from outside.
 Routes:
 
 - ``/`` the console (``web/index.html``), ``/static/…`` its scripts, styles and vendored libraries;
-- ``/ws`` the live WebSocket: a ``hello`` first (robot, limits, datum, colours), then a ``state``
+- ``/ws`` the live WebSocket: a ``hello`` first (robot, limits, datum, colours, the background), then a ``state``
   about every ``push_s`` (pose, track, path, waypoints, mission state, motors, fused weights and
   their history, the station's switches, camera and detections, obstacle grid, victims, the robot
   link); the page sends commands (:mod:`sarbot.station.commands`) and is answered ``ack`` or
   ``refused`` with the reason (and ``pong`` to a ``ping``);
 - ``/api/state`` the same state as JSON, ``/api/command`` (POST) one command;
+- ``/api/background`` the site's top-down picture under the map (when the station was given one,
+  :mod:`sarbot.station.background`; its bounds in the map frame are in the ``hello``);
 - ``/api/camera.jpg`` the latest left image with the victim boxes (``boxes=0``: without) and the
   obstacle overlay (``overlay=1``), ``/api/grid.png`` the obstacles seen (map frame);
 - ``/api/victims`` every stored report with the operator's decision, ``/api/victims.csv``,
@@ -44,6 +46,7 @@ from fastapi.staticfiles import StaticFiles
 
 from sarbot import msgs
 from sarbot.station import commands as cmds
+from sarbot.station.background import SiteBackground
 from sarbot.station.bridge import BEHAVIOURS, StationBridge, log
 
 COOKIE = "sarbot_token"
@@ -284,8 +287,9 @@ def _given_token(params, headers, cookies) -> str:
             or cookies.get(COOKIE, ""))
 
 
-def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI:
-    """The station's ASGI app over ``bridge``; every route checks ``token``."""
+def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background: SiteBackground | None = None) -> FastAPI:
+    """The station's ASGI app over ``bridge``; every route checks ``token``; ``background``: the
+    picture under the map (none: the map has no background)."""
     if not token:
         raise ValueError("the station needs a non-empty token")
     app = FastAPI(title="sarbot station", docs_url=None, redoc_url=None, openapi_url=None)
@@ -353,6 +357,13 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI
         reply = await asyncio.to_thread(command, obj, "api")
         return JSONResponse(reply, status_code=400 if reply["type"] == "refused" else 200)
 
+    @app.get("/api/background")
+    def background_image() -> Response:
+        if background is None:
+            raise HTTPException(404, "the station was given no background picture")
+        # the URL carries the picture's version: the browser may keep it
+        return Response(background.data, media_type=background.media_type, headers={"Cache-Control": "private, max-age=86400"})
+
     @app.get("/api/camera.jpg")
     def camera(boxes: int = 1, overlay: int = 0) -> Response:
         got = render_camera(bridge, cache, boxes=bool(boxes), overlay=bool(overlay))
@@ -406,7 +417,8 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI
         await send({"type": "hello", "robot": bridge.robot, "limits": bridge.limits.as_json(),
                     "datum": {"lat_deg": bridge.frame.lat0_deg, "lon_deg": bridge.frame.lon0_deg},
                     "colours": {k: "#%02x%02x%02x" % c for k, c in KIND_COLOURS.items()},
-                    "behaviours": list(BEHAVIOURS), "push_s": push_s})
+                    "behaviours": list(BEHAVIOURS), "push_s": push_s,
+                    "background": None if background is None else background.as_json()})
 
         async def push() -> None:
             warned = False
@@ -452,8 +464,9 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25) -> FastAPI
 class StationServer:
     """uvicorn serving :func:`make_app` in a background thread on ``host``:``port`` (``port`` 0: any free one)."""
 
-    def __init__(self, bridge: StationBridge, token: str, host: str = "127.0.0.1", port: int = 8080):
-        self.config = uvicorn.Config(make_app(bridge, token), host=host, port=port, log_level="warning", access_log=False,
+    def __init__(self, bridge: StationBridge, token: str, host: str = "127.0.0.1", port: int = 8080,
+                 background: SiteBackground | None = None):
+        self.config = uvicorn.Config(make_app(bridge, token, background=background), host=host, port=port, log_level="warning", access_log=False,
                                      ws="websockets-sansio" if "websockets-sansio" in WS_PROTOCOLS else "auto")
         self.server = uvicorn.Server(self.config)
         self.token = token

@@ -77,6 +77,12 @@
   exposed.point = (east, north) => { const p = map.latLngToContainerPoint([north, east]); return [p.x, p.y]; };
   L.control.scale({ imperial: false, maxWidth: 160, position: "bottomleft" }).addTo(map);
   let gridLayer = null, gridStamp = null; // the obstacles seen, an image over the map frame (made with the first grid)
+  // the site's top-down picture (a drone photo; the simulator's own render in sarbot run) in a pane of its own, under everything
+  map.createPane("site").style.zIndex = 150;
+  let siteLayer = null;
+  exposed.background = () => siteLayer && { url: siteLayer._url, bounds: siteLayer.getBounds().toBBoxString(),
+    loaded: !!(siteLayer.getElement() && siteLayer.getElement().complete && siteLayer.getElement().naturalWidth),
+    shown: map.hasLayer(siteLayer) };
   const trackLine = L.polyline([], { color: "#4a90d9", weight: 3, opacity: 0.9, interactive: false }).addTo(map);
   const pathLine = L.polyline([], { color: "#1f9d3a", weight: 3, dashArray: "7 5", interactive: false }).addTo(map);
   const routeLine = L.polyline([], { color: "#ff8c00", weight: 2, dashArray: "2 6", interactive: false }).addTo(map);
@@ -119,6 +125,7 @@
     draft.forEach((w) => pts.push([w.north_m, w.east_m]));
     state.victims.forEach((v) => pts.push([v.north_m, v.east_m]));
     if (state.pose) pts.push([state.pose.y_m, state.pose.x_m]);
+    if (!pts.length && siteLayer) { map.fitBounds(siteLayer.getBounds(), { animate: false }); return; }
     if (!pts.length) return;
     let b = L.latLngBounds(pts);
     const c = b.getCenter(), half = 8;
@@ -410,7 +417,17 @@
     $("legend").innerHTML = "Boxes: " + Object.entries(hello.colours).map(([k, c]) => `<span><i class="sw" style="border-color:${c}"></i>${esc(k)}</span>`).join(" ");
     $("exp-csv").href = withTok("api/victims.csv");
     $("exp-geojson").href = withTok("api/victims.geojson");
+    const bg = hello.background;
+    if (bg && (!siteLayer || siteLayer._url !== withTok(bg.url))) {
+      if (siteLayer) siteLayer.remove();
+      siteLayer = L.imageOverlay(withTok(bg.url), bg.bounds, { pane: "site", interactive: false, className: "sitebg", opacity: 0.7 });
+      if ($("sitebg").checked) siteLayer.addTo(map);
+      const [[s, w], [n, e]] = bg.bounds;
+      $("bginfo").textContent = `under the map: ${bg.source}, ${(e - w).toFixed(0)}×${(n - s).toFixed(0)} m`;
+    } else if (!bg) $("bginfo").textContent = "no picture of the site under the map (the station was given none)";
+    $("sitebg").disabled = !bg;
   }
+  $("sitebg").addEventListener("change", () => { if (siteLayer) { if ($("sitebg").checked) siteLayer.addTo(map); else siteLayer.remove(); } });
   function render() {
     if (!hello) return;
     renderControl();
