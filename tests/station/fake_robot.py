@@ -3,7 +3,8 @@
 :class:`FakeBus` is what the bridge sees of the bus (``subscribe``, ``publish``, ``query``); what the
 station publishes is kept, ``deliver`` plays a message from the robot. :class:`FakeRobot` drives a
 simple robot on it: it heads for its waypoints at ``speed_mps`` (the operator's list replaces the
-mission), stops while the e-stop is latched, and sends the camera, detections, obstacles, the grid,
+mission), in teleoperation drives as the operator's joystick says, stops while the e-stop is latched,
+and sends its wheel odometry, the camera, detections, obstacles, the grid,
 the fused weights and, after ``victim_after_s``, one victim report. Its clock runs with the wall clock.
 """
 
@@ -39,13 +40,15 @@ def site_picture(px_per_m: int = 20) -> np.ndarray:
 
 
 class FakeBus:
-    """The bridge's view of the bus: what it publishes is kept; ``deliver`` plays the robot."""
+    """The bridge's view of the bus: what it publishes is kept; ``deliver`` plays the robot; a query on
+``victims/reports`` is answered with ``answers``, one on a topic in ``served`` with what its function gives."""
 
     def __init__(self, robot: str = "r1"):
         self.robot = robot
         self.published: list[tuple[str, msgs.Message]] = []
         self.subs: dict[str, list] = {}
         self.answers: list[msgs.Message] = []
+        self.served: dict[str, object] = {}  # topic -> function giving the answer
         self.listeners: list = []  # called with (topic, msg) for what the station publishes
         self._lock = threading.Lock()
 
@@ -60,7 +63,9 @@ class FakeBus:
             f(topic, msg)
 
     def query(self, topic, timeout_s=2.0):
-        return list(self.answers)
+        if topic in self.served:
+            return list(self.served[topic]())
+        return list(self.answers) if topic == "victims/reports" else []
 
     def deliver(self, topic, msg):
         for cb in self.subs.get(topic, []):
@@ -72,10 +77,13 @@ class FakeBus:
 
 
 class FakeRobot:
-    """A robot on ``bus`` that follows waypoints in the ``frame`` (see the module)."""
+    """A robot on ``bus`` that follows waypoints in the ``frame`` (see the module). It answers the
+    station's queries for its waypoint list and mission state, as the robot does; ``announce``: it puts
+    its own list on the bus at start (False: a station hears of it only by asking)."""
 
     def __init__(self, bus: FakeBus, frame: LocalFrame, waypoints=((6.0, 0.0), (6.0, 6.0), (0.0, 6.0)),
-                 speed_mps: float = 0.8, victim_after_s: float = 1.0, victim_at=(4.0, 3.0), rate_hz: float = 10.0):
+                 speed_mps: float = 0.8, victim_after_s: float = 1.0, victim_at=(4.0, 3.0), rate_hz: float = 10.0,
+                 announce: bool = True):
         self.bus, self.frame = bus, frame
         self.x, self.y, self.yaw = 0.0, 0.0, 0.0
         self.waypoints = [tuple(map(float, w)) for w in waypoints]
@@ -89,7 +97,14 @@ class FakeRobot:
         self._t0 = time.monotonic()
         self.grid_cells = np.zeros((40, 40), np.uint8)
         self.grid_cells[28:31, 20:26] = 255  # a wall seen north of the start
+        self.announce = announce
+        self.joysticks: list[msgs.Joystick] = []  # every one the station sent
+        self._stick_at = 0.0  # when the last one came (monotonic s)
+        self.following: msgs.WaypointList | None = None  # the list it follows, as the robot serves it
+        self.state: msgs.MissionState | None = None
         bus.listeners.append(self._from_station)
+        bus.served["operator/waypoints"] = lambda: [self.following] if self.following else []
+        bus.served["mission/state"] = lambda: [self.state] if self.state else []
         self._thread = threading.Thread(target=self._run, name="fake-robot", daemon=True)
 
     def start(self) -> "FakeRobot":
@@ -102,14 +117,20 @@ class FakeRobot:
         for e, n in self.waypoints:
             lat, lon, _ = self.frame.to_geodetic(e, n)
             pts.append(msgs.GeoPoint(lat_deg=float(lat), lon_deg=float(lon)))
-        self.bus.deliver("operator/waypoints", msgs.WaypointList(waypoints=tuple(pts), stamp_ns=self.now_ns()))
+        self.following = msgs.WaypointList(waypoints=tuple(pts), stamp_ns=self.now_ns())
+        if self.announce:
+            self.bus.deliver("operator/waypoints", self.following)
 
     def _from_station(self, topic: str, msg: msgs.Message) -> None:
         if topic == "operator/control":
             self.estop, self.mode = msg.estop, msg.mode
+        elif topic == "operator/joystick":
+            self.joysticks.append(msg)
+            self._stick_at = time.monotonic()
         elif topic == "operator/waypoints":
             self.waypoints = [tuple(float(v) for v in self.frame.to_enu(p.lat_deg, p.lon_deg)[:2]) for p in msg.waypoints]
             self.index = 0
+            self.following = msg
 
     def now_ns(self) -> int:
         return int((time.monotonic() - self._t0) * 1e9) + 1
@@ -136,12 +157,21 @@ class FakeRobot:
     def _run(self) -> None:
         k = 0
         sent_victim = False
+        last = self.now_ns()
         while not self._stop.wait(self.period):
             now = self.now_ns()
+            dt, last = (now - last) / 1e9, now  # it moves by the time that passed (a busy machine runs late)
             d = self.bus.deliver
             d("clock", msgs.Clock(stamp_ns=now))
             v = 0.0
-            if self.index < len(self.waypoints) and not self.estop:
+            if self.mode == "teleoperation":
+                if self.joysticks and not self.estop and time.monotonic() - self._stick_at < 0.5:  # a stale stick stops it
+                    j = self.joysticks[-1]
+                    v = j.v_mps
+                    self.yaw += max(-1.0, min(1.0, j.alpha_rad)) * dt
+                    self.x += v * dt * math.cos(self.yaw)
+                    self.y += v * dt * math.sin(self.yaw)
+            elif self.index < len(self.waypoints) and not self.estop:
                 tx, ty = self.waypoints[self.index]
                 dx, dy = tx - self.x, ty - self.y
                 dist = math.hypot(dx, dy)
@@ -150,15 +180,17 @@ class FakeRobot:
                 else:
                     v = self.speed
                     self.yaw = math.atan2(dy, dx)
-                    step = min(dist, v * self.period)
+                    step = min(dist, v * dt)
                     self.x += step * dx / dist
                     self.y += step * dy / dist
             d("localization/pose", msgs.Pose(stamp_ns=now, x_m=self.x, y_m=self.y, yaw_rad=self.yaw))
+            d("sensors/odometry", msgs.Odometry(stamp_ns=now, x_m=self.x, y_m=self.y, yaw_rad=self.yaw))
             done = self.index >= len(self.waypoints)
             status = "all waypoints reached" if done else f"to waypoint {self.index + 1}/{len(self.waypoints)}"
-            d("mission/state", msgs.MissionState(mode=self.mode, waypoint_index=min(self.index, len(self.waypoints)),
-                                                 waypoints_total=len(self.waypoints), done=done, estop=self.estop,
-                                                 status=status, stamp_ns=now))
+            self.state = msgs.MissionState(mode=self.mode, waypoint_index=min(self.index, len(self.waypoints)),
+                                           waypoints_total=len(self.waypoints), done=done, estop=self.estop,
+                                           status=status, stamp_ns=now)
+            d("mission/state", self.state)
             d("control/motors", msgs.MotorCommand(stamp_ns=now, v_mps=v, alpha_rad=0.0, reason="e-stop" if self.estop else ""))
             t = now / 1e9
             wg = 0.5 + 0.3 * math.sin(t / 3)

@@ -283,10 +283,12 @@ def test_camera_image_with_boxes_overlay_and_the_grid(station):
     over = client.get(f"/api/camera.jpg?token={TOKEN}&overlay=1&boxes=0")
     assert over.headers["x-frame-stamp-ns"] == "100"
     over = cv2.imdecode(np.frombuffer(over.content, np.uint8), cv2.IMREAD_COLOR)
-    assert abs(int(plain[16, 10, 2]) - 90) < 12  # no box without boxes
-    b, g, r = (int(c) for c in boxed[10, 20])
+    k = 4  # a 64 px wide image is drawn 4 times larger (at most 4, towards 640 px): its labels legible
+    assert plain.shape == boxed.shape == over.shape == (48 * k, 64 * k, 3)
+    assert abs(int(plain[16 * k, 10 * k, 2]) - 90) < 12  # no box without boxes
+    b, g, r = (int(c) for c in boxed[10 * k, 20 * k])
     assert r > g + 50 and r > b + 50  # head-left: a red box edge
-    b, g, r = (int(c) for c in over[40, 30])
+    b, g, r = (int(c) for c in over[40 * k, 30 * k])
     assert r > b + 60  # obstacles tinted red
     s = client.get(f"/api/state?token={TOKEN}").json()
     assert s["camera"]["width"] == 64 and s["detections"][0]["kind"] == "head-left"
@@ -372,3 +374,85 @@ def test_the_site_picture_under_the_map_is_served_with_its_bounds(tmp_path):
         client.close()
         bridge.close()
         store.close()
+
+
+def test_a_late_station_shows_the_waypoints_it_did_not_send(tmp_path):
+    from tests.station.fake_robot import FakeRobot
+
+    bus = FakeBus("r1")
+    robot = FakeRobot(bus, FRAME, waypoints=((5.0, 1.0), (-3.0, 7.0)), announce=False).start()  # said before the station
+    db = tmp_path / "station.db"
+    store = VictimStore(db)
+    store.put_mission("r1", "waypoints", msgs.encode_json(msgs.WaypointList(  # an old mission's list, kept on disk
+        waypoints=(msgs.GeoPoint(lat_deg=50.001, lon_deg=4.0),), stamp_ns=10**12)).decode(), 1)
+    bridge = StationBridge(bus, store, resync_s=0.2, frame=FRAME, limits=LIMITS, control_period_s=60.0)
+    client = TestClient(make_app(bridge, TOKEN))
+
+    def shown():
+        return [(round(w["east_m"], 1), round(w["north_m"], 1)) for w in client.get(f"/api/state?token={TOKEN}").json()["waypoints"]]
+
+    try:
+        end = time.monotonic() + 5
+        while shown() != [(5.0, 1.0), (-3.0, 7.0)] and time.monotonic() < end:
+            time.sleep(0.05)
+        assert shown() == [(5.0, 1.0), (-3.0, 7.0)]  # the robot's, not the old one kept
+        end = time.monotonic() + 5
+        while client.get(f"/api/state?token={TOKEN}").json()["mission"] is None and time.monotonic() < end:
+            time.sleep(0.05)
+        assert client.get(f"/api/state?token={TOKEN}").json()["mission"]["waypoints_total"] == 2
+        # the operator's new list goes out: the robot's older answer does not undo it meanwhile
+        bus.listeners.remove(robot._from_station)  # this robot misses it
+        bridge.execute(cmds.Waypoints(((50.00002, 4.00003),)))
+        time.sleep(0.6)
+        assert bridge.resync_mission()["operator/waypoints"] is False
+        assert shown() == [(2.2, 2.2)]
+        # ... but once the grace is over the page shows what the robot really follows
+        bridge._sent_waypoints = (time.monotonic() - 10, bridge._sent_waypoints[1])
+        assert bridge.resync_mission()["operator/waypoints"] is True
+        assert shown() == [(5.0, 1.0), (-3.0, 7.0)]
+        assert msgs.decode_json(store.mission("r1")["waypoints"], msgs.WaypointList) == robot.following  # kept too
+    finally:
+        robot.stop()
+        client.close()
+        bridge.close()
+        store.close()
+
+
+def test_the_speed_shown_is_what_the_base_does_by_its_odometry(station):
+    from sarbot.station.bridge import base_speed
+
+    bus, _, client = station
+    assert base_speed([]) is None and base_speed([(5, 0.0, 0.0, 0.0)]) is None
+    # heading north-east at 0.5 m/s, turning left at 0.2 rad/s; control asks 1.0 m/s (say, a cap on the base)
+    for k in range(26):
+        t = k * 0.04
+        yaw = math.pi / 4 + 0.2 * t
+        bus.deliver("sensors/odometry", msgs.Odometry(stamp_ns=int(t * 1e9), x_m=0.5 * t * math.cos(yaw), y_m=0.5 * t * math.sin(yaw),
+                                                      yaw_rad=yaw))
+    bus.deliver("control/motors", msgs.MotorCommand(stamp_ns=10**9, v_mps=1.0, alpha_rad=0.0))
+    s = client.get(f"/api/state?token={TOKEN}").json()
+    assert abs(s["base"]["v_mps"] - 0.5) < 0.01 and abs(s["base"]["yaw_rate_radps"] - 0.2) < 1e-3, s["base"]
+    assert s["base"]["source"] == "wheel odometry" and s["motors"]["v_mps"] == 1.0
+    for k in range(16):  # then backwards, facing east
+        bus.deliver("sensors/odometry", msgs.Odometry(stamp_ns=int((2 + k * 0.04) * 1e9), x_m=-0.012 * k, y_m=0.0, yaw_rad=0.0))
+    assert client.get(f"/api/state?token={TOKEN}").json()["base"]["v_mps"] == pytest.approx(-0.3)
+    bus.deliver("sensors/odometry", msgs.Odometry(stamp_ns=10, x_m=0.0, y_m=0.0, yaw_rad=0.0))  # a new mission's clock
+    assert client.get(f"/api/state?token={TOKEN}").json()["base"] is None
+
+
+def test_box_labels_stay_in_the_image_and_off_each_other():
+    from sarbot.station.server import _overlap, draw_factor, place_labels
+
+    assert (draw_factor(320), draw_factor(640), draw_factor(64), draw_factor(1280)) == (2, 1, 4, 1)
+    # at 320x240 drawn at 640x480: two boxes of one person close together, one in a corner, one at the right edge
+    boxes = [(120, 60, 50, 20), (140, 44, 60, 28), (0, 0, 40, 100), (600, 300, 40, 40), (500, 200, 140, 120)]
+    sizes = [(110, 22)] * len(boxes)
+    places = place_labels(boxes, sizes, 640, 480)
+    for i, (x, y, w, h) in enumerate(places):
+        assert 0 <= x and x + w <= 640 and 0 <= y and y + h <= 480, places[i]
+        assert (w, h) == sizes[i]
+        assert not any(_overlap(places[i], q) for q in places[i + 1:]), places
+    assert places[0] == (120, 80, 110, 22)  # above its box it would cover the other one: just below it
+    assert places[1] == (140, 22, 110, 22)  # the other's: above it
+    assert places[2][1] == 100  # a box at the top edge: its label below it
+    assert places[3][0] == 530  # at the right edge: moved in

@@ -139,7 +139,7 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     _check_background_placed(page, SITE_BOUNDS)
     assert "the stand-in's site from above, 20×20 m" in page.locator("#bginfo").inner_text()
     # what the robot sees: the image with its boxes, its rate and age
-    page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=10_000)
+    page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=10_000)
     info = page.locator("#caminfo").inner_text()
     assert re.search(r"320×240 · [0-9.]+ fps · [0-9.]+ s old · 2 detections", info), info
     # a victim appears, with its snapshot; confirmed, it stays on the map
@@ -178,6 +178,9 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     _wait(lambda: math.hypot(_state(page)["pose"]["x_m"] - start["x_m"], _state(page)["pose"]["y_m"] - start["y_m"]) > 1.0, 10,
           "the robot to drive towards the new waypoints")
     page.wait_for_selector(".wpicon.current", timeout=5_000)
+    # the speed shown is what the base does (its wheel odometry: the stand-in drives at 0.8 m/s), then what control asks
+    page.wait_for_function("/^base 0\\.(7[5-9]|80|81) m\\/s, 0\\.00 rad\\/s \\(odometry\\) · control asks 0\\.80 m\\/s$/"
+                           ".test(document.getElementById('speed').textContent)", timeout=5_000)
     # mode, fusion and the joystick reach the bus as the robot's messages
     page.get_by_role("button", name="Teleoperation").click()
     _wait(lambda: bus.on("operator/control") and bus.on("operator/control")[-1].mode == "teleoperation", 5, "teleoperation")
@@ -202,6 +205,8 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     b = _state(page)["pose"]
     assert math.hypot(b["x_m"] - a["x_m"], b["y_m"] - a["y_m"]) < 0.05
     assert _state(page)["motors"]["reason"] == "e-stop"
+    page.wait_for_function("document.getElementById('speed').textContent.startsWith("
+                           "'base 0.00 m/s, 0.00 rad/s (odometry) · motors held by the e-stop')", timeout=5_000)
     _shot(page, tmp_path, "console-stand-in-estop")
     page.locator("#estop").click()
     _wait(lambda: not robot.estop, 5, "the release")
@@ -253,7 +258,7 @@ def test_console_over_sarbot_run(browser, live_run, tmp_path):
     assert page.goto(base).status == 401 and "sarbot station" not in page.content()
     assert page.goto(url).status == 200
     page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=60_000)
-    page.wait_for_function("document.getElementById('cam').naturalWidth === 320", timeout=60_000)
+    page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=60_000)
     # the simulated site's own top-down picture under the map, over the site's 50 m square (field: ±25 m)
     page.wait_for_function("window.sarbotConsole.background() && window.sarbotConsole.background().loaded", timeout=30_000)
     _check_background_placed(page, (-25.0, -25.0, 25.0, 25.0))

@@ -99,3 +99,30 @@ def test_the_operators_commands_reach_the_robot_as_its_typed_messages(link):
     assert isinstance(j, msgs.Joystick) and (j.v_mps, j.alpha_rad, j.stamp_ns) == (0.4, 0.2, 42_000_000_000)
     assert [(p.lat_deg, p.lon_deg) for p in wl.waypoints] == [(50.0001, 4.0001), (50.0002, 4.0)]
     assert isinstance(ctl, msgs.OperatorControl) and ctl.estop and ctl.mode == "autonomous"
+
+
+def test_a_late_station_asks_the_robot_for_its_waypoints_and_mission_state(tmp_path):
+    from sarbot.launch.robot import BusTap
+    from sarbot.navigation.geodesy import LocalFrame
+
+    port = _free_port()
+    robot = Bus("r1", listen=[f"tcp/127.0.0.1:{port}"])
+    tap = BusTap(robot)  # what the robot's graph makes goes through it, and it serves the latest of these
+    robot.serve("operator/waypoints", lambda: tap.latest("operator/waypoints"))
+    robot.serve("mission/state", lambda: tap.latest("mission/state"))
+    wl = msgs.WaypointList(waypoints=(msgs.GeoPoint(lat_deg=50.0001, lon_deg=4.0002), msgs.GeoPoint(lat_deg=50.0, lon_deg=4.0001)),
+                           stamp_ns=0)
+    tap("operator/waypoints", wl)  # the mission's list at time 0, long before the station is up
+    tap("mission/state", msgs.MissionState(mode="autonomous", waypoint_index=1, waypoints_total=2, stamp_ns=9_000_000_000))
+    station_bus = Bus("r1", connect=[f"tcp/127.0.0.1:{port}"])
+    time.sleep(0.5)
+    bridge = StationBridge(station_bus, VictimStore(tmp_path / "station.db"), resync_s=0.2, frame=LocalFrame(50.0, 4.0))
+    try:
+        assert _wait(lambda: "operator/waypoints" in bridge.snapshot()["latest"])
+        got = bridge.snapshot()["latest"]
+        assert got["operator/waypoints"] == wl
+        assert (got["mission/state"].waypoint_index, got["mission/state"].waypoints_total) == (1, 2)
+    finally:
+        bridge.close()
+        station_bus.close()
+        robot.close()

@@ -6,8 +6,9 @@ The world and the robot's nodes run as in a headless mission (:func:`sarbot.miss
 an :class:`OperatorLink` node right after the world, in real time, holds each tick until the wall
 clock reaches it, puts the robot's time on ``clock`` (a :class:`~sarbot.msgs.Clock` every tick, for
 nodes in other processes run on it) and hands the graph what the operator sent since the last tick.
-A :class:`BusTap` puts every message the graph makes on the bus; the latest report of each victim is
-kept for ``bus.serve``.
+A :class:`BusTap` puts every message the graph makes on the bus; the latest report of each victim,
+the waypoint list the robot follows and the mission's state are kept for ``bus.serve`` (a station
+that starts late or restarts asks for them).
 
 Split (``external``): the named nodes (of :data:`~sarbot.nodes.build.NODE_NAMES`) are left out of
 the graph and run in other processes (``sarbot node NAME --connect ENDPOINT --sim-time``); an
@@ -40,6 +41,7 @@ from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.nodes.build import NODE_NAMES, build_node
 
 OPERATOR_TOPICS = ("operator/joystick", "operator/control", "operator/waypoints")
+SERVED_LATEST = ("operator/waypoints", "mission/state")  # the robot answers a query for the latest of each
 
 # the class of each node that can run in another process (its topics, without building it)
 _NODE_CLASSES = {
@@ -182,19 +184,24 @@ class ExternalLink(_FromBus):
 class BusTap:
     """Every message the graph makes goes on the bus, except what came in from it (what ``links``
     handed in, and the topics in ``skip``: those the external nodes publish themselves), so nothing
-    echoes back; the latest report of each victim is kept for :meth:`reports` (what the robot serves)."""
+    echoes back; the latest report of each victim is kept for :meth:`reports`, the latest waypoint list
+    (the mission's or the operator's) and mission state for :meth:`latest` (what the robot serves)."""
 
     def __init__(self, bus: Bus, links: Iterable[_FromBus] = (), skip: Iterable[str] = ()):
         self.bus = bus
         self.links = list(links)
         self.skip = frozenset(skip) | {"operator/joystick", "operator/control"}  # the operator's come from the bus
         self._reports: dict[int, msgs.VictimReport] = {}
+        self._latest: dict[str, msgs.Message] = {}
         self._lock = threading.Lock()
 
     def __call__(self, topic: str, msg: msgs.Message) -> None:
         if topic == "victims/reports":
             with self._lock:
                 self._reports[msg.victim_id] = msg
+        elif topic in SERVED_LATEST:
+            with self._lock:
+                self._latest[topic] = msg
         if topic in self.skip or any(link.came_from_bus(msg) for link in self.links):
             return
         for link in self.links:
@@ -205,6 +212,11 @@ class BusTap:
     def reports(self) -> list[msgs.VictimReport]:
         with self._lock:
             return [self._reports[k] for k in sorted(self._reports)]
+
+    def latest(self, topic: str) -> list[msgs.Message]:
+        """The latest message on ``topic`` (one of :data:`SERVED_LATEST`) the graph saw, if any."""
+        with self._lock:
+            return [self._latest[topic]] if topic in self._latest else []
 
 
 @dataclass
@@ -237,6 +249,8 @@ def run_robot(spec: MissionSpec, cfg: Config, listen=(), connect=(), realtime: b
         ext = ExternalLink(bus, topics) if topics else None
         tap = BusTap(bus, [link, *([ext] if ext else [])], skip=ext.publishes if ext else ())
         bus.serve("victims/reports", tap.reports)
+        for topic in SERVED_LATEST:
+            bus.serve(topic, lambda topic=topic: tap.latest(topic))
         graph_nodes: list[str] = []
 
         def builder(world, c, s):

@@ -2,8 +2,12 @@
 
 The bridge subscribes to the robot's topics and keeps the latest of each; every victim report goes
 into the :class:`~sarbot.station.store.VictimStore`. At start, and every ``resync_s`` after, it asks
-the robot for every report so far (``bus.query``), so a station that starts late, restarts, or lost
-the link for a while still ends up with every report, none twice.
+the robot for every report so far, the waypoint list it follows and its mission state (``bus.query``),
+so a station that starts late, restarts, or lost the link for a while still ends up with every
+report, none twice, and shows the waypoints the robot has even when another station (or the mission
+itself) sent them. The robot's answer replaces the station's list, except for ``resync_s`` and at
+least 3 s after the station sent one of its own, while the robot's answer is older than it (it may
+not have arrived yet).
 
 The operator's commands (:mod:`sarbot.station.commands`, already checked) go on the bus as the
 robot's typed messages: ``operator/joystick`` (:class:`~sarbot.msgs.Joystick`),
@@ -21,6 +25,7 @@ from __future__ import annotations
 import collections
 import json
 import logging
+import math
 import threading
 import time
 
@@ -33,9 +38,24 @@ from sarbot.station.store import VictimStore
 log = logging.getLogger("sarbot.station")
 
 WATCHED = ("camera/stereo", "localization/pose", "mission/state", "victims/detections", "navigation/path",
-           "operator/waypoints", "control/fused", "control/motors", "navigation/grid", "perception/traversability")
+           "operator/waypoints", "control/fused", "control/motors", "navigation/grid", "perception/traversability",
+           "sensors/odometry")
+ODOMETRY_WINDOW_NS = 500_000_000  # the base's speed: over this much of the robot's time of wheel odometry
 _RECENT = ("camera/stereo", "victims/detections", "perception/traversability")  # kept by stamp, to match up
 BEHAVIOURS = ("obey_joystick", "avoid_obstacles", "go_to_goal")
+
+
+def base_speed(odometry: list[tuple[int, float, float, float]]) -> tuple[float, float] | None:
+    """What the base does, from wheel odometry samples (stamp ns, x m, y m, yaw rad; odom frame) over
+    the last :data:`ODOMETRY_WINDOW_NS`: its speed along its heading (m/s, negative = backwards) and its
+    turn rate (rad/s, positive = left); None with fewer than two samples."""
+    if len(odometry) < 2 or odometry[-1][0] <= odometry[0][0]:
+        return None
+    (t0, x0, y0, a0), (t1, x1, y1, a1) = odometry[0], odometry[-1]
+    dt = (t1 - t0) / msgs.NS_PER_S
+    turn = math.atan2(math.sin(a1 - a0), math.cos(a1 - a0))
+    mid = a0 + turn / 2
+    return ((x1 - x0) * math.cos(mid) + (y1 - y0) * math.sin(mid)) / dt, turn / dt
 
 
 class StationBridge:
@@ -64,6 +84,7 @@ class StationBridge:
         self.track: list[tuple[float, float]] = []
         self.weights: collections.deque[tuple[float, dict[str, float]]] = collections.deque()
         self.frame_times: collections.deque[int] = collections.deque(maxlen=30)
+        self.odometry: collections.deque[tuple[int, float, float, float]] = collections.deque()  # stamp, x, y, yaw
         self.robot_clock_ns: int | None = None
         self.heard_ns: int | None = None  # when the robot last said anything (station's clock)
         self.refusals: collections.deque[tuple[int, str]] = collections.deque(maxlen=20)
@@ -74,13 +95,16 @@ class StationBridge:
         self._weights_s = float(weights_s)
         self._track_points = track_points
         self._state_key: tuple | None = None
+        self._sent_waypoints: tuple[float, int] | None = None  # when the station last sent a list (monotonic s), its stamp
+        self._grace_s = max(3.0, float(resync_s))
         self._victims_version = 0
         self._datum_checked = False
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._restore()
-        for topic in WATCHED:
-            bus.subscribe(topic, self._keeper(topic))
+        self._keepers = {topic: self._keeper(topic) for topic in WATCHED}
+        for topic, keep in self._keepers.items():
+            bus.subscribe(topic, keep)
         bus.subscribe("victims/reports", self._on_report)
         bus.subscribe("clock", self._on_clock)
         self._resync = threading.Thread(target=self._link_loop, args=(resync_s, control_period_s), name="station-resync",
@@ -119,6 +143,13 @@ class StationBridge:
                         kept.popitem(last=False)
                 if topic == "camera/stereo":
                     self.frame_times.append(now)
+                elif topic == "sensors/odometry":
+                    odo = self.odometry
+                    if odo and msg.stamp_ns <= odo[-1][0]:
+                        odo.clear()  # the robot's clock went back: a new mission
+                    odo.append((msg.stamp_ns, msg.x_m, msg.y_m, msg.yaw_rad))
+                    while len(odo) > 2 and odo[-1][0] - odo[1][0] >= ODOMETRY_WINDOW_NS:
+                        odo.popleft()
                 elif topic == "localization/pose":
                     self.track.append((msg.x_m, msg.y_m))
                     del self.track[:-self._track_points]
@@ -172,13 +203,37 @@ class StationBridge:
             self._victims_version += 1
 
     def resync(self) -> int:
-        """Ask the robot for every report so far; returns how many it answered with."""
+        """Ask the robot for every report so far, then for its waypoint list and mission state
+        (:meth:`resync_mission`); returns how many reports it answered with."""
         reports = self.bus.query("victims/reports")
         now = time.time_ns()
         for r in reports:
             if self.store.upsert(self.robot, r, now):
                 self._victims_version += 1
+        self.resync_mission()
         return len(reports)
+
+    def resync_mission(self) -> dict[str, bool]:
+        """Ask the robot for the waypoint list it follows and its mission state; each answer is taken
+        as if it had come live (see the module for when the station's own list holds); returns which
+        answers were taken."""
+        taken = {}
+        for wl in self.bus.query("operator/waypoints")[-1:]:
+            with self._lock:
+                mine = self.latest.get("operator/waypoints")
+            sent = self._sent_waypoints
+            waiting = sent is not None and time.monotonic() - sent[0] < self._grace_s and wl.stamp_ns < sent[1]
+            taken["operator/waypoints"] = not waiting and (mine is None or msgs.encode(mine) != msgs.encode(wl))
+            if taken["operator/waypoints"]:
+                self._keepers["operator/waypoints"](wl)
+        for st in self.bus.query("mission/state")[-1:]:
+            with self._lock:
+                mine, live = self.latest.get("mission/state"), "mission/state" in self.received_ns
+            # the live state comes at least every second: the answer only stands in for it until then
+            taken["mission/state"] = not live or mine is None or st.stamp_ns > mine.stamp_ns
+            if taken["mission/state"]:
+                self._keepers["mission/state"](st)
+        return taken
 
     def _link_loop(self, resync_s: float, control_s: float) -> None:
         next_resync = 0.0
@@ -243,6 +298,7 @@ class StationBridge:
                                    stamp_ns=self.robot_now_ns())
             self.bus.publish("operator/waypoints", wl)
             self.sent["operator/waypoints"] += 1
+            self._sent_waypoints = (time.monotonic(), wl.stamp_ns)
             with self._lock:
                 self.latest["operator/waypoints"] = wl
             self._keep("waypoints", wl)
@@ -279,7 +335,8 @@ class StationBridge:
         with self._lock:
             return {"latest": dict(self.latest), "received_ns": dict(self.received_ns), "track": list(self.track),
                     "weights": list(self.weights), "frame_times": list(self.frame_times), "heard_ns": self.heard_ns,
-                    "control": dict(self.control), "refusals": list(self.refusals), "robot_clock_ns": self.robot_clock_ns}
+                    "control": dict(self.control), "refusals": list(self.refusals), "robot_clock_ns": self.robot_clock_ns,
+                    "odometry": list(self.odometry)}
 
     def recent_of(self, topic: str) -> dict[int, msgs.Message]:
         """The last few messages of a camera-rate topic, by stamp."""

@@ -9,10 +9,10 @@ nothing is fetched from outside.
 Routes:
 
 - ``/`` the console (``web/index.html``), ``/static/…`` its scripts, styles and vendored libraries;
-- ``/ws`` the live WebSocket: a ``hello`` first (robot, limits, datum, colours, the background), then a ``state``
-  about every ``push_s`` (pose, track, path, waypoints, mission state, motors, fused weights and
-  their history, the station's switches, camera and detections, obstacle grid, victims, the robot
-  link); the page sends commands (:mod:`sarbot.station.commands`) and is answered ``ack`` or
+- ``/ws`` the live WebSocket: a ``hello`` first (robot, limits, datum, colours, the background), then
+  a ``state`` about every ``push_s`` (pose, track, path, waypoints, mission state, the base's speed
+  from wheel odometry, control's command to the motors, fused weights and their history, the
+  station's switches, camera and detections, obstacle grid, victims, the robot link); the page sends commands (:mod:`sarbot.station.commands`) and is answered ``ack`` or
   ``refused`` with the reason (and ``pong`` to a ``ping``);
 - ``/api/state`` the same state as JSON, ``/api/command`` (POST) one command;
 - ``/api/background`` the site's top-down picture under the map (when the station was given one,
@@ -47,13 +47,16 @@ from fastapi.staticfiles import StaticFiles
 from sarbot import msgs
 from sarbot.station import commands as cmds
 from sarbot.station.background import SiteBackground
-from sarbot.station.bridge import BEHAVIOURS, StationBridge, log
+from sarbot.station.bridge import BEHAVIOURS, StationBridge, base_speed, log
 
 COOKIE = "sarbot_token"
 # each detection kind's colour (RGB), on the camera image, the map and the victim list
 KIND_COLOURS = {"head-left": (230, 30, 30), "head-right": (245, 200, 0), "other-pose": (220, 0, 220),
                 "upper-body": (0, 140, 255), "standing": (0, 180, 90)}
 _OTHER_COLOUR = (255, 255, 255)
+# the shorter name on a box's tag when the full one would lie on another's
+SHORT_KINDS = {"head-left": "head L", "head-right": "head R", "other-pose": "pose", "upper-body": "body", "standing": "stand"}
+DRAW_WIDTH_PX = 640  # the camera image is drawn at least this wide for the page: its box labels stay legible at 320×240
 
 
 def _web_dir():
@@ -151,6 +154,7 @@ def state_json(bridge: StationBridge, cache: _Cache) -> dict:
     weights = snap["weights"]
     wstep = max(1, math.ceil(len(weights) / 300))
     heard = snap["heard_ns"]
+    speed = base_speed(snap["odometry"])
     camera = None
     if frame is not None:
         got = bridge.recent_of("camera/stereo")
@@ -172,6 +176,8 @@ def state_json(bridge: StationBridge, cache: _Cache) -> dict:
             "mode": mission.mode, "waypoint_index": mission.waypoint_index, "waypoints_total": mission.waypoints_total,
             "done": mission.done, "estop": mission.estop, "status": mission.status,
             "restored": "mission/state" not in rec},
+        "base": None if speed is None else {"v_mps": _f(speed[0]), "yaw_rate_radps": _f(speed[1]), "source": "wheel odometry",
+                                            "age_s": _f((now - rec["sensors/odometry"]) / 1e9, 2)},
         "motors": None if motors is None else {"v_mps": _f(motors.v_mps), "alpha_rad": _f(motors.alpha_rad),
                                                "reason": motors.reason},
         "fused": None if fused is None else {"strategy": fused.strategy, "lam": _f(fused.lam), "v_mps": _f(fused.v_mps),
@@ -194,8 +200,81 @@ def state_json(bridge: StationBridge, cache: _Cache) -> dict:
     }
 
 
+def draw_factor(width_px: int) -> int:
+    """How many times larger the camera image is drawn for the page (a whole number, so boxes stay on
+    pixels): at least :data:`DRAW_WIDTH_PX` wide, at most 4 times."""
+    return max(1, min(4, math.ceil(DRAW_WIDTH_PX / max(1, width_px))))
+
+
+def _overlap(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> int:
+    """The area two rectangles (x, y, w, h) share (px²)."""
+    dx = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    dy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    return max(0, dx) * max(0, dy)
+
+
+def place_labels(boxes: list[tuple[int, int, int, int]], sizes: list[tuple[int, int]], width: int, height: int,
+                 taken: list[tuple[int, int, int, int]] | None = None) -> list[tuple[int, int, int, int]]:
+    """Where each box's label goes (x, y, w, h; px), the boxes (x, y, w, h) in the order given (the most
+    confident first): above the box, else below, else inside its top or bottom, left- or right-aligned,
+    always inside the image, on no label placed before (``taken`` too) and on as little of the boxes
+    as can be. A label that can go nowhere free takes the place where it covers the least."""
+    placed = list(taken or [])
+    out = []
+    for (bx, by, bw, bh), (lw, lh) in zip(boxes, sizes):
+        best = None
+        for pref, (x, y) in enumerate([(bx, by - lh), (bx, by + bh), (bx + bw - lw, by - lh), (bx + bw - lw, by + bh),
+                                       (bx, by), (bx, by + bh - lh)]):
+            r = (min(max(0, x), max(0, width - lw)), min(max(0, y), max(0, height - lh)), lw, lh)
+            cost = (1000 * sum(_overlap(r, p) for p in placed) + sum(_overlap(r, b) for b in boxes), pref)
+            if best is None or cost < best[0]:
+                best = (cost, r)
+        placed.append(best[1])
+        out.append(best[1])
+    return out
+
+
+def _draw_boxes(img: np.ndarray, dets: list[tuple[str, int, int, int, int, float]]) -> None:
+    """Each detection (kind, x, y, w, h in px of ``img``, score) as a box in its kind's colour with its
+    kind on a filled tag (:func:`place_labels`; the short name where the full one would cover another)."""
+    h, w = img.shape[:2]
+    scale, thick = max(0.45, w / 900), max(2, round(w / 250))
+    ink_thick = 2 if scale >= 0.6 else 1
+    dets = sorted(dets, key=lambda d: -d[5])
+    boxes = [tuple(int(v) for v in d[1:5]) for d in dets]
+
+    def sizes(names):
+        out = []
+        for n in names:
+            (tw, th), base = cv2.getTextSize(n, cv2.FONT_HERSHEY_SIMPLEX, scale, ink_thick)
+            out.append((tw + 6, th + base + 4))
+        return out
+
+    def clash(ps):
+        return sum(_overlap(p, q) for i, p in enumerate(ps) for q in ps[i + 1:])
+
+    names = [d[0] for d in dets]
+    places = place_labels(boxes, sizes(names), w, h)
+    for i in range(len(dets)):  # a label on another: the short name, if the labels then clash less
+        if clash(places) and names[i] in SHORT_KINDS:
+            short = names[:i] + [SHORT_KINDS[names[i]]] + names[i + 1:]
+            alt = place_labels(boxes, sizes(short), w, h)
+            if clash(alt) < clash(places):
+                names, places = short, alt
+    for (kind, *_), (bx, by, bw, bh) in zip(dets, boxes):
+        r, g, b = KIND_COLOURS.get(kind, _OTHER_COLOUR)
+        cv2.rectangle(img, (bx, by), (bx + bw, by + bh), (b, g, r), thick)
+    for (kind, *_), name, (lx, ly, lw, lh) in zip(dets, names, places):  # the tags over every box
+        r, g, b = KIND_COLOURS.get(kind, _OTHER_COLOUR)
+        cv2.rectangle(img, (lx, ly), (lx + lw - 1, ly + lh - 1), (b, g, r), -1)
+        ink = (0, 0, 0) if (0.299 * r + 0.587 * g + 0.114 * b) > 140 else (255, 255, 255)
+        (_, th), _ = cv2.getTextSize(name, cv2.FONT_HERSHEY_SIMPLEX, scale, ink_thick)
+        cv2.putText(img, name, (lx + 3, ly + 2 + th), cv2.FONT_HERSHEY_SIMPLEX, scale, ink, ink_thick, cv2.LINE_AA)
+
+
 def render_camera(bridge: StationBridge, cache: _Cache, boxes: bool = True, overlay: bool = False) -> tuple[bytes, int] | None:
-    """The JPEG of the frame to show (boxes in their kind's colour, obstacles tinted red) and its stamp."""
+    """The JPEG of the frame to show (boxes in their kind's colour, obstacles tinted red; drawn
+    :func:`draw_factor` times the camera's size) and its stamp."""
     frame, dets, _ = _camera_choice(bridge)
     if frame is None:
         return None
@@ -219,17 +298,11 @@ def render_camera(bridge: StationBridge, cache: _Cache, boxes: bool = True, over
             img[mask] = (0.55 * img[mask] + 0.45 * red[mask]).astype(np.uint8)
             unk = ob == 128
             img[unk] = (0.7 * img[unk]).astype(np.uint8)
+    k = draw_factor(w)
+    if k > 1:
+        img = cv2.resize(img, (w * k, h * k), interpolation=cv2.INTER_LINEAR)
     if boxes and dets is not None:
-        scale = max(0.3, w / 900)
-        thick = max(1, round(w / 200))
-        for d in dets.detections:
-            r, g, b = KIND_COLOURS.get(d.kind, _OTHER_COLOUR)
-            cv2.rectangle(img, (d.x, d.y), (d.x + d.w, d.y + d.h), (b, g, r), thick)
-            (tw, th), base = cv2.getTextSize(d.kind, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
-            y0 = d.y - th - base - 2 if d.y - th - base - 2 >= 0 else d.y + d.h  # the label above the box, else below
-            cv2.rectangle(img, (d.x, y0), (d.x + tw + 4, y0 + th + base + 2), (b, g, r), -1)
-            ink = (0, 0, 0) if (0.299 * r + 0.587 * g + 0.114 * b) > 140 else (255, 255, 255)
-            cv2.putText(img, d.kind, (d.x + 2, y0 + th + 1), cv2.FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv2.LINE_AA)
+        _draw_boxes(img, [(d.kind, d.x * k, d.y * k, d.w * k, d.h * k, d.score) for d in dets.detections])
     ok, jpg = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 80])
     out = (jpg.tobytes(), frame.stamp_ns)
     with cache.lock:

@@ -313,12 +313,16 @@
     $("mission").textContent = m ? `${m.mode} · ${m.done ? "all waypoints reached" : `waypoint ${Math.min(m.waypoint_index + 1, m.waypoints_total)}/${m.waypoints_total}`}` +
       `${m.status && !m.status.startsWith("to waypoint") ? " · " + m.status : ""}${m.estop ? " · E-STOP" : ""}${m.restored ? " (last known)" : ""}` : "no mission state yet";
     $("mission").className = "chip" + (m && m.estop ? " bad" : "");
-    const mo = state.motors;
+    // what the base does (wheel odometry), then what control asks of the motors (not the same: caps, e-stop, slip)
+    const mo = state.motors, base = state.base;
     const held = state.control.estop || (m && m.estop);
-    $("speed").textContent = !mo ? "" : held ? `motors held by the e-stop (control asks ${fmt(mo.v_mps, 2)} m/s)`
-      : `command v ${fmt(mo.v_mps, 2)} m/s${mo.reason ? " · " + mo.reason : ""}`;
+    let sp = base ? `base ${fmt(base.v_mps, 2)} m/s, ${fmt(base.yaw_rate_radps, 2)} rad/s (odometry${base.age_s > 2 ? ", OLD" : ""})`
+      : "base speed unknown (no odometry)";
+    if (held) sp += " · motors held by the e-stop";
+    else if (mo) sp += ` · control asks ${fmt(mo.v_mps, 2)} m/s${mo.reason ? " (" + mo.reason + ")" : ""}`;
+    $("speed").textContent = sp;
     $("speed").className = "chip" + (held ? " bad" : "");
-    $("speed").hidden = !mo;
+    $("speed").hidden = !mo && !base;
     $("refusals").innerHTML = state.refusals.length ? state.refusals.slice().reverse().map((r) =>
       `<div>${new Date(r[0] / 1e6).toLocaleTimeString()} · ${esc(r[1])}</div>`).join("") : "none";
   }
