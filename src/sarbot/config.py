@@ -351,6 +351,9 @@ class PlannerConfig(Section):
     replan_period_s: float = Field(1.0, gt=0.0)
     size_m: float = Field(80.0, gt=0.0)
     victim_clearance_m: float = Field(1.0, ge=0.0)
+    # paths stay within this of the waypoints' bounding box (a geofence): round a wall's end, A*
+    # took the robot out of the site (passages seed 12)
+    geofence_margin_m: float = Field(10.0, gt=0.0)
 
 
 class LocalizationConfig(Section):
@@ -389,6 +392,10 @@ class NavigationConfig(Section):
     # mission.waypoint_radius_m (1.5 m) because its pose is ~1 m off (the GPS bias); chosen on field seed 0
     reach_radius_m: float = Field(0.75, gt=0.0)
     min_separation_m: float = Field(0.5, ge=0.0)
+    # a waypoint the robot came no closer to by give_up_progress_m (along its path) in give_up_s is
+    # given up and the next one taken: held before an obstacle, one stalled waypoint ended the mission
+    give_up_s: float = Field(25.0, gt=0.0)
+    give_up_progress_m: float = Field(1.0, gt=0.0)
     planner: PlannerConfig = PlannerConfig()
     localization: LocalizationConfig = LocalizationConfig()
 

@@ -100,3 +100,23 @@ def test_a_remembered_cell_counts_only_after_min_hits_frames():
     assert got.shape == (1, 2) and np.allclose(got[0], [2.05, 1.02])
     with pytest.raises(ValueError, match="min_hits"):
         ObstacleMemory(20.0, 4.0, min_hits=0)
+
+
+def test_a_remembered_cell_seen_through_loses_its_evidence_and_is_forgotten():
+    from sarbot.control.safety import ObstacleMemory
+
+    mem = ObstacleMemory(keep_distance_m=20.0, radius_m=4.0, cell_m=0.25, min_hits=3)
+    pose, pt = (0.0, 0.0, 0.0), np.array([[2.1, 0.1]])
+    for _ in range(4):  # seen in 4 frames: evidence 4
+        hit = mem.add(pt, 0.0)
+    assert hit == {(8, 0)} and len(mem.local(pose, 0.0)) == 1
+    assert mem.see_free({(8, 0), (3, 3)}, 0.5) == 0  # 3.5 counts; a cell it does not hold changes nothing
+    assert mem.see_free({(8, 0)}, 0.5) == 0 and len(mem.local(pose, 0.0)) == 1  # 3.0 still counts
+    assert mem.see_free({(8, 0)}, 0.5) == 1 and len(mem.local(pose, 0.0)) == 0  # 2.5 does not
+    for _ in range(5):  # down to nothing: forgotten, so one more sighting starts again from 1
+        mem.see_free({(8, 0)}, 0.5)
+    mem.add(pt, 0.0)
+    mem.add(pt, 0.0)
+    assert len(mem.local(pose, 0.0)) == 0
+    with pytest.raises(ValueError, match="weight"):
+        mem.see_free({(8, 0)}, -1.0)

@@ -53,3 +53,38 @@ def test_parameters_come_from_the_navigation_config():
     assert nav.step(_fix(0.5, 0.0), 0.0, None, 0).done
     with pytest.raises(TypeError):
         Navigator([], FRAME, nav.planner)  # no defaults restated in the constructor
+
+
+def test_a_waypoint_without_progress_is_given_up_and_the_next_one_taken():
+    cfg = NavigationConfig.model_validate({"give_up_s": 10.0, "give_up_progress_m": 1.0})
+    wps = [FRAME.to_geodetic(10.0, 0.0)[:2], FRAME.to_geodetic(0.0, 10.0)[:2]]
+    nav = Navigator.from_config(wps, cfg, size_m=40.0)
+    s = 10**9
+    out = None
+    for k in range(10):  # 0.9 m of progress in 9 s: not enough, but not 10 s yet
+        out = nav.step(_fix(0.1 * k, 0.0), 0.0, None, k * s)
+    assert out.waypoint_index == 0 and not nav.tracker.skipped
+    out = nav.step(_fix(0.9, 0.0), 0.0, None, 10 * s)  # 10 s without coming 1 m nearer
+    assert out.waypoint_index == 1 and nav.tracker.skipped == [0] and "given up" in out.status
+    assert nav.tracker.reached == 0 and not out.done
+    assert np.hypot(out.goal.target_x_m - 0.9, out.goal.target_y_m - 10.0) < np.hypot(0.9, 10.0)  # heads for the next
+    for k in range(11, 20):  # driving towards the next one: progress, nothing given up
+        out = nav.step(_fix(0.9, 1.0 * (k - 10)), 1.57, None, k * s)
+    assert nav.tracker.skipped == [0] and out.waypoint_index == 1
+    out = nav.step(_fix(0.0, 9.8), 1.57, None, 21 * s)
+    assert out.done and nav.tracker.reached == 1 and nav.tracker.skipped == [0]
+
+
+def test_a_detour_round_something_newly_seen_restarts_the_progress_count():
+    cfg = NavigationConfig.model_validate({"give_up_s": 10.0})
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], cfg, size_m=40.0)
+    s = 10**9
+    nav.step(_fix(0.0, 0.0), 0.0, None, 0)
+    nav.step(_fix(2.0, 0.0), 0.0, None, 4 * s)  # 2 m of progress at t = 4 s
+    wall = np.column_stack([np.full(81, 5.0), np.linspace(-4, 4, 81)])
+    out = nav.step(_fix(2.0, 0.0), 0.0, wall, 5 * s)  # a wall: the path is now much longer
+    assert out.replanned and out.path.length_m > 10.0
+    out = nav.step(_fix(2.0, 0.5), 0.0, None, 14 * s)  # 10 s after the last progress, 9 s into the detour
+    assert not nav.tracker.skipped
+    out = nav.step(_fix(2.0, 0.5), 0.0, None, 15.5 * s)
+    assert nav.tracker.skipped == [0]

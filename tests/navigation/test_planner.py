@@ -76,3 +76,18 @@ def test_a_keepout_disc_blocks_like_an_obstacle_of_its_radius_and_can_move():
     assert not pl.blocked(straight)
     with pytest.raises(ValueError, match="keep-out"):
         g.set_keepout("victim 2", float("nan"), 0.0, 1.0)
+
+
+def test_a_geofence_keeps_paths_inside_its_box():
+    grid = OccupancyGrid(40.0, 0.25)
+    planner = PathPlanner(grid, inflate_m=0.5, margin_m=0.0, margin_cost=0.0)
+    wall = np.column_stack([np.full(121, 0.0), np.linspace(-15.0, 15.0, 121)])  # a wall x = 0, |y| <= 15
+    grid.mark(wall)
+    free = planner.plan((-5.0, 0.0), (5.0, 0.0))
+    assert free is not None and np.abs(free.points[:, 1]).max() > 15.0  # round an end of the wall
+    grid.set_fence(-10.0, -10.0, 10.0, 10.0)  # the ends lie outside: no way round
+    assert planner.plan((-5.0, 0.0), (5.0, 0.0)) is None
+    p = planner.plan((-5.0, -5.0), (-5.0, 5.0))
+    assert p is not None and np.all(np.abs(p.points) <= 10.0)
+    with pytest.raises(ValueError, match="geofence"):
+        grid.set_fence(1.0, 0.0, 0.0, 1.0)

@@ -35,3 +35,11 @@ def test_tracker_reaches_one_after_the_other():
     assert tr.update(9.5, 9.5) is None and tr.done and tr.reached == 2
     with pytest.raises(ValueError, match="reach_radius_m"):
         WaypointTracker(wps, reach_radius_m=0.0)
+
+
+def test_the_tracker_refuses_a_position_that_is_not_a_number():
+    wps = validate_waypoints([FRAME.to_geodetic(10, 0)[:2]], FRAME, 100, 0.5)
+    tr = WaypointTracker(wps, reach_radius_m=1.0)
+    with pytest.raises(ValueError, match="finite"):
+        tr.update(float("nan"), float("nan"))
+    assert tr.index == 0 and not tr.done  # nothing marked reached

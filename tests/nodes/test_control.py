@@ -76,3 +76,34 @@ def test_the_odometer_counts_the_wheels_distance():
         box.put("sensors/odometry", msgs.Odometry(x_m=x, y_m=0.0, yaw_rad=0.0, stamp_ns=k))
     node.step(10, box)
     assert abs(node.odometer_m - 1.0) < 1e-12
+
+
+def test_remembered_stereo_noise_seen_through_stops_holding_the_robot():
+    """Noise 1.5 m ahead put in the memory by three frames holds the robot; frames that then see the
+    ground free beyond the camera's blind zone through that cell take it off (as on the navigation map)."""
+    from sarbot.config import MissionConfig
+
+    m = MissionConfig(map_clear_from_m=1.0)  # the test's camera sees the ground from 1 m
+    node = ControlNode(ControlConfig(), "weighted-sum", m)
+    t = 0
+    for _ in range(3):
+        box = _inputs(t)
+        box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[1.1, 0.0]]), stamp_ns=t))
+        motor, _ = _cmds(node.step(t, box))
+        t += NS // 10
+    assert motor.v_mps < 0.8  # held back by what it remembers 1.1 m ahead
+    held = motor.v_mps
+    for _ in range(6):  # the ground seen free in every column (f = 1, no obstacle)
+        motor, _ = _cmds(node.step(t, _inputs(t)))
+        t += NS // 10
+    assert motor.v_mps > held + 0.2 and motor.reason == ""
+    # without the clearing (miss weight 0) the noise holds it still
+    node = ControlNode(ControlConfig(), "weighted-sum", MissionConfig(map_clear_from_m=1.0, map_miss_weight=0.0))
+    t = 0
+    for k in range(9):
+        box = _inputs(t)
+        if k < 3:
+            box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[1.1, 0.0]]), stamp_ns=t))
+        motor, _ = _cmds(node.step(t, box))
+        t += NS // 10
+    assert "remembered obstacle" in motor.reason

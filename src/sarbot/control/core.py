@@ -41,7 +41,9 @@ class ControlInputs:
 
     ``pose`` (map frame), ``odometer_m`` (distance driven so far, m: the memory's
     clock) and ``obstacle_points`` ((K, 2) map-frame points seen this tick) feed
-    the obstacle memory; without a pose the memory is neither fed nor used.
+    the obstacle memory, and ``free_cells`` (the memory's cell keys a frame saw through,
+    :func:`sarbot.navigation.evidence.free_cells`) take ``miss_weight`` off those it holds;
+    without a pose the memory is neither fed nor used.
     ``keep_maps`` asks the fusion to keep its grids (heat maps).
     """
 
@@ -52,6 +54,7 @@ class ControlInputs:
     pose: Pose | None = None
     odometer_m: float = 0.0
     obstacle_points: np.ndarray | None = field(default=None, repr=False)
+    free_cells: frozenset = frozenset()
     keep_maps: bool = False
 
 
@@ -71,9 +74,13 @@ class ControlOutputs:
 
 class ControlCore:
     """Behaviours, fusion (strategy by name, switchable at run time), obstacle memory and safety from a
-    :class:`sarbot.config.ControlConfig`; ``strategy`` (a name) instead of ``cfg.fusion.strategy``."""
+    :class:`sarbot.config.ControlConfig`; ``strategy`` (a name) instead of ``cfg.fusion.strategy``;
+    ``miss_weight`` the evidence a cell seen free loses (0: the memory forgets by driving only)."""
 
-    def __init__(self, cfg, strategy: str | None = None):
+    def __init__(self, cfg, strategy: str | None = None, miss_weight: float = 0.0):
+        if not (math.isfinite(miss_weight) and miss_weight >= 0):
+            raise ValueError(f"miss_weight must be >= 0, got {miss_weight}")
+        self.miss_weight = float(miss_weight)
         self.fusion = fusion_from_config(cfg, strategy)
         self.safety = SafetyLayer.from_config(cfg.safety)
         self.memory = ObstacleMemory.from_config(cfg.safety)
@@ -95,8 +102,9 @@ class ControlCore:
         """Feed the memory with this tick's points; the remembered points near the robot, (K, 2) base_link."""
         if inputs.pose is None:
             return np.zeros((0, 2))
-        if inputs.obstacle_points is not None:
-            self.memory.add(inputs.obstacle_points, inputs.odometer_m)
+        hit = self.memory.add(inputs.obstacle_points, inputs.odometer_m) if inputs.obstacle_points is not None else set()
+        if inputs.free_cells and self.miss_weight > 0:
+            self.memory.see_free(inputs.free_cells - hit, self.miss_weight)  # what this tick hit stays
         p = inputs.pose
         return self.memory.local((p.x_m, p.y_m, p.yaw_rad), inputs.odometer_m)
 

@@ -34,6 +34,8 @@ class ObstacleMemory:
     A cell counts only once ``min_hits`` calls of ``add`` (frames) have put a point in it:
     a speckle of stereo noise seen once must not stop the robot for good once it lies
     in the blind zone right in front of it, where the camera cannot see it cleared.
+    ``see_free`` takes evidence off cells a frame saw through, by the rule the navigation
+    map follows (:mod:`sarbot.navigation.evidence`).
     """
 
     def __init__(self, keep_distance_m: float, radius_m: float, cell_m: float = 0.1, min_hits: int = 1):
@@ -52,17 +54,38 @@ class ObstacleMemory:
         ``memory_cell_m``, ``memory_min_hits``)."""
         return cls(cfg.memory_distance_m, cfg.memory_radius_m, cfg.memory_cell_m, cfg.memory_min_hits)
 
-    def add(self, points_xy: np.ndarray, odometer_m: float) -> None:
+    def add(self, points_xy: np.ndarray, odometer_m: float) -> set[tuple[int, int]]:
+        """One frame's map-frame points (K, 2); returns the cells (keys floor(point / ``cell_m``)) they hit."""
         pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         frame: dict[tuple[int, int], tuple[float, float]] = {}
         for x, y in pts[np.all(np.isfinite(pts), axis=1)]:
             frame[(int(x // self.cell), int(y // self.cell))] = (float(x), float(y))
         for key, (x, y) in frame.items():
-            hits = self._pts[key][3] + 1 if key in self._pts else 1
+            hits = self._pts[key][3] + 1.0 if key in self._pts else 1.0
             self._pts[key] = (x, y, float(odometer_m), hits)
         old = [k for k, v in self._pts.items() if odometer_m - v[2] > self.keep]
         for k in old:
             del self._pts[k]
+        return set(frame)
+
+    def see_free(self, cells, weight: float) -> int:
+        """Take ``weight`` of a hit off each remembered cell among ``cells`` (keys as :meth:`add`'s),
+        which a frame saw through; a cell left with no evidence is forgotten. Returns how many cells
+        stopped counting (fell below ``min_hits``)."""
+        if not (weight >= 0):
+            raise ValueError(f"weight must be >= 0, got {weight}")
+        gone = 0
+        for key in cells:
+            v = self._pts.get(key)
+            if v is None:
+                continue
+            hits = v[3] - weight
+            gone += hits < self.min_hits <= v[3]
+            if hits <= 0:
+                del self._pts[key]
+            else:
+                self._pts[key] = (v[0], v[1], v[2], hits)
+        return gone
 
     def local(self, pose: tuple[float, float, float], odometer_m: float) -> np.ndarray:
         if not self._pts:

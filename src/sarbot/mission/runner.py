@@ -4,7 +4,7 @@
 robot's nodes from one builder (:func:`default_nodes`: world, traversability, victims,
 localization, navigation, control, motors, in that order), and ticks the
 :class:`~sarbot.nodes.graph.Graph` every physics period (``sim.control_period_s``) of simulated
-time until the navigator says every waypoint is reached, the robot is stuck (it moved less than
+time until the navigator says every waypoint is reached or given up, the robot is stuck (it moved less than
 ``mission.stuck_distance_m`` in ``mission.stuck_time_s``), or ``mission.time_limit_s``. Nothing
 else advances the clock, so the same scenario, seed and config give the same report bit for bit
 (except ``wall_time_s`` and ``real_time_factor``).
@@ -91,7 +91,7 @@ def robot_nodes(world: WorldNode, cfg: Config, spec: MissionSpec, perception: It
     navigation, control (the spec's strategy), motors (driving the world)."""
     m = cfg.mission
     return [world, *perception, build_node("localization", cfg), build_node("navigation", cfg),
-            ControlNode(cfg.control, spec.strategy, m.control_rate_hz, m.map_range_m),
+            ControlNode(cfg.control, spec.strategy, m, cfg.sim.camera_x_m),
             MotorsNode(world, cfg.control.safety.command_timeout_s, cfg.sim.control_period_s)]
 
 
@@ -144,6 +144,7 @@ class MissionResult:
     estimated_path: np.ndarray
     pose_errors: list[float]
     waypoints_reached_robot: int
+    waypoints_given_up: int = 0
     node_errors: dict[str, int] = field(default_factory=dict)
     messages: dict[str, int] = field(default_factory=dict)
     camera_frames: int = 0
@@ -165,6 +166,7 @@ class MissionResult:
             "waypoints_total": len(t["waypoints"]),
             "waypoints_reached": waypoints_reached(traj[:, 1:3], t["waypoints"], cfg.mission.waypoint_radius_m),
             "waypoints_reached_robot": self.waypoints_reached_robot,
+            "waypoints_given_up": self.waypoints_given_up,
             "collisions_obstacle": sum(c["with"] == "obstacle" for c in col),
             "collisions_person": sum(c["with"] == "person" for c in col),
             "contacts": len(t["collisions"]),
@@ -227,7 +229,7 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
             while True:
                 graph.tick(k * tick)
                 if watch.state is not None and watch.state.done:
-                    reason = "all waypoints reached"
+                    reason = "all waypoints done"
                     break
                 if k >= limit_k:
                     break
@@ -255,6 +257,7 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
             truth=world.truth(), reports=[watch.reports[i] for i in sorted(watch.reports)],
             estimated_path=np.array(watch.estimated).reshape(-1, 2), pose_errors=watch.pose_errors,
             waypoints_reached_robot=navn.navigator.tracker.reached if navn is not None and navn.navigator else 0,
+            waypoints_given_up=len(navn.navigator.tracker.skipped) if navn is not None and navn.navigator else 0,
             node_errors=dict(graph.errors), messages=dict(sorted(graph.published.items())), camera_frames=world.frames)
         if stream:
             r = res.report()

@@ -41,16 +41,24 @@ class Navigator:
     """Waypoints (lat/lon, validated), reached one after the other; the path is replanned on the map of
     obstacles seen so far every ``replan_period_s``, when the waypoint changes, or when new obstacles
     block it. The go-to-goal target is the path point ``lookahead_m`` ahead; without a path on the map
-    it is the waypoint itself."""
+    it is the waypoint itself. A waypoint whose distance along the path (straight, without one) has
+    not come down by ``give_up_progress_m`` in ``give_up_s`` is given up (``tracker.skipped``) and the
+    next one taken: the robot tells the operator and goes on with the mission."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
-                 max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float):
+                 max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
+                 give_up_s: float, give_up_progress_m: float):
         self.frame = frame
         self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
         self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
         self.planner = planner
         if not lookahead_m > 0 or not replan_period_s > 0:
             raise ValueError(f"lookahead_m and replan_period_s must be > 0, got {lookahead_m}, {replan_period_s}")
+        if not (give_up_s > 0 and give_up_progress_m > 0):
+            raise ValueError(f"give_up_s and give_up_progress_m must be > 0, got {give_up_s}, {give_up_progress_m}")
+        self.give_up_ns = int(round(give_up_s * 1e9))
+        self.give_up_progress = float(give_up_progress_m)
+        self._best: tuple[int, float, int] | None = None  # (waypoint index, least distance to go m, since ns)
         self.lookahead = float(lookahead_m)
         self.replan_ns = int(replan_period_s * 1e9)
         self.position: tuple[float, float] | None = None
@@ -58,6 +66,7 @@ class Navigator:
         self.replans = 0
         self._planned_at: int | None = None
         self._planned_for = -1
+        self.last_given_up = ""
 
     @classmethod
     def from_config(cls, waypoints_latlon, nav_cfg, center_m=(0.0, 0.0), size_m: float | None = None) -> "Navigator":
@@ -65,7 +74,7 @@ class Navigator:
         pcfg = nav_cfg.planner if size_m is None else nav_cfg.planner.model_copy(update={"size_m": size_m})
         return cls(waypoints_latlon, LocalFrame.from_config(nav_cfg), PathPlanner.from_config(pcfg, center_m),
                    nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
-                   pcfg.replan_period_s)
+                   pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m)
 
     def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int) -> NavOutput:
         status = ""
@@ -83,6 +92,11 @@ class Navigator:
             return NavOutput(None, None, self.tracker.index, self.tracker.done, False, None, status or "no position yet")
         x, y = self.position
         current = self.tracker.update(x, y)
+        if current is not None and self._given_up(now_ns):
+            status = f"waypoint {self.tracker.index} given up: no progress in {self.give_up_ns / 1e9:g} s"
+            self.last_given_up = status
+            current = self.tracker.skip()
+            self.path = None
         if current is None:
             return NavOutput(None, self.position, self.tracker.index, True, False, self.path, "all waypoints reached")
         replanned = False
@@ -98,6 +112,20 @@ class Navigator:
             tx, ty = current.east_m, current.north_m
             remaining = math.hypot(tx - x, ty - y)
             status = status or "no path on the map: heading for the waypoint"
+        self._progress(remaining, now_ns, replanned)
         goal = Goal(x_m=x, y_m=y, yaw_rad=float(yaw_rad), target_x_m=float(tx), target_y_m=float(ty),
                     distance_m=float(remaining), stamp_ns=int(now_ns))
         return NavOutput(goal, self.position, self.tracker.index, False, replanned, self.path, status)
+
+    def _progress(self, to_go_m: float, now_ns: int, replanned: bool) -> None:
+        """Note the distance still to go to the current waypoint (m, along the path); a new plan longer
+        by twice the progress asked for is a detour round something newly seen: progress counts anew."""
+        b = self._best
+        if b is None or b[0] != self.tracker.index or to_go_m <= b[1] - self.give_up_progress \
+                or (replanned and to_go_m > b[1] + 2 * self.give_up_progress):
+            self._best = (self.tracker.index, float(to_go_m), int(now_ns))
+
+    def _given_up(self, now_ns: int) -> bool:
+        """Whether the current waypoint saw no progress for ``give_up_s`` (see :meth:`_progress`)."""
+        b = self._best
+        return b is not None and b[0] == self.tracker.index and now_ns - b[2] >= self.give_up_ns

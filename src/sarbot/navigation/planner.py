@@ -128,6 +128,7 @@ class OccupancyGrid:
         self.y0 = center_m[1] - self.n * self.res / 2
         self.occupied = np.zeros((self.n, self.n), dtype=bool)
         self.keepout: dict[object, tuple[float, float, float]] = {}  # key -> (x m, y m, radius m)
+        self.fence: tuple[float, float, float, float] | None = None  # (x min, y min, x max, y max) m
         self.version = 0  # bumped whenever a new cell becomes occupied or a keep-out disc changes
 
     def cell(self, x_m: float, y_m: float) -> tuple[int, int]:
@@ -179,6 +180,25 @@ class OccupancyGrid:
         self.version += 1
         return True
 
+    def set_fence(self, x_min: float, y_min: float, x_max: float, y_max: float) -> None:
+        """Keep paths inside this rectangle of the map frame (m): the cells whose centre lies outside
+        are blocked (a geofence round the mission area)."""
+        box = tuple(float(v) for v in (x_min, y_min, x_max, y_max))
+        if not (all(math.isfinite(v) for v in box) and box[0] < box[2] and box[1] < box[3]):
+            raise ValueError(f"a geofence needs finite x_min < x_max and y_min < y_max, got {box}")
+        if box != self.fence:
+            self.fence = box
+            self.version += 1
+
+    def outside_fence(self) -> np.ndarray:
+        """(n, n) bool: cells whose centre lies outside the geofence (none without one)."""
+        if self.fence is None:
+            return np.zeros(self.occupied.shape, dtype=bool)
+        xs = self.x0 + (np.arange(self.n) + 0.5) * self.res
+        ys = self.y0 + (np.arange(self.n) + 0.5) * self.res
+        x0, y0, x1, y1 = self.fence
+        return ((xs[None, :] < x0) | (xs[None, :] > x1)) | ((ys[:, None] < y0) | (ys[:, None] > y1))
+
     def obstacle_distance(self) -> np.ndarray:
         """Metres from each cell centre to the nearest occupied cell or keep-out disc (inf: none)."""
         dist = np.full(self.occupied.shape, np.inf)
@@ -194,16 +214,16 @@ class OccupancyGrid:
         return dist
 
     def cost_map(self, inflate_m: float, margin_m: float, margin_cost: float) -> np.ndarray:
-        """Cost per cell: inf within ``inflate_m`` of an obstacle or keep-out disc, 1 + up to
-        ``margin_cost`` in the margin beyond."""
-        if not self.occupied.any() and not self.keepout:
-            return np.ones(self.occupied.shape)
-        dist = self.obstacle_distance()  # m to the nearest obstacle
-        cost = np.ones(dist.shape)
-        if margin_m > 0:
-            t = np.clip((inflate_m + margin_m - dist) / margin_m, 0.0, 1.0)
-            cost += margin_cost * t
-        cost[dist <= inflate_m] = np.inf
+        """Cost per cell: inf within ``inflate_m`` of an obstacle or keep-out disc and outside the
+        geofence, 1 + up to ``margin_cost`` in the margin beyond obstacles."""
+        cost = np.ones(self.occupied.shape)
+        if self.occupied.any() or self.keepout:
+            dist = self.obstacle_distance()  # m to the nearest obstacle
+            if margin_m > 0:
+                t = np.clip((inflate_m + margin_m - dist) / margin_m, 0.0, 1.0)
+                cost += margin_cost * t
+            cost[dist <= inflate_m] = np.inf
+        cost[self.outside_fence()] = np.inf
         return cost
 
 

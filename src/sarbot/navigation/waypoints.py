@@ -59,7 +59,8 @@ def validate_waypoints(points: Sequence[Sequence[float]], frame: LocalFrame, max
 
 
 class WaypointTracker:
-    """Which waypoint is current: the first not yet reached; reached within ``reach_radius_m``."""
+    """Which waypoint is current: the first neither reached (within ``reach_radius_m``) nor given up
+    (:meth:`skip`)."""
 
     def __init__(self, waypoints: Sequence[Waypoint], reach_radius_m: float):
         if not reach_radius_m > 0:
@@ -69,6 +70,7 @@ class WaypointTracker:
         self.waypoints = list(waypoints)
         self.radius = float(reach_radius_m)
         self.index = 0
+        self.skipped: list[int] = []  # indices given up, in order
 
     @property
     def done(self) -> bool:
@@ -76,7 +78,15 @@ class WaypointTracker:
 
     @property
     def reached(self) -> int:
-        return self.index
+        """Waypoints reached (given-up ones not counted)."""
+        return self.index - len(self.skipped)
+
+    def skip(self) -> Waypoint | None:
+        """Give up the current waypoint (counted in ``skipped``); return the next one."""
+        if not self.done:
+            self.skipped.append(self.index)
+            self.index += 1
+        return self.current
 
     @property
     def current(self) -> Waypoint | None:
@@ -84,6 +94,8 @@ class WaypointTracker:
 
     def update(self, east_m: float, north_m: float) -> Waypoint | None:
         """Advance past every waypoint within the reach radius of the robot; return the current one."""
+        if not (math.isfinite(east_m) and math.isfinite(north_m)):
+            raise ValueError(f"the robot's position must be finite, got ({east_m}, {north_m})")
         while not self.done:
             w = self.waypoints[self.index]
             if math.hypot(w.east_m - east_m, w.north_m - north_m) > self.radius:

@@ -32,5 +32,5 @@ def build_node(name: str, cfg: Config) -> Node:
     if name == "navigation":
         return NavigationNode(None, cfg.navigation, m, camera_x_m=cfg.sim.camera_x_m)
     if name == "control":
-        return ControlNode(cfg.control, None, m.control_rate_hz, m.map_range_m)
+        return ControlNode(cfg.control, None, m, cfg.sim.camera_x_m)
     raise ValueError(f"no node {name!r} to build from the config alone; expected one of {', '.join(NODE_NAMES)}")

@@ -4,7 +4,9 @@ Subscribes ``operator/joystick``, ``perception/traversability`` (f(α), nearest 
 column), ``navigation/goal``, ``localization/pose``, ``perception/obstacles`` (base_link points
 within ``memory_range_m``, put in the map frame with the pose for the obstacle memory), ``sensors/odometry`` (the distance
 driven, the memory's clock: the wheels', so a pose corrected by GPS does not age the memory) and
-``operator/control``: in ``teleoperation`` the goal is ignored (the joystick and obstacle
+``operator/control``. Each traversability frame's rays take ``mission.map_miss_weight`` off the
+memory's cells they saw through, as on the navigation map (:mod:`sarbot.navigation.evidence`).
+In ``teleoperation`` the goal is ignored (the joystick and obstacle
 avoidance drive); a ``strategy`` or λ in it switches the fusion live (an unknown strategy is
 counted and ignored). Publishes ``control/fused`` (why it moved) and ``control/motors`` (the
 capped command) each step. Stale inputs make their behaviours inactive (their timeouts in
@@ -19,28 +21,34 @@ from collections import Counter
 import numpy as np
 
 from sarbot import msgs
-from sarbot.config import ControlConfig
+from sarbot.config import ControlConfig, MissionConfig
 from sarbot.control.core import ControlCore, ControlInputs
 from sarbot.nodes.base import Inbox, Node, Outbox
+from sarbot.navigation.evidence import free_cells
 from sarbot.nodes.navigation import to_map
 
 
 class ControlNode(Node):
     """``control`` the control section; ``strategy`` a fusion strategy name instead of its
-    ``fusion.strategy``; runs at ``rate_hz``."""
+    ``fusion.strategy``; ``mission`` the rate (``control_rate_hz``) and the obstacle evidence
+    (``map_range_m``, ``map_clear_from_m``, ``map_miss_weight``); ``camera_x_m`` the camera's offset
+    ahead of base_link (m)."""
 
     name = "control"
     subscribes = ("operator/joystick", "perception/traversability", "navigation/goal", "localization/pose",
                   "perception/obstacles", "sensors/odometry", "operator/control")
     publishes = ("control/fused", "control/motors")
 
-    def __init__(self, control: ControlConfig | None = None, strategy: str | None = None, rate_hz: float = 10.0,
-                 memory_range_m: float = 6.0):
-        if not (rate_hz > 0 and memory_range_m > 0):
-            raise ValueError(f"rate_hz and memory_range_m must be > 0, got {rate_hz}, {memory_range_m}")
-        self.memory_range_m = float(memory_range_m)
-        self.period_s = 1.0 / rate_hz
-        self.core = ControlCore(control or ControlConfig(), strategy)
+    def __init__(self, control: ControlConfig | None = None, strategy: str | None = None,
+                 mission: MissionConfig | None = None, camera_x_m: float = 0.0):
+        m = mission or MissionConfig()
+        if not math.isfinite(camera_x_m):
+            raise ValueError(f"camera_x_m must be finite, got {camera_x_m}")
+        self.memory_range_m = float(m.map_range_m)
+        self.clear_from_m = float(m.map_clear_from_m)
+        self.camera_x_m = float(camera_x_m)
+        self.period_s = 1.0 / m.control_rate_hz
+        self.core = ControlCore(control or ControlConfig(), strategy, miss_weight=m.map_miss_weight)
         self.mode = "autonomous"
         self.odometer_m = 0.0
         self._odom: msgs.Odometry | None = None
@@ -77,15 +85,20 @@ class ControlNode(Node):
             self._odom = od
         pose = inbox.latest("localization/pose")
         pts = None
+        free: set[tuple[int, int]] = set()
         if pose is not None:
             seen = [o.points_m[np.hypot(o.points_m[:, 0], o.points_m[:, 1]) <= self.memory_range_m]
                     for o in inbox.new("perception/obstacles") if len(o.points_m)]
             if seen:
                 pts = to_map(np.concatenate(seen), (pose.x_m, pose.y_m, pose.yaw_rad))
+            for tr in inbox.new("perception/traversability"):
+                if tr.ground_line_found:
+                    free |= free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad), self.core.memory.cell, self.clear_from_m,
+                                       self.memory_range_m, self.camera_x_m)
         goal = inbox.latest("navigation/goal") if self.mode == "autonomous" else None
         out = self.core.step(ControlInputs(
             now_ns=now, joystick=inbox.latest("operator/joystick"), traversability=inbox.latest("perception/traversability"),
-            goal=goal, pose=pose, odometer_m=self.odometer_m, obstacle_points=pts))
+            goal=goal, pose=pose, odometer_m=self.odometer_m, obstacle_points=pts, free_cells=frozenset(free)))
         return [("control/fused", out.fused), ("control/motors", out.motor)]
 
     def status(self) -> dict:

@@ -8,6 +8,8 @@ column's ray up to its nearest obstacle was seen free: a frame takes ``mission.m
 a hit off each cell there from ``mission.map_clear_from_m`` on, so stereo noise, say in a doorway,
 leaves the map again once seen through), ``victims/reports`` (each reported victim is a keep-out
 disc of ``planner.victim_clearance_m`` on the map: the path goes around people),
+paths stay inside a geofence ``planner.geofence_margin_m`` round the box of the waypoints and the
+robot's position when they came,
 ``operator/waypoints`` (a new list replaces the mission; the map is kept) and ``operator/control``
 (mode and e-stop, for the mission state).
 
@@ -31,6 +33,7 @@ import numpy as np
 
 from sarbot import msgs
 from sarbot.config import MissionConfig, NavigationConfig
+from sarbot.navigation.evidence import free_cells
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.navigation.navigator import Navigator
 from sarbot.nodes.base import Inbox, Node, Outbox
@@ -81,6 +84,7 @@ class NavigationNode(Node):
         self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
         self._hits: Counter[tuple[int, int]] = Counter()  # evidence per cell (of the planner's size): +1 a hit, -miss_weight seen free
+        self._fence: tuple[np.ndarray, np.ndarray, bool] | None = None  # waypoints' box (m), robot yet to join it
         self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
         self._state_at: int | None = None
@@ -96,7 +100,7 @@ class NavigationNode(Node):
             if not len(enu):
                 raise ValueError("the waypoint list is empty")
             lo, hi = enu.min(axis=0), enu.max(axis=0)
-            size = max(self.nav_cfg.planner.size_m, float((hi - lo).max()) + 20.0)
+            size = max(self.nav_cfg.planner.size_m, float((hi - lo).max()) + 2 * self.nav_cfg.planner.geofence_margin_m + 2.0)
             res = self.nav_cfg.planner.resolution_m
             center = tuple(float(v) for v in np.round((lo + hi) / 2 / (2 * res)) * 2 * res)  # cells of two lists align
             nav = Navigator.from_config(geo, self.nav_cfg, center, size_m=size)
@@ -112,34 +116,15 @@ class NavigationNode(Node):
                 occ = np.argwhere(old.occupied)
                 if occ.size:
                     nav.planner.grid.mark(np.array([old.center(r, c) for r, c in occ]))
+        self._fence = (lo, hi, True)  # the robot's next pose joins the box (it may start outside)
+        self._set_fence(lo, hi, nav)
         self.navigator = nav
         self.status_text = f"{len(nav.waypoints)} waypoints"
         return True
 
-    def _free_cells(self, tr: msgs.Traversability, pose: tuple[float, float, float]) -> set[tuple[int, int]]:
-        """Cells (keys of ``planner.resolution_m``) a frame saw free: along each column's ray, from
-        ``map_clear_from_m`` ahead of base_link to half a cell short of the column's nearest obstacle
-        (its depth taken as the distance along the ray), within ``map_range_m``. A column with no
-        obstacle counts only if it is fully free (f = 1: its ground was seen); others are unknown."""
-        a = np.asarray(tr.alpha_rad, dtype=float)
-        d = np.asarray(tr.nearest_m, dtype=float)
-        f = np.asarray(tr.f, dtype=float)
-        cell = self.nav_cfg.planner.resolution_m
-        known = np.isfinite(d) | (np.isinf(d) & (f >= 1.0))
-        end = np.minimum(np.where(np.isfinite(d), d - 0.5 * cell, np.inf), self.map_range_m)
-        keep = known & np.isfinite(a) & ~np.isnan(d) & (end > self.clear_from_m - self.camera_x_m)
-        if not keep.any():
-            return set()
-        a, end = a[keep][::2], end[keep][::2]  # every other column: rays 1-2 px apart say nothing more
-        r = np.arange(0.0, self.map_range_m + cell, 0.5 * cell)
-        start = max(self.clear_from_m - self.camera_x_m, 0.0)
-        rr = np.broadcast_to(r[None, :], (a.size, r.size))
-        sel = (rr >= start) & (rr <= end[:, None])
-        # points along the rays in base_link (from the camera, camera_x_m ahead), then the map frame
-        bx = self.camera_x_m + (rr * np.cos(a)[:, None])[sel]
-        by = (rr * np.sin(a)[:, None])[sel]
-        p = to_map(np.column_stack([bx, by]), pose)
-        return set(map(tuple, np.floor(p / cell).astype(np.int64).tolist()))
+    def _set_fence(self, lo, hi, nav: Navigator) -> None:
+        margin = self.nav_cfg.planner.geofence_margin_m
+        nav.planner.grid.set_fence(lo[0] - margin, lo[1] - margin, hi[0] + margin, hi[1] + margin)
 
     def _pose_at(self, stamp_ns: int) -> msgs.Pose | None:
         if not self._poses:
@@ -154,6 +139,13 @@ class NavigationNode(Node):
         for rep in inbox.new("victims/reports"):
             self._victims[rep.victim_id] = (rep.east_m, rep.north_m)
         nav = self.navigator
+        latest = inbox.latest("localization/pose")
+        if nav is not None and self._fence is not None and self._fence[2] and latest is not None:
+            p = np.array([latest.x_m, latest.y_m])
+            if np.all(np.isfinite(p)):
+                lo, hi = np.minimum(self._fence[0], p), np.maximum(self._fence[1], p)
+                self._fence = (lo, hi, False)
+                self._set_fence(lo, hi, nav)
         if nav is not None:
             for vid, (e, n) in self._victims.items():
                 if math.isfinite(e) and math.isfinite(n):
@@ -180,7 +172,9 @@ class NavigationNode(Node):
             pose = self._pose_at(tr.stamp_ns)
             if pose is None or not tr.ground_line_found:
                 continue
-            for key in self._free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad)) - hit_now:
+            seen = free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad), cell_m, self.clear_from_m, self.map_range_m,
+                              self.camera_x_m)
+            for key in seen - hit_now:
                 n = self._hits.get(key, 0.0)
                 if n <= 0:
                     continue
@@ -206,7 +200,9 @@ class NavigationNode(Node):
             if fix is None:
                 res_status = "no pose yet"
             else:
-                res_status = "all waypoints reached" if res.done else (res.status if res.status != "no fix" else "")
+                skipped = len(nav.tracker.skipped)
+                done_text = "all waypoints reached" if not skipped else f"all waypoints done, {skipped} given up"
+                res_status = done_text if res.done else (res.status if res.status != "no fix" else "")
             self.status_text = res_status or f"to waypoint {res.waypoint_index + 1}/{len(nav.waypoints)}"
             if res.goal is not None:
                 out.append(("navigation/goal", res.goal))
