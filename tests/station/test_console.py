@@ -456,3 +456,31 @@ def test_box_labels_stay_in_the_image_and_off_each_other():
     assert places[1] == (140, 22, 110, 22)  # the other's: above it
     assert places[2][1] == 100  # a box at the top edge: its label below it
     assert places[3][0] == 530  # at the right edge: moved in
+
+
+def test_the_camera_image_comes_as_soon_as_there_is_a_newer_frame(station):
+    import threading
+
+    bus, bridge, client = station
+    cam = msgs.CameraInfo(width=64, height=48, fx=50.0, fy=50.0, cx=31.5, cy=23.5, baseline_m=0.12)
+    img = np.full((48, 64, 3), 90, np.uint8)
+    bus.deliver("camera/stereo", msgs.StereoFrame(stamp_ns=100, left=img, right=img, camera=cam))
+    first = client.get(f"/api/camera.jpg?token={TOKEN}&after=5")  # another than 5: at once
+    assert first.headers["x-frame-stamp-ns"] == "100"
+    got_at = int(first.headers["x-frame-received-ns"])
+    assert 0 <= time.time_ns() - got_at < 5e9 and int(first.headers["x-station-ns"]) >= got_at
+    delivered = {}
+
+    def later():
+        delivered["ns"] = time.time_ns()
+        bus.deliver("camera/stereo", msgs.StereoFrame(stamp_ns=200, left=img, right=img, camera=cam))
+
+    threading.Timer(0.4, later).start()
+    t0 = time.monotonic()
+    nxt = client.get(f"/api/camera.jpg?token={TOKEN}&after=100")  # waits for the next one
+    waited = time.monotonic() - t0
+    assert nxt.headers["x-frame-stamp-ns"] == "200" and 0.35 < waited < 1.5, waited
+    assert abs(int(nxt.headers["x-frame-received-ns"]) - delivered["ns"]) < 50e6
+    t0 = time.monotonic()
+    same = client.get(f"/api/camera.jpg?token={TOKEN}&after=200")  # none newer: the same one after 2 s
+    assert same.headers["x-frame-stamp-ns"] == "200" and 1.9 < time.monotonic() - t0 < 3.0

@@ -8,6 +8,7 @@ Needs Debian's Chromium at ``/usr/bin/chromium`` (Playwright's own browser downl
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -141,7 +142,7 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     # what the robot sees: the image with its boxes, its rate and age
     page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=10_000)
     info = page.locator("#caminfo").inner_text()
-    assert re.search(r"320×240 · [0-9.]+ fps · [0-9.]+ s old · 2 detections", info), info
+    assert re.search(r"320×240 · station gets [0-9.]+ fps, page draws [0-9.]+ fps · [0-9]+ ms station → page · [0-9.]+ s old · 2 detections", info), info
     # a victim appears, with its snapshot; confirmed, it stays on the map
     card = page.locator(".victim[data-id='1']")
     card.wait_for(timeout=10_000)
@@ -222,14 +223,16 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
 
 # --- the page over sarbot run ----------------------------------------------------------------------------
 
+LIVE_COMMAND = ["run", "--scenario", "field", "--seed", "0", "--resolution", "320x240", "--fast", "--linger", "120",
+                "--time-limit", "400"]
+
+
 @pytest.fixture(scope="module")
 def live_run(tmp_path_factory):
     work = tmp_path_factory.mktemp("live")
     port = _free_port()
     log = (work / "run.log").open("wb")
-    proc = subprocess.Popen([SARBOT, "run", "--scenario", "field", "--seed", "0", "--resolution", "320x240", "--fast",
-                             "--port", str(port), "--token", TOKEN, "--linger", "120", "--time-limit", "400"],
-                            cwd=work, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+    proc = subprocess.Popen([SARBOT, *LIVE_COMMAND, "--port", str(port), "--token", TOKEN], cwd=work, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
     url = f"http://127.0.0.1:{port}/?token={TOKEN}"
     try:
         _wait(lambda: proc.poll() is not None or _up(url), 120, "the station's page of sarbot run")
@@ -249,6 +252,32 @@ def _up(url: str) -> bool:
         return httpx.get(url, timeout=2).status_code == 200
     except httpx.HTTPError:
         return False
+
+
+def test_page_update_rate_and_camera_latency_over_sarbot_run(browser, live_run, tmp_path):
+    """What the page measures itself over 10 s of sarbot run (window.sarbotStats), kept beside the screenshots."""
+    url, work = live_run
+    page = browser.new_page(viewport=VIEWPORT)
+    assert page.goto(url).status == 200
+    page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=60_000)
+    t0 = time.monotonic()
+    page.wait_for_timeout(10_000)
+    stats = page.evaluate("window.sarbotStats()")
+    stats.update({"measured_s": round(time.monotonic() - t0, 1), "command": " ".join(LIVE_COMMAND),
+                  "cpus": os.cpu_count(), "load_1min": round(os.getloadavg()[0], 2)})
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "console-live-stats.json").write_text(json.dumps(stats, indent=2) + "\n")
+    _shot(page, tmp_path, "console-live-stats")
+    page.close()
+    assert stats["camera_fps"] > 0 and stats["frames_drawn"] >= 2, stats
+    lat = stats["latency_ms"]
+    assert lat is not None and lat["n"] >= 2, stats
+    assert all(math.isfinite(lat[k]) and 0 <= lat[k] < 2000 for k in ("last", "median", "max")), stats
+    assert 0 <= lat["median_at_station"] <= lat["median"] and 0 <= lat["median_delivery"] <= lat["median"], stats
+    assert 2 <= stats["state_hz"] <= 6, stats  # the live state: every 0.25 s
+    # the page draws what the station gets: not faster, and not much slower (the image is fetched as it comes)
+    assert stats["camera_fps"] <= 1.3 * stats["station_camera_fps"] + 0.3, stats
+    assert stats["camera_fps"] >= 0.5 * stats["station_camera_fps"], stats
 
 
 def test_console_over_sarbot_run(browser, live_run, tmp_path):

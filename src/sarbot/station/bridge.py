@@ -84,6 +84,8 @@ class StationBridge:
         self.track: list[tuple[float, float]] = []
         self.weights: collections.deque[tuple[float, dict[str, float]]] = collections.deque()
         self.frame_times: collections.deque[int] = collections.deque(maxlen=30)
+        self.frame_received: collections.OrderedDict[int, int] = collections.OrderedDict()  # camera stamp -> when it came
+        self.camera_seq = 0  # goes up with every camera frame or detections (the image to show may change)
         self.odometry: collections.deque[tuple[int, float, float, float]] = collections.deque()  # stamp, x, y, yaw
         self.robot_clock_ns: int | None = None
         self.heard_ns: int | None = None  # when the robot last said anything (station's clock)
@@ -141,8 +143,13 @@ class StationBridge:
                     kept[msg.stamp_ns] = msg
                     while len(kept) > 12:
                         kept.popitem(last=False)
+                if topic in ("camera/stereo", "victims/detections"):
+                    self.camera_seq += 1
                 if topic == "camera/stereo":
                     self.frame_times.append(now)
+                    self.frame_received[msg.stamp_ns] = now
+                    while len(self.frame_received) > 12:
+                        self.frame_received.popitem(last=False)
                 elif topic == "sensors/odometry":
                     odo = self.odometry
                     if odo and msg.stamp_ns <= odo[-1][0]:
@@ -337,6 +344,11 @@ class StationBridge:
                     "weights": list(self.weights), "frame_times": list(self.frame_times), "heard_ns": self.heard_ns,
                     "control": dict(self.control), "refusals": list(self.refusals), "robot_clock_ns": self.robot_clock_ns,
                     "odometry": list(self.odometry)}
+
+    def frame_received_ns(self, stamp_ns: int) -> int | None:
+        """When (station's wall clock, ns) the camera frame of ``stamp_ns`` came off the bus, if still known."""
+        with self._lock:
+            return self.frame_received.get(stamp_ns)
 
     def recent_of(self, topic: str) -> dict[int, msgs.Message]:
         """The last few messages of a camera-rate topic, by stamp."""

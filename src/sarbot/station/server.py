@@ -18,7 +18,10 @@ Routes:
 - ``/api/background`` the site's top-down picture under the map (when the station was given one,
   :mod:`sarbot.station.background`; its bounds in the map frame are in the ``hello``);
 - ``/api/camera.jpg`` the latest left image with the victim boxes (``boxes=0``: without) and the
-  obstacle overlay (``overlay=1``), ``/api/grid.png`` the obstacles seen (map frame);
+  obstacle overlay (``overlay=1``); ``after=STAMP``: as soon as there is another frame than that one
+  (at most 2 s); its headers: the frame's stamp (robot's clock) and when the station received it
+  (its wall clock, ns: the page measures the camera's latency from it); ``/api/grid.png`` the
+  obstacles seen (map frame);
 - ``/api/victims`` every stored report with the operator's decision, ``/api/victims.csv``,
   ``/api/victims.geojson``, ``/api/victims/{id}/snapshot.jpg``, ``/api/victims/{id}/decision`` (POST).
 """
@@ -56,6 +59,7 @@ KIND_COLOURS = {"head-left": (230, 30, 30), "head-right": (245, 200, 0), "other-
 _OTHER_COLOUR = (255, 255, 255)
 # the shorter name on a box's tag when the full one would lie on another's
 SHORT_KINDS = {"head-left": "head L", "head-right": "head R", "other-pose": "pose", "upper-body": "body", "standing": "stand"}
+CAMERA_WAIT_S = 2.0  # /api/camera.jpg?after=: how long it waits for a newer frame
 DRAW_WIDTH_PX = 640  # the camera image is drawn at least this wide for the page: its box labels stay legible at 320×240
 
 
@@ -438,11 +442,26 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
         return Response(background.data, media_type=background.media_type, headers={"Cache-Control": "private, max-age=86400"})
 
     @app.get("/api/camera.jpg")
-    def camera(boxes: int = 1, overlay: int = 0) -> Response:
-        got = render_camera(bridge, cache, boxes=bool(boxes), overlay=bool(overlay))
+    async def camera(boxes: int = 1, overlay: int = 0, after: int | None = None) -> Response:
+        # after=STAMP: wait (up to CAMERA_WAIT_S) for another frame than that one, so the page draws
+        # each frame as soon as the station has it, not on the state's beat
+        end = time.monotonic() + CAMERA_WAIT_S
+        seq, got = None, None
+        while True:
+            if bridge.camera_seq != seq:
+                seq = bridge.camera_seq
+                got = await asyncio.to_thread(render_camera, bridge, cache, bool(boxes), bool(overlay))
+                if got is not None and got[1] != after:
+                    break
+            if after is None or time.monotonic() > end:
+                break
+            await asyncio.sleep(0.02)
         if got is None:
             raise HTTPException(404, "no camera image yet")
-        return Response(got[0], media_type="image/jpeg", headers={"Cache-Control": "no-store", "X-Frame-Stamp-Ns": str(got[1])})
+        received = bridge.frame_received_ns(got[1])
+        return Response(got[0], media_type="image/jpeg", headers={
+            "Cache-Control": "no-store", "X-Frame-Stamp-Ns": str(got[1]),
+            "X-Frame-Received-Ns": "" if received is None else str(received), "X-Station-Ns": str(time.time_ns())})
 
     @app.get("/api/grid.png")
     def grid_png() -> Response:

@@ -36,8 +36,13 @@
   }
   function onMessage(m) {
     if (m.type === "hello") { hello = m; onHello(); }
-    else if (m.type === "state") { state = m; render(); }
-    else if (m.type === "pong") { rtt = performance.now() - m.t; }
+    else if (m.type === "state") { state = m; states.push(wallMs()); render(); }
+    else if (m.type === "pong") {
+      const now = performance.now();
+      rtt = now - m.t;
+      offsets.push({ rtt, offset: m.server_ns / 1e6 - (performance.timeOrigin + (m.t + now) / 2) });
+      if (offsets.length > 20) offsets.shift();
+    }
     if ((m.type === "ack" || m.type === "refused") && m.id && pending[m.id]) { pending[m.id](m); delete pending[m.id]; }
   }
   setInterval(() => send({ type: "ping", t: performance.now() }), 1000);
@@ -246,30 +251,85 @@
   });
 
   // ---------------------------------------------------------------- camera
-  let camStamp = null, camOverlay = false, camBusy = false, camUrl = null;
-  function camLoop() {
-    const want = state && state.camera ? state.camera.stamp_ns : null;
-    const overlay = $("overlay").checked;
-    if (camBusy || want === null || (want === camStamp && overlay === camOverlay)) { setTimeout(camLoop, 100); return; }
-    camBusy = true;
-    fetch(withTok(`api/camera.jpg?overlay=${overlay ? 1 : 0}`), { cache: "no-store" }).then((r) => {
-      if (!r.ok) throw new Error("HTTP " + r.status);
-      camStamp = +r.headers.get("X-Frame-Stamp-Ns"); camOverlay = overlay;
-      return r.blob();
-    }).then((b) => {
-      const u = URL.createObjectURL(b);
-      $("cam").src = u; $("camnone").hidden = true;
-      if (camUrl) URL.revokeObjectURL(camUrl);
-      camUrl = u;
-    }).catch(() => {}).finally(() => { camBusy = false; setTimeout(camLoop, 150); });
+  // Each frame is fetched as soon as the station has it (?after= the one drawn: the station answers with
+  // the next). What the page measures (window.sarbotStats): the frames it draws per second over the last
+  // 5 s, and each frame's latency from the station receiving it off the bus (X-Frame-Received-Ns, the
+  // station's wall clock) to the page having it decoded and painted (the page's clock, put on the
+  // station's by the ping: offset from the round trip with the least delay of the last 20), and the
+  // part of it the frame spent at the station (X-Station-Ns: when it was sent; the station holds a frame
+  // until the detector's boxes for it came, up to 1 s). The robot's stamps (its own, simulated clock)
+  // are not compared with any wall clock.
+  let camStamp = null, camOverlay = false, camUrl = null, camAbort = null;
+  const drawn = [], latencies = [], states = [], offsets = [];
+  const wallMs = () => performance.timeOrigin + performance.now();
+  const offsetMs = () => { // station's clock minus the page's (ms): 0 until the first pong
+    if (!offsets.length) return 0;
+    return offsets.reduce((a, b) => (b.rtt < a.rtt ? b : a)).offset;
+  };
+  const median = (xs) => { if (!xs.length) return null; const v = xs.slice().sort((a, b) => a - b), k = v.length >> 1; return v.length % 2 ? v[k] : (v[k - 1] + v[k]) / 2; };
+  function recent(times, span_ms) { const t = wallMs(); while (times.length && t - times[0] > span_ms) times.shift(); return times; }
+  function rate(times) { // per second over the last 5 s (0 with none; from the span between the first and last)
+    recent(times, 5000);
+    if (times.length < 2) return times.length ? 0.2 : 0;
+    return (times.length - 1) / ((times[times.length - 1] - times[0]) / 1000);
   }
+  function stats() {
+    const lat = latencies.map((l) => l.ms);
+    return {
+      camera_fps: rate(drawn), frames_drawn: framesDrawn, state_hz: rate(states),
+      latency_ms: lat.length ? { last: lat[lat.length - 1], median: median(lat), max: Math.max(...lat), n: lat.length,
+        median_at_station: median(latencies.map((l) => l.held)), median_delivery: median(latencies.map((l) => l.delivery)) } : null,
+      station_camera_fps: state && state.camera ? state.camera.fps : null,
+      clock_offset_ms: offsets.length ? offsetMs() : null, rtt_ms: rtt,
+      measures: "camera_fps: frames the page drew per second over the last 5 s; latency_ms: from the station " +
+        "receiving each frame off the bus (its wall clock) to the page having drawn it (the page's clock on the " +
+        "station's, by the ping), over the last 50 frames; of it median_at_station: until the station sent it (it " +
+        "waits for the detector's boxes of the frame), median_delivery: from then to drawn; station_camera_fps: " +
+        "frames the station gets from the robot per second (its last 30); state_hz: live states received per second",
+    };
+  }
+  let framesDrawn = 0;
+  window.sarbotStats = stats;
+  exposed.stats = stats;
+  function camLoop() {
+    const overlay = $("overlay").checked;
+    const after = camStamp !== null && overlay === camOverlay ? `&after=${camStamp}` : "";
+    camAbort = new AbortController();
+    let again = 0;
+    fetch(withTok(`api/camera.jpg?overlay=${overlay ? 1 : 0}${after}`), { cache: "no-store", signal: camAbort.signal }).then((r) => {
+      if (!r.ok) throw new Error("HTTP " + r.status);
+      const stamp = +r.headers.get("X-Frame-Stamp-Ns"), rec = r.headers.get("X-Frame-Received-Ns"), sent = +r.headers.get("X-Station-Ns");
+      if (stamp === camStamp && overlay === camOverlay) return null; // no newer frame came meanwhile
+      camStamp = stamp; camOverlay = overlay;
+      return r.blob().then((b) => ({ b, rec: rec ? +rec / 1e6 : null, sent: sent / 1e6 }));
+    }).then((got) => {
+      if (!got) return null;
+      const u = URL.createObjectURL(got.b), im = $("cam");
+      im.src = u;
+      return im.decode().then(() => new Promise((done) => requestAnimationFrame(() => {
+        const t = wallMs();
+        $("camnone").hidden = true;
+        if (camUrl) URL.revokeObjectURL(camUrl);
+        camUrl = u;
+        drawn.push(t); framesDrawn++;
+        if (got.rec !== null) {
+          const t_st = t + offsetMs(); // the page's time on the station's clock
+          latencies.push({ ms: t_st - got.rec, held: got.sent - got.rec, delivery: t_st - got.sent });
+          if (latencies.length > 50) latencies.shift();
+        }
+        done();
+      })));
+    }).catch(() => { again = 500; }).finally(() => setTimeout(camLoop, again));
+  }
+  $("overlay").addEventListener("change", () => { if (camAbort) camAbort.abort(); });
   camLoop();
   function renderCamera() {
     const c = state.camera;
     if (!c) { $("caminfo").textContent = "no image yet"; return; }
-    const stale = c.age_s > 2 ? " (OLD)" : "";
-    $("caminfo").textContent = `${c.width}×${c.height} · ${c.fps === null ? "–" : fmt(c.fps, 1)} fps · ${fmt(c.age_s, 1)} s old${stale} · ` +
-      `${state.detections.length} detection${state.detections.length === 1 ? "" : "s"}`;
+    const stale = c.age_s > 2 ? " (OLD)" : "", st = stats();
+    const lat = st.latency_ms ? `${st.latency_ms.median.toFixed(0)} ms station → page` : "– ms";
+    $("caminfo").textContent = `${c.width}×${c.height} · station gets ${c.fps === null ? "–" : fmt(c.fps, 1)} fps, page draws ${fmt(st.camera_fps, 1)} fps · ` +
+      `${lat} · ${fmt(c.age_s, 1)} s old${stale} · ${state.detections.length} detection${state.detections.length === 1 ? "" : "s"}`;
   }
 
   // ---------------------------------------------------------------- control: mode, e-stop, fusion
