@@ -336,3 +336,98 @@ def test_console_over_sarbot_run(browser, live_run, tmp_path):
     page.locator("#estop").click()
     _wait(lambda: not _state(page)["control"]["estop"], 10, "the release")
     page.close()
+
+
+def _drag(page, a, b, steps: int = 8) -> None:
+    """Press the mouse on map point ``a`` (east, north), move it to ``b``, let go."""
+    box = page.locator("#map").bounding_box()
+    (xa, ya), (xb, yb) = (page.evaluate(f"window.sarbotConsole.point({e}, {n})") for e, n in (a, b))
+    page.mouse.move(box["x"] + xa, box["y"] + ya)
+    page.mouse.down()
+    page.mouse.move(box["x"] + xb, box["y"] + yb, steps=steps)
+    page.mouse.up()
+
+
+def _listed(page) -> list[tuple[float, float]]:
+    """The waypoint list as the page writes it (E, N in m, 0.1 m)."""
+    items = page.locator("#wplist li[data-i]").all_inner_texts()
+    return [tuple(float(v) for v in re.match(r"E (-?[0-9.]+) N (-?[0-9.]+) m", t).groups()) for t in items]
+
+
+def _near(got, want, tol: float) -> bool:
+    return len(got) == len(want) and all(math.hypot(g[0] - w[0], g[1] - w[1]) <= tol for g, w in zip(got, want))
+
+
+def test_waypoint_editing_and_the_joystick_pad_over_a_stand_in_robot(browser, fake_station, tmp_path):
+    server, bus, bridge, robot = fake_station
+    page = browser.new_page(viewport=VIEWPORT)
+    t0 = time.monotonic()
+    assert page.goto(server.url).status == 200
+    page.wait_for_function("document.querySelectorAll('#wplist li[data-i]').length === 3", timeout=10_000)
+    assert _listed(page) == [(6.0, 0.0), (6.0, 6.0), (0.0, 6.0)]  # the robot's own list
+    _show(page, [(6.0, 0.0), (6.0, 6.0), (0.0, 6.0), (0.0, 0.0), (8.0, 4.0)])
+    # drag waypoint 2 from (6, 6) to (8, 4): the marker and the list follow, no waypoint is added
+    _drag(page, (6.0, 6.0), (8.0, 4.0))
+    page.wait_for_function("document.getElementById('wpstate').textContent === '(edited, not sent yet)'", timeout=5_000)
+    assert _near(_listed(page), [(6.0, 0.0), (8.0, 4.0), (0.0, 6.0)], 0.25), _listed(page)
+    moved = page.evaluate("window.sarbotConsole.draft()")[1]
+    x, y = page.evaluate(f"window.sarbotConsole.point({moved[0]}, {moved[1]})")
+    mk = page.locator(".wpicon[title='waypoint 2']").bounding_box()
+    mapbox = page.locator("#map").bounding_box()
+    assert abs(mk["x"] + mk["width"] / 2 - mapbox["x"] - x) < 2 and abs(mk["y"] + mk["height"] / 2 - mapbox["y"] - y) < 2
+    # reorder: the third one earlier; then delete the first
+    page.locator("#wplist li[data-i='2'] button[title='earlier']").click()
+    assert _near(_listed(page), [(6.0, 0.0), (0.0, 6.0), (8.0, 4.0)], 0.25), _listed(page)
+    page.locator("#wplist li[data-i='0'] button[title='delete']").click()
+    assert _near(_listed(page), [(0.0, 6.0), (8.0, 4.0)], 0.25), _listed(page)
+    assert page.locator(".wpicon").count() == 2
+    _shot(page, tmp_path, "console-stand-in-waypoints-edited")
+    page.get_by_role("button", name="Send to robot").click()
+    page.wait_for_function("document.getElementById('wpmsg').textContent === 'sent 2 waypoints'", timeout=5_000)
+    sent = bus.on("operator/waypoints")[-1]
+    got = [tuple(bridge.frame.to_enu(p.lat_deg, p.lon_deg)[:2]) for p in sent.waypoints]
+    assert _near(got, [(0.0, 6.0), (8.0, 4.0)], 0.25), got  # what the robot was sent is what the list showed
+    _wait(lambda: robot.following == sent, 5, "the stand-in to take the list")
+    _wait(lambda: _state(page)["mission"]["waypoints_total"] == 2, 5, "the robot's state with the new list")
+    # an invalid list: the station refuses it and the page shows its reason; nothing goes to the robot
+    n_sent = len(bus.on("operator/waypoints"))
+    _show(page, [(0.0, 0.0), (400.0, 0.0)])
+    _click_map(page, 400.0, 0.0)
+    assert len(_listed(page)) == 3
+    page.get_by_role("button", name="Send to robot").click()
+    page.wait_for_function("document.getElementById('wpmsg').textContent.startsWith('refused: ')", timeout=5_000)
+    msg = page.locator("#wpmsg").inner_text()
+    assert re.fullmatch(r"refused: waypoint 3: (39[6-9]|40[0-4]) m from the site's datum, expected within 300 m", msg), msg
+    page.wait_for_function("document.getElementById('refusals').textContent.includes('waypoint 3: ')", timeout=5_000)
+    assert len(bus.on("operator/waypoints")) == n_sent and robot.following == sent
+    assert "(edited, not sent yet)" in page.locator("#wpstate").inner_text()  # the draft stays to be fixed
+    _shot(page, tmp_path, "console-stand-in-waypoints-refused")
+    page.get_by_role("button", name="Undo edits").click()
+    assert _near(_listed(page), [(0.0, 6.0), (8.0, 4.0)], 0.25)
+    # the on-screen pad: teleoperation, drag up and to the right, hold, let go
+    page.get_by_role("button", name="Teleoperation").click()
+    _wait(lambda: robot.mode == "teleoperation", 5, "teleoperation to reach the stand-in")
+    before = len(robot.joysticks)
+    start = _state(page)["pose"]
+    pad = page.locator("#stick").bounding_box()
+    cx, cy = pad["x"] + pad["width"] / 2, pad["y"] + pad["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(cx + 30, cy - 30, steps=5)  # 30 px of a 63 px radius each way: 0.67 of full speed, 45° right
+    page.wait_for_timeout(1500)
+    info = page.locator("#stickinfo").inner_text()
+    _shot(page, tmp_path, "console-stand-in-joystick")
+    page.mouse.up()
+    sticks = robot.joysticks[before:]
+    held = [j for j in sticks if j.v_mps > 0]
+    assert len(held) >= 8, sticks  # every 100 ms while held
+    assert all(abs(j.alpha_rad + math.pi / 4) < 0.01 for j in held), held  # along the drag: 45° right all the way
+    assert all(abs(j.v_mps - 0.673) < 0.01 for j in held[-8:]), held  # held there: 0.67 m/s
+    assert info.startswith("pad: v 0.67 m/s · α -0.79 rad (right)"), info
+    _wait(lambda: robot.joysticks[-1].v_mps == 0.0, 5, "the stop when the pad is let go")
+    page.wait_for_function("document.getElementById('stickinfo').textContent === 'stick released (sent a stop)'", timeout=5_000)
+    end = _state(page)["pose"]
+    assert math.hypot(end["x_m"] - start["x_m"], end["y_m"] - start["y_m"]) > 0.5  # the stand-in drove on the pad
+    assert end["yaw_rad"] < start["yaw_rad"] - 0.5  # and turned right (clockwise)
+    page.close()
+    assert time.monotonic() - t0 < 60

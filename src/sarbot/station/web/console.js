@@ -144,6 +144,7 @@
 
   // ---------------------------------------------------------------- waypoints (a draft the operator edits, then sends)
   let draft = [], editing = false, draftKey = "";
+  exposed.draft = () => draft.map((w) => [w.east_m, w.north_m]);
   function startEditing() { if (!editing) { editing = true; $("wpmsg").textContent = ""; } }
   function robotWaypoints() { return state ? state.waypoints.map((w) => ({ east_m: w.east_m, north_m: w.north_m })) : []; }
   function syncDraft() {
