@@ -20,7 +20,6 @@ import numpy as np
 from sarbot import msgs
 from sarbot.navigation.geodesy import LocalFrame
 
-
 SITE_BOUNDS = (-10.0, -10.0, 10.0, 10.0)  # west, south, east, north (m, map frame) of site_picture()
 
 
@@ -31,7 +30,10 @@ def site_picture(px_per_m: int = 20) -> np.ndarray:
     w, s, e, n = SITE_BOUNDS
     img = np.zeros((int((n - s) * px_per_m), int((e - w) * px_per_m), 3), np.uint8)
     img[:] = (60, 130, 80)
-    px = lambda x, y: (int(round((x - w) * px_per_m)), int(round((n - y) * px_per_m)))  # noqa: E731
+
+    def px(x, y):
+        return round((x - w) * px_per_m), round((n - y) * px_per_m)
+
     cv2.rectangle(img, px(0.0, 5.5), px(3.0, 4.0), (150, 150, 150), -1)
     cv2.ellipse(img, px(4.0, 3.0), (int(0.9 * px_per_m), int(0.3 * px_per_m)), 0, 0, 360, (60, 60, 200), -1)
     cv2.line(img, px(-0.5, 0.0), px(0.5, 0.0), (255, 255, 255), 2)

@@ -461,7 +461,7 @@ def test_box_labels_stay_in_the_image_and_off_each_other():
 def test_the_camera_image_comes_as_soon_as_there_is_a_newer_frame(station):
     import threading
 
-    bus, bridge, client = station
+    bus, _, client = station
     cam = msgs.CameraInfo(width=64, height=48, fx=50.0, fy=50.0, cx=31.5, cy=23.5, baseline_m=0.12)
     img = np.full((48, 64, 3), 90, np.uint8)
     bus.deliver("camera/stereo", msgs.StereoFrame(stamp_ns=100, left=img, right=img, camera=cam))

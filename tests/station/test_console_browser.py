@@ -2,7 +2,8 @@
 
 Two stations: one in this process over a stand-in robot (:mod:`tests.station.fake_robot`: quick, every
 part of the page), and a whole ``sarbot run`` (the simulated site, the robot and its station) at
-320×240. Screenshots go to the test's ``tmp_path`` and are copied into ``build/screenshots/``.
+320×240. Screenshots go to the test's ``tmp_path`` and are copied into ``build/screenshots/``, with
+what the page measured of itself over ``sarbot run`` (``console-live-stats.json``).
 Needs Debian's Chromium at ``/usr/bin/chromium`` (Playwright's own browser download is not used).
 """
 
@@ -25,10 +26,10 @@ import pytest
 from sarbot.config import Config
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.station import commands as cmds
+from sarbot.station.background import from_image
 from sarbot.station.bridge import StationBridge
 from sarbot.station.server import StationServer
 from sarbot.station.store import VictimStore
-from sarbot.station.background import from_image
 from tests.station.fake_robot import SITE_BOUNDS, FakeBus, FakeRobot, site_picture
 
 CHROMIUM = "/usr/bin/chromium"
@@ -256,7 +257,7 @@ def _up(url: str) -> bool:
 
 def test_page_update_rate_and_camera_latency_over_sarbot_run(browser, live_run, tmp_path):
     """What the page measures itself over 10 s of sarbot run (window.sarbotStats), kept beside the screenshots."""
-    url, work = live_run
+    url, _ = live_run
     page = browser.new_page(viewport=VIEWPORT)
     assert page.goto(url).status == 200
     page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=60_000)
