@@ -318,6 +318,10 @@ class SafetyConfig(Section):
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
+    # every reported victim is an obstacle disc of this radius round its report for the safety layer
+    # too (a body lying flat is below the roughness, so stereo does not stop the robot before it; field
+    # seed 1: turning round a keep-out disc the robot drove onto a supine victim)
+    person_clearance_m: float = Field(0.8, ge=0.0)
 
 
 class ControlConfig(Section):
@@ -351,9 +355,9 @@ class PlannerConfig(Section):
     replan_period_s: float = Field(1.0, gt=0.0)
     size_m: float = Field(80.0, gt=0.0)
     victim_clearance_m: float = Field(1.0, ge=0.0)
-    # paths stay within this of the waypoints' bounding box (a geofence): round a wall's end, A*
-    # took the robot out of the site (passages seed 12)
-    geofence_margin_m: float = Field(10.0, gt=0.0)
+    # paths stay within this of the box of the waypoints and the start (a geofence): round a wall's
+    # end, A* took the robot out of the site (passages seeds 12 and 1, with 10 m here)
+    geofence_margin_m: float = Field(5.0, gt=0.0)
 
 
 class LocalizationConfig(Section):

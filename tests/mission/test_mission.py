@@ -130,3 +130,27 @@ def test_the_table_runs_lambda_only_where_a_strategy_has_one_and_resumes_from_it
     assert "already in" not in capsys.readouterr().err and other[0]["sim_time_s"] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="unknown fusion strategy 'nope'"):
         run_missions_table(["field"], [5], ["nope"], [None], cfg=CFG, builder=_builder)
+
+
+class Reverse(Node):
+    """Stand-in control: full speed backwards, whatever it sees (the start faces into the site)."""
+
+    name = "control"
+    subscribes = ()
+    publishes = ("control/motors",)
+    period_s = 0.1
+
+    def step(self, now_ns, inbox):
+        return [("control/motors", msgs.MotorCommand(v_mps=-1.0, alpha_rad=0.0, stamp_ns=now_ns))]
+
+
+def test_a_robot_that_leaves_the_site_ends_the_mission():
+    def builder(world, cfg, spec):
+        nodes = robot_nodes(world, cfg, spec, [FreeWay(), Reporter()])
+        return [Reverse() if n.name == "control" else n for n in nodes]
+
+    spec = MissionSpec("field", 5, "weighted-sum", None, (160, 120), 20.0)
+    rep = run_mission(spec, Config(mission=MissionConfig(camera_rate_hz=2.0)), builder=builder, log=False).report()
+    # from (-21, -21) backwards out of the ±25 m site: over 4 m at about 1 m/s, well before 20 s
+    assert rep["stopped_reason"] == "left the site" and rep["sim_time_s"] < 10.0
+    assert rep["waypoints_reached"] == 0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sarbot.mission.score import collision_episodes, score_victims, waypoints_reached
+from sarbot.mission.score import collision_episodes, score_victims, waypoint_closest_m, waypoints_reached
 
 PEOPLE = [{"id": 0, "victim": True, "east_m": 0.0, "north_m": 0.0},
           {"id": 1, "victim": True, "east_m": 10.0, "north_m": 0.0},
@@ -49,3 +49,9 @@ def test_contacts_with_one_object_close_in_time_are_one_collision():
           [(1.0, "obstacle", 4), (1.5, "obstacle", 4), (2.4, "obstacle", 4), (2.5, "person", 0), (5.0, "obstacle", 4)]]
     ep = collision_episodes(ev, gap_s=1.0)
     assert [(e["time_s"], e["with"], e["contacts"]) for e in ep] == [(1.0, "obstacle", 3), (2.5, "person", 1), (5.0, "obstacle", 1)]
+
+
+def test_the_closest_approach_to_each_waypoint_is_measured_along_the_whole_path():
+    path = np.array([[0, 0], [5, 0], [10, 0], [10, 5]], float)
+    assert waypoint_closest_m(path, [(5, 3.0), (10, 5), (-3, 4)]) == [3.0, 0.0, 5.0]
+    assert waypoint_closest_m(np.zeros((0, 2)), [(1, 1)]) == [None]

@@ -43,6 +43,8 @@ class ControlInputs:
     clock) and ``obstacle_points`` ((K, 2) map-frame points seen this tick) feed
     the obstacle memory, and ``free_cells`` (the memory's cell keys a frame saw through,
     :func:`sarbot.navigation.evidence.free_cells`) take ``miss_weight`` off those it holds;
+    ``people`` ((P, 2) map-frame positions of reported victims) are discs of
+    ``safety.person_clearance_m`` the safety layer keeps off like remembered obstacles;
     without a pose the memory is neither fed nor used.
     ``keep_maps`` asks the fusion to keep its grids (heat maps).
     """
@@ -55,6 +57,7 @@ class ControlInputs:
     odometer_m: float = 0.0
     obstacle_points: np.ndarray | None = field(default=None, repr=False)
     free_cells: frozenset = frozenset()
+    people: np.ndarray | None = field(default=None, repr=False)
     keep_maps: bool = False
 
 
@@ -93,6 +96,14 @@ class ControlCore:
         self.backup_time_s = float(cfg.safety.backup_time_s)
         self._backing_until: int | None = None  # ns: a back-off under way goes on until then
         self.alpha_max = float(cfg.grid.alpha_max_rad)
+        self.person_clearance = float(cfg.safety.person_clearance_m)
+        # offsets filling a disc of that radius: a point every 0.2 m (finer than the 0.5 m corridor) and its rim
+        r = self.person_clearance
+        g = np.arange(-r, r + 1e-9, 0.2) if r > 0 else np.zeros(1)
+        gx, gy = np.meshgrid(g, g)
+        inside = np.hypot(gx, gy) <= r + 1e-9
+        rim = np.linspace(0.0, 2.0 * np.pi, 32, endpoint=False)
+        self._disc = np.vstack([np.column_stack([gx[inside], gy[inside]]), r * np.column_stack([np.cos(rim), np.sin(rim)])])
 
     def set_strategy(self, name: str, lam: float | None = None) -> None:
         """Switch the fusion strategy (and λ) at run time, e.g. from the operator console."""
@@ -106,7 +117,23 @@ class ControlCore:
         if inputs.free_cells and self.miss_weight > 0:
             self.memory.see_free(inputs.free_cells - hit, self.miss_weight)  # what this tick hit stays
         p = inputs.pose
-        return self.memory.local((p.x_m, p.y_m, p.yaw_rad), inputs.odometer_m)
+        known = self.memory.local((p.x_m, p.y_m, p.yaw_rad), inputs.odometer_m)
+        if inputs.people is not None and len(inputs.people):
+            known = np.vstack([known, self._people_points(inputs.people, (p.x_m, p.y_m, p.yaw_rad))])
+        return known
+
+    def _people_points(self, people: np.ndarray, pose: tuple[float, float, float]) -> np.ndarray:
+        """Points filling a disc of ``person_clearance_m`` round each victim (map frame, (P, 2)) near the
+        robot, in base_link: what the corridor checks see as an obstacle."""
+        ppl = np.asarray(people, dtype=float).reshape(-1, 2)
+        ppl = ppl[np.all(np.isfinite(ppl), axis=1)]
+        x, y, yaw = pose
+        ppl = ppl[np.hypot(ppl[:, 0] - x, ppl[:, 1] - y) <= self.memory.radius + self.person_clearance]
+        if not len(ppl):
+            return np.zeros((0, 2))
+        pts = (ppl[:, None, :] + self._disc[None, :, :]).reshape(-1, 2) - np.array([x, y])
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.column_stack([c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1]])
 
     def step(self, inputs: ControlInputs) -> ControlOutputs:
         now = int(inputs.now_ns)

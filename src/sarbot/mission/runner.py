@@ -5,7 +5,8 @@ robot's nodes from one builder (:func:`default_nodes`: world, traversability, vi
 localization, navigation, control, motors, in that order), and ticks the
 :class:`~sarbot.nodes.graph.Graph` every physics period (``sim.control_period_s``) of simulated
 time until the navigator says every waypoint is reached or given up, the robot is stuck (it moved less than
-``mission.stuck_distance_m`` in ``mission.stuck_time_s``), or ``mission.time_limit_s``. Nothing
+``mission.stuck_distance_m`` in ``mission.stuck_time_s``), it leaves the site (its true position
+within 0.5 m of the height field's edge), or ``mission.time_limit_s``. Nothing
 else advances the clock, so the same scenario, seed and config give the same report bit for bit
 (except ``wall_time_s`` and ``real_time_factor``).
 
@@ -27,7 +28,7 @@ import numpy as np
 
 from sarbot import msgs
 from sarbot.config import Config
-from sarbot.mission.score import collision_episodes, score_victims, waypoints_reached
+from sarbot.mission.score import collision_episodes, score_victims, waypoint_closest_m, waypoints_reached
 from sarbot.nodes.base import Node
 from sarbot.nodes.build import build_node
 from sarbot.nodes.control import ControlNode
@@ -167,6 +168,7 @@ class MissionResult:
             "waypoints_reached": waypoints_reached(traj[:, 1:3], t["waypoints"], cfg.mission.waypoint_radius_m),
             "waypoints_reached_robot": self.waypoints_reached_robot,
             "waypoints_given_up": self.waypoints_given_up,
+            "waypoint_closest_m": waypoint_closest_m(traj[:, 1:3], t["waypoints"]),
             "collisions_obstacle": sum(c["with"] == "obstacle" for c in col),
             "collisions_person": sum(c["with"] == "person" for c in col),
             "contacts": len(t["collisions"]),
@@ -223,6 +225,7 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
         stuck_k = max(1, int(round(m.stuck_time_s * msgs.NS_PER_S / tick)))
         check_k = max(1, int(round(msgs.NS_PER_S / tick)))
         progress_k = max(1, int(round(m.progress_period_s * msgs.NS_PER_S / tick)))
+        site_half = sim.scenario.terrain.half_size_m - 0.5
         t0 = time.perf_counter()
         reason, k = "time limit", 0
         try:
@@ -234,6 +237,9 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
                 if k >= limit_k:
                     break
                 traj = world.trajectory
+                if abs(traj[-1][1]) > site_half or abs(traj[-1][2]) > site_half:
+                    reason = "left the site"  # beyond the height field there is no ground: the run is over
+                    break
                 if k >= stuck_k and k % check_k == 0 and len(traj) > stuck_k:
                     a, b = traj[-1 - stuck_k], traj[-1]
                     if math.hypot(b[1] - a[1], b[2] - a[2]) < m.stuck_distance_m:

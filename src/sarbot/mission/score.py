@@ -68,6 +68,15 @@ def waypoints_reached(trajectory_xy: np.ndarray, waypoints: list[tuple[float, fl
     return reached
 
 
+def waypoint_closest_m(trajectory_xy: np.ndarray, waypoints: list[tuple[float, float]]) -> list[float | None]:
+    """How near (m) the true path came to each waypoint, anywhere along it (None: no path): the
+    figure any reach radius can be read against (the robot judges by its own pose, ~1 m off)."""
+    xy = np.asarray(trajectory_xy, dtype=float).reshape(-1, 2)
+    if not len(xy):
+        return [None] * len(waypoints)
+    return [round(float(np.hypot(xy[:, 0] - wx, xy[:, 1] - wy).min()), 3) for wx, wy in waypoints]
+
+
 def collision_episodes(events: list[dict], gap_s: float = 1.0) -> list[dict]:
     """The simulator's contact events (``time_s``, ``with``, ``index``) as collisions: contacts with
     one object that start again within ``gap_s`` of its last contact (a wheel bouncing on rubble,

@@ -4,7 +4,8 @@ Subscribes ``operator/joystick``, ``perception/traversability`` (f(α), nearest 
 column), ``navigation/goal``, ``localization/pose``, ``perception/obstacles`` (base_link points
 within ``memory_range_m``, put in the map frame with the pose for the obstacle memory), ``sensors/odometry`` (the distance
 driven, the memory's clock: the wheels', so a pose corrected by GPS does not age the memory) and
-``operator/control``. Each traversability frame's rays take ``mission.map_miss_weight`` off the
+``operator/control`` and ``victims/reports`` (every reported victim is a disc of
+``safety.person_clearance_m`` the safety layer keeps off). Each traversability frame's rays take ``mission.map_miss_weight`` off the
 memory's cells they saw through, as on the navigation map (:mod:`sarbot.navigation.evidence`).
 In ``teleoperation`` the goal is ignored (the joystick and obstacle
 avoidance drive); a ``strategy`` or λ in it switches the fusion live (an unknown strategy is
@@ -36,7 +37,7 @@ class ControlNode(Node):
 
     name = "control"
     subscribes = ("operator/joystick", "perception/traversability", "navigation/goal", "localization/pose",
-                  "perception/obstacles", "sensors/odometry", "operator/control")
+                  "perception/obstacles", "sensors/odometry", "operator/control", "victims/reports")
     publishes = ("control/fused", "control/motors")
 
     def __init__(self, control: ControlConfig | None = None, strategy: str | None = None,
@@ -54,6 +55,7 @@ class ControlNode(Node):
         self._odom: msgs.Odometry | None = None
         self.counts: Counter[str] = Counter()
         self.last_refusal = ""
+        self._people: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
 
     @property
     def strategy(self) -> tuple[str, float | None]:
@@ -79,6 +81,8 @@ class ControlNode(Node):
         now = int(now_ns)
         for ctl in inbox.new("operator/control"):
             self._operator(ctl)
+        for rep in inbox.new("victims/reports"):
+            self._people[rep.victim_id] = (rep.east_m, rep.north_m)
         for od in inbox.new("sensors/odometry"):
             if self._odom is not None:
                 self.odometer_m += math.hypot(od.x_m - self._odom.x_m, od.y_m - self._odom.y_m)
@@ -98,7 +102,8 @@ class ControlNode(Node):
         goal = inbox.latest("navigation/goal") if self.mode == "autonomous" else None
         out = self.core.step(ControlInputs(
             now_ns=now, joystick=inbox.latest("operator/joystick"), traversability=inbox.latest("perception/traversability"),
-            goal=goal, pose=pose, odometer_m=self.odometer_m, obstacle_points=pts, free_cells=frozenset(free)))
+            goal=goal, pose=pose, odometer_m=self.odometer_m, obstacle_points=pts, free_cells=frozenset(free),
+            people=np.array(list(self._people.values()), dtype=float).reshape(-1, 2)))
         return [("control/fused", out.fused), ("control/motors", out.motor)]
 
     def status(self) -> dict:

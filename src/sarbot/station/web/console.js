@@ -371,7 +371,7 @@
         $("fusioninfo").textContent = `robot runs: ${f.strategy}${f.lam !== null ? ", λ " + fmt(f.lam, 2) : ""} · v ${fmt(f.v_mps, 2)} m/s, α ${fmt(f.alpha_rad, 2)} rad`;
     }
     const m = state.mission;
-    $("mission").textContent = m ? `${m.mode} · ${m.done ? "all waypoints reached" : `waypoint ${Math.min(m.waypoint_index + 1, m.waypoints_total)}/${m.waypoints_total}`}` +
+    $("mission").textContent = m ? `${m.mode} · ${m.done ? "mission done" : `waypoint ${Math.min(m.waypoint_index + 1, m.waypoints_total)}/${m.waypoints_total}`}` +
       `${m.status && !m.status.startsWith("to waypoint") ? " · " + m.status : ""}${m.estop ? " · E-STOP" : ""}${m.restored ? " (last known)" : ""}` : "no mission state yet";
     $("mission").className = "chip" + (m && m.estop ? " bad" : "");
     // what the base does (wheel odometry), then what control asks of the motors (not the same: caps, e-stop, slip)
