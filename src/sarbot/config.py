@@ -308,7 +308,7 @@ class SafetyConfig(Section):
     command_timeout_s: float = Field(0.3, gt=0.0)
     obstacle_timeout_s: float = Field(0.5, gt=0.0)
     # obstacles seen before and now outside the view (a short memory in the map frame)
-    corridor_half_width_m: float = Field(0.5, ge=0.0)  # the robot footprint radius
+    corridor_half_width_m: float = Field(0.45, ge=0.0)  # half the 0.8 m wide footprint and 5 cm (0.5 held it in doorways a tight plan passes)
     memory_distance_m: float = Field(20.0, ge=0.0)  # forget after driving this far (odometry drift)
     memory_radius_m: float = Field(4.0, gt=0.0)
     memory_cell_m: float = Field(0.25, gt=0.0)  # one remembered point per cell of this size
@@ -349,6 +349,8 @@ class PlannerConfig(Section):
 
     resolution_m: float = Field(0.25, gt=0.0)
     inflate_m: float = Field(0.55, ge=0.0)
+    # no path with inflate_m: plan again with this (the robot is 0.8 m wide): doorways narrowed by stereo noise
+    tight_inflate_m: float | None = Field(0.45, ge=0.0)
     margin_m: float = Field(0.6, ge=0.0)
     margin_cost: float = Field(4.0, ge=0.0)
     lookahead_m: float = Field(1.5, gt=0.0)
@@ -713,6 +715,10 @@ class MissionConfig(Section):
     # the victims node places a frame's detections with the pose nearest the frame, if at most this old
     victim_pose_age_s: float = Field(0.5, ge=0.0)
     snapshot_width_px: int = Field(160, ge=16, le=1024)  # JPEG crop in each victim report, at most this wide
+    # the live robot (sarbot robot, sarbot run) keeps its victims tracker in this SQLite file, so a restarted
+    # robot goes on with the same victims and ids (sarbot.victims.state); null or "": not kept. Headless
+    # missions and benchmarks never keep one (they stay reproducible)
+    victims_state_path: str | None = "sarbot-robot-victims.db"
 
 
 class StationConfig(Section):

@@ -91,3 +91,20 @@ def test_a_geofence_keeps_paths_inside_its_box():
     assert p is not None and np.all(np.abs(p.points) <= 10.0)
     with pytest.raises(ValueError, match="geofence"):
         grid.set_fence(1.0, 0.0, 0.0, 1.0)
+
+
+def test_a_gap_closed_by_the_inflation_is_planned_through_with_the_tight_one():
+    grid = OccupancyGrid(40.0, 0.25)
+    ys = np.arange(-15.0, 15.0, 0.05)
+    grid.mark(np.column_stack([np.zeros((np.abs(ys) >= 0.5).sum()), ys[np.abs(ys) >= 0.5]]))  # a 1 m gap at y = 0
+    grid.set_fence(-10.0, -10.0, 10.0, 10.0)  # no way round the wall
+    wide = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0)
+    assert wide.plan((-5.0, 0.0), (5.0, 0.0)) is None  # the gap's cells lie 0.5 m from the wall's
+    tight = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45)
+    p = tight.plan((-5.0, 0.0), (5.0, 3.0))
+    assert p is not None and p.inflate_m == 0.45
+    crossing = np.interp(0.0, p.points[:, 0], p.points[:, 1])  # where it crosses the wall's line
+    assert abs(crossing) < 0.25
+    assert not tight.blocked(p)  # checked at the inflation it was planned with, so it is not replanned each tick
+    grid.mark(np.array([[0.0, 0.1]]))  # the gap closes
+    assert tight.blocked(p) and tight.plan((-5.0, 0.0), (5.0, 3.0)) is None

@@ -90,6 +90,7 @@ class PlannedPath:
 
     points: np.ndarray
     length_m: float
+    inflate_m: float | None = None  # the inflation it was planned with, when not the planner's own
 
     def lookahead_point(self, x_m: float, y_m: float, lookahead_m: float) -> tuple[float, float, float]:
         """The trajectory point ``lookahead_m`` further along the path than the robot's projection onto it.
@@ -233,31 +234,41 @@ class PathPlanner:
     When the robot itself stands within the inflation of an obstacle, the blocked
     cells near it (but not the occupied ones) are opened so it can leave; a goal
     inside an obstacle's inflation moves to the nearest open cell within 2 m.
+    When no path exists with ``inflate_m``, one is looked for with ``tight_inflate_m``
+    (the margin's cost then spans both, keeping the path in the middle of a gap): stereo
+    noise on a doorway's edges narrows it on the map, and 2 × 0.55 m of inflation closed
+    doorways 1.6–2.4 m wide to a 0.8 m wide robot (passages seeds 1, 2).
     ``plan`` returns ``None`` when no path exists on the grid.
     """
 
-    def __init__(self, grid: OccupancyGrid, inflate_m: float, margin_m: float, margin_cost: float):
+    def __init__(self, grid: OccupancyGrid, inflate_m: float, margin_m: float, margin_cost: float,
+                 tight_inflate_m: float | None = None):
         self.grid = grid
         self.inflate = float(inflate_m)
         self.margin = float(margin_m)
         self.margin_cost = float(margin_cost)
-        self._cost: np.ndarray | None = None
-        self._version = -1
+        self.tight = None if tight_inflate_m is None or tight_inflate_m >= inflate_m else float(tight_inflate_m)
+        self._cost: dict[float, tuple[int, np.ndarray]] = {}  # inflation m -> (grid version, cost map)
 
     @classmethod
     def from_config(cls, cfg, center_m=(0.0, 0.0)) -> "PathPlanner":
         """From a :class:`sarbot.config.PlannerConfig`."""
-        return cls(OccupancyGrid(cfg.size_m, cfg.resolution_m, center_m), cfg.inflate_m, cfg.margin_m, cfg.margin_cost)
+        return cls(OccupancyGrid(cfg.size_m, cfg.resolution_m, center_m), cfg.inflate_m, cfg.margin_m, cfg.margin_cost,
+                   cfg.tight_inflate_m)
 
-    def _costs(self) -> np.ndarray:
-        if self._cost is None or self._version != self.grid.version:
-            self._cost = self.grid.cost_map(self.inflate, self.margin, self.margin_cost)
-            self._version = self.grid.version
-        return self._cost
+    def _costs(self, inflate_m: float | None = None) -> np.ndarray:
+        inflate = self.inflate if inflate_m is None else float(inflate_m)
+        got = self._cost.get(inflate)
+        if got is None or got[0] != self.grid.version:
+            margin = self.margin + (self.inflate - inflate)  # a tight plan still pays to pass near
+            got = (self.grid.version, self.grid.cost_map(inflate, margin, self.margin_cost))
+            self._cost[inflate] = got
+        return got[1]
 
     def blocked(self, path: PlannedPath) -> bool:
-        """Whether a path now crosses a blocked cell (new obstacles were seen on it)."""
-        cost = self._costs()
+        """Whether a path now crosses a blocked cell (new obstacles were seen on it), at the inflation
+        it was planned with."""
+        cost = self._costs(path.inflate_m)
         g = self.grid
         pts = path.points
         for a, b in zip(pts[:-1], pts[1:]):  # sample each segment at half a cell
@@ -271,12 +282,18 @@ class PathPlanner:
         return False
 
     def plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float]) -> PlannedPath | None:
+        path = self._plan(start_xy, goal_xy, self.inflate)
+        if path is None and self.tight is not None:
+            path = self._plan(start_xy, goal_xy, self.tight)
+        return path
+
+    def _plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
         g = self.grid
-        cost = self._costs()
+        cost = self._costs(inflate)
         s, t = g.cell(*start_xy), g.cell(*goal_xy)
         if not np.isfinite(cost[s]):
             cost = cost.copy()
-            k = int(math.ceil((self.inflate + g.res) / g.res))
+            k = int(math.ceil((inflate + g.res) / g.res))
             r0, c0 = s
             sl = (slice(max(r0 - k, 0), r0 + k + 1), slice(max(c0 - k, 0), c0 + k + 1))
             patch = cost[sl]
@@ -299,7 +316,7 @@ class PathPlanner:
             pts[-1] = goal_xy
         pts = _simplify(pts)
         length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
-        return PlannedPath(pts, length)
+        return PlannedPath(pts, length, None if inflate == self.inflate else inflate)
 
 
 def _simplify(pts: np.ndarray) -> np.ndarray:
