@@ -162,3 +162,66 @@ def test_the_nodes_give_the_reports_of_the_offline_tracking_evaluation(drive):
     live = sorted((r.east_m, r.north_m, r.kind, r.sightings) for r in latest.values())
     assert live == sorted((r["east_m"], r["north_m"], r["kind"], r["frames_seen"]) for r in offline["victim_reports"])
     assert g.published["victims/detections"] == len(obs.records)
+
+
+# --- the state kept on disk (the live robot's) -------------------------------------------------
+
+def _state(path):
+    from sarbot.victims.state import VictimsState, mission_identity
+
+    nav = CFG.navigation
+    return VictimsState(path, mission_identity("robot", (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m), "field", 3))
+
+
+def _reports(out):
+    return [m for t, m in out if t == "victims/reports"]
+
+
+def test_a_restarted_node_goes_on_with_the_same_victims_ids_and_a_later_clock(tmp_path):
+    path = tmp_path / "victims.db"
+    first = VictimsNode(CFG, CAMERA_X_M, detector=Scripted(), state=_state(path))
+    before = []
+    for k in range(8):  # victim 0 at (13.4, 5) from frame 0; at frame 5 the robot looks from 40 m east: a track never confirmed
+        before += _reports(feed(first, k, pose_at(k, x=50.0 if k == 5 else 10.0)))
+    first.close()
+    assert {r.victim_id for r in before} == {0} and first.tracker.next_id == 2
+    last = before[-1]
+
+    again = VictimsNode(CFG, CAMERA_X_M, detector=Scripted(), state=_state(path))
+    assert again.status()["state"] == "kept" and again.frame_no == 8
+    out = _reports(feed(again, 0, pose_at(0)))  # its clock starts at 0 again, as the simulator's does
+    assert out[0] == last  # what it holds goes out first, as it was (snapshot included)
+    assert out[1].victim_id == 0 and out[1].sightings == 8 and out[1].first_seen_ns == 0  # a re-sighting refines it
+    assert out[1].last_seen_ns == out[1].stamp_ns == last.last_seen_ns + 1  # newer than anything a station holds
+    later = []
+    for k in range(1, 5):  # someone else, 30 m east
+        later += _reports(feed(again, k, pose_at(k, x=40.0)))
+    assert [r.victim_id for r in later] == [2, 2]  # a new id above every one used before (1 went to the unconfirmed track)
+    assert abs(later[0].east_m - last.east_m - 30.0) < 1e-6
+    again.close()
+
+
+def test_a_node_whose_state_cannot_be_written_says_so_and_goes_on(tmp_path, capsys):
+    path = tmp_path / "victims.db"
+    node = VictimsNode(CFG, CAMERA_X_M, detector=Scripted(), state=_state(path))
+    for k in range(3):
+        feed(node, k, pose_at(k))
+    pages = node.state._db.execute("PRAGMA page_count").fetchone()[0]
+    node.state._db.execute(f"PRAGMA max_page_count = {pages}")  # SQLite's own "disk full"
+    got, k = [], 3
+    while node.status()["state"] == "kept" and k < 200:  # until the file needs a page more
+        got += _reports(feed(node, k, pose_at(k)))
+        k += 1
+    assert node.status()["state"].startswith("degraded: ") and "full" in node.status()["state"]
+    for k in range(k, k + 3):
+        got += _reports(feed(node, k, pose_at(k)))
+    assert [r.sightings for r in got] == list(range(4, k + 2))  # the reports still go out, one a frame
+    err = capsys.readouterr().err
+    assert err.count("degraded") == 1 and str(path) in err
+    node.state._db.execute("PRAGMA max_page_count = 1073741823")
+    feed(node, k + 1, pose_at(k + 1))
+    assert node.status()["state"] == "kept" and "written again" in capsys.readouterr().err
+    node.close()
+    from sarbot.victims.state import read_state
+
+    assert read_state(path)[1].tracks[0].hits == list(range(k + 2))  # what failed went with the next write

@@ -7,11 +7,18 @@ traversability), ``camera/stereo`` (the frame of the same stamp) and ``localizat
 and again each time a sighting refines it (same ``victim_id``). It runs what ``sarbot eval
 tracking`` runs offline on an exported drive (:mod:`sarbot.evaluation.tracking`), so the same
 frames and poses give the same reports.
+
+With a :class:`~sarbot.victims.state.VictimsState` (the live robot's; never a headless mission, which
+stays reproducible) the node goes on from the tracker kept on disk: the same ids, new ones above them,
+frame numbers and its reports' stamps after the earlier runs' (the mission clock); at its first step
+it publishes every victim it holds again (so navigation and control keep off them and a station learns
+them). After each frame that changed a reported victim it writes the state, before publishing.
 """
 
 from __future__ import annotations
 
 import math
+import sys
 import time
 from collections import OrderedDict
 
@@ -26,6 +33,7 @@ from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.perception.camera import StereoCamera
 from sarbot.perception.vdisparity import GroundLine
 from sarbot.victims.detect import build_detector
+from sarbot.victims.state import VictimsState
 from sarbot.victims.track import VictimTracker, robot_frame_observations, robot_to_map
 
 
@@ -59,7 +67,8 @@ class VictimsNode(Node):
     detections go out but are not placed (the frame still counts for k of n). Each report carries
     a JPEG crop of the victim's latest sighting (:func:`snapshot_jpeg`, ``snapshot_width_px`` wide
     at most; defaults ``mission.victim_pose_age_s`` and ``mission.snapshot_width_px``). ``detector``
-    replaces the built one (tests). :meth:`close` stops the detector's threads.
+    replaces the built one (tests). ``state``: the tracker's state on disk to go on from and keep
+    (see the module; the node closes it). :meth:`close` stops the detector's threads.
     """
 
     name = "victims"
@@ -71,7 +80,7 @@ class VictimsNode(Node):
     KEEP_POSES = 64
 
     def __init__(self, config: Config, camera_x_m: float, *, max_pose_age_s: float | None = None,
-                 snapshot_width_px: int | None = None, detector=None):
+                 snapshot_width_px: int | None = None, detector=None, state: VictimsState | None = None):
         m = config.mission
         max_pose_age_s = m.victim_pose_age_s if max_pose_age_s is None else max_pose_age_s
         snapshot_width_px = m.snapshot_width_px if snapshot_width_px is None else snapshot_width_px
@@ -93,6 +102,17 @@ class VictimsNode(Node):
         self.counts = {"frames": 0, "unplaced": 0, "no_image": 0, "failed": 0, "skipped": 0, "reports": 0}
         self.last_error = ""
         self.last_ms = 0.0
+        self.state = state
+        self.offset_ns = 0  # added to the frames' stamps in the reports: the mission time of earlier runs
+        self._pending: Outbox = []  # the victims held at start, published at the first step
+        if state is not None:
+            saved = state.saved
+            self.tracker.resume(saved.tracks, saved.next_id)
+            self.frame_no, self.offset_ns = saved.frame_no, saved.offset_ns
+            self._snapshots = dict(saved.snapshots)
+            self._pending = [("victims/reports", msgspec.structs.replace(r, snapshot=self._snapshots.get(r.victim_id, b"")))
+                             for r in self.tracker.reports]
+        self._degraded = False
 
     # -- inputs ------------------------------------------------------------------------------
     def _remember(self, inbox: Inbox) -> None:
@@ -121,23 +141,25 @@ class VictimsNode(Node):
 
     # -- one frame -----------------------------------------------------------------------------
     def step(self, now_ns: int, inbox: Inbox) -> Outbox:
+        out, self._pending = self._pending, []
+        self.counts["reports"] += len(out)
         self._remember(inbox)
         disparities = inbox.new("perception/disparity")
         if not disparities:
-            return []
+            return out
         self.counts["skipped"] += len(disparities) - 1
         disp = disparities[-1]
         frame = self._frames.get(disp.stamp_ns)
         if frame is None or frame.camera != disp.camera:
             self.counts["no_image"] += 1
-            return []
+            return out
         t0 = time.perf_counter()
         try:
-            return self._process(frame, disp)
+            return out + self._process(frame, disp)
         except Exception as err:  # noqa: BLE001 - a frame that fails is counted; the next one is tried
             self.counts["failed"] += 1
             self.last_error = f"{type(err).__name__}: {err}"
-            return []
+            return out
         finally:
             self.last_ms = (time.perf_counter() - t0) * 1e3
 
@@ -154,7 +176,8 @@ class VictimsNode(Node):
         if pose is None:
             self.counts["unplaced"] += 1
             placed = []
-        new = self.tracker.update(self.frame_no, [(*robot_to_map(f, l, pose), d.kind, s) for d, f, l, s in placed], stamp)
+        clock = stamp + self.offset_ns
+        new = self.tracker.update(self.frame_no, [(*robot_to_map(f, l, pose), d.kind, s) for d, f, l, s in placed], clock)
         self.frame_no += 1
         self.counts["frames"] += 1
         boxes = {}  # victim id -> its box in this frame
@@ -165,11 +188,27 @@ class VictimsNode(Node):
                 self._snapshots[rep.victim_id] = snapshot_jpeg(frame.left, boxes[rep.victim_id], self.snapshot_width_px)
             out.append(("victims/reports", msgspec.structs.replace(rep, snapshot=self._snapshots.get(rep.victim_id, b""))))
             self.counts["reports"] += 1
+        self._keep(clock)
         return out
 
+    def _keep(self, clock_ns: int) -> None:
+        """Write the state (before the frame's reports go out); a failed write is reported once (stderr,
+        :meth:`status`) and the node goes on: what was not written goes with the next write."""
+        if self.state is None:
+            return
+        ok = self.state.save(self.tracker, self.frame_no, clock_ns, self._snapshots)
+        if ok == self._degraded:  # a change: say it once
+            self._degraded = not ok
+            text = (f"degraded, the victims are no longer kept on disk: {self.state.error}" if not ok
+                    else f"victims state {self.state.path} written again")
+            print(f"sarbot: victims node: {text}", file=sys.stderr, flush=True)
+
     def status(self) -> dict:
+        st = "off" if self.state is None else (f"degraded: {self.state.error}" if self._degraded else "kept")
         return {**self.counts, "victims": len(self.tracker.reports), "last_error": self.last_error,
-                "last_ms": round(self.last_ms, 1)}
+                "last_ms": round(self.last_ms, 1), "state": st}
 
     def close(self) -> None:
         self.detector.close()
+        if self.state is not None:
+            self.state.close()

@@ -205,6 +205,24 @@ class VictimTracker:
                             lat_deg=lat, lon_deg=lon, confidence=t.confidence, first_seen_ns=t.stamps[0],
                             last_seen_ns=t.stamps[-1], sightings=len(t.hits), position_sigma_m=t.position_sigma)
 
+    @property
+    def next_id(self) -> int:
+        """The id the next new track gets (ids are never reused)."""
+        return self._next
+
+    def resume(self, tracks: list[Track], next_id: int) -> None:
+        """Go on from reported tracks kept from an earlier run (:mod:`sarbot.victims.state`): they replace
+        the tracks held, in id order (the order they were made in), and new tracks get ids from
+        ``next_id`` on (above every kept one). Their frame numbers must lie below the next frame's."""
+        if any(not t.reported or not t.hits for t in tracks):
+            raise ValueError("only reported tracks with sightings can be resumed")
+        top = max((t.id for t in tracks), default=-1)
+        if next_id <= top:
+            raise ValueError(f"next_id {next_id} must lie above every kept track id (up to {top})")
+        self.tracks = sorted(tracks, key=lambda t: t.id)
+        self._next = int(next_id)
+        self.refined, self.assigned = [], []
+
     def track(self, victim_id: int) -> Track | None:
         """The track of a victim id (a report's ``victim_id``), or None once it is forgotten."""
         return next((t for t in self.tracks if t.id == victim_id), None)
