@@ -46,7 +46,8 @@ def test_station_killed_and_restarted_gets_every_report(tmp_path):
     with (tmp_path / "robot.log").open("wb") as out:
         robot = subprocess.Popen([SARBOT, "robot", "--listen", endpoint, "--scenario", "field", "--seed", "3",
                                   "--resolution", "320x240", "--time-limit", "30", "--fast", "--linger", "4",
-                                  "--report", str(report)], stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+                                  "--report", str(report)], stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                 cwd=tmp_path)  # its victims state (mission.victims_state_path) there, not the repo's
     station = _station(endpoint, db, tmp_path / "station.log")
     try:
         deadline = time.monotonic() + 600

@@ -176,7 +176,8 @@ def _split_run(tmp_path: Path, node_argv: list[str], external: list[str], time_l
         with robot_log.open("wb") as out:
             robot = subprocess.run([*SARBOT, "robot", "--listen", endpoint, "--external", *external,
                                     "--resolution", "160x120", "--time-limit", str(time_limit_s), "--report", str(report)],
-                                   stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=300, check=False)
+                                   stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=300, check=False,
+                                   cwd=tmp_path)  # its victims state (mission.victims_state_path) there, not the repo's
         assert robot.returncode == 0, robot_log.read_text()[-3000:]
     finally:
         code = _stop(node)

@@ -153,6 +153,9 @@ def test_a_second_robot_process_on_the_file_is_refused(tmp_path):
     try:
         with pytest.raises(StateError, match="in use by another robot process"):
             VictimsState(path, MISSION)
+        with pytest.raises(StateError, match="in use by another robot process"):
+            VictimsState(path, MISSION, fresh=True)  # nor set aside under it
+        assert not (tmp_path / "victims.db.old").exists()
     finally:
         held.close()
     VictimsState(path, MISSION).close()  # free again

@@ -1,6 +1,8 @@
 """``sarbot robot --listen ENDPOINT`` (the robot on the bus; ``--external NAME ...`` leaves those nodes
 to other processes) and ``sarbot node NAME --connect ENDPOINT`` (one of its nodes in a process of its
-own; ``--sim-time`` runs it on the robot's clock, as a node the robot takes as external must)."""
+own; ``--sim-time`` runs it on the robot's clock, as a node the robot takes as external must). The robot
+keeps its victims in ``--victims-state`` (default ``mission.victims_state_path``) and goes on from them
+when restarted; ``--fresh`` starts a new mission."""
 
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ def _interrupt(signum, frame) -> None:
 
 
 def _robot(args: argparse.Namespace) -> int:
-    from sarbot.launch.robot import check_external, run_robot
+    from sarbot.launch.robot import check_external, open_victims_state, run_robot
     from sarbot.mission import MissionSpec
     from sarbot.sim.scenarios import check_scenario_name
 
@@ -37,10 +39,14 @@ def _robot(args: argparse.Namespace) -> int:
                          "processes, so as fast as it can it would run ahead of their messages")
     report = _writable(args.report, "--report")
     spec = MissionSpec(args.scenario, args.seed, args.strategy, args.lam, _resolution(args.resolution), args.time_limit)
+    cfg = load_config(args.config)
+    if "victims" in external and (args.fresh or args.victims_state):
+        raise ValueError("--fresh/--victims-state: with --external victims the victims node runs in another process")
+    state = None if "victims" in external else open_victims_state(spec, cfg, args.victims_state, args.fresh)
     signal.signal(signal.SIGTERM, _interrupt)  # a stop from the launcher ends the mission as Ctrl-C does
-    res = run_robot(spec, load_config(args.config), listen=args.listen, connect=args.connect,
+    res = run_robot(spec, cfg, listen=args.listen, connect=args.connect,
                     realtime=not args.fast, map_path=_writable(args.map, "--map"), record=_writable(args.record, "--record"),
-                    linger_s=args.linger, external=external)
+                    linger_s=args.linger, external=external, victims_state=state)
     text = json.dumps(res.report(), indent=2, allow_nan=False)
     if report is not None:
         report.write_text(text + "\n", encoding="utf-8")
@@ -107,6 +113,7 @@ def add_commands(sub) -> None:
     p.add_argument("--record", metavar="LOG.mcap", help="record every topic to an MCAP file")
     p.add_argument("--fast", action="store_true", help="as fast as the machine allows (default: real time)")
     p.add_argument("--linger", type=float, default=0.0, metavar="S", help="keep serving the victim reports this long after the end")
+    add_state_flags(p)
     p.add_argument("--external", nargs="+", default=[], metavar="NAME",
                    help=f"leave these nodes ({', '.join(NODE_NAMES)}) out of the graph and take their messages from "
                         "the bus, from `sarbot node NAME --sim-time` in other processes (real time only)")
@@ -127,6 +134,15 @@ def add_commands(sub) -> None:
     ns.add_argument("--connect", action="append", default=[], metavar="ENDPOINT", help="Zenoh endpoint of the robot")
     ns.add_argument("--sim-time", dest="sim_time", action="store_true", help="each node on the robot's clock (see sarbot node)")
     ns.set_defaults(func=_nodes)
+
+
+def add_state_flags(p) -> None:
+    """``--victims-state FILE`` and ``--fresh``, for the live robot (``sarbot robot``, ``sarbot run``)."""
+    p.add_argument("--victims-state", dest="victims_state", default=None, metavar="FILE",
+                   help="SQLite file the robot keeps its victims in and goes on from when restarted on the same "
+                        "mission (default: config mission.victims_state_path; '': none)")
+    p.add_argument("--fresh", action="store_true",
+                   help="start a new mission: the victims kept from an earlier one are set aside (FILE.old)")
 
 
 def add_bench(bsub) -> None:

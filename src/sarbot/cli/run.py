@@ -48,12 +48,15 @@ def _live(args: argparse.Namespace, spec, cfg) -> int:
     (:func:`sarbot.launch.live.run_live`), in real time unless ``--fast``."""
     from sarbot.cli.station import station_token
     from sarbot.launch.live import run_live
+    from sarbot.launch.robot import open_victims_state
 
     if args.port is not None and not 0 <= args.port <= 65535:
         raise ValueError(f"--port must lie in 0..65535, got {args.port}")
     token = station_token(args.token, cfg.station.token)
-    res = run_live(spec, cfg, token, port=args.port, realtime=not args.fast, map_path=_writable(args.map, "--map"),
-                   record=_writable(args.record, "--record"), linger_s=args.linger)
+    map_path, record = _writable(args.map, "--map"), _writable(args.record, "--record")
+    state = open_victims_state(spec, cfg, args.victims_state, args.fresh)
+    res = run_live(spec, cfg, token, port=args.port, realtime=not args.fast, map_path=map_path, record=record,
+                   linger_s=args.linger, victims_state=state)
     report = _writable(args.report, "--report")
     if report is not None:
         report.write_text(json.dumps(res.report(), indent=2, allow_nan=False) + "\n", encoding="utf-8")
@@ -79,6 +82,8 @@ def _run(args: argparse.Namespace) -> int:
     spec = MissionSpec(args.scenario, args.seed, args.strategy, args.lam, _resolution(args.resolution), args.time_limit)
     if not args.headless:
         return _live(args, spec, load_config(args.config))
+    if args.fresh or args.victims_state is not None:
+        raise ValueError("--fresh/--victims-state: a headless mission keeps no victims state (it stays reproducible)")
     record = _writable(args.record, "--record")
     res = run_mission(spec, load_config(args.config), map_path=map_path, record=record)
     rep = res.report()
@@ -116,6 +121,9 @@ def add_commands(subparsers) -> None:
                      help="keep the station's page up this long after the mission ends (default 30)")
     run.add_argument("--time-limit", dest="time_limit", type=float, default=None, metavar="S",
                      help="simulated-time limit in s (default mission.time_limit_s)")
+    from sarbot.cli.robot import add_state_flags
+
+    add_state_flags(run)
     run.set_defaults(func=_run)
 
 

@@ -14,6 +14,9 @@ Split (``external``): the named nodes (of :data:`~sarbot.nodes.build.NODE_NAMES`
 the graph and run in other processes (``sarbot node NAME --connect ENDPOINT --sim-time``); an
 :class:`ExternalLink` right after the operator's hands the graph, at each tick, what they published
 since the last one, as it came from the bus. What came in from the bus never goes back out on it.
+
+The victims node keeps its tracker on disk (:func:`open_victims_state`, ``mission.victims_state_path``),
+so a robot restarted on the same mission goes on with the same victims and ids.
 """
 
 from __future__ import annotations
@@ -39,6 +42,7 @@ from sarbot.mission.runner import (
 )
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.nodes.build import NODE_NAMES, build_node
+from sarbot.victims.state import VictimsState, describe, mission_identity
 
 OPERATOR_TOPICS = ("operator/joystick", "operator/control", "operator/waypoints")
 SERVED_LATEST = ("operator/waypoints", "mission/state")  # the robot answers a query for the latest of each
@@ -233,17 +237,56 @@ class RobotResult(MissionResult):
         return rep
 
 
+def open_victims_state(spec: MissionSpec, cfg: Config, path: str | None = None, fresh: bool = False,
+                       log=sys.stderr) -> VictimsState | None:
+    """The victims node's state file for the mission of ``spec`` (``path``, else ``mission.victims_state_path``;
+    "" or None: none), opened and checked (:class:`sarbot.victims.state.VictimsState`: another mission's
+    file raises :class:`~sarbot.victims.state.StateError`); ``fresh`` starts a new mission. What it
+    holds goes to ``log`` in a line."""
+    path = cfg.mission.victims_state_path if path is None else path
+    if not path:
+        return None
+    nav = cfg.navigation
+    state = VictimsState(path, mission_identity(cfg.mission.robot_name, (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m),
+                                                spec.scenario, spec.seed), fresh=fresh)
+    s = state.saved
+    if s.tracks:
+        ids = [t.id for t in s.tracks]
+        what = (f"resumed {len(ids)} victims (ids {', '.join(map(str, ids))}; new ones from {s.next_id}) at mission time "
+                f"{s.clock_ns / 1e9:.1f} s, start {s.runs}")
+    elif state.kept_aside is not None:
+        what = (f"a new mission (--fresh: the old state kept as {state.kept_aside}; victim ids from {s.next_id}"
+                + (f"; {state.warning}" if state.warning else "") + ")")
+    else:
+        what = f"no victims kept yet (start {s.runs})"
+    if log:
+        print(f"sarbot robot: victims state {state.path} ({describe(state.mission)}): {what}", file=log, flush=True)
+    return state
+
+
 def run_robot(spec: MissionSpec, cfg: Config, listen=(), connect=(), realtime: bool = True,
-              map_path=None, record=None, log=None, linger_s: float = 0.0, external: Iterable[str] = ()) -> RobotResult:
+              map_path=None, record=None, log=None, linger_s: float = 0.0, external: Iterable[str] = (),
+              victims_state: VictimsState | None = None) -> RobotResult:
     """Run the mission of ``spec`` as the robot on the bus (robot name ``mission.robot_name``) until it
     ends; then keep serving the victim reports for ``linger_s`` (so a station can collect them).
     ``external``: names of nodes left out of the graph, their messages taken from the bus (see the module);
     they need ``realtime`` (a robot as fast as it can would not wait for them). The robot does not wait
     for them either: start them first (they connect once it listens); what goes out once, as the
-    mission's waypoints at time 0 for an external navigation, reaches only the nodes already up."""
+    mission's waypoints at time 0 for an external navigation, reaches only the nodes already up.
+    ``victims_state`` (:func:`open_victims_state`) goes to the victims node, which closes it."""
     topics = external_topics(external)
     if topics and not realtime:
         raise ValueError("external nodes need the robot in real time: as fast as it can, it would not wait for them")
+    if victims_state is not None and "victims" in topics:
+        raise ValueError("the victims state goes with the victims node, which runs in another process here")
+    try:
+        return _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state)
+    finally:
+        if victims_state is not None:
+            victims_state.close()  # if the node was never built
+
+
+def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state) -> RobotResult:
     with Bus(cfg.mission.robot_name, listen=listen, connect=connect) as bus:
         link = OperatorLink(bus, realtime)
         ext = ExternalLink(bus, topics) if topics else None
@@ -253,11 +296,18 @@ def run_robot(spec: MissionSpec, cfg: Config, listen=(), connect=(), realtime: b
             bus.serve(topic, lambda topic=topic: tap.latest(topic))
         graph_nodes: list[str] = []
 
+        def perception_node(name, c):
+            if name == "victims" and victims_state is not None:
+                from sarbot.nodes.victims import VictimsNode
+
+                return VictimsNode(c, c.sim.camera_x_m, state=victims_state)
+            return build_node(name, c)
+
         def builder(world, c, s):
-            if ext is None:
+            if ext is None and victims_state is None:
                 nodes = default_nodes(world, c, s)
             else:
-                perception = [build_node(n, c) for n in ("traversability", "victims") if n not in topics]
+                perception = [perception_node(n, c) for n in ("traversability", "victims") if n not in topics]
                 nodes = []
                 for n in robot_nodes(world, c, s, perception):
                     if n.name in topics:

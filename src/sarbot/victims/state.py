@@ -190,9 +190,9 @@ def _read(db: sqlite3.Connection, path: Path) -> tuple[dict, Saved] | None:
 
 class VictimsState:
     """The victims state file at ``path`` for ``mission`` (see the module); :attr:`saved` is what it held
-    at start (empty when new or ``fresh``), :attr:`kept_aside` the old file's new name after ``fresh`` (and :attr:`warning`
-    when its ids could not be carried over), :attr:`error` the last write's failure ("" when the file is
-    up to date)."""
+    at start (empty when new or ``fresh``), :attr:`kept_aside` the old file's new name after ``fresh``
+    (and :attr:`warning` when its ids could not be carried over), :attr:`error` the last write's
+    failure ("" when the file is up to date)."""
 
     def __init__(self, path: str | Path, mission: dict, *, fresh: bool = False):
         self.path = Path(path)
@@ -200,7 +200,6 @@ class VictimsState:
         self.kept_aside: Path | None = None
         self.warning = ""  # what ``fresh`` could not carry over
         self.error = ""
-        self.failures = 0
         self._written: dict[int, _Written] = {}
         self._db: sqlite3.Connection | None = None
         if not self.path.parent.is_dir():
@@ -231,14 +230,19 @@ class VictimsState:
         saved.runs += 1
         self.saved = saved
         self._written = {t.id: _Written(len(t.east), set(t.hits), saved.snapshots.get(t.id)) for t in saved.tracks}
-        self._transaction(lambda db: db.execute("UPDATE meta SET value = ? WHERE key = 'runs'", [str(saved.runs)]))
+        try:
+            self._transaction(lambda db: db.execute("UPDATE meta SET value = ? WHERE key = 'runs'", [str(saved.runs)]))
+        except sqlite3.Error as err:
+            self.close()
+            raise StateError(_explain(self.path, err)) from None
 
     # -- files -----------------------------------------------------------------------------------
     def _exists(self) -> bool:
         return self.path.exists() or Path(f"{self.path}-wal").exists()
 
     def _next_id_of_old(self) -> int:
-        """The old file's next id (0 when it cannot be read: then say so)."""
+        """The old file's next id (0 when it cannot be read: then say so); StateError when another robot
+        process holds it (its file is not to be set aside under it)."""
         try:
             db = _connect(self.path)
             try:
@@ -247,6 +251,8 @@ class VictimsState:
                 db.close()
             return 0 if found is None else found[1].next_id
         except (sqlite3.Error, StateError) as err:
+            if "in use" in _explain(self.path, err):
+                raise StateError(_explain(self.path, err)) from None
             self.warning = f"the old state could not be read, so victim ids start at 0 again ({err})"
             return 0
 
@@ -333,7 +339,6 @@ class VictimsState:
         try:
             self._transaction(write)
         except (sqlite3.Error, OSError) as err:
-            self.failures += 1
             self.error = f"victims state {self.path}: {err}"
             if isinstance(err, sqlite3.DatabaseError) and not isinstance(err, sqlite3.OperationalError):
                 self._start_over()  # the file itself is broken: keep it aside, write everything anew next time
