@@ -12,7 +12,7 @@ import signal
 import sys
 import threading
 
-from sarbot.cli.run import _check_lambda, _check_strategy, _resolution, _writable
+from sarbot.cli.run import _check_lambda, _check_strategy, _resolution, _writable, add_state_flags
 from sarbot.config import load_config
 from sarbot.nodes.build import NODE_NAMES
 
@@ -134,15 +134,6 @@ def add_commands(sub) -> None:
     ns.add_argument("--connect", action="append", default=[], metavar="ENDPOINT", help="Zenoh endpoint of the robot")
     ns.add_argument("--sim-time", dest="sim_time", action="store_true", help="each node on the robot's clock (see sarbot node)")
     ns.set_defaults(func=_nodes)
-
-
-def add_state_flags(p) -> None:
-    """``--victims-state FILE`` and ``--fresh``, for the live robot (``sarbot robot``, ``sarbot run``)."""
-    p.add_argument("--victims-state", dest="victims_state", default=None, metavar="FILE",
-                   help="SQLite file the robot keeps its victims in and goes on from when restarted on the same "
-                        "mission (default: config mission.victims_state_path; '': none)")
-    p.add_argument("--fresh", action="store_true",
-                   help="start a new mission: the victims kept from an earlier one are set aside (FILE.old)")
 
 
 def add_bench(bsub) -> None:

@@ -13,6 +13,15 @@ from sarbot.config import load_config
 _RES = re.compile(r"^(\d{1,4})x(\d{1,4})$")
 
 
+def add_state_flags(p) -> None:
+    """``--victims-state FILE`` and ``--fresh``, for the live robot (``sarbot robot``, ``sarbot run``)."""
+    p.add_argument("--victims-state", dest="victims_state", default=None, metavar="FILE",
+                   help="SQLite file the robot keeps its victims in and goes on from when restarted on the same "
+                        "mission (default: config mission.victims_state_path; '': none)")
+    p.add_argument("--fresh", action="store_true",
+                   help="start a new mission: the victims kept from an earlier one are set aside (FILE.old)")
+
+
 def _resolution(text: str | None) -> tuple[int, int] | None:
     if text is None:
         return None
@@ -121,7 +130,6 @@ def add_commands(subparsers) -> None:
                      help="keep the station's page up this long after the mission ends (default 30)")
     run.add_argument("--time-limit", dest="time_limit", type=float, default=None, metavar="S",
                      help="simulated-time limit in s (default mission.time_limit_s)")
-    from sarbot.cli.robot import add_state_flags
 
     add_state_flags(run)
     run.set_defaults(func=_run)
