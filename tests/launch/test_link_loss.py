@@ -1,0 +1,85 @@
+"""The operator's link drops while they drive the robot (teleoperation): the robot, in its own process,
+stops within 0.5 s of its time after the last joystick message, and drove on the joystick before."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+from sarbot import msgs
+from sarbot.bus import Bus
+from tests.launch.helpers import free_port, wait_until
+
+SARBOT = str(Path(sys.executable).with_name("sarbot"))
+
+
+def test_in_teleoperation_the_robot_stops_when_the_operators_link_drops(tmp_path):
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    log = tmp_path / "robot.log"
+    with log.open("wb") as out:
+        robot = subprocess.Popen([SARBOT, "robot", "--listen", endpoint, "--scenario", "field", "--seed", "3",
+                                  "--resolution", "160x120", "--time-limit", "120", "--fast", "--victims-state", ""],
+                                 stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, cwd=tmp_path)
+    odom: list[msgs.Odometry] = []
+    clock = {"ns": None}
+    lock = threading.Lock()
+    watcher = operator = None
+    try:
+        watcher = Bus(connect=[endpoint])  # the robot's own side: it stays when the operator's link drops
+
+        def on_odom(m: msgs.Odometry) -> None:
+            with lock:
+                odom.append(m)
+
+        def on_clock(m: msgs.Clock) -> None:
+            clock["ns"] = m.stamp_ns
+
+        watcher.subscribe("sensors/odometry", on_odom)
+        watcher.subscribe("clock", on_clock)
+        assert wait_until(lambda: clock["ns"] is not None, 120), log.read_text()[-2000:]
+        operator = Bus(connect=[endpoint])  # the station's link
+
+        def send(v: float) -> int:
+            now = clock["ns"]
+            operator.publish("operator/control", msgs.OperatorControl(mode="teleoperation", stamp_ns=now))
+            operator.publish("operator/joystick", msgs.Joystick(v_mps=v, alpha_rad=0.0, stamp_ns=now))
+            return now
+
+        start = clock["ns"]
+        last = start
+        while clock["ns"] - start < 4 * msgs.NS_PER_S and robot.poll() is None:  # 4 s of the robot's time, forward
+            last = send(0.6)
+            time.sleep(0.05)
+        operator.close()  # the link drops: no message from the operator after `last`
+        operator = None
+        assert wait_until(lambda: clock["ns"] - last > 3 * msgs.NS_PER_S or robot.poll() is not None, 120)
+        assert robot.poll() is None, log.read_text()[-2000:]
+    finally:
+        if operator is not None:
+            operator.close()
+        if watcher is not None:
+            watcher.close()
+        robot.terminate()
+        try:
+            robot.wait(20)
+        except subprocess.TimeoutExpired:
+            robot.kill()
+    with lock:
+        od = sorted(odom, key=lambda m: m.stamp_ns)
+
+    def pos(t_ns: int) -> tuple[float, float]:
+        m = min(od, key=lambda m: abs(m.stamp_ns - t_ns))
+        return m.x_m, m.y_m
+
+    def dist(a, b) -> float:
+        return math.hypot(a[0] - b[0], a[1] - b[1])
+
+    second = msgs.NS_PER_S
+    # it drove on the joystick: over 1 m in the last 2 s before the drop (0.6 m/s asked)
+    assert dist(pos(last - 2 * second), pos(last)) > 0.8, od[-5:]
+    # and stood within 0.5 s of the last message: at most a few cm between 0.5 s and 3 s after it
+    assert dist(pos(last + second // 2), pos(last + 3 * second)) < 0.05
