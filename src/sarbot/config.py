@@ -10,15 +10,22 @@ model lives beside the code that uses it when it is only used there.
 
 from __future__ import annotations
 
+import difflib
+import json
+import math
+import re
+import stat
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 
 class Section(BaseModel):
-    """Base of every config section: unknown keys are errors, values are frozen."""
+    """Base of every config section: unknown keys are errors, values are frozen. A file's values are
+    checked strictly (:func:`config_from_dict`): no ``true`` for a number, no ``"1"`` for a float, no
+    ``.inf``/``.nan`` where a finite number is meant."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -776,45 +783,291 @@ class Config(Section):
 
 
 class ConfigError(ValueError):
-    """A config file that cannot be read or does not validate; the message names the key."""
+    """A config file that cannot be read or does not validate. The text is one line naming the file,
+    the key by its dotted path (``control.fusion.lambda``, ``station.background_bounds[2]``), what
+    was wrong and what was expected."""
 
 
-def _format_errors(err: ValidationError, source: str) -> str:
-    lines = [f"invalid config {source}:"]
-    for e in err.errors():
-        key = ".".join(str(p) for p in e["loc"]) or "(top level)"
-        if e["type"] == "extra_forbidden":
-            lines.append(f"  {key}: unknown key")
+# What a config file may be: a few KiB of YAML. Anything larger is not one (or a runaway alias).
+MAX_CONFIG_BYTES = 1 << 20
+_MAX_VALUES = 100_000  # values in one document, YAML aliases counted each time they are used
+_MAX_DEPTH = 32
+_MAX_ERRORS_SHOWN = 5
+# Keys where an infinite value is meant (YAML ``.inf``); everywhere else a number must be finite.
+# control.fusion.p = .inf: goal programming with the Chebyshev distance.
+_INFINITY_ALLOWED = frozenset({("control", "fusion", "p")})
+
+
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader that also reads ``1e-3`` and ``2E5`` as numbers (YAML 1.2; PyYAML's
+    YAML 1.1 rules need a dot, ``1.0e-3``, and would make a string of them). Quoted scalars stay
+    strings: ``"1"`` is not a number."""
+
+
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float",
+                              re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"), list("-+0123456789"))
+
+
+def _dotted(path: tuple) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) and not isinstance(p, bool) else (("." if out else "") + str(p))
+    return out or "(top level)"
+
+
+def _show(v: Any) -> str:
+    """A value as the YAML user wrote it, short."""
+    if v is True or v is False:
+        return "true" if v else "false"
+    if v is None:
+        return "null"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return ".nan"
+        if math.isinf(v):
+            return ".inf" if v > 0 else "-.inf"
+        return repr(v)
+    if isinstance(v, int):
+        s = str(v)
+        return s if len(s) <= 30 else s[:12] + f"... ({len(s)} digits)"
+    if isinstance(v, str):
+        r = repr(v)
+        return r if len(r) <= 42 else r[:38] + "...'"
+    if isinstance(v, dict):
+        return "a mapping"
+    if isinstance(v, (list, tuple)):
+        return f"a list of {len(v)}"
+    return f"a {type(v).__name__}"
+
+
+def _check_values(data: dict, source: str) -> tuple[list[tuple[tuple, str]], bool]:
+    """What pydantic does not see in the raw YAML: non-finite numbers (``.inf``, ``.nan``), keys that
+    are not strings, values YAML has but a config has not (dates, binary, sets), alias loops, depth
+    and size. Returns the errors (path, text) and whether they keep the document from validation."""
+    errors: list[tuple[tuple, str]] = []
+    blocking = False
+    count = 0
+
+    def walk(v: Any, path: tuple, parents: frozenset) -> None:
+        nonlocal blocking, count
+        count += 1
+        if count > _MAX_VALUES:
+            raise ConfigError(f"invalid config {source}: more than {_MAX_VALUES} values (YAML aliases expanded); "
+                              f"expected a config of a few hundred keys")
+        if len(path) > _MAX_DEPTH:
+            errors.append((path, f"nested more than {_MAX_DEPTH} levels deep; expected a config section"))
+            blocking = True
+            return
+        if isinstance(v, (dict, list)):
+            if id(v) in parents:
+                errors.append((path, "refers to itself (a YAML alias loop); expected a value"))
+                blocking = True
+                return
+            parents = parents | {id(v)}
+        if isinstance(v, dict):
+            for k, x in v.items():
+                if not isinstance(k, str):
+                    errors.append((path, f"key {_show(k)} is not a name; expected a key name (text)"))
+                    blocking = True
+                    continue
+                walk(k, path + (k,), parents)  # a key's text must be valid, too
+                count -= 1
+                walk(x, path + (k,), parents)
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                walk(x, path + (i,), parents)
+        elif isinstance(v, float):
+            if not math.isfinite(v) and not (v == math.inf and path in _INFINITY_ALLOWED):
+                errors.append((path, f"expected a finite number, got {_show(v)}"))
+        elif isinstance(v, str):
+            try:
+                v.encode("utf-8")
+            except UnicodeEncodeError:
+                errors.append((path, f"text {_show(v)} is not valid Unicode; expected text"))
+                blocking = True
+        elif not (v is None or isinstance(v, (bool, int))):
+            errors.append((path, f"a YAML {type(v).__name__} is not a config value; expected a number, "
+                                 f"text, true/false, null, a list or a mapping"))
+            blocking = True
+
+    walk(data, (), frozenset())
+    return errors, blocking
+
+
+def _section_at(path: tuple) -> type[BaseModel] | None:
+    """The config section at ``path`` (a key path into :class:`Config`), if it is one."""
+    cls: type[BaseModel] = Config
+    for part in path:
+        field = next((f for n, f in cls.model_fields.items() if part in (n, f.alias)), None)
+        if field is None:
+            return None
+        models = [t for t in (field.annotation, *get_args(field.annotation))
+                  if isinstance(t, type) and issubclass(t, BaseModel)]
+        if not models:
+            return None
+        cls = models[0]
+    return cls
+
+
+def _tuple_length(path: tuple) -> int | None:
+    """How many values the tuple-typed key at ``path`` holds (None: not a fixed-length tuple)."""
+    section = _section_at(path[:-1]) if path else None
+    field = None if section is None else next(
+        (f for n, f in section.model_fields.items() if path[-1] in (n, f.alias)), None)
+    for t in () if field is None else (field.annotation, *get_args(field.annotation)):
+        args = get_args(t)
+        if getattr(t, "__origin__", None) is tuple and args and Ellipsis not in args:
+            return len(args)
+    return None
+
+
+def _value_at(data: Any, loc: tuple) -> tuple[tuple, Any]:
+    """The part of pydantic's ``loc`` that is a key path into ``data`` (without union members' tags),
+    and the value there."""
+    path, node = (), data
+    for part in loc:
+        if isinstance(node, dict) and isinstance(part, str) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
         else:
-            lines.append(f"  {key}: {e['msg']} (got {e.get('input')!r})")
-    return "\n".join(lines)
+            break
+        path += (part,)
+    return path, node
+
+
+_EXPECTED = {"a valid number": "a number", "a valid integer": "an integer", "a valid boolean": "true or false",
+             "a valid string": "text", "a valid array": "a list", "a valid tuple": "a list", "a valid list": "a list",
+             "an object": "a mapping", "a valid dictionary": "a mapping", "a finite number": "a finite number"}
+
+
+def _pydantic_errors(err: ValidationError, data: dict) -> list[tuple[tuple, str]]:
+    """pydantic's errors as (path, text), one per key: the alternatives of a union merged."""
+    expected: dict[tuple, list[str]] = {}
+    texts: dict[tuple, str] = {}
+    listed: set[tuple] = set()  # sections whose keys were listed once already
+    for e in err.errors(include_url=False):
+        loc = tuple(e["loc"])
+        path, value = _value_at(data, loc)
+        msg = re.sub(r"\s*\n\s*", " ", str(e["msg"]))
+        ctx = e.get("ctx") or {}
+        if e["type"] == "extra_forbidden":
+            section = _section_at(path[:-1])
+            keys = [f.alias or n for n, f in section.model_fields.items()] if section is not None else []
+            near = difflib.get_close_matches(str(path[-1]), keys, n=1)
+            if near:
+                texts.setdefault(path, f"unknown key (did you mean {near[0]}?)")
+            elif path[:-1] in listed or not keys:
+                texts.setdefault(path, "unknown key")
+            else:
+                listed.add(path[:-1])
+                shown = ", ".join(keys[:12]) + (", ..." if len(keys) > 12 else "")
+                texts.setdefault(path, f"unknown key; expected one of {shown}")
+        elif e["type"] == "missing" and isinstance(value, list):  # a tuple given too few values
+            n = _tuple_length(path)
+            texts.setdefault(path, f"expected {n or 'more'} values, got {_show(value)}")
+        elif e["type"] in ("too_long", "too_short") and isinstance(value, list):
+            n = _tuple_length(path)
+            bound = "at most" if e["type"] == "too_long" else "at least"
+            want = n if n is not None else f"{bound} {ctx.get('max_length', ctx.get('min_length'))}"
+            texts.setdefault(path, f"expected {want} values, got {_show(value)}")
+        elif e["type"] == "value_error":
+            texts.setdefault(path, msg.removeprefix("Value error, "))
+        elif e["type"] == "missing":
+            texts.setdefault(tuple(loc), "missing; expected a value")
+        elif msg.startswith("Input should be "):
+            want = msg.removeprefix("Input should be ")
+            want = _EXPECTED.get(want, want)
+            if want.startswith(("greater", "less")):
+                want = "a number " + want
+            if want not in expected.setdefault(path, []):
+                expected[path].append(want)
+            texts.setdefault(path, "")
+            texts[path] = f"expected {' or '.join(expected[path])}, got {_show(value)}"
+        else:
+            texts.setdefault(path, f"{msg[:1].lower()}{msg[1:]} (got {_show(value)})")
+    return list(texts.items())
+
+
+def _one_line(errors: list[tuple[tuple, str]], source: str) -> str:
+    seen: dict[tuple, str] = {}
+    for path, text in errors:
+        if any(len(q) > len(path) and q[:len(path)] == path for q, _ in errors):
+            continue  # a section's own check of a value already refused beneath it
+        seen.setdefault(path, text)
+    parts = [text if path == () else f"{_dotted(path)}: {text}" for path, text in seen.items()]
+    more = len(parts) - _MAX_ERRORS_SHOWN
+    if more > 0:
+        parts = parts[:_MAX_ERRORS_SHOWN] + [f"and {more} more"]
+    return re.sub(r"\s*\n\s*", " ", f"invalid config {source}: " + "; ".join(parts))
 
 
 def config_from_dict(data: dict[str, Any] | None, source: str = "<dict>") -> Config:
-    """Validate a mapping (as read from YAML) into a :class:`Config`."""
+    """Validate a mapping (as read from YAML) into a :class:`Config`, strictly: a number must be a
+    number (not ``true``, not ``"1"``; an integer where an integer is meant), finite (except where
+    infinity is meant), text must be text, true/false a boolean, and every key known.
+    :class:`ConfigError` (one line naming ``source`` and each key path) otherwise."""
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise ConfigError(f"invalid config {source}: expected a mapping at top level, got {type(data).__name__}")
-    try:
-        return Config.model_validate(data)
-    except ValidationError as err:
-        raise ConfigError(_format_errors(err, source)) from None
+        raise ConfigError(f"invalid config {source}: expected a mapping of sections at the top level, got {_show(data)}")
+    errors, blocking = _check_values(data, source)
+    if not blocking:
+        try:
+            # JSON mode: strict, yet YAML's lists are the tuples some keys are (pydantic's strict
+            # Python mode would take no list for a tuple)
+            cfg = Config.model_validate_json(json.dumps(data), strict=True)
+        except ValidationError as err:
+            errors += _pydantic_errors(err, data)
+        else:
+            if not errors:
+                return cfg
+    raise ConfigError(_one_line(errors, source))
+
+
+def _yaml_problem(err: Exception) -> str:
+    mark = getattr(err, "problem_mark", None)
+    problem = getattr(err, "problem", None) or str(err)
+    where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark is not None else ""
+    return re.sub(r"\s*\n\s*", " ", where + str(problem))
 
 
 def load_config(path: str | Path | None = None) -> Config:
-    """Load and validate the YAML config at ``path``; ``None`` gives the defaults."""
+    """Load and validate the YAML config at ``path``; ``None`` gives the defaults. A file that cannot be
+    read (missing, a directory, not a regular file, unreadable), is larger than
+    :data:`MAX_CONFIG_BYTES`, is empty, is not UTF-8 or not YAML, or does not validate
+    (:func:`config_from_dict`) raises :class:`ConfigError`: one line naming the file."""
     if path is None:
         return Config()
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        st = path.stat()
+        if stat.S_ISDIR(st.st_mode):
+            raise ConfigError(f"cannot read config {path}: it is a directory; expected a YAML file")
+        if not stat.S_ISREG(st.st_mode):  # a FIFO would block, /dev/zero never end
+            raise ConfigError(f"cannot read config {path}: not a regular file (a device, pipe or socket); "
+                              f"expected a YAML file")
+        with path.open("rb") as f:
+            raw = f.read(MAX_CONFIG_BYTES + 1)
     except OSError as err:
-        raise ConfigError(f"cannot read config {path}: {err.strerror}") from None
+        raise ConfigError(f"cannot read config {path}: {err.strerror or err}") from None
+    if len(raw) > MAX_CONFIG_BYTES:
+        raise ConfigError(f"config {path} is larger than {MAX_CONFIG_BYTES} bytes; expected a YAML config of a few KiB")
     try:
-        data = yaml.safe_load(text)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"config {path} is not UTF-8 text (byte 0x{raw[err.start]:02x} at offset {err.start}); "
+                          f"expected a YAML file") from None
+    if not text.strip():
+        raise ConfigError(f"config {path} is empty; expected a mapping of sections (write {{}} for the defaults)")
+    try:
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
     except yaml.YAMLError as err:
-        raise ConfigError(f"config {path} is not valid YAML: {err}") from None
+        raise ConfigError(f"config {path} is not valid YAML ({_yaml_problem(err)})") from None
+    except RecursionError:
+        raise ConfigError(f"config {path} is not valid YAML (nested too deeply); expected a config of sections") from None
+    except (ValueError, TypeError, OverflowError) as err:  # a bad explicit tag's value, e.g. !!float abc
+        raise ConfigError(f"config {path} is not valid YAML ({_yaml_problem(err)})") from None
     return config_from_dict(data, str(path))
 
 

@@ -9,6 +9,8 @@ parser to a callable ``func(args) -> int``.
 from __future__ import annotations
 
 import argparse
+import os
+import re
 import sys
 
 from sarbot import __version__
@@ -52,16 +54,56 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line(text: object) -> str:
+    return re.sub(r"\s*\n\s*", " ", str(text)).strip()
+
+
+def _os_error(err: OSError) -> str:
+    """``<file>: <reason>`` of an OSError (the file, when it names one)."""
+    reason = err.strerror or _one_line(err) or type(err).__name__
+    names = [str(n) for n in (err.filename, err.filename2) if n is not None]
+    return f"{' -> '.join(names)}: {reason}" if names else reason
+
+
+def _drop_stdout() -> None:
+    """Point the process's stdout at /dev/null: what is left in its buffer cannot be written, and Python
+    would say so with a traceback when it flushes it on exit."""
+    if sys.stdout is not sys.__stdout__:  # captured (a test): leave it
+        return
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one ``sarbot`` command: the config (``--config``) is validated before any command starts;
+    a bad config, a bad value (ValueError) and a failed file operation (OSError: permission denied,
+    disk full, a file where a folder is expected) end it with one line on stderr and exit code 2.
+    argparse's own errors (a flag's type) keep their usage line."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        if getattr(args, "config", None) is not None:
+            load_config(args.config)  # every command, whether it reads the config or not
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()  # a full disk or a closed pipe shows here, not after main returned
+        return code
     except ConfigError as err:
-        print(f"sarbot: {err}", file=sys.stderr)
+        print(f"sarbot: {_one_line(err)}", file=sys.stderr)
         return 2
-    except (ValueError, FileNotFoundError) as err:
-        print(f"sarbot: error: {err}", file=sys.stderr)
+    except BrokenPipeError:  # the reader went away (`sarbot ... | head`): nothing more to say
+        _drop_stdout()
+        return 2
+    except OSError as err:
+        if err.filename is None:  # stdout's own failure (a full disk): not again when Python exits
+            _drop_stdout()
+        print(f"sarbot: error: {_os_error(err)}", file=sys.stderr)
+        return 2
+    except ValueError as err:
+        print(f"sarbot: error: {_one_line(err)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("sarbot: interrupted", file=sys.stderr)
