@@ -123,8 +123,8 @@ class CameraInfo(msgspec.Struct, frozen=True):
     def __post_init__(self) -> None:
         if not (self.width > 0 and self.height > 0 and self.fx > 0 and self.fy > 0 and self.baseline_m > 0):
             raise MessageError(f"CameraInfo needs positive width, height, fx, fy and baseline_m, got {self}")
-        if not (math.isfinite(self.cx) and math.isfinite(self.cy)):
-            raise MessageError(f"CameraInfo cx, cy must be finite, got {self.cx}, {self.cy}")
+        if not all(math.isfinite(v) for v in (self.fx, self.fy, self.cx, self.cy, self.baseline_m)):
+            raise MessageError(f"CameraInfo fx, fy, cx, cy and baseline_m must be finite, got {self}")
 
 
 class StereoFrame(Message, frozen=True, kw_only=True, tag="sarbot.StereoFrame/1"):
@@ -260,6 +260,16 @@ class GnssFix(Message, frozen=True, kw_only=True, tag="sarbot.GnssFix/1"):
             raise MessageError(f"GnssFix.lat_deg must lie in [-90, 90], got {self.lat_deg}")
         if self.lon_deg is not None and not -180.0 <= self.lon_deg <= 180.0:
             raise MessageError(f"GnssFix.lon_deg must lie in [-180, 180], got {self.lon_deg}")
+        for name, lo, hi in (("speed_mps", 0.0, math.inf), ("hdop", 0.0, math.inf), ("time_utc_s", 0.0, 86401.0)):
+            v = getattr(self, name)
+            if v is not None and not lo <= v < hi:
+                raise MessageError(f"GnssFix.{name} must lie in [{lo:g}, {hi:g}), got {v}")
+        if self.course_rad is not None and not 0.0 <= self.course_rad < 2 * math.pi:
+            raise MessageError(f"GnssFix.course_rad must lie in [0, 2π) (clockwise from north), got {self.course_rad}")
+        for name in ("quality", "num_satellites"):
+            v = getattr(self, name)
+            if v is not None and not 0 <= v <= 99:
+                raise MessageError(f"GnssFix.{name} must lie in [0, 99], got {v}")
 
 
 class Odometry(Message, frozen=True, kw_only=True, tag="sarbot.Odometry/1"):
@@ -464,8 +474,10 @@ class OccupancyGrid(Message, frozen=True, kw_only=True, tag="sarbot.OccupancyGri
     def __post_init__(self) -> None:
         super().__post_init__()
         _array(self, "cells", 2)
-        if not self.resolution_m > 0:
-            raise MessageError(f"OccupancyGrid.resolution_m must be > 0, got {self.resolution_m}")
+        if not (self.resolution_m > 0 and math.isfinite(self.resolution_m)):
+            raise MessageError(f"OccupancyGrid.resolution_m must be finite and > 0, got {self.resolution_m}")
+        if not all(math.isfinite(v) for v in self.origin_m):
+            raise MessageError(f"OccupancyGrid.origin_m must be finite, got {self.origin_m}")
 
 
 class OperatorControl(Message, frozen=True, kw_only=True, tag="sarbot.OperatorControl/1"):
@@ -545,11 +557,15 @@ def _decode(decoders: dict, make, data: bytes | str, typ: type[Message]) -> Mess
         raise
     except (msgspec.DecodeError, ValueError, TypeError, OverflowError) as err:
         raise MessageError(f"not a {typ.__name__} message: {err}") from None
+    except RecursionError:  # arrays nested thousands deep where an array's {dtype, shape, data} belongs
+        raise MessageError(f"not a {typ.__name__} message: nested too deeply") from None
+    except Exception as err:  # noqa: BLE001 - hostile bytes: whatever breaks, the caller gets a MessageError
+        raise MessageError(f"not a {typ.__name__} message: {type(err).__name__}: {err}") from None
 
 
 def decode(data: bytes, typ: type[Message]) -> Message:
     """A message of type ``typ`` from MessagePack; any bad payload (wrong type or version, truncated,
-    out of range) raises :class:`MessageError`."""
+    out of range, nested too deeply, random bytes) raises :class:`MessageError`, and nothing else does."""
     return _decode(_DECODERS, msgspec.msgpack.Decoder, data, typ)
 
 

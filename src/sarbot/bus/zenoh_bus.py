@@ -88,10 +88,8 @@ class Bus:
         def on_sample(sample: zenoh.Sample) -> None:
             try:
                 msg = msgs.decode(sample.payload.to_bytes(), typ)
-            except msgs.MessageError as err:
-                with self._lock:
-                    self.dropped[topic] += 1
-                    self.last_error[topic] = str(err)
+            except Exception as err:  # noqa: BLE001 - a MessageError; anything else must not reach Zenoh either
+                self._drop(topic, err)
                 return
             with self._lock:
                 self.received[topic] += 1
@@ -132,11 +130,16 @@ class Bus:
                 continue
             try:
                 out.append(msgs.decode(reply.ok.payload.to_bytes(), typ))
-            except msgs.MessageError as err:
-                with self._lock:
-                    self.dropped[topic] += 1
-                    self.last_error[topic] = str(err)
+            except Exception as err:  # noqa: BLE001 - dropped and counted, as on_sample
+                self._drop(topic, err)
         return out
+
+    def _drop(self, topic: str, err: Exception) -> None:
+        """Count a payload on ``topic`` that did not decode (and keep why, one line, short)."""
+        text = str(err) if isinstance(err, msgs.MessageError) else f"{type(err).__name__}: {err}"
+        with self._lock:
+            self.dropped[topic] += 1
+            self.last_error[topic] = " ".join(text.split())[:300]
 
     def close(self) -> None:
         for s in self._subscribers:
