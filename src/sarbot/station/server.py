@@ -364,6 +364,16 @@ def _given_token(params, headers, cookies) -> str:
             or cookies.get(COOKIE, ""))
 
 
+def _ident(obj) -> int | str | None:
+    """A command's ``id`` (echoed in the reply): an integer (not true/false) or a short text, else None."""
+    ident = obj.get("id") if isinstance(obj, dict) else None
+    if isinstance(ident, bool) or not isinstance(ident, (int, str)):
+        return None
+    if isinstance(ident, str):
+        return ident[:64]
+    return ident if -2**53 <= ident <= 2**53 else None  # what the page's numbers hold exactly
+
+
 def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background: SiteBackground | None = None) -> FastAPI:
     """The station's ASGI app over ``bridge``; every route checks ``token``; ``background``: the
     picture under the map (none: the map has no background)."""
@@ -385,7 +395,8 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
     def command(obj, source: str) -> dict:
         """Check and carry out one command: the reply for the page (``ack`` or ``refused``)."""
         kind = obj.get("type") if isinstance(obj, dict) else None
-        ident = obj.get("id") if isinstance(obj, dict) and isinstance(obj.get("id"), (int, str)) else None
+        kind = kind if isinstance(kind, str) and kind in cmds.TYPES else None  # echoed only when it is one
+        ident = _ident(obj)
         try:
             cmd = cmds.parse_command(obj, bridge.limits, bridge.frame)
             result = bridge.execute(cmd)
@@ -393,8 +404,9 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
             bridge.refuse(str(err), source)
             return {"type": "refused", "id": ident, "command": kind, "reason": str(err)}
         except Exception as err:  # noqa: BLE001 - a command must never take the station down
-            bridge.refuse(f"{kind}: could not be carried out: {err}", source)
-            return {"type": "refused", "id": ident, "command": kind, "reason": f"{kind}: could not be carried out: {err}"}
+            reason = f"{kind}: could not be carried out: {cmds._short(str(err), 200)}"
+            bridge.refuse(reason, source)
+            return {"type": "refused", "id": ident, "command": kind, "reason": reason}
         if isinstance(cmd, cmds.Ping):
             return {"type": "pong", "id": ident, "t": cmd.t, "server_ns": time.time_ns()}
         return {"type": "ack", "id": ident, "command": kind, **result}
@@ -417,7 +429,7 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
     async def post_command(request: Request) -> JSONResponse:
         try:
             obj = json.loads(await request.body())
-        except ValueError:
+        except (ValueError, RecursionError):  # RecursionError: arrays nested thousands deep
             reason = "the body must be one JSON command object with a type"
             bridge.refuse(reason, "api")
             return JSONResponse({"type": "refused", "command": None, "reason": reason}, status_code=400)
@@ -428,7 +440,7 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
     async def decide(victim_id: int, request: Request) -> JSONResponse:
         try:
             body = json.loads(await request.body() or b"{}")
-        except ValueError:
+        except (ValueError, RecursionError):
             body = None
         obj = {"type": "decision", "victim_id": victim_id, "decision": body.get("decision") if isinstance(body, dict) else body}
         reply = await asyncio.to_thread(command, obj, "api")
@@ -526,6 +538,7 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
                 await asyncio.sleep(push_s)
 
         pusher = asyncio.create_task(push())
+        last_id = None  # the page numbers its commands 1, 2, 3, ...: an id again or lower is a replayed frame
         try:
             while True:
                 msg = await ws.receive()
@@ -539,11 +552,20 @@ def make_app(bridge: StationBridge, token: str, push_s: float = 0.25, background
                     continue
                 try:
                     obj = json.loads(text)
-                except ValueError:
-                    reason = "a command must be JSON: " + text[:60]
+                except (ValueError, RecursionError):  # RecursionError: arrays nested thousands deep
+                    reason = "a command must be JSON: " + repr(text[:60])[1:-1]
                     bridge.refuse(reason, "console")
                     await send({"type": "refused", "id": None, "command": None, "reason": reason})
                     continue
+                ident = _ident(obj)
+                if isinstance(ident, int):
+                    if last_id is not None and ident <= last_id:
+                        reason = (f"command id {ident} again or out of order (the last was {last_id}): a replayed "
+                                  f"frame is not carried out; ids must increase on a connection")
+                        bridge.refuse(reason, "console")
+                        await send({"type": "refused", "id": ident, "command": None, "reason": reason})
+                        continue
+                    last_id = ident
                 await send(await asyncio.to_thread(command, obj, "console"))
         except Exception:  # noqa: BLE001 - the page went away mid-send
             pass
