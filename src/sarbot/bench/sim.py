@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
@@ -22,8 +23,8 @@ def bench_sim(scenario: str, seed: int, config: Config | None = None, repeats: i
     from sarbot.sim.truth import frame_truth
     from sarbot.sim.world import Simulator
 
-    if repeats <= 0 or seconds <= 0:
-        raise ValueError("repeats and seconds must be positive")
+    if not (isinstance(repeats, int) and repeats > 0 and math.isfinite(seconds) and seconds > 0):
+        raise ValueError(f"repeats and seconds must be positive (finite), got repeats {repeats!r}, seconds {seconds!r}")
     res: dict = {"scenario": scenario, "seed": seed}
     for w, h in SIZES:
         with Simulator(scenario, config, w, h).reset(seed=seed) as sim:

@@ -18,16 +18,17 @@ def _bench_pair(config: Config, source: str | None, width: int, height: int):
     import cv2
 
     if source:
-        from sarbot.perception.stereo_dataset import open_stereo_dataset, read_image
+        from sarbot.perception.stereo_dataset import StereoDataset, open_stereo_dataset, read_pair
 
-        frame = open_stereo_dataset(source).frames[0]
-        left, right = read_image(frame.left), read_image(frame.right)
+        dataset = source if isinstance(source, StereoDataset) else open_stereo_dataset(source)
+        frame = dataset.frames[0]
+        left, right = read_pair(frame)
         camera = frame.camera
         if camera.size != (width, height):
             left = cv2.resize(left, (width, height), interpolation=cv2.INTER_AREA)
             right = cv2.resize(right, (width, height), interpolation=cv2.INTER_AREA)
             camera = camera.scaled(width, height)
-        return left, right, camera, f"{Path(source).name}:{frame.name}"
+        return left, right, camera, f"{Path(dataset.root).name}:{frame.name}"
     from sarbot.perception.synthetic import DEMO_BOXES, render_pair
 
     camera = StereoCamera.from_config(config.camera).scaled(width, height)
@@ -35,15 +36,19 @@ def _bench_pair(config: Config, source: str | None, width: int, height: int):
     return pair.left, pair.right, camera, "synthetic plane + boxes"
 
 
-def bench_traversability(config: Config, sizes: list[tuple[int, int]], repeat: int, source: str | None) -> list[dict]:
+def bench_traversability(config: Config, sizes: list[tuple[int, int]], repeat: int, source=None) -> list[dict]:
     """Median per-stage and whole-pipeline times (ms) of the traversability pipeline at each size.
 
     Stage times are the pipeline's own (``TraversabilityResult.timings_ms``):
     disparity (SGBM, incl. grey conversion and invalid marking), v_disparity
     (binning + histogram), hough (line search + refinement), masks (ground profile,
     band, labels, obstacle function). ``total_ms`` is the wall time of
-    ``TraversabilityEstimator.process``, validation included.
+    ``TraversabilityEstimator.process``, validation included. ``source``: a stereo dataset (its path or
+    the opened :class:`~sarbot.perception.stereo_dataset.StereoDataset`) whose first frame is timed, else
+    the synthetic scene.
     """
+    if isinstance(repeat, bool) or not isinstance(repeat, int) or repeat < 1:
+        raise ValueError(f"repeat must be a whole number >= 1, got {repeat!r}")
     from sarbot.perception.traversability import TraversabilityEstimator
 
     rows = []

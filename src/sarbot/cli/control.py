@@ -5,7 +5,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sarbot.cli._outputs import check_out_dir, staged_files
 from sarbot.config import load_config
+
+
+def _check_seed(seed: int) -> None:
+    if seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {seed}")
 
 
 def _cfg_with_lambda(args):
@@ -33,10 +39,15 @@ def _demo(args) -> int:
             for n in SCENES:
                 print(f"{n:<10} {SCENES[n]().description}")
         return 0
+    from sarbot.control.demo import MAX_GPS_NOISE_M
+
     cfg = _cfg_with_lambda(args)
     scene = get_scene(args.scene)
-    if not args.gps_noise >= 0:
-        raise ValueError(f"--gps-noise must be >= 0 m, got {args.gps_noise}")
+    if not 0.0 <= args.gps_noise <= MAX_GPS_NOISE_M:
+        raise ValueError(f"--gps-noise must be 0 to {MAX_GPS_NOISE_M:g} m (a standard deviation), got {args.gps_noise:g}")
+    _check_seed(args.seed)
+    if args.out:
+        check_out_dir(args.out, "--out")
     res = run_demo(scene, cfg, strategy=args.strategy, seed=args.seed, gps_noise_m=args.gps_noise,
                    use_map=not args.no_map)
     out = res.as_dict()
@@ -45,13 +56,13 @@ def _demo(args) -> int:
         from sarbot.control.plots import plot_heatmaps, plot_path
 
         d = Path(args.out)
-        d.mkdir(parents=True, exist_ok=True)
         stem = f"{scene.name}_{res.strategy}"
-        pics = [str(plot_path(res, scene, d / f"{stem}_path.png"))]
-        heat = plot_heatmaps(res, ActionGrid.from_config(cfg.control.grid), d / f"{stem}_heatmaps.png")
-        if heat is not None:
-            pics.append(str(heat))
-        out["pictures"] = pics
+        with staged_files(d, "--out") as stage:
+            pics = [d / plot_path(res, scene, stage / f"{stem}_path.png").name]
+            heat = plot_heatmaps(res, ActionGrid.from_config(cfg.control.grid), stage / f"{stem}_heatmaps.png")
+            if heat is not None:
+                pics.append(d / heat.name)
+        out["pictures"] = [str(p) for p in pics]
     if args.json:
         print_json(out)
     else:
@@ -100,8 +111,8 @@ def add_commands(subparsers) -> None:
 
 
 def _fusion_cmd(args: argparse.Namespace) -> int:
-    from sarbot.cli._common import print_json
     from sarbot.bench.fusion import format_table, run_fusion_bench
+    from sarbot.cli._common import print_json
 
     config = load_config(args.config)
     rows = run_fusion_bench(repeats=args.repeat, cfg=config.control)
@@ -124,6 +135,7 @@ def _missions_cmd(args: argparse.Namespace) -> int:
     from sarbot.cli._common import print_json
     from sarbot.evaluation.missions import format_table, run_missions
 
+    _check_seed(args.seed)
     rows = run_missions(_cfg_with_lambda(args), seed=args.seed, use_map=not args.no_map)
     if args.json:
         print_json({"missions": rows})

@@ -3,8 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import math
 
+from sarbot.cli._outputs import check_out_dir, replaced_dir, staged_files
 from sarbot.config import load_config
+
+MAX_VIEW_FRAMES = 100
+MAX_BENCH_REPEATS = 1000
+MAX_BENCH_SECONDS = 3600.0
 
 
 def _common(p: argparse.ArgumentParser, frames: int | None = None) -> None:
@@ -39,24 +45,40 @@ def add_commands(subparsers) -> None:
     p = sub.add_parser("export-stereo", help="stereo pairs with calibration, obstacle masks and disparity (the layout sarbot eval traversability scores)")
     p.add_argument("out", help="output directory")
     _common(p, frames=50)
-    p.add_argument("--overwrite", action="store_true", help="write into a non-empty directory")
+    p.add_argument("--overwrite", action="store_true", help="replace a previous stereo export there (all of it)")
     p.set_defaults(func=_export_stereo)
 
     p = sub.add_parser("export-victims", help="images with YOLO victim labels, right images, calibration, poses, GPS, truth")
     p.add_argument("out", help="output directory")
     _common(p, frames=100)
-    p.add_argument("--overwrite", action="store_true", help="write into a non-empty directory")
+    p.add_argument("--overwrite", action="store_true", help="replace a previous victims export there (all of it)")
     p.set_defaults(func=_export_victims)
 
 
+def _check_seed(seed: int | None) -> None:
+    if seed is not None and seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {seed}")
+
+
+def _check(args, frames: tuple[int, int] | None = None) -> None:
+    """The flags every simulator command shares, checked before the world is built: --seed, --width,
+    --height, --frames (within ``frames``, inclusive)."""
+    from sarbot.sim.world import check_image_size
+
+    _check_seed(args.seed)
+    check_image_size(getattr(args, "width", None), getattr(args, "height", None), ("--width", "--height"))
+    if frames is not None and not frames[0] <= args.frames <= frames[1]:
+        raise ValueError(f"--frames must be {frames[0]} to {frames[1]}, got {args.frames}")
+
+
 def _sim(args):
+    from sarbot.sim.scenarios import check_scenario_name
     from sarbot.sim.world import Simulator
 
     cfg = load_config(args.config)
-    scenario = args.scenario or cfg.sim.scenario
+    scenario = check_scenario_name(args.scenario or cfg.sim.scenario)
     seed = cfg.sim.seed if args.seed is None else args.seed
-    if seed < 0:
-        raise ValueError(f"--seed must be >= 0, got {seed}")
+    _check_seed(seed)
     return Simulator(scenario, cfg, getattr(args, "width", None), getattr(args, "height", None)).reset(seed=seed)
 
 
@@ -80,6 +102,7 @@ def _waypoints(args) -> int:
     cfg = load_config(args.config)
     scenario = check_scenario_name(args.scenario or cfg.sim.scenario)
     seed = cfg.sim.seed if args.seed is None else args.seed
+    _check_seed(seed)
     scn = generate(scenario, seed, cfg.sim)
     frame = LocalFrame.from_config(cfg.navigation)
     pts = []
@@ -96,13 +119,15 @@ def _waypoints(args) -> int:
 
 
 def _view(args) -> int:
+    from pathlib import Path
+
     from sarbot.cli._common import print_json
     from sarbot.sim.viz import write_views
 
-    if args.frames < 0:
-        raise ValueError(f"--frames must be >= 0, got {args.frames}")
-    with _sim(args) as sim:
-        written = write_views(sim, args.out, args.frames)
+    _check(args, (0, MAX_VIEW_FRAMES))
+    out = check_out_dir(args.out, "--out")
+    with staged_files(out, "--out") as stage, _sim(args) as sim:
+        written = [str(out / Path(p).name) for p in write_views(sim, stage, args.frames)]
     if args.json:
         print_json({"written": written})
     else:
@@ -112,20 +137,26 @@ def _view(args) -> int:
 
 def _export_stereo(args) -> int:
     from sarbot.cli._common import print_json
-    from sarbot.sim.export import export_stereo
+    from sarbot.perception.stereo_dataset import SARBOT_STEREO_MARKER
+    from sarbot.sim.export import MAX_FRAMES, export_stereo
 
-    with _sim(args) as sim:
-        summary = export_stereo(sim, args.out, args.frames, progress=True, overwrite=args.overwrite)
+    _check(args, (1, MAX_FRAMES))
+    with replaced_dir(args.out, "output folder", args.overwrite, lambda d: (d / SARBOT_STEREO_MARKER).is_file(),
+                      f"a sarbot stereo dataset (no {SARBOT_STEREO_MARKER})") as stage, _sim(args) as sim:
+        summary = export_stereo(sim, stage, args.frames, progress=True) | {"out": str(args.out)}
     print_json(summary) if args.json else print(f"wrote {summary['frames']} stereo frames to {summary['out']}")
     return 0
 
 
 def _export_victims(args) -> int:
     from sarbot.cli._common import print_json
-    from sarbot.sim.export import export_victims
+    from sarbot.sim.export import MAX_FRAMES, export_victims
 
-    with _sim(args) as sim:
-        summary = export_victims(sim, args.out, args.frames, progress=True, overwrite=args.overwrite)
+    _check(args, (1, MAX_FRAMES))
+    with replaced_dir(args.out, "output folder", args.overwrite,
+                      lambda d: (d / "poses.jsonl").is_file() and (d / "classes.txt").is_file(),
+                      "a victims export (no poses.jsonl and classes.txt)") as stage, _sim(args) as sim:
+        summary = export_victims(sim, stage, args.frames, progress=True) | {"out": str(args.out)}
     if args.json:
         print_json(summary)
     else:
@@ -139,9 +170,16 @@ def _bench(args) -> int:
     from sarbot.cli._common import print_json
     from sarbot.sim.scenarios import check_scenario_name
 
+    if not 1 <= args.repeats <= MAX_BENCH_REPEATS:
+        raise ValueError(f"--repeats is {args.repeats}: repeats and seconds must be positive "
+                         f"(at most {MAX_BENCH_REPEATS} stereo pairs per size)")
+    if not (math.isfinite(args.seconds) and 0 < args.seconds <= MAX_BENCH_SECONDS):
+        raise ValueError(f"--seconds is {args.seconds:g}: repeats and seconds must be positive "
+                         f"(finite, at most {MAX_BENCH_SECONDS:g} simulated seconds)")
     cfg = load_config(args.config)
     scenario = check_scenario_name(args.scenario or cfg.sim.scenario)
     seed = cfg.sim.seed if args.seed is None else args.seed
+    _check_seed(seed)
     res = bench_sim(scenario, seed, cfg, args.repeats, args.seconds)
     if args.json:
         print_json(res)

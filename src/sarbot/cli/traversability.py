@@ -10,6 +10,7 @@ from pathlib import Path
 
 import cv2
 
+from sarbot.cli._outputs import staged_files
 from sarbot.config import load_config
 from sarbot.perception.camera import load_camera
 from sarbot.perception.stereo_dataset import open_stereo_dataset, read_image
@@ -23,9 +24,16 @@ def _show(args: argparse.Namespace) -> int:
     config = load_config(args.config)
     left = read_image(Path(args.left))
     right = read_image(Path(args.right))
+    if right.shape[:2] != left.shape[:2]:
+        raise ValueError(f"right image {args.right} is {right.shape[1]}x{right.shape[0]} px, the left image {args.left} "
+                         f"{left.shape[1]}x{left.shape[0]}; expected a rectified pair of one size")
     camera = load_camera(args.calib, (left.shape[1], left.shape[0]))
-    result = TraversabilityEstimator(camera, config.traversability, config.stereo).process(left, right)
-    paths = write_pictures(Path(args.out), "", left, result)
+    with staged_files(args.out, "--out") as stage:
+        try:
+            result = TraversabilityEstimator(camera, config.traversability, config.stereo).process(left, right)
+        except ValueError as err:
+            raise ValueError(f"pair {args.left}, {args.right}: {err}") from None
+        paths = [Path(args.out) / p.name for p in write_pictures(stage, "", left, result)]
     summary = result.summary(camera) | {"pictures": [str(p) for p in paths]}
     if args.json:
         print_json(summary)
@@ -45,28 +53,32 @@ def _show(args: argparse.Namespace) -> int:
 
 
 def _eval(args: argparse.Namespace) -> int:
-    from sarbot.cli._common import print_json
-    from sarbot.evaluation.traversability import evaluate_traversability
+    from contextlib import nullcontext
 
+    from sarbot.cli._common import print_json
+    from sarbot.evaluation.traversability import check_ground_truth, check_options, evaluate_traversability
+
+    check_options(args.max_range, args.limit, args.min_height, names=("--max-range", "--limit", "--min-height"))
     config = load_config(args.config)
     dataset = open_stereo_dataset(args.dataset)
-    on_frame = None
-    if args.out:
-        out = Path(args.out)
-
-        def on_frame(frame, result, left, row):  # noqa: ARG001 - signature fixed by evaluate_traversability
-            write_pictures(out, f"{frame.name}_", left, result)
-
+    check_ground_truth(dataset, args.max_range, args.min_height, names=("--max-range", "--min-height"))
     min_height = args.min_height if args.min_height is not None else config.traversability.roughness_m
-    report = evaluate_traversability(
-        dataset,
-        config,
-        max_range_m=args.max_range,
-        limit=args.limit,
-        min_height_m=min_height or None,
-        on_frame=on_frame,
-        progress=not args.quiet,
-    )
+    with staged_files(args.out, "--out") if args.out else nullcontext() as stage:
+        on_frame = None
+        if stage is not None:
+
+            def on_frame(frame, result, left, row):  # noqa: ARG001 - signature fixed by evaluate_traversability
+                write_pictures(stage, f"{frame.name}_", left, result)
+
+        report = evaluate_traversability(
+            dataset,
+            config,
+            max_range_m=args.max_range,
+            limit=args.limit,
+            min_height_m=min_height or None,
+            on_frame=on_frame,
+            progress=not args.quiet,
+        )
     if args.json:
         print_json(report)
         return 0
@@ -90,13 +102,17 @@ def _demo(args: argparse.Namespace) -> int:
     from sarbot.evaluation.traversability import evaluate_synthetic
     from sarbot.perception.synthetic import DEMO_BOXES
 
+    if args.seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {args.seed}")
     config = load_config(args.config)
-    pair, result, figures = evaluate_synthetic(config, args.seed)
-    camera = pair.camera
     out = Path(args.out)
-    paths = write_pictures(out, "", pair.left, result)
-    for name, image in (("left", pair.left), ("right", pair.right)):
-        cv2.imwrite(str(out / f"{name}.png"), image)
+    with staged_files(out, "--out") as stage:
+        pair, result, figures = evaluate_synthetic(config, args.seed)
+        camera = pair.camera
+        paths = [out / p.name for p in write_pictures(stage, "", pair.left, result)]
+        for name, image in (("left", pair.left), ("right", pair.right)):
+            if not cv2.imwrite(str(stage / f"{name}.png"), image):
+                raise ValueError(f"cannot write {out / name}.png")
     summary = figures | {"pictures": [str(p) for p in paths]}
     if args.json:
         print_json(summary)
@@ -138,6 +154,10 @@ def _print_table(rows: list[dict], columns: list[str]) -> None:
 DEFAULT_SIZES = [(640, 480), (1242, 375)]  # the robot's rig and KITTI
 
 
+BENCH_SIZE_PX = (32, 8192)  # the smallest image the matcher and the ground line work on, the largest benchmarked
+MAX_REPEAT = 10000
+
+
 def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(x) for x in text.lower().split("x"))
@@ -145,17 +165,23 @@ def _size(text: str) -> tuple[int, int]:
         raise argparse.ArgumentTypeError(f"size must be WIDTHxHEIGHT, e.g. 640x480, got {text!r}") from None
     if w <= 0 or h <= 0:
         raise argparse.ArgumentTypeError(f"size must be positive, got {text!r}")
+    lo, hi = BENCH_SIZE_PX
+    if not (lo <= w <= hi and lo <= h <= hi):
+        raise argparse.ArgumentTypeError(f"size {w}x{h}: expected a width and height of {lo} to {hi} px each")
     return w, h
 
 
 def _traversability_cmd(args: argparse.Namespace) -> int:
     from sarbot.cli._common import print_json
 
+    if not 1 <= args.repeat <= MAX_REPEAT:
+        raise ValueError(f"--repeat must be 1 to {MAX_REPEAT} timed runs, got {args.repeat}")
     config = load_config(args.config)
+    dataset = open_stereo_dataset(args.dataset) if args.dataset else None  # checked before the work starts
     print(f"OpenCV {cv2.__version__}, {cv2.getNumThreads()} threads; {args.repeat} runs per stage", file=sys.stderr)
     from sarbot.bench.traversability import bench_traversability
 
-    rows = bench_traversability(config, args.size or DEFAULT_SIZES, args.repeat, args.dataset)
+    rows = bench_traversability(config, args.size or DEFAULT_SIZES, args.repeat, dataset)
     if args.json:
         print_json({"benchmark": "traversability", "threads": cv2.getNumThreads(), "rows": rows})
     else:

@@ -25,10 +25,11 @@ from sarbot.control.scenes import Scene
 from sarbot.control.sim2d import ScanCamera, UnicycleBase
 from sarbot.msgs import NS_PER_S, Joystick, Pose, Traversability
 from sarbot.navigation.geodesy import LocalFrame
-from sarbot.navigation.nmea import format_gga, parse_nmea
 from sarbot.navigation.navigator import Navigator
+from sarbot.navigation.nmea import format_gga, parse_nmea
 
 GPS_NOISE_M = 0.03  # standard deviation of the simulated receiver's position noise (m)
+MAX_GPS_NOISE_M = 10.0  # more is no receiver to navigate by: the scenes' gaps are 1-2 m, their waypoints 10-20 m apart
 
 
 @dataclass
@@ -88,8 +89,12 @@ def run_demo(scene: Scene, cfg: Config | None = None, strategy: str | None = Non
     planner's map, so the target is always on the straight line to the waypoint.
     """
     cfg = cfg or Config()
-    if not dt_s > 0:
-        raise ValueError(f"dt_s must be > 0, got {dt_s}")
+    if not (math.isfinite(dt_s) and 0 < dt_s <= 1.0):
+        raise ValueError(f"dt_s must be more than 0 and at most 1 s, got {dt_s}")
+    if not 0.0 <= gps_noise_m <= MAX_GPS_NOISE_M:
+        raise ValueError(f"gps_noise_m must be 0 to {MAX_GPS_NOISE_M:g} m, got {gps_noise_m:g}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
     rng = np.random.default_rng(seed)
     nav_cfg = cfg.navigation
     frame = LocalFrame.from_config(nav_cfg)

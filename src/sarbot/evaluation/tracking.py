@@ -37,41 +37,186 @@ class DriveObservations:
     detected: dict[int, int] = field(default_factory=dict)  # person -> of those, frames with a detection on it (IoU ≥ 0.3)
 
 
-def read_poses(root: Path, limit: int | None = None) -> list[dict]:
-    """The frame records of an export's poses.jsonl (first ``limit``), with a clear error when one is malformed."""
+MAX_MATCH_M = 20.0  # a match radius wider than this finds every victim with any report
+
+
+def _num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _read_json(path: Path, what: str):
+    if path.is_dir():
+        raise ValueError(f"{path} is a folder, expected {what}")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ValueError(f"cannot read {path}: {err.strerror}; expected {what}") from None
+    except UnicodeDecodeError:
+        raise ValueError(f"{path} is not text; expected {what}") from None
+    return text
+
+
+def read_poses(root: Path, limit: int | None = None, size: tuple[int, int] | None = None,
+               people: set | None = None) -> list[dict]:
+    """The frame records of an export's poses.jsonl (first ``limit``), each checked, with one line naming the
+    file and the line when one is malformed: a JSON object with ``frame`` (increasing), ``image`` (a file
+    in the export), finite ``x``, ``y``, ``yaw`` (and GPS, heading, odometry
+    where given) and ``boxes`` (person ids of ``people``; boxes x0 < x1, y0 < y1 inside the ``size`` image)."""
+    path = root / "poses.jsonl"
+    text = _read_json(path, "one JSON object per frame")
     out = []
-    for no, line in enumerate((root / "poses.jsonl").read_text(encoding="utf-8").splitlines(), 1):
+    last = None
+    for no, line in enumerate(text.splitlines(), 1):
         if not line.strip():
             continue
         try:
             rec = json.loads(line)
         except json.JSONDecodeError as e:
-            raise ValueError(f"{root / 'poses.jsonl'} line {no}: not JSON ({e})") from None
+            raise ValueError(f"{path} line {no}: not JSON ({e})") from None
+        if not isinstance(rec, dict):
+            raise ValueError(f"{path} line {no}: expected a JSON object (a frame record), got {type(rec).__name__}")
         missing = [k for k in ("frame", "image", "x", "y", "yaw", "boxes") if k not in rec]
         if missing:
-            raise ValueError(f"{root / 'poses.jsonl'} line {no}: missing {', '.join(missing)}")
+            raise ValueError(f"{path} line {no}: missing {', '.join(missing)}")
+        _check_record(rec, path, no, root, size, people)
+        if last is not None and rec["frame"] <= last:
+            raise ValueError(f"{path} line {no}: frame {rec['frame']} after frame {last}; expected increasing frame numbers")
+        last = rec["frame"]
         out.append(rec)
         if limit and len(out) == limit:
             break
+    if not out:
+        raise ValueError(f"{path} is empty (no frames); expected one JSON object per frame")
     return out
+
+
+def _check_record(rec: dict, path: Path, no: int, root: Path, size, people) -> None:
+    where = f"{path} line {no}"
+    f = rec["frame"]
+    if isinstance(f, bool) or not isinstance(f, int) or f < 0:
+        raise ValueError(f"{where}: frame is {f!r}; expected a whole number >= 0")
+    for k in ("x", "y", "yaw", "gps_east_m", "gps_north_m", "heading_rad", "odom_x", "odom_y", "odom_yaw"):
+        if k in rec and not _num(rec[k]):
+            raise ValueError(f"{where}: {k} is {rec[k]!r}; expected a finite number")
+    if "stamp_ns" in rec and (isinstance(rec["stamp_ns"], bool) or not isinstance(rec["stamp_ns"], int)):
+        raise ValueError(f"{where}: stamp_ns is {rec['stamp_ns']!r}; expected a whole number of nanoseconds")
+    image = rec["image"]
+    if not isinstance(image, str) or not image or Path(image).is_absolute() or ".." in Path(image).parts:
+        raise ValueError(f"{where}: image is {image!r}; expected a path inside the export (e.g. images/000000.png)")
+    boxes = rec["boxes"]
+    if not isinstance(boxes, list):
+        raise ValueError(f"{where}: boxes is {boxes!r}; expected a list")
+    for b in boxes:
+        if not isinstance(b, dict) or "box" not in b or "person" not in b or "truncated" not in b:
+            raise ValueError(f"{where}: box {b!r}; expected an object with person, box and truncated")
+        box = b["box"]
+        if not (isinstance(box, list) and len(box) == 4 and all(_num(v) for v in box)):
+            raise ValueError(f"{where}: box {box!r}; expected four finite numbers x0, y0, x1, y1 (px)")
+        x0, y0, x1, y1 = box
+        if not (x0 < x1 and y0 < y1):
+            raise ValueError(f"{where}: box {box!r} is empty or inverted; expected x0 < x1 and y0 < y1")
+        if size is not None and not (0 <= x0 and 0 <= y0 and x1 <= size[0] and y1 <= size[1]):
+            raise ValueError(f"{where}: box {box!r} lies outside the {size[0]}x{size[1]} image")
+        if not isinstance(b["truncated"], bool):
+            raise ValueError(f"{where}: truncated is {b['truncated']!r}; expected true or false")
+        if people is not None and b["person"] not in people:
+            raise ValueError(f"{where}: a box of person {b['person']!r}, who is not in {root / 'victims.json'}")
+
+
+def read_truth(root: Path) -> dict:
+    """An export's victims.json, checked: a JSON object with a valid ``datum`` (lat_deg, lon_deg, alt_m) and
+    ``people``, a list of objects with an ``id`` and finite ``east_m``, ``north_m``."""
+    from sarbot.navigation.geodesy import LocalFrame
+
+    path = root / "victims.json"
+    text = _read_json(path, "the export's truth (datum and people)")
+    try:
+        truth = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{path} is not JSON ({e})") from None
+    if not isinstance(truth, dict):
+        raise ValueError(f"{path}: expected a JSON object with datum and people, got {type(truth).__name__}")
+    datum = truth.get("datum")
+    if not isinstance(datum, dict) or not all(_num(datum.get(k)) for k in ("lat_deg", "lon_deg", "alt_m")):
+        raise ValueError(f"{path}: datum is {datum!r}; expected an object with finite lat_deg, lon_deg, alt_m")
+    try:
+        LocalFrame(datum["lat_deg"], datum["lon_deg"], datum["alt_m"])
+    except ValueError as err:
+        raise ValueError(f"{path}: {err} (datum lat_deg, lon_deg)") from None
+    people = truth.get("people")
+    if not isinstance(people, list):
+        raise ValueError(f"{path}: people is {people!r}; expected a list of people")
+    for i, p in enumerate(people, 1):
+        if not isinstance(p, dict) or "id" not in p:
+            raise ValueError(f"{path}: person {i} of people is {p!r}; expected an object with an id")
+        for k in ("east_m", "north_m"):
+            if not _num(p.get(k)):
+                raise ValueError(f"{path}: person {i} of people (id {p['id']!r}): {k} is {p.get(k)!r}; "
+                                 "expected a finite number (m)")
+    return truth
+
+
+def check_drive(root: Path, limit: int | None = None):
+    """Everything :func:`observe_drive` reads of one export, checked before any work: the folder, calib.yaml,
+    victims.json, poses.jsonl (its first ``limit`` records) and the images they name. Returns
+    (camera, records, truth)."""
+    from sarbot.perception.camera import StereoCamera
+
+    root = Path(root)
+    if not root.is_dir():
+        raise ValueError(f"drive {root} is not a directory; expected a 'sarbot sim export-victims' folder")
+    cam = StereoCamera.from_yaml(root / "calib.yaml")
+    truth = read_truth(root)
+    records = read_poses(root, limit, cam.size, {p["id"] for p in truth["people"]})
+    for no, rec in enumerate(records, 1):
+        for p in (root / rec["image"], root / "right" / Path(rec["image"]).name):
+            if not p.is_file():
+                raise ValueError(f"{root / 'poses.jsonl'}: frame {rec['frame']}: {p}: no such file")
+    return cam, records, truth
+
+
+def check_options(match_m: float, limit: int | None, names: tuple[str, str] = ("match_m", "limit")) -> None:
+    """``ValueError`` naming the option unless ``match_m`` is in (0, :data:`MAX_MATCH_M`] m and ``limit`` is
+    None or >= 1."""
+    if not 0.0 < match_m <= MAX_MATCH_M:
+        raise ValueError(f"{names[0]} is {match_m:g}; expected a match radius more than 0 and at most {MAX_MATCH_M:g} m")
+    if limit is not None and (isinstance(limit, bool) or not isinstance(limit, int) or limit < 1):
+        raise ValueError(f"{names[1]} is {limit!r}; expected a number of frames >= 1")
+
+
+def _check_out_dir(out: Path, flag: str = "--out") -> None:
+    """``ValueError`` naming ``flag`` unless ``out`` is, or can be made as, a folder this process writes in."""
+    import tempfile
+
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"{flag} {out} is a file, expected a folder (or a name to create one)")
+    anchor = out
+    while not anchor.exists() and anchor.parent != anchor:
+        anchor = anchor.parent
+    if not anchor.is_dir():
+        raise ValueError(f"{flag} {out}: {anchor} is a file, expected a folder")
+    try:
+        Path(tempfile.mkdtemp(prefix=".sarbot-probe-", dir=anchor)).rmdir()
+    except OSError as err:
+        raise ValueError(f"{flag} {out}: cannot write in {anchor} ({err.strerror}); expected a writable folder") from None
 
 
 def observe_drive(det, root: Path, full_cfg, limit: int | None = None) -> DriveObservations:
     """Detections of every frame of one drive, in base_link (the slow pass: stereo and detector)."""
     import cv2
 
-    from sarbot.perception.camera import StereoCamera
+    from sarbot.perception.stereo_dataset import imread_quiet
     from sarbot.perception.traversability import TraversabilityEstimator
     from sarbot.victims.data import iou
     from sarbot.victims.track import robot_frame_observations
 
     cfg = full_cfg.victims
-    cam = StereoCamera.from_yaml(root / "calib.yaml")
+    cam, records, truth = check_drive(root, limit)
     est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
-    out = DriveObservations(root, read_poses(root, limit), [], json.loads((root / "victims.json").read_text(encoding="utf-8")))
+    out = DriveObservations(root, records, [], truth)
     for rec in out.records:
-        left = cv2.imread(str(root / rec["image"]), cv2.IMREAD_COLOR)
-        right = cv2.imread(str(root / "right" / Path(rec["image"]).name), cv2.IMREAD_COLOR)
+        left = imread_quiet(root / rec["image"], cv2.IMREAD_COLOR)
+        right = imread_quiet(root / "right" / Path(rec["image"]).name, cv2.IMREAD_COLOR)
         if left is None or right is None:
             raise ValueError(f"{root}: frame {rec['frame']} has no readable left or right image")
         res = est.process(left, right)
@@ -220,18 +365,27 @@ def track_eval(det, datasets: list[Path], full_cfg, match_m: float = 2.0, limit:
     poses = ("truth",) if true_pose else tuple(poses)
     if not poses or any(p not in POSE_SOURCES for p in poses):
         raise ValueError(f"pose sources must be among {', '.join(POSE_SOURCES)}, got {poses!r}")
+    check_options(match_m, limit, ("--match-m", "--limit"))
+    if out_dir is not None:
+        _check_out_dir(Path(out_dir))
+    datasets = [Path(d) for d in datasets]
+    for root in datasets:  # every drive checked before the first is run
+        check_drive(root, limit)
     scored: dict[str, list[dict]] = {p: [] for p in poses}
+    maps = []
     for root in datasets:
         obs = observe_drive(det, root, full_cfg, limit)
         for p in poses:
             scored[p].append(score_drive(obs, full_cfg, p, match_m))
         d = scored[poses[0]][-1]
-        if out_dir is not None:
-            from sarbot.victims.maps import draw_drive_map
-
-            draw_drive_map(d, Path(out_dir) / f"{root.name}_map.png", match_m)
+        maps.append((d, root))
         print(f"{root.name}: {d['victims_found']}/{d['victims_present']} found, {d['false_reports']} false reports, "
               f"{d['reports']} reports ({poses[0]} pose)", file=log or sys.stderr)
+    if out_dir is not None:  # the maps once every drive was scored: a failed run leaves none
+        from sarbot.victims.maps import draw_drive_map
+
+        for d, root in maps:
+            draw_drive_map(d, Path(out_dir) / f"{root.name}_map.png", match_m)
     out = _total(scored[poses[0]], match_m)
     out["pose"] = poses[0]
     out["by_pose"] = {p: _total(scored[p], match_m) for p in poses}

@@ -20,7 +20,15 @@ import numpy as np
 from sarbot.config import Config
 from sarbot.perception.camera import StereoCamera
 from sarbot.perception.disparity import read_kitti_disparity
-from sarbot.perception.stereo_dataset import GT_IGNORE, GT_OBSTACLE, StereoDataset, StereoFrame, read_image
+from sarbot.perception.stereo_dataset import (
+    GT_GROUND,
+    GT_IGNORE,
+    GT_OBSTACLE,
+    StereoDataset,
+    StereoFrame,
+    read_image,
+    read_pair,
+)
 from sarbot.perception.synthetic import DEMO_BOXES, SyntheticPair, render_pair
 from sarbot.perception.traversability import OBSTACLE, TRAVERSABLE, TraversabilityEstimator, TraversabilityResult
 
@@ -78,25 +86,35 @@ def score_frame(
     valid = np.isfinite(result.disparity)
     if frame.road_gt is not None:
         gt = read_image(frame.road_gt, cv2.IMREAD_COLOR)
-        if gt.shape[:2] != labels.shape:
-            raise ValueError(f"{frame.road_gt}: size {gt.shape[1]}x{gt.shape[0]} differs from the image")
+        _check_size(gt, labels, frame.road_gt)
         road = (gt[:, :, 0] > 0) & valid  # BGR: blue channel = road
         c.road = int(road.sum())
         c.road_hit = int((road & (labels == TRAVERSABLE)).sum())
     if frame.obstacle_gt is not None:
-        gt = read_image(frame.obstacle_gt, cv2.IMREAD_GRAYSCALE)
-        if gt.shape != labels.shape:
-            raise ValueError(f"{frame.obstacle_gt}: size {gt.shape[1]}x{gt.shape[0]} differs from the image")
+        gt = read_image(frame.obstacle_gt, cv2.IMREAD_UNCHANGED)
+        if gt.ndim != 2 or gt.dtype != np.uint8:
+            raise ValueError(f"obstacle ground truth {frame.obstacle_gt} is {gt.dtype} with shape {gt.shape}; "
+                             "expected a single-channel 8-bit image")
+        _check_size(gt, labels, frame.obstacle_gt)
+        bad = ~np.isin(gt, (GT_GROUND, GT_IGNORE, GT_OBSTACLE))
+        if bad.any():
+            raise ValueError(f"obstacle ground truth {frame.obstacle_gt} holds {int(gt[bad][0])}; expected only "
+                             f"{GT_GROUND}, {GT_IGNORE}, {GT_OBSTACLE} (ground, not evaluated, obstacle)")
         evaluated = gt != GT_IGNORE
         gt_disp = None
         if frame.disparity_gt is not None:
             gt_disp = read_kitti_disparity(frame.disparity_gt)
+            _check_size(gt_disp, labels, frame.disparity_gt)
             with np.errstate(invalid="ignore"):
                 evaluated &= ~(np.arange(gt.shape[1])[None, :] - gt_disp < 0)
         elif max_range_m is not None:
             raise ValueError(f"frame {frame.name}: --max-range needs ground-truth disparity (disparity/{frame.name}.png)")
         if min_height_m and frame.height_gt is not None:
             height = read_image(frame.height_gt, cv2.IMREAD_UNCHANGED)
+            if height.ndim != 2 or height.dtype != np.uint16:
+                raise ValueError(f"height ground truth {frame.height_gt} is {height.dtype} with shape {height.shape}; "
+                                 "expected a single-channel uint16 image (mm)")
+            _check_size(height, labels, frame.height_gt)
             evaluated &= ~((gt == GT_OBSTACLE) & (height < min_height_m * 1000.0))
         fxb = frame.camera.fx * frame.camera.baseline_m
         for counts, limit in ((c, max_range_m), (near, RANGE_BREAKDOWN_M)):
@@ -116,6 +134,44 @@ def score_frame(
     return {"all": c, "within_10m": near}
 
 
+def _check_size(gt: np.ndarray, labels: np.ndarray, path) -> None:
+    if gt.shape[:2] != labels.shape:
+        raise ValueError(f"ground truth {path} is {gt.shape[1]}x{gt.shape[0]} px; expected the image's "
+                         f"{labels.shape[1]}x{labels.shape[0]}")
+
+
+MAX_RANGE_M = 1000.0  # --max-range beyond this is no limit a stereo rig sees
+
+
+def check_options(max_range_m: float | None = None, limit: int | None = None, min_height_m: float | None = None,
+                  names: tuple[str, str, str] = ("max_range_m", "limit", "min_height_m")) -> None:
+    """``ValueError`` naming the option (``names``: how the caller calls them, e.g. the flags) unless
+    ``max_range_m`` is None or in (0, 1000] m, ``limit`` None or >= 1, ``min_height_m`` None or in [0, 10] m."""
+    if max_range_m is not None and not 0.0 < max_range_m <= MAX_RANGE_M:
+        raise ValueError(f"{names[0]} is {max_range_m!r}; expected a distance in metres, more than 0 and at most {MAX_RANGE_M:g}")
+    if limit is not None and (isinstance(limit, bool) or not isinstance(limit, int) or limit < 1):
+        raise ValueError(f"{names[1]} is {limit!r}; expected a number of frames >= 1")
+    if min_height_m is not None and not 0.0 <= min_height_m <= 10.0:
+        raise ValueError(f"{names[2]} is {min_height_m!r}; expected a height in metres from 0 (score all) to 10")
+
+
+def check_ground_truth(dataset: StereoDataset, max_range_m: float | None = None, min_height_m: float | None = None,
+                       names: tuple[str, str] = ("max_range_m", "min_height_m")) -> None:
+    """``ValueError`` before any work if the dataset has nothing to score, or lacks what an option needs:
+    ``max_range_m`` ground-truth disparity, ``min_height_m`` (> 0) ground-truth height, on every frame."""
+    if not any(f.road_gt is not None or f.obstacle_gt is not None for f in dataset.frames):
+        what = "obstacle/" if dataset.layout == "sarbot" else "data_road/training/gt_image_2/"
+        raise ValueError(f"{dataset.layout} dataset {dataset.root} has no ground truth ({what} is missing or empty): "
+                         "nothing to score")
+    for f in dataset.frames:
+        if f.obstacle_gt is None:
+            continue
+        if max_range_m is not None and f.disparity_gt is None:
+            raise ValueError(f"frame {f.name}: {names[0]} needs ground-truth disparity (disparity/{f.name}.png)")
+        if min_height_m and f.height_gt is None:
+            raise ValueError(f"frame {f.name}: {names[1]} needs ground-truth height (height/{f.name}.png)")
+
+
 def evaluate_traversability(
     dataset: StereoDataset,
     config: Config,
@@ -133,38 +189,22 @@ def evaluate_traversability(
     excluded). ``on_frame(frame, result, left, per_frame_row)`` sees each result
     (e.g. to write pictures). ``min_height_m``: see :func:`score_frame`.
     """
-    frames = dataset.frames[:limit] if limit else dataset.frames
+    check_options(max_range_m, limit, min_height_m)
+    frames = dataset.frames[:limit] if limit is not None else dataset.frames
+    check_ground_truth(StereoDataset(dataset.root, dataset.layout, frames), max_range_m)
+    if min_height_m and any(f.height_gt is None for f in frames if f.obstacle_gt is not None):
+        min_height_m = None  # no height ground truth: every obstacle pixel is scored (and the report says so)
     estimators: dict[StereoCamera, TraversabilityEstimator] = {}
     total, total_near = _Counts(), _Counts()
     times, rows = [], []
-    for i, frame in enumerate(frames):
-        est = estimators.get(frame.camera)
-        if est is None:
-            est = estimators[frame.camera] = TraversabilityEstimator(frame.camera, config.traversability, config.stereo)
-        left, right = read_image(frame.left), read_image(frame.right)
-        t = time.perf_counter()
-        result = est.process(left, right)
-        ms = (time.perf_counter() - t) * 1e3
-        times.append(ms)
-        scores = score_frame(frame, result, max_range_m, min_height_m)
-        counts = scores["all"]
-        total.add(counts)
-        total_near.add(scores["within_10m"])
-        line = result.line
-        row = {
-            "name": frame.name,
-            "ground_line_found": result.ground_line_found,
-            "status": result.status,
-            "camera_height_m": round(line.camera_height_m(frame.camera), 4) if line else None,
-            "horizon_row": round(line.horizon_row, 2) if line else None,
-            "ms": round(ms, 2),
-            **counts.metrics(),
-        }
-        rows.append(row)
-        if on_frame is not None:
-            on_frame(frame, result, left, row)
-        if progress:
-            print(f"\r[{i + 1}/{len(frames)}] {frame.name}: {ms:.1f} ms, {result.status}", end="", file=sys.stderr, flush=True)
+    try:
+        for i, frame in enumerate(frames):
+            _evaluate_frame(i, frame, frames, estimators, config, max_range_m, min_height_m, total, total_near, times,
+                            rows, on_frame, progress)
+    except BaseException:
+        if progress and rows:
+            print(file=sys.stderr)  # the error goes on its own line, not after the progress
+        raise
     if progress and frames:
         print(file=sys.stderr)
     out = {
@@ -184,6 +224,38 @@ def evaluate_traversability(
     out["road_recall_min"] = min(road) if road else None
     out["per_frame"] = rows
     return out
+
+
+def _evaluate_frame(i, frame, frames, estimators, config, max_range_m, min_height_m, total, total_near, times, rows,
+                    on_frame, progress) -> None:
+    """One frame of :func:`evaluate_traversability`: run, score, add up, report."""
+    est = estimators.get(frame.camera)
+    if est is None:
+        est = estimators[frame.camera] = TraversabilityEstimator(frame.camera, config.traversability, config.stereo)
+    left, right = read_pair(frame)
+    t = time.perf_counter()
+    result = est.process(left, right)
+    ms = (time.perf_counter() - t) * 1e3
+    times.append(ms)
+    scores = score_frame(frame, result, max_range_m, min_height_m)
+    counts = scores["all"]
+    total.add(counts)
+    total_near.add(scores["within_10m"])
+    line = result.line
+    row = {
+        "name": frame.name,
+        "ground_line_found": result.ground_line_found,
+        "status": result.status,
+        "camera_height_m": round(line.camera_height_m(frame.camera), 4) if line else None,
+        "horizon_row": round(line.horizon_row, 2) if line else None,
+        "ms": round(ms, 2),
+        **counts.metrics(),
+    }
+    rows.append(row)
+    if on_frame is not None:
+        on_frame(frame, result, left, row)
+    if progress:
+        print(f"\r[{i + 1}/{len(frames)}] {frame.name}: {ms:.1f} ms, {result.status}", end="", file=sys.stderr, flush=True)
 
 
 def evaluate_synthetic(config: Config, seed: int = 0) -> tuple[SyntheticPair, TraversabilityResult, dict]:

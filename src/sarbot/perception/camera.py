@@ -124,20 +124,92 @@ class StereoCamera:
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> "StereoCamera":
-        """Read sarbot's camera YAML (the keys of :class:`sarbot.config.CameraConfig`)."""
+        """Read sarbot's camera YAML (``camera:`` with the keys :data:`CALIBRATION_KEYS`; ``height_m`` and
+        ``pitch_rad``, the nominal mounting, may be left out): every intrinsic must be there (nothing is
+        taken from the default rig) and plausible (:meth:`check_plausible`); ``ValueError`` naming the file
+        and the key otherwise."""
         path = Path(path)
+        where = f"camera file {path}"
+        if path.is_dir():
+            raise ValueError(f"{where} is a folder, expected a calibration file (YAML)")
         try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        except (OSError, yaml.YAMLError) as err:
-            raise ValueError(f"cannot read camera file {path}: {err}") from None
+            text = path.read_text(encoding="utf-8")
+        except OSError as err:
+            raise ValueError(f"cannot read {where}: {err.strerror}") from None
+        except UnicodeDecodeError:
+            raise ValueError(f"{where} is not text (binary?); expected a YAML calibration") from None
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as err:
+            raise ValueError(f"{where} is not valid YAML: {' '.join(str(err).split())}") from None
+        if data is None:
+            raise ValueError(f"{where} is empty; expected camera: {{{', '.join(CALIBRATION_KEYS)}}}")
         if isinstance(data, dict) and "camera" in data and isinstance(data["camera"], dict):
             data = data["camera"]
         if not isinstance(data, dict):
-            raise ValueError(f"camera file {path}: expected a mapping of camera keys")
-        try:
-            return cls.from_config(CameraConfig.model_validate(data))
-        except Exception as err:  # pydantic's message names the key
-            raise ValueError(f"camera file {path}: {err}") from None
+            raise ValueError(f"{where}: expected a mapping of camera keys ({', '.join(CALIBRATION_KEYS)}), "
+                             f"got {type(data).__name__}")
+        return cls.from_mapping(data, where)
+
+    @classmethod
+    def from_mapping(cls, data: dict, where: str = "camera") -> "StereoCamera":
+        """The camera of a calibration mapping (the keys of :meth:`from_yaml`), every value checked;
+        ``where`` starts the messages (e.g. ``camera file calib.yaml``)."""
+        unknown = [str(k) for k in data if k not in CALIBRATION_KEYS + MOUNTING_KEYS]
+        if unknown:
+            raise ValueError(f"{where}: unknown key {', '.join(unknown)}; expected {', '.join(CALIBRATION_KEYS)} "
+                             f"(and optionally {', '.join(MOUNTING_KEYS)})")
+        missing = [k for k in CALIBRATION_KEYS if k not in data]
+        if missing:
+            raise ValueError(f"{where}: {', '.join(missing)} missing; a calibration gives every one of "
+                             f"{', '.join(CALIBRATION_KEYS)}")
+        values: dict = {}
+        for key in CALIBRATION_KEYS + MOUNTING_KEYS:
+            if key not in data or (key in MOUNTING_KEYS and data[key] is None):
+                continue
+            v = data[key]
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ValueError(f"{where}: {key} is {v!r}; expected a number")
+            if not math.isfinite(v):
+                raise ValueError(f"{where}: {key} is {v!r}; expected a finite number")
+            if key in ("width", "height"):
+                if float(v) != int(v):
+                    raise ValueError(f"{where}: {key} is {v!r}; expected a whole number of pixels")
+                v = int(v)
+            values[key] = v if key in ("width", "height") else float(v)
+        _check_positive(values, where)
+        camera = cls(**values)
+        camera.check_plausible(where)
+        return camera
+
+    def check_plausible(self, where: str = "camera") -> None:
+        """``ValueError`` (starting with ``where``) unless this is a rig a calibration can describe: image
+        sizes up to :data:`MAX_IMAGE_PX`, a horizontal and vertical field of view between 0.5 and 170° (fx
+        between width / 22 and 115 · width px, fy likewise), the principal point inside the image, a baseline
+        of :data:`BASELINE_RANGE_M`, a camera height up to 100 m and a pitch within ±90°."""
+        for key in ("width", "height"):
+            v = getattr(self, key)
+            if v > MAX_IMAGE_PX:
+                raise ValueError(f"{where}: {key} {v!r} px; expected at most {MAX_IMAGE_PX} px")
+        for key, size in (("fx", self.width), ("fy", self.height)):
+            f = float(getattr(self, key))
+            lo, hi = size / (2.0 * math.tan(math.radians(85.0))), size / (2.0 * math.tan(math.radians(0.25)))
+            if not lo <= f <= hi:
+                raise ValueError(f"{where}: {key} {f!r} px is no lens for {size} px (field of view "
+                                 f"{math.degrees(2 * math.atan(size / (2 * f))):.3g}°); expected {lo:.3g} to {hi:.4g} px "
+                                 "(0.5 to 170°)")
+        for key, size in (("cx", self.width), ("cy", self.height)):
+            c = float(getattr(self, key))
+            if not -0.5 <= c <= size - 0.5:
+                raise ValueError(f"{where}: {key} {c!r} px lies outside the {self.width}x{self.height} image; "
+                                 f"expected the principal point inside it (-0.5 to {size - 0.5})")
+        lo, hi = BASELINE_RANGE_M
+        if not lo <= float(self.baseline_m) <= hi:
+            raise ValueError(f"{where}: baseline_m {float(self.baseline_m)!r} m; expected {lo:g} to {hi:g} m")
+        if self.height_m is not None and not 0.0 < float(self.height_m) <= 100.0:
+            raise ValueError(f"{where}: height_m {float(self.height_m)!r} m; expected more than 0, at most 100 m")
+        if self.pitch_rad is not None and not -math.pi / 2 <= float(self.pitch_rad) <= math.pi / 2:
+            raise ValueError(f"{where}: pitch_rad {float(self.pitch_rad)!r}; expected -1.5708 to 1.5708 rad (±90°)")
 
     def to_yaml(self, path: str | Path) -> None:
         """Write this model as sarbot camera YAML (round-trips with :meth:`from_yaml`)."""
@@ -154,10 +226,14 @@ class StereoCamera:
         camera height is taken from ``Tr_cam_to_road`` when present.
         """
         path = Path(path)
+        if path.is_dir():
+            raise ValueError(f"KITTI calibration {path} is a folder, expected a calibration file")
         try:
             text = path.read_text(encoding="utf-8")
         except OSError as err:
             raise ValueError(f"cannot read KITTI calibration {path}: {err.strerror}") from None
+        except UnicodeDecodeError:
+            raise ValueError(f"KITTI calibration {path} is not text (binary?)") from None
         entries = parse_kitti_calib(text)
         for left, right in (("P2", "P3"), ("P_rect_02", "P_rect_03")):
             if left in entries and right in entries:
@@ -169,14 +245,17 @@ class StereoCamera:
             )
         p_left, p_right = (_matrix(entries, k, (3, 4), path) for k in (left, right))
         fx = float(p_left[0, 0])
+        for key, v in (("fx", fx), ("fy", float(p_left[1, 1]))):
+            if not v > 0:
+                raise ValueError(f"KITTI calibration {path}: {left} gives {key} {v!r}; expected a positive focal length (px)")
         baseline = (p_left[0, 3] - p_right[0, 3]) / fx
         if baseline <= 0:
             raise ValueError(f"KITTI calibration {path}: {right} is not to the right of {left} (baseline {baseline:.4f} m)")
         height_m = None
         if "Tr_cam_to_road" in entries:
             tr = _matrix(entries, "Tr_cam_to_road", (3, 4), path)
-            height_m = float(abs(tr[1, 3]))
-        return cls(
+            height_m = float(abs(tr[1, 3])) or None
+        camera = cls(
             width=int(width),
             height=int(height),
             fx=fx,
@@ -186,6 +265,24 @@ class StereoCamera:
             baseline_m=float(baseline),
             height_m=height_m,
         )
+        camera.check_plausible(f"KITTI calibration {path}")
+        return camera
+
+
+CALIBRATION_KEYS = ("width", "height", "fx", "fy", "cx", "cy", "baseline_m")
+"""What a calibration file must give (nothing is taken from the default rig)."""
+MOUNTING_KEYS = ("height_m", "pitch_rad")
+"""The nominal mounting a calibration file may give (unknown when left out)."""
+MAX_IMAGE_PX = 20000
+BASELINE_RANGE_M = (0.001, 10.0)
+"""The stereo baselines a calibration may give (m): 1 mm to 10 m."""
+
+
+def _check_positive(values: dict, where: str) -> None:
+    """``ValueError`` (starting with ``where``) unless the sizes, focal lengths and baseline are positive."""
+    for key in ("width", "height", "fx", "fy", "baseline_m"):
+        if not values[key] > 0:
+            raise ValueError(f"{where}: {key} is {values[key]!r}; expected a positive number")
 
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")

@@ -165,9 +165,14 @@ def check_disparity(disparity: np.ndarray, name: str = "disparity") -> np.ndarra
 
 def read_kitti_disparity(path) -> np.ndarray:
     """Read a KITTI uint16 disparity PNG (value / 256 px, 0 = no data) as float32 with NaN."""
-    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    level = cv2.utils.logging.getLogLevel()
+    cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)  # a corrupt file is one line: ours
+    try:
+        raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    finally:
+        cv2.utils.logging.setLogLevel(level)
     if raw is None:
-        raise ValueError(f"cannot read disparity image {path}")
+        raise ValueError(f"cannot read disparity image {path} (missing, not an image, or corrupt)")
     if raw.dtype != np.uint16 or raw.ndim != 2:
         raise ValueError(f"{path}: KITTI disparity must be a single-channel uint16 PNG, got {raw.dtype} {raw.shape}")
     disp = raw.astype(np.float32) / 256.0

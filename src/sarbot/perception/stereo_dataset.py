@@ -61,12 +61,44 @@ class StereoDataset:
     frames: tuple[StereoFrame, ...]
 
 
+def imread_quiet(path: str | Path, flags: int = cv2.IMREAD_COLOR) -> np.ndarray | None:
+    """``cv2.imread`` without OpenCV's own warnings on stderr (a corrupt file is the caller's one line)."""
+    level = cv2.utils.logging.getLogLevel()
+    cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
+    try:
+        return cv2.imread(str(path), flags)
+    finally:
+        cv2.utils.logging.setLogLevel(level)
+
+
 def read_image(path: Path, flags: int = cv2.IMREAD_COLOR) -> np.ndarray:
-    """Read an image or raise ``ValueError`` naming the file (cv2.imread only returns None)."""
-    image = cv2.imread(str(path), flags)
+    """Read an image or raise ``ValueError`` naming the file (cv2.imread only returns None).
+
+    With the default ``IMREAD_COLOR`` the image must be 8-bit (a 16-bit one is not scaled down unseen)."""
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"cannot read image {path}: it is a folder, expected an image file")
+    if not path.is_file():
+        raise ValueError(f"cannot read image {path}: no such file")
+    image = imread_quiet(path, cv2.IMREAD_COLOR | cv2.IMREAD_ANYDEPTH if flags == cv2.IMREAD_COLOR else flags)
     if image is None:
-        raise ValueError(f"cannot read image {path} (missing, not an image, or corrupt)")
+        raise ValueError(f"cannot read image {path} (not an image, or corrupt)")
+    if flags == cv2.IMREAD_COLOR and image.dtype != np.uint8:
+        raise ValueError(f"image {path} is {image.dtype} ({8 * image.dtype.itemsize}-bit); expected an 8-bit image")
     return image
+
+
+def read_pair(frame: "StereoFrame") -> tuple[np.ndarray, np.ndarray]:
+    """A frame's left and right images (8-bit), checked against its camera's size (``ValueError`` naming the
+    file that does not fit)."""
+    images = []
+    for path in (frame.left, frame.right):
+        image = read_image(path)
+        if image.shape[:2] != frame.camera.shape:
+            raise ValueError(f"image {path} is {image.shape[1]}x{image.shape[0]} px; its camera model expects "
+                             f"{frame.camera.width}x{frame.camera.height}")
+        images.append(image)
+    return images[0], images[1]
 
 
 def _image_size(path: Path) -> tuple[int, int]:
@@ -75,7 +107,8 @@ def _image_size(path: Path) -> tuple[int, int]:
 
 
 def open_stereo_dataset(root: str | Path) -> StereoDataset:
-    """Open a KITTI-road or sarbot stereo dataset at ``root``; ``ValueError`` if it is neither."""
+    """Open a KITTI-road or sarbot stereo dataset at ``root``; ``ValueError`` if it is neither, or if its
+    files do not fit together (see :func:`_open_sarbot`)."""
     root = Path(root)
     if not root.is_dir():
         raise ValueError(f"stereo dataset {root} is not a directory")
@@ -109,38 +142,76 @@ def _open_kitti_road(root: Path) -> StereoDataset:
     return StereoDataset(root, "kitti-road", tuple(frames))
 
 
+_SARBOT_GT = ("obstacle", "disparity", "height")
+
+
 def _open_sarbot(root: Path) -> StereoDataset:
+    """The sarbot layout, checked: the marker a mapping of format, version and ``frames`` N; ``left/`` holds
+    exactly ``000000.png`` … N−1; ``right/`` the same names; ``obstacle/``, ``disparity/``, ``height/`` are
+    optional, but one there holds the same names too (nothing missing, nothing extra)."""
+    mpath = root / SARBOT_STEREO_MARKER
     try:
-        meta = yaml.safe_load((root / SARBOT_STEREO_MARKER).read_text(encoding="utf-8")) or {}
-    except yaml.YAMLError as err:
-        raise ValueError(f"{root / SARBOT_STEREO_MARKER} is not valid YAML: {err}") from None
+        meta = yaml.safe_load(mpath.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        raise ValueError(f"{mpath} is not valid YAML: {' '.join(str(err).split())}") from None
+    if meta is None:
+        meta = {}
+    if not isinstance(meta, dict):
+        raise ValueError(f"{mpath}: expected a mapping (format, version, frames, ...), got {type(meta).__name__}")
     if meta.get("format") != "sarbot-stereo" or meta.get("version") != SARBOT_STEREO_VERSION:
         raise ValueError(
-            f"{root / SARBOT_STEREO_MARKER}: expected format sarbot-stereo version {SARBOT_STEREO_VERSION}, "
+            f"{mpath}: expected format sarbot-stereo version {SARBOT_STEREO_VERSION}, "
             f"got format {meta.get('format')!r} version {meta.get('version')!r}"
         )
+    n = meta.get("frames")
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ValueError(f"{mpath}: frames is {n!r}; expected the number of frames (a whole number >= 1)")
     camera = StereoCamera.from_yaml(root / "calib.yaml")
-    frames = []
-    for left in sorted((root / "left").glob("*.png")):
-        right = root / "right" / left.name
-        if not right.is_file():
-            raise ValueError(f"sarbot stereo frame {left.stem}: missing {right}")
-        optional = {sub: root / sub / left.name for sub in ("obstacle", "disparity", "height")}
-        optional = {sub: (p if p.is_file() else None) for sub, p in optional.items()}
-        frames.append(
-            StereoFrame(
-                left.stem,
-                left,
-                right,
-                camera,
-                obstacle_gt=optional["obstacle"],
-                disparity_gt=optional["disparity"],
-                height_gt=optional["height"],
-            )
-        )
-    if not frames:
+    names = [p.name for p in sorted((root / "left").glob("*.png"))]
+    if not names:
         raise ValueError(f"sarbot stereo dataset {root} has no images in {root / 'left'}")
-    return StereoDataset(root, "sarbot", tuple(frames))
+    if len(names) != n:
+        raise ValueError(f"{mpath} says {n} frames, {root / 'left'} holds {len(names)}; expected one left image per frame")
+    expected = [f"{i:06d}.png" for i in range(n)]
+    if names != expected:
+        missing = sorted(set(expected) - set(names))
+        extra = sorted(set(names) - set(expected))
+        raise ValueError(f"sarbot stereo dataset {root}: left/{missing[0]} is missing and left/{extra[0]} is not a frame "
+                         f"(expected 000000.png to {n - 1:06d}.png)")
+    want = set(names)
+    present = {}
+    for sub in ("right", *_SARBOT_GT):
+        folder = root / sub
+        if not folder.is_dir():
+            if sub == "right":
+                raise ValueError(f"sarbot stereo dataset {root}: {folder} is missing; expected a right image per frame")
+            present[sub] = False
+            continue
+        have = {p.name for p in folder.glob("*.png")}
+        if sub in _SARBOT_GT and not have:
+            present[sub] = False
+            continue
+        missing, extra = sorted(want - have), sorted(have - want)
+        if missing:
+            raise ValueError(f"sarbot stereo frame {missing[0][:-4]}: missing {folder / missing[0]} "
+                             f"({sub}/ holds {len(have & want)} of the {n} frames)")
+        if extra:
+            raise ValueError(f"sarbot stereo dataset {root}: {folder / extra[0]} is not a frame "
+                             f"(no left/{extra[0]}; expected 000000.png to {n - 1:06d}.png)")
+        present[sub] = True
+    frames = tuple(
+        StereoFrame(
+            name[:-4],
+            root / "left" / name,
+            root / "right" / name,
+            camera,
+            obstacle_gt=root / "obstacle" / name if present["obstacle"] else None,
+            disparity_gt=root / "disparity" / name if present["disparity"] else None,
+            height_gt=root / "height" / name if present["height"] else None,
+        )
+        for name in names
+    )
+    return StereoDataset(root, "sarbot", frames)
 
 
 class SarbotStereoWriter:

@@ -85,8 +85,15 @@ def obstacle_overlay(image: np.ndarray, result: TraversabilityResult, alpha: flo
 
 def write_pictures(out: Path, prefix: str, left: np.ndarray, result: TraversabilityResult) -> list[Path]:
     """Write ``<prefix>disparity.png``, ``<prefix>vdisparity.png`` and ``<prefix>overlay.png`` into
-    ``out`` (created if missing); returns their paths."""
-    out.mkdir(parents=True, exist_ok=True)
+    ``out`` (created if missing); returns their paths. ``ValueError`` naming ``out`` if it is a file or
+    cannot be made."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"picture folder {out} is a file, expected a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ValueError(f"cannot make picture folder {out}: {err.strerror}") from None
     pictures = {
         "disparity": colorize_disparity(result.disparity),
         "vdisparity": vdisparity_picture(result),

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -243,21 +244,42 @@ def _write_png(path: Path, img: np.ndarray) -> None:
         raise ValueError(f"cannot write {path}")
 
 
-def _prepare(out: Path, subdirs: list[str], overwrite: bool) -> None:
+MAX_FRAMES = 10000
+"""The most frames one export writes (a drive plans a few thousand at most)."""
+
+
+def _prepare(out: Path, subdirs: list[str], files: list[str], overwrite: bool) -> None:
+    """Make ``out`` ready for an export writing ``subdirs`` and ``files``: a file there, or a non-empty
+    folder without ``overwrite``, is an error; with ``overwrite`` what the export writes is removed first,
+    so no frame of the old export is left beside the new ones (other files are kept)."""
     out = Path(out)
-    if out.exists() and any(out.iterdir()) and not overwrite:
-        raise ValueError(f"output directory {out} is not empty (use --overwrite)")
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"output folder {out} is a file, expected a folder")
+    if out.exists() and any(out.iterdir()):
+        if not overwrite:
+            raise ValueError(f"output folder {out} is not empty (use --overwrite)")
+        for name in subdirs + files:
+            p = out / name
+            if p.is_dir() and not p.is_symlink():
+                shutil.rmtree(p)
+            elif p.exists() or p.is_symlink():
+                p.unlink()
     for d in subdirs:
         (out / d).mkdir(parents=True, exist_ok=True)
+
+
+def _check_frames(frames: int) -> None:
+    if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or not 1 <= frames <= MAX_FRAMES:
+        raise ValueError(f"frames must be 1 to {MAX_FRAMES}, got {frames!r}")
 
 
 def export_stereo(sim: Simulator, out: str | Path, frames: int, progress: bool = True, overwrite: bool = False) -> dict:
     """Write a sarbot stereo dataset (:class:`~sarbot.perception.stereo_dataset.SarbotStereoWriter`, plus
     ``poses.jsonl``) of ``frames`` frames along a drive; returns a summary."""
-    if frames <= 0:
-        raise ValueError(f"frames must be positive, got {frames}")
+    _check_frames(frames)
     out = Path(out)
-    _prepare(out, ["left", "right", "obstacle", "disparity", "height"], overwrite)
+    _prepare(out, ["left", "right", "obstacle", "disparity", "height"],
+             ["sarbot-stereo.yaml", "sarbot-stereo.yaml.tmp", "calib.yaml", "poses.jsonl"], overwrite)
     rng = np.random.default_rng([sim.seed, 21])
     poses = drive_poses(sim, frames, rng, sim.sim_cfg.export_spacing_m * 1.5, "stereo")
     writer = SarbotStereoWriter(out, sim.rig, scenario=sim.scenario_name, seed=sim.seed, width=sim.rig.width,
@@ -294,10 +316,9 @@ def odom_fields(sim: Simulator, segment: str, x: float, y: float, yaw: float) ->
 
 def export_victims(sim: Simulator, out: str | Path, frames: int, progress: bool = True, overwrite: bool = False) -> dict:
     """Write a victims dataset (YOLO layout plus right images, calibration, poses, truth); returns a summary."""
-    if frames <= 0:
-        raise ValueError(f"frames must be positive, got {frames}")
+    _check_frames(frames)
     out = Path(out)
-    _prepare(out, ["images", "labels", "right"], overwrite)
+    _prepare(out, ["images", "labels", "right"], ["calib.yaml", "classes.txt", "poses.jsonl", "victims.json"], overwrite)
     rng = np.random.default_rng([sim.seed, 31])
     n_background = int(round(frames * sim.sim_cfg.no_person_share))
     poses = drive_poses(sim, frames - n_background, rng, sim.sim_cfg.export_spacing_m, "victims") if frames > n_background else []

@@ -66,13 +66,31 @@ def _rgb(c) -> str:
     return " ".join(f"{float(v):.3g}" for v in c)
 
 
+IMAGE_PX = (8, 4096)
+"""The image sizes the simulator renders (px, each side): MuJoCo's offscreen buffer holds no more."""
+
+
+def check_image_size(width: int | None, height: int | None, names: tuple[str, str] = ("width", "height")) -> None:
+    """``ValueError`` naming the size (``names``: how the caller calls them, e.g. the flags) unless each
+    given one is a whole number of :data:`IMAGE_PX` pixels."""
+    lo, hi = IMAGE_PX
+    for name, v in zip(names, (width, height)):
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi):
+            raise ValueError(f"{name} is {v!r}; expected an image size of {lo} to {hi} px")
+
+
 def stereo_camera(cam: CameraConfig | StereoCamera, width: int | None = None, height: int | None = None) -> StereoCamera:
-    """The rig as a :class:`StereoCamera`, optionally scaled to another image size."""
+    """The rig as a :class:`StereoCamera`, optionally scaled to another image size (:data:`IMAGE_PX`; a
+    height left out keeps the rig's aspect ratio)."""
     rig = cam if isinstance(cam, StereoCamera) else StereoCamera.from_config(cam)
     if width is not None or height is not None:
-        w = int(width or rig.width)
-        h = int(height or round(rig.height * w / rig.width))
+        check_image_size(width, height)
+        w = int(width if width is not None else rig.width)
+        h = int(height if height is not None else max(1, round(rig.height * w / rig.width)))
+        check_image_size(w, h, ("width", f"height (width {w} at the camera's aspect ratio)"))
         rig = rig.scaled(w, h)
+    else:
+        check_image_size(rig.width, rig.height, ("camera width", "camera height"))
     return rig
 
 
