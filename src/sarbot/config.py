@@ -994,7 +994,8 @@ def _one_line(errors: list[tuple[tuple, str]], source: str) -> str:
     for path, text in errors:
         if any(len(q) > len(path) and q[:len(path)] == path for q, _ in errors):
             continue  # a section's own check of a value already refused beneath it
-        seen.setdefault(path, text)
+        if path not in seen or text.startswith("unknown key"):  # an unknown key: what its value is does not matter
+            seen[path] = text
     parts = [text if path == () else f"{_dotted(path)}: {text}" for path, text in seen.items()]
     more = len(parts) - _MAX_ERRORS_SHOWN
     if more > 0:

@@ -121,7 +121,8 @@ def parse_nmea(sentence: str, stamp_ns: int = 0) -> GnssFix:
     except pynmea2.ChecksumError as err:
         raise ValueError(f"NMEA sentence rejected, bad checksum ({err.args[0]}): {text!r}") from None
     except pynmea2.ParseError as err:
-        raise ValueError(f"malformed NMEA sentence ({err.args[0]}): {text!r}") from None
+        why = err.args[0][0] if err.args and isinstance(err.args[0], tuple) and err.args[0] else (err.args or ["?"])[0]
+        raise ValueError(f"malformed NMEA sentence ({why}): {text!r}") from None
     except Exception as err:  # noqa: BLE001 - pynmea2 on hostile input: its error is the reason, never ours
         raise ValueError(f"malformed NMEA sentence ({type(err).__name__}: {err}): {text!r}") from None
     kind = getattr(msg, "sentence_type", "")
