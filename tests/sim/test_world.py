@@ -176,3 +176,20 @@ def test_render_samples_set_the_offscreen_multisampling():
     # the same scene, edges drawn without their sub-pixel coverage: close, not equal
     assert la.shape == lb.shape and not np.array_equal(la, lb)
     assert np.abs(la.astype(int) - lb.astype(int)).mean() < 3.0
+
+
+def test_a_zero_command_stops_the_base_within_half_a_second_after_a_turn(make_sim):
+    """The drive's speed loop must not keep the wheels going on what it wound up while the base lagged a
+    turn (it did: 0.5 m and 0.2 rad after a teleoperated turn was let go)."""
+    with make_sim("field", seed=3) as sim:
+        for v, alpha in ((0.3, math.pi / 2), (0.7, -1.5), (1.0, 0.0)):
+            sim.step(v, alpha, 2.0)
+            sim.step(0.0, 0.0, 0.5)
+            x1, y1, yaw1 = sim.pose()
+            sim.step(0.0, 0.0, 1.5)
+            x2, y2, yaw2 = sim.pose()
+            # it stands: a few cm at most (the brake settling on the slope), no turning on
+            assert math.hypot(x2 - x1, y2 - y1) < 0.03 and abs(yaw2 - yaw1) < 0.02, (v, alpha, x2 - x1, y2 - y1, yaw2 - yaw1)
+            sim.step(0.0, 0.0, 0.5)
+            x3, y3, _ = sim.pose()
+            assert math.hypot(x3 - x2, y3 - y2) < 0.005  # and has settled

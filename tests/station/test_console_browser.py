@@ -398,9 +398,7 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
     _wait(lambda: _state(page)["mission"]["mode"] == "autonomous", 30, "the robot to report autonomous")
     page.wait_for_function("document.getElementById('mode-autonomous').classList.contains('on')", timeout=5_000)
     page.close()
-    if creep:  # the page's stop reached control, which asks v 0, α 0; what moves the robot on lies below control (the
-        # simulated base's speed loop, sarbot.sim.world: its integral, wound up while the base lagged the turn)
-        pytest.xfail("the robot does not stand within 0.5 s of its clock after the key is let go: " + "; ".join(creep))
+    assert not creep, "the robot does not stand within 0.5 s of its clock after the key is let go: " + "; ".join(creep)
 
 
 def _follow(page, robot_s: float, timeout_s: float) -> list[dict]:

@@ -224,6 +224,7 @@ class Simulator:
         self._gyro = m.sensor("gyro").adr[0]
         self._vel = m.sensor("velocity").adr[0]
         self._integ = np.zeros(2)
+        self._last_cmd = np.zeros(2)  # (v, ω) of the last control period
         self._touching: set[tuple[int, int]] = set()
         self.collisions: list[dict] = []
         self._warn0 = np.zeros(len(self.data.warning), dtype=int)
@@ -336,6 +337,7 @@ class Simulator:
         d.qvel[:] = 0
         d.ctrl[:] = 0
         self._integ = np.zeros(2)
+        self._last_cmd = np.zeros(2)
         mujoco.mj_forward(self.model, d)
 
     def step(self, v: float, alpha: float, duration_s: float | None = None) -> StepInfo:
@@ -361,9 +363,18 @@ class Simulator:
         for _ in range(n_ctrl):
             vm, wm = float(d.sensordata[self._vel]), float(d.sensordata[self._gyro + 2])
             dt = cfg.control_period_s
+            # a command that becomes zero resets that axis's integral, which then holds the base still
+            # (on a slope too): what it wound up while the base lagged a turn (skid-steer friction)
+            # kept the wheels going after the command stopped (0.5 m and 0.2 rad after a teleoperated
+            # turn was let go), as a real drive's speed loop does not
+            stopped = (np.array([v, w]) == 0.0) & (self._last_cmd != 0.0)
+            self._integ[stopped] = 0.0
+            self._last_cmd = np.array([v, w])
             self._integ = np.clip(self._integ + np.array([v - vm, w - wm]) * dt, -3.0, 3.0)
-            vc = v + 1.0 * (v - vm) + 1.0 * self._integ[0]
-            wc = 3.0 * w + 4.0 * (w - wm) + 6.0 * self._integ[1]
+            kp, ki = (4.0, 20.0) if v == 0.0 else (1.0, 1.0)  # stopped, it brakes: held on a slope, not rolling back
+            vc = v + kp * (v - vm) + ki * self._integ[0]
+            wp, wi = (8.0, 0.0) if v == 0.0 and w == 0.0 else (4.0, 6.0)  # no slope turns it: no integral to unwind
+            wc = 3.0 * w + wp * (w - wm) + wi * self._integ[1]
             vl, vr = (vc - wc * TRACK_M / 2) / WHEEL_RADIUS_M, (vc + wc * TRACK_M / 2) / WHEEL_RADIUS_M
             d.ctrl[:] = [vl, vr, vl, vr]
             mujoco.mj_step(m, d, nstep=n_sub)
