@@ -42,6 +42,10 @@ def _demo(args) -> int:
     from sarbot.control.demo import MAX_GPS_NOISE_M
 
     cfg = _cfg_with_lambda(args)
+    strategy = args.strategy or cfg.control.fusion.strategy
+    if args.lam is not None and strategy in STRATEGIES and not STRATEGIES[strategy].uses_lambda:
+        users = ", ".join(n for n, c in STRATEGIES.items() if c.uses_lambda)
+        raise ValueError(f"--lambda changes nothing with --strategy {strategy}; expected a strategy that uses it ({users})")
     scene = get_scene(args.scene)
     if not 0.0 <= args.gps_noise <= MAX_GPS_NOISE_M:
         raise ValueError(f"--gps-noise must be 0 to {MAX_GPS_NOISE_M:g} m (a standard deviation), got {args.gps_noise:g}")

@@ -108,8 +108,10 @@ class StereoCamera:
     @classmethod
     def from_config(cls, cfg: CameraConfig) -> "StereoCamera":
         """The rig described by the config's ``camera`` section (``StereoCamera.from_config(CameraConfig())``
-        is the default rig)."""
-        return cls(**cfg.model_dump())
+        is the default rig); ``ValueError`` naming the section unless it is plausible (:meth:`check_plausible`)."""
+        camera = cls(**cfg.model_dump())
+        camera.check_plausible("the config's camera section")
+        return camera
 
     def to_info(self) -> CameraInfo:
         """The rig as it travels in messages (:class:`sarbot.msgs.CameraInfo`: intrinsics and baseline;

@@ -221,7 +221,10 @@ class SarbotStereoWriter:
     :data:`GT_OBSTACLE` and :data:`GT_IGNORE`; ``disparity`` (optional) float px
     with NaN where there is none; ``height`` (optional) uint16 mm. ``info`` goes
     into the marker file (scenario, seed, ...). The marker is rewritten after
-    every frame, so an interrupted export is a valid, shorter dataset.
+    every frame (its ``frames`` is what the reader checks the folders against);
+    ``sarbot sim export-stereo`` writes into a staging folder that takes the
+    dataset's name only when the export is done, so an interrupted export is
+    never found under it.
     """
 
     def __init__(self, root: str | Path, camera: StereoCamera, **info) -> None:
