@@ -70,6 +70,8 @@ def test_train_verifier_command_writes_a_model_eval_uses(synth_dataset, tmp_path
     assert main(args) == 0
     rep = json.loads(capsys.readouterr().out)
     assert model.is_file() and cache.is_file()
+    assert main(args) == 2 and "already exists" in capsys.readouterr().err  # the model is not replaced unasked ...
+    args.append("--overwrite")  # ... but with --overwrite
     assert rep["validation"]["bodies_kept"] >= 0.95 and rep["training"]["bodies"] > 0 and rep["min_neighbors"] == 1
     assert main(args) == 0  # the second run reads the cached samples
     assert "samples read from" in capsys.readouterr().err

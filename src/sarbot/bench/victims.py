@@ -10,15 +10,19 @@ from pathlib import Path
 
 import numpy as np
 
+MAX_JOBS = 64  # worker processes: more only thrash a machine (and a typo of 1000 would start them all)
+
 
 def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
     """Train a fixed small cascade (synthetic data: 200 images 320 x 240 with bodies and body-like
     distractors; 24 x 8 window, BASIC, 5,000 features per stage, 2,000 negatives, 6 stages) and time each stage (s)."""
     from sarbot.config import VictimsTrainConfig
     from sarbot.victims.cascade.train import train_cascade
+    from sarbot.victims.checks import whole
     from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
     from sarbot.victims.synthetic import make_yolo_dataset
 
+    whole("--jobs", jobs, 1, MAX_JOBS)
     with tempfile.TemporaryDirectory() as tmp:
         root = make_yolo_dataset(Path(tmp) / "ds", n_images=200, seed=seed, size=(320, 240), distractors=40)
         ds = read_yolo_dataset(root)
@@ -56,18 +60,28 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
     """
     import cv2
 
-    from sarbot.perception.camera import StereoCamera
     from sarbot.perception.traversability import TraversabilityEstimator
     from sarbot.victims.detect import build_detector
 
+    from sarbot.victims.checks import input_dir, read_camera, read_image, whole
+    from sarbot.victims.data import IMAGE_SUFFIXES
+
+    whole("--frames", frames, 1)
+    whole("repeat", repeat, 1)
     cfg = full_cfg.victims
-    cam = StereoCamera.from_yaml(dataset / "calib.yaml").scaled(640, 480)
+    dataset = input_dir(dataset, "dataset", expected="an export of 'sarbot sim export-victims' (images/, right/, calib.yaml)")
+    cam = read_camera(dataset / "calib.yaml").scaled(640, 480)
     est = TraversabilityEstimator(cam, full_cfg.traversability, full_cfg.stereo)
-    names = sorted((dataset / "images").iterdir())[:frames]
+    images = input_dir(dataset / "images", "left images folder", expected="the export's images/")
+    input_dir(dataset / "right", "right images folder", expected="the export's right/ (the stereo partner of each image)")
+    names = sorted(p for p in images.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)[:frames]
+    if not names:
+        raise ValueError(f"{images}: holds no images; expected the export's left images ({', '.join(IMAGE_SUFFIXES)})")
+    pairs = [(read_image(p, "left image"), read_image(dataset / "right" / p.name, "right image")) for p in names]
     data = []
-    for p in names:
-        left = cv2.resize(cv2.imread(str(p), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
-        right = cv2.resize(cv2.imread(str(dataset / "right" / p.name), cv2.IMREAD_COLOR), cam.size, interpolation=cv2.INTER_AREA)
+    for p, (left, right) in zip(names, pairs):
+        left = cv2.resize(left, cam.size, interpolation=cv2.INTER_AREA)
+        right = cv2.resize(right, cam.size, interpolation=cv2.INTER_AREA)
         res = est.process(left, right)
         data.append((left, res.line, res.disparity))
     rows = []

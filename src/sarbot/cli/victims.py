@@ -11,6 +11,18 @@ from pathlib import Path
 
 from sarbot.cli._common import print_json
 
+MAX_JOBS = 64  # worker processes (a typo of 1000 would start them all)
+MAX_THREADS = 256
+MAX_SEED = 2**32 - 1
+ONNX_SUFFIX = (".onnx",)
+VERIFIER_SUFFIXES = (".xml", ".yml", ".yaml", ".json")  # OpenCV FileStorage writes by the name's suffix
+
+
+def _checks():
+    from sarbot.victims import checks
+
+    return checks
+
 
 def _report(args, report: dict, text: str) -> None:
     if args.json:
@@ -19,25 +31,75 @@ def _report(args, report: dict, text: str) -> None:
         print(text)
 
 
+def _train_flags(args) -> dict:
+    """The trainer's flags given (each checked: range, finite), as ``VictimsTrainConfig`` keys."""
+    ck = _checks()
+    w, n = ck.whole, ck.number
+    given = {
+        "width": w("--width", args.width, 6, 96), "height": w("--height", args.height, 6, 96),
+        "stages": w("--stages", args.stages, 1), "max_weak_count": w("--max-weak", args.max_weak, 1),
+        "num_neg": w("--num-neg", args.num_neg, 1), "features_per_stage": w("--features", args.features, 1),
+        "max_per_image": w("--max-per-image", args.max_per_image, 1), "jitter": w("--jitter", args.jitter, 0, 100),
+        "seed": w("--seed", args.seed, 0, MAX_SEED), "jobs": w("--jobs", args.jobs, 1, MAX_JOBS),
+        "min_hit_rate": n("--min-hit-rate", args.min_hit_rate, 0.5, 1.0, lo_open=True),
+        "max_false_alarm": n("--max-false-alarm", args.max_false_alarm, 0.0, 1.0, lo_open=True, hi_open=True),
+        "mode": args.mode, "boost_type": args.boost,
+    }
+    if args.bins is not None and not (args.bins == 0 or 2 <= args.bins <= 256):
+        raise ValueError(f"--bins must be 0 (exact thresholds) or 2..256 (histogram bins), got {args.bins}")
+    given["bins"] = args.bins
+    return {k: v for k, v in given.items() if v is not None}
+
+
+def _one_line_validation(err, what: str) -> ValueError:
+    """A pydantic ValidationError (several lines) as one: the first key, its message and the value given."""
+    e = err.errors()[0]
+    key = ".".join(str(p) for p in e["loc"])
+    return ValueError(f"{what}: {key} {e['msg'].lower()} (got {e.get('input')!r})")
+
+
 def _train(args: argparse.Namespace) -> int:
+    from pydantic import ValidationError
+
     from sarbot.config import VictimsTrainConfig, load_config
     from sarbot.victims.cascade.train import train_cascade, training_data
     from sarbot.victims.data import read_yolo_dataset
 
+    ck = _checks()
     cfg = load_config(args.config).victims.train
-    flags = {"width": args.width, "height": args.height, "mode": args.mode, "boost_type": args.boost, "stages": args.stages,
-             "min_hit_rate": args.min_hit_rate, "max_false_alarm": args.max_false_alarm, "max_weak_count": args.max_weak,
-             "num_neg": args.num_neg, "features_per_stage": args.features, "max_per_image": args.max_per_image, "jobs": args.jobs}
-    given = {k: v for k, v in flags.items() if v}  # 0 or none: the config's
-    given.update({k: v for k, v in (("seed", args.seed), ("bins", args.bins), ("jitter", args.jitter)) if v is not None})
-    params = VictimsTrainConfig.model_validate({**cfg.model_dump(), **given})
+    given = _train_flags(args)
+    try:
+        params = VictimsTrainConfig.model_validate({**cfg.model_dump(), **given})
+    except ValidationError as err:
+        raise _one_line_validation(err, "the cascade trainer's settings (flags over victims.train)") from None
+    if params.width * params.height > 2048:
+        raise ValueError(f"--width x --height must be at most 2048 px (a window of {params.width} x {params.height} has too "
+                         "many Haar features to train), got " + f"{params.width * params.height}")
+    out = ck.output_file(args.out, "--out", args.overwrite, what="a cascade XML file name")
+    ckpt = out.with_name(out.name + ".ckpt")
+    if ckpt.exists() and not ckpt.is_dir():
+        raise ValueError(f"--out {out}: its checkpoint {ckpt} is a file, not a folder; expected none there, or the folder "
+                         "a stopped run left")
     datasets = [read_yolo_dataset(p) for p in args.dataset]
-    positives, bgs, summary = training_data(datasets, params, args.classes.split(",") if args.classes else None,
-                                            args.mirror_classes.split(",") if args.mirror_classes else None, args.flip, args.negatives)
+    classes = [c for c in args.classes.split(",")] if args.classes is not None else None
+    mirror = [c for c in args.mirror_classes.split(",")] if args.mirror_classes is not None else None
+    for ds in datasets:
+        if classes is not None:
+            ds.class_ids(classes, "--classes")
+        if mirror is not None:
+            ds.class_ids(mirror, "--mirror-classes")
+    if not args.restart:
+        from sarbot.victims.cascade.train import check_checkpoint
+
+        check_checkpoint(out, params)  # one that does not fit is named before any work
+    positives, bgs, summary = training_data(datasets, params, classes, mirror, args.flip, args.negatives)
+    if len(positives) < 10:
+        raise ValueError(f"only {len(positives)} positive windows in {', '.join(args.dataset)} ({'; '.join(summary)}); "
+                         "expected at least 10: label more people, name other --classes or relax the size limits")
     for s in summary:
         print(s, file=sys.stderr)
     t0 = time.perf_counter()
-    res = train_cascade(positives, bgs, params, out=args.out, restart=args.restart)
+    res = train_cascade(positives, bgs, params, out=out, restart=args.restart)
     total = time.perf_counter() - t0
     report = {"out": str(args.out), "stages": len(res.cascade.stages), "weak": res.cascade.weak_count,
               "positives": len(positives), "negatives_per_stage": params.num_neg, "seconds": round(total, 1),
@@ -75,11 +137,13 @@ def add_commands(subparsers) -> None:
     t.add_argument("--bins", type=int, help="histogram bins per feature for boosting (default 256; 0 = exact thresholds)")
     t.add_argument("--jobs", type=int, help="worker processes/threads (default 2)")
     t.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
+    t.add_argument("--overwrite", action="store_true", help="replace an existing OUT (its checkpoint is still resumed; --restart ignores it)")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_train)
     d = sub.add_parser("detect", help="detect victims in one image")
     d.add_argument("image")
     d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
+    d.add_argument("--overwrite", action="store_true", help="replace an existing --out image")
     d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
     d.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
@@ -94,8 +158,8 @@ def add_commands(subparsers) -> None:
     v.add_argument("--cascade", help="lying-body cascade whose windows are verified (default: config, else the shipped one)")
     v.add_argument("--network", nargs="?", const="", metavar="ONNX",
                    help="verify the centre-point network's victim boxes instead (ONNX; no value: config's, else the shipped one)")
-    v.add_argument("--candidate-threshold", type=float, default=0.5,
-                   help="with --network: the heat the boxes it looks at start at (written into the model)")
+    v.add_argument("--candidate-threshold", type=float,
+                   help="with --network: the heat the boxes it looks at start at (written into the model; default 0.5)")
     v.add_argument("--sample-threshold", type=float,
                    help="with --network: the heat training and validation boxes start at (default: --candidate-threshold; "
                         "lower shows the trees more non-bodies)")
@@ -116,6 +180,7 @@ def add_commands(subparsers) -> None:
                    help="body boxes keep the window's width and width/5 height")
     v.add_argument("--samples", help="NPZ cache of the window features: read if it exists (same datasets and settings), else written")
     v.add_argument("--jobs", type=int, default=2)
+    v.add_argument("--overwrite", action="store_true", help="replace an existing --out model")
     v.add_argument("--json", action="store_true")
     v.set_defaults(func=_train_verifier)
     c = sub.add_parser("train-cnn", help="train the centre-point network (PyTorch; writes ONNX, run by ONNX Runtime)")
@@ -133,6 +198,7 @@ def add_commands(subparsers) -> None:
                    help="zoom each training image by a factor drawn from LO..HI (nearer and farther looks; default none)")
     c.add_argument("--threads", type=int)
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
+    c.add_argument("--overwrite", action="store_true", help="replace an existing MODEL.onnx / MODEL.json (its checkpoint is still resumed; --restart ignores it)")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
     r = sub.add_parser("train-box-head", help="train the second stage at the network's boxes (a small CNN on full-resolution "
@@ -153,6 +219,7 @@ def add_commands(subparsers) -> None:
     r.add_argument("--width", type=int, help="channels of the first layer (x2, x4 deeper)")
     r.add_argument("--seed", type=int)
     r.add_argument("--threads", type=int)
+    r.add_argument("--overwrite", action="store_true", help="replace an existing HEAD.onnx / HEAD.json")
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=_train_box_head)
 
@@ -206,17 +273,23 @@ def _detect(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
     from sarbot.victims.detect import draw_detections
 
+    ck = _checks()
     cfg = load_config(args.config).victims
-    img = cv2.imread(args.image, cv2.IMREAD_COLOR)
-    if img is None:
-        raise ValueError(f"cannot read image {args.image}")
+    img = ck.read_image(args.image, "image")
+    out = ck.output_file(args.out, "--out", args.overwrite, ck.IMAGE_OUT_SUFFIXES, "an image file name") if args.out else None
     with _detector(args, cfg) as det:
         t0 = time.perf_counter()
         dets = det.detect(img)
         ms = (time.perf_counter() - t0) * 1e3
-    if args.out:
-        if not cv2.imwrite(args.out, draw_detections(img, dets)):
-            raise ValueError(f"cannot write {args.out}")
+    if out is not None:
+        ok, data = cv2.imencode(out.suffix, draw_detections(img, dets))
+        if not ok:
+            raise ValueError(f"--out {out}: OpenCV cannot encode a {out.suffix} image; expected an image file name "
+                             f"({', '.join(ck.IMAGE_OUT_SUFFIXES)})")
+        try:
+            ck.atomic_write_bytes(out, data.tobytes())
+        except OSError as err:
+            raise ValueError(f"--out {out}: cannot be written ({err.strerror}); expected a file name in a folder you can write to") from None
     rows = [{"kind": d.kind, "box": list(d.box), "score": d.score} for d in dets]
     if args.json:
         print_json({"image": args.image, "detections": rows, "ms": round(ms, 1)})
@@ -233,11 +306,13 @@ def _eval(args: argparse.Namespace) -> int:
     from sarbot.victims.data import read_yolo_dataset
     from sarbot.victims.detect.priors import dataset_priors
 
+    _checks().whole("--limit", args.limit, 1, expected="a whole number >= 1 (the first N images)")
     full = load_config(args.config)
     cfg = full.victims
     ds = read_yolo_dataset(args.dataset)
+    images = ds.images[:args.limit] if args.limit else ds.images
     with _detector(args, cfg) as det:
-        priors = dataset_priors(Path(args.dataset), full, det) if args.stereo else None
+        priors = dataset_priors(Path(args.dataset), full, det, images) if args.stereo else None
         r = evaluate(det, ds, priors_fn=priors, limit=args.limit, min_width=cfg.train.min_box_width_px,
                      min_height=cfg.train.min_box_height_px, log=sys.stderr)
         lying = det.stage("lying_cascade")
@@ -248,16 +323,119 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _finite(v) -> bool:
+    import math
+
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def check_drive(root: Path, limit: int | None, poses: tuple[str, ...]) -> None:
+    """An exported drive ``sarbot eval tracking`` can run on, checked before any frame is: the folder,
+    calib.yaml, poses.jsonl (each record used a JSON object with its frame, image, finite x/y/yaw, boxes
+    of [x0, y0, x1, y1] with a person and truncated flag, and for the fused and GPS poses a finite GPS fix
+    and heading), each frame's left and right image, victims.json (a datum and people with positions)."""
+    ck = _checks()
+    want = "an export of 'sarbot sim export-victims'"
+    ck.input_dir(root, "drive", expected=want)
+    ck.read_camera(root / "calib.yaml")
+    pf = ck.input_file(root / "poses.jsonl", "poses file", expected=f"the poses.jsonl of {want}")
+    used = 0
+    for no, line in enumerate(ck.read_text(pf, "poses file").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{pf} line {no}: not JSON ({e.msg}); expected one JSON object per line") from None
+        where = f"{pf} line {no}"
+        if not isinstance(rec, dict):
+            raise ValueError(f"{where}: a JSON {type(rec).__name__}; expected an object with frame, image, x, y, yaw, boxes")
+        missing = [k for k in ("frame", "image", "x", "y", "yaw", "boxes") if k not in rec]
+        if missing:
+            raise ValueError(f"{where}: missing {', '.join(missing)}; expected a frame record of {want}")
+        need = ["x", "y", "yaw"] + (["gps_east_m", "gps_north_m", "heading_rad"] if set(poses) & {"fused", "gps"} else [])
+        bad = [k for k in need if not _finite(rec.get(k))]
+        if bad:
+            raise ValueError(f"{where}: {', '.join(f'{k} {rec.get(k)!r}' for k in bad)}; expected finite numbers"
+                             + (" (the fused and gps poses need the GPS fix and heading)" if any(k in bad for k in need[3:]) else ""))
+        if not isinstance(rec["image"], str) or not isinstance(rec["boxes"], list):
+            raise ValueError(f"{where}: image {rec['image']!r}, boxes {str(rec['boxes'])[:40]}; expected a path and a list")
+        for b in rec["boxes"]:
+            box = b.get("box") if isinstance(b, dict) else None
+            if not (isinstance(box, list) and len(box) == 4 and all(map(_finite, box)) and "person" in b and "truncated" in b):
+                raise ValueError(f"{where}: box {str(b)[:60]}; expected {{'person': id, 'box': [x0, y0, x1, y1], 'truncated': bool}}")
+        ck.input_file(root / rec["image"], "left image", expected="the frame's image")
+        ck.input_file(root / "right" / Path(rec["image"]).name, "right image", expected="the frame's stereo partner")
+        used += 1
+        if limit and used == limit:
+            break
+    if not used:
+        raise ValueError(f"{pf}: holds no frames; expected a frame record per line")
+    truth = ck.read_json(root / "victims.json", "truth file", dict)
+    datum = truth.get("datum")
+    if not isinstance(datum, dict) or not all(_finite(datum.get(k)) for k in ("lat_deg", "lon_deg", "alt_m")):
+        raise ValueError(f"{root / 'victims.json'}: datum {str(datum)[:60]}; expected a datum with finite lat_deg, lon_deg, alt_m")
+    people = truth.get("people")
+    if not isinstance(people, list):
+        raise ValueError(f"{root / 'victims.json'}: people {str(people)[:40]}; expected a list of people")
+    for p in people:
+        if not (isinstance(p, dict) and "id" in p and _finite(p.get("east_m")) and _finite(p.get("north_m"))):
+            raise ValueError(f"{root / 'victims.json'}: person {str(p)[:60]}; expected an id and finite east_m, north_m")
+
+
 def _track_eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
-    from sarbot.evaluation.tracking import track_eval
+    from sarbot.evaluation.tracking import POSE_SOURCES, track_eval
 
+    ck = _checks()
+    ck.number("--match-m", args.match_m, 0.0, lo_open=True)
+    ck.whole("--limit", args.limit, 1, expected="a whole number >= 1 (the first N frames of each drive)")
+    poses = ("truth",) if args.true_pose else tuple(args.pose)
+    assert set(poses) <= set(POSE_SOURCES)
+    out = None
+    if args.out:
+        out = ck.output_dir(args.out, "--out", "a folder for the drives' maps")
+        for d in args.dataset:
+            m = out / f"{Path(d).name}_map.png"
+            if m.exists() and not args.overwrite:
+                raise ValueError(f"--out {out}: {m.name} already exists; expected a folder without it, or --overwrite to replace it")
+    for d in args.dataset:
+        check_drive(Path(d), args.limit, poses)
     full = load_config(args.config)
     with _detector(args, full.victims, tracking=True) as det:
         r = track_eval(det, [Path(d) for d in args.dataset], full, args.match_m, args.limit, poses=tuple(args.pose),
-                       true_pose=args.true_pose, out_dir=Path(args.out) if args.out else None)
+                       true_pose=args.true_pose, out_dir=out)
     _report(args, r, json.dumps(r, indent=1))
     return 0
+
+
+def _check_datasets(roots: list[str], sim_classes: tuple[str, ...] | None = None) -> list:
+    """Each dataset's layout and label files checked before any work (:func:`~sarbot.victims.data.check_yolo_dataset`);
+    with ``sim_classes`` its classes.txt must name only those (the sim's classes, read by name)."""
+    from sarbot.victims.data import check_yolo_dataset
+
+    out = []
+    for root in roots:
+        layout = check_yolo_dataset(root)
+        unknown = [n for n in layout.classes if n not in (sim_classes or layout.classes)]
+        if unknown:
+            raise ValueError(f"{root}: classes {unknown} are not the sim's classes {list(sim_classes)}; expected a dataset "
+                             "'sarbot sim export-victims' wrote (classes.txt naming only those)")
+        out.append(layout)
+    return out
+
+
+def _samples_path(value) -> Path | None:
+    """``--samples FILE``: read if it exists (checked then), else written there (its folder checked now)."""
+    if not value:
+        return None
+    ck = _checks()
+    p = Path(value)
+    if p.is_dir() or str(value).endswith("/"):
+        raise ValueError(f"--samples {p}: is a folder; expected an NPZ file name (read if it exists, else written)")
+    if not p.exists():
+        ck.output_file(p, "--samples", what="an NPZ file name (read if it exists, else written)")
+    return p
 
 
 def _train_verifier(args: argparse.Namespace) -> int:
@@ -265,26 +443,71 @@ def _train_verifier(args: argparse.Namespace) -> int:
 
     from sarbot.config import load_config
     from sarbot.victims.learned.verify import BoxRegressor, VerifierSpec, kept_at, threshold_keeping, train_verifier
-    from sarbot.victims.samples import box_check, collect_verifier_samples, stack
+    from sarbot.victims.samples import box_check, check_verifier_cache, collect_verifier_samples, stack
 
+    ck = _checks()
     if args.max_negatives is not None and args.max_negatives < 1:
         raise ValueError(f"--max-negatives must be >= 1, got {args.max_negatives}")
+    for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
+        if args.network is not None and t is not None and not 0 < t < 1:
+            raise ValueError(f"{name} must be in (0, 1), got {t:g}")
+    for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
+        if args.network is None and t is not None:
+            raise ValueError(f"{name} {t}: only with --network (the heat the network's boxes start at); "
+                             f"expected no {name} for cascade windows")
+    candidate_threshold = 0.5 if args.candidate_threshold is None else args.candidate_threshold
+    ck.whole("--stages", args.stages, 1)
+    ck.whole("--min-neighbors", args.min_neighbors, 0)
+    ck.number("--keep", args.keep, 0.0, 1.0, lo_open=True)
+    ck.number("--threshold", args.threshold)
+    ck.whole("--weak", args.weak, 1, 100000)
+    ck.whole("--depth", args.depth, 1, 25)
+    pw, ph = args.patch
+    if not all(16 <= v <= 512 and v % 8 == 0 for v in (pw, ph)):
+        raise ValueError(f"--patch must be multiples of 8 px, at least 16 and at most 512 each, got {pw} {ph}")
+    ck.number("--context", args.context, 1.0, 10.0)
+    ck.whole("--seed", args.seed, 0, MAX_SEED)
+    ck.number("--ridge", args.ridge, 0.0)
+    ck.whole("--jobs", args.jobs, 1, MAX_JOBS)
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context)
     lc = cfg.lying_cascade
     mn = args.min_neighbors if args.min_neighbors is not None else (lc.min_neighbors if lc.min_neighbors is not None else 3)
+    layouts = _check_datasets(args.dataset + args.validation)
+    if args.classes is not None:
+        from sarbot.victims.data import YoloDataset
+
+        for lay in layouts:
+            YoloDataset(lay.root, lay.classes).class_ids(args.classes.split(","), "--classes")
+    if args.stereo:
+        for d in args.dataset + args.validation:
+            if not (Path(d) / "calib.yaml").is_file() or not (Path(d) / "right").is_dir():
+                raise ValueError(f"--stereo: stereo-guided search needs {d}/calib.yaml and {d}/right/ "
+                                 "(as 'sarbot sim export-victims' writes)")
     network = None
     if args.network is not None:  # --network [ONNX]: the network's boxes (FILE, config's, or the shipped one)
+        from sarbot.victims.learned.cnn import CnnDetector
         from sarbot.victims.shipped import default_network
 
         network = str(args.network or cfg.network.model or default_network())
-    sample_threshold = args.candidate_threshold if args.sample_threshold is None else args.sample_threshold
-    for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", sample_threshold)):
-        if network and not 0 < t < 1:
-            raise ValueError(f"{name} must be in (0, 1), got {t}")
+        CnnDetector(network)  # a missing, corrupt or foreign model named now, not in a worker
+    else:
+        from sarbot.victims.cascade.search import load_cascade
+        from sarbot.victims.cascade.xml import read_cascade
+        from sarbot.victims.shipped import default_lying_cascade
+
+        cascade = args.cascade or lc.model or default_lying_cascade()
+        load_cascade(cascade)
+        n = len(read_cascade(cascade).stages)
+        if args.stages is not None and args.stages > n:
+            raise ValueError(f"--stages must be 1..{n} (the stages of {cascade}), got {args.stages}")
+    sample_threshold = candidate_threshold if args.sample_threshold is None else args.sample_threshold
     jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, args.classes, network,
              sample_threshold) for d in args.dataset + args.validation]
-    done = collect_verifier_samples(jobs, Path(args.samples) if args.samples else None, args.jobs)
+    check_verifier_cache(Path(args.samples) if args.samples else None, jobs)  # the inputs first, then the outputs
+    out = ck.output_file(args.out, "--out", args.overwrite, VERIFIER_SUFFIXES, "a verifier model file name")
+    cache = _samples_path(args.samples)
+    done = collect_verifier_samples(jobs, cache, args.jobs)
     x, y, t = stack(done, args.dataset)
     use = np.flatnonzero(y >= 0)
     neg = np.flatnonzero(y == 0)
@@ -299,14 +522,14 @@ def _train_verifier(args: argparse.Namespace) -> int:
     v.cascade_stages, v.min_neighbors = args.stages, mn
     if network:
         v.cascade_stages, v.min_neighbors = None, None
-        v.target, v.candidate_threshold = "network", float(args.candidate_threshold)
+        v.target, v.candidate_threshold = "network", float(candidate_threshold)
     vx, vy, vt = stack(done, args.validation)
     s_val, y_val = v.scores_of(vx[vy >= 0]), vy[vy >= 0]
     v.threshold, kept = threshold_keeping(s_val, y_val, args.keep)
     if args.threshold is not None:  # fixed by the user: what it keeps on the validation windows
         v.threshold, kept = float(args.threshold), kept_at(s_val, y_val, args.threshold)
     boxes = box_check(v, vx, vt, lc.box_aspect)
-    v.save(args.out)
+    v.save(out)
     report = {"out": str(args.out), "threshold": round(v.threshold, 4), "validation": kept, "validation_boxes": boxes,
               "training": {"bodies": int(np.sum(y == 1)), "not_bodies": int(np.sum(y == 0)),
                            "not_bodies_used": int(np.sum(y[use] == 0))},
@@ -321,31 +544,57 @@ def _train_verifier(args: argparse.Namespace) -> int:
     return 0
 
 
-def _train_box_head(args: argparse.Namespace) -> int:
+def _net_settings(args, flags: tuple[str, ...]) -> dict:
+    """The network trainers' flags given, each checked (range, finite)."""
+    ck = _checks()
+    ck.whole("--every", args.every, 1)
+    ck.whole("--epochs", args.epochs, 1)
+    ck.whole("--batch", args.batch, 1)
+    ck.number("--lr", args.lr, 0.0, 10.0, lo_open=True)
+    ck.whole("--width", args.width, 2, 256)
+    ck.whole("--seed", args.seed, 0, MAX_SEED)
+    ck.whole("--threads", args.threads, 1, MAX_THREADS)
+    return {k: getattr(args, k) for k in flags if getattr(args, k) is not None}
+
+
+def _needs_torch(command: str) -> None:
+    """PyTorch there (the ``train`` extra), checked once the inputs are: it takes seconds to import."""
     try:
         import torch  # noqa: F401
     except ImportError:
-        raise SystemExit("train-box-head needs PyTorch: pip install -e '.[train]'") from None
+        raise SystemExit(f"{command} needs PyTorch: pip install -e '.[train]'") from None
+
+
+def _train_box_head(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
-    from sarbot.victims.learned import roi
+    from sarbot.victims.learned import cnn, roi
     from sarbot.victims.learned.cnn import CnnDetector
-    from sarbot.victims.samples import box_head_samples
+    from sarbot.victims.samples import box_head_made_of, box_head_samples, check_box_head_cache
     from sarbot.victims.shipped import default_network
 
-    given = {k: getattr(args, k) for k in ("epochs", "batch", "lr", "width", "seed", "threads") if getattr(args, k) is not None}
-    settings = roi.TrainSettings(**given)
-    if args.every < 1 or settings.epochs < 1 or settings.batch < 1 or args.jitter < 0 or args.background < 0:
-        raise ValueError("--every, --epochs and --batch must be >= 1, --jitter and --background >= 0")
+    ck = _checks()
     if not 0 < args.sample_threshold < 1:
-        raise ValueError(f"--sample-threshold must be in (0, 1), got {args.sample_threshold}")
+        raise ValueError(f"--sample-threshold must be in (0, 1), got {args.sample_threshold:g}")
+    ck.whole("--jitter", args.jitter, 0, 100)
+    ck.whole("--background", args.background, 0, 100)
+    settings = roi.TrainSettings(**_net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads")))
+    _check_datasets(args.dataset + args.validation, cnn.CLASSES)
     network = Path(args.network or load_config(args.config).victims.network.model or default_network())
     det = CnnDetector(network)
+    if args.samples:  # the inputs first (a cache of other crops), then the outputs
+        for roots, c in ((args.dataset, Path(args.samples)), (args.validation, Path(args.samples).with_suffix(".val.npz"))):
+            if roots:
+                check_box_head_cache(c, box_head_made_of(roots, network, args.sample_threshold, args.jitter, args.background,
+                                                         settings.seed, args.every))
+    out = ck.output_file(args.out, "--out", args.overwrite, ONNX_SUFFIX, "an ONNX file name (HEAD.onnx; HEAD.json beside it)",
+                         beside=(".json",))
+    cache = _samples_path(args.samples)
+    _needs_torch("train-box-head")
 
     def samples(roots, cache):
         return box_head_samples(roots, det, network, cache, args.sample_threshold, args.jitter, args.background,
                                 settings.seed, args.every)
 
-    cache = Path(args.samples) if args.samples else None
     train = samples(args.dataset, cache)
     val = samples(args.validation, cache.with_suffix(".val.npz") if cache else None) if args.validation else None
     counts = {n: int((train.cls == i).sum()) for i, n in enumerate(roi.CLASSES)}
@@ -353,32 +602,36 @@ def _train_box_head(args: argparse.Namespace) -> int:
     info = {"network": str(network), "sample_threshold": args.sample_threshold, "datasets": [str(d) for d in args.dataset],
             "validation": [str(d) for d in args.validation], "every": args.every, "jitter": args.jitter,
             "background": args.background, "class_counts": counts}
-    report = {**roi.train(train, Path(args.out), settings, val, info=info), **info}
+    report = {**roi.train(train, out, settings, val, info=info), **info}
     _report(args, report, f"wrote {args.out}: {settings.epochs} epochs, {report['seconds']:.0f} s")
     return 0
 
 
 def _train_cnn(args: argparse.Namespace) -> int:
-    try:
-        import torch  # noqa: F401
-    except ImportError:
-        raise SystemExit("train-cnn needs PyTorch: pip install -e '.[train]'") from None
     from sarbot.victims.learned import cnn
 
-    given = {k: getattr(args, k) for k in ("epochs", "batch", "lr", "width", "seed", "threads", "zoom") if getattr(args, k) is not None}
+    ck = _checks()
+    if args.zoom is not None and not 0.25 <= args.zoom[0] <= args.zoom[1] <= 4.0:
+        raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {list(map(float, args.zoom))}")
+    given = _net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads", "zoom"))
     if "zoom" in given:
         given["zoom"] = tuple(given["zoom"])
     settings = cnn.TrainSettings(**given)
-    if args.every < 1 or settings.epochs < 1 or settings.batch < 1:
-        raise SystemExit(f"--every, --epochs and --batch must be >= 1, got {args.every}, {settings.epochs}, {settings.batch}")
-    if not 0.25 <= settings.zoom[0] <= settings.zoom[1] <= 4.0:
-        raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {list(settings.zoom)}")
+    out = ck.output_file(args.out, "--out", args.overwrite, ONNX_SUFFIX, "an ONNX file name (MODEL.onnx; MODEL.json beside it)",
+                         beside=(".json",))
+    ckpt = out.with_suffix(out.suffix + ".ckpt.pt")
+    if ckpt.is_dir():
+        raise ValueError(f"--out {out}: its checkpoint {ckpt} is a folder; expected none there, or the file a stopped run left")
+    if ckpt.exists() and not args.restart:
+        cnn.read_checkpoint(ckpt)  # one that cannot be resumed is named before any frame is read
+    _check_datasets([str(d) for d in args.dataset + args.validation], cnn.CLASSES)
+    _needs_torch("train-cnn")
     images, boxes = cnn.load_frames([Path(d) for d in args.dataset], args.every, log=sys.stderr)
     val = cnn.load_frames([Path(d) for d in args.validation], args.every, log=sys.stderr) if args.validation else None
     print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
           + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
     info = {"datasets": [str(d) for d in args.dataset], "validation": [str(d) for d in args.validation], "every": args.every}
-    report = {**cnn.train(images, boxes, Path(args.out), settings, val, restart=args.restart, info=info), **info}
+    report = {**cnn.train(images, boxes, out, settings, val, restart=args.restart, info=info), **info}
     if args.json:
         from sarbot.cli._common import print_json
 
@@ -392,6 +645,7 @@ def _bench_detect(args: argparse.Namespace) -> int:
     from sarbot.bench.victims import bench_detection
     from sarbot.config import load_config
 
+    _checks().whole("--frames", args.frames, 1)
     rows = bench_detection(Path(args.dataset), load_config(args.config), args.frames)
     if args.json:
         print_json({"detection": rows})
@@ -405,6 +659,7 @@ def _bench_detect(args: argparse.Namespace) -> int:
 def _bench_train(args: argparse.Namespace) -> int:
     from sarbot.bench.victims import bench_training
 
+    _checks().whole("--jobs", args.jobs, 1, MAX_JOBS)
     rows = bench_training(args.jobs)
     if args.json:
         print_json({"stages": rows, "total_s": round(sum(r["total_s"] for r in rows), 2)})
@@ -458,6 +713,7 @@ def add_eval(esub) -> None:
                         "heading alone; truth = the simulator's")
     e.add_argument("--true-pose", action="store_true", help="the same as --pose truth")
     e.add_argument("--out", metavar="DIR", help="write a map of each drive there (DRIVE_map.png: paths, people, reports)")
+    e.add_argument("--overwrite", action="store_true", help="replace maps already in --out DIR")
     _network_args(e)
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=_track_eval)

@@ -36,13 +36,19 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
     """Figures at IoU ≥ 0.5 (top level) and ≥ 0.3 (``iou30``), per class, and ``ms_per_frame`` (median).
     ``priors_fn(image_record, img)`` → search priors (stereo-guided; e.g. :func:`sarbot.victims.detect.priors.dataset_priors`).
     With ``log`` (a text stream) a progress line every ``every`` images: images done, recall so far, time."""
+    from sarbot.victims.checks import read_image
+
+    if limit is not None and (isinstance(limit, bool) or not isinstance(limit, int) or limit < 1):
+        raise ValueError(f"--limit must be a whole number >= 1 (the first N images), got {limit}")
+    if len(size) != 2 or min(size) < 1:
+        raise ValueError(f"evaluation size must be (width, height) px >= 1, got {size}")
     names = ds.classes or [str(i) for i in sorted({b.cls for im in ds.images for b in im.boxes})]
     res = {t: {"tp": 0, "fp": 0, "classes": {n: _Counts() for n in names}} for t in (0.5, 0.3)}
     times = []
     images = ds.images[:limit] if limit else ds.images
     start = time.perf_counter()
     for no, im in enumerate(images, 1):
-        img = cv2.imread(str(im.path), cv2.IMREAD_COLOR)
+        img = read_image(im.path, "image")
         sx, sy = size[0] / img.shape[1], size[1] / img.shape[0]
         if (img.shape[1], img.shape[0]) != size:
             img = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
@@ -53,7 +59,7 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
             cut = b.x0 <= 0.5 or b.y0 <= 0.5 or b.x1 >= im.width - 0.5 or b.y1 >= im.height - 0.5
             gt.append(box)
             ignore.append(small or cut)
-            cls.append(names[b.cls] if b.cls < len(names) else str(b.cls))
+            cls.append(ds.classes[b.cls] if ds.classes else str(b.cls))  # unnamed: by number (ids need not be 0..n-1)
         priors = priors_fn(im, img) if priors_fn else None  # stereo (disparity) is the traversability pipeline's
         t0 = time.perf_counter()
         dets = detector.detect(img, priors)

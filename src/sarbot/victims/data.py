@@ -49,71 +49,149 @@ class YoloDataset:
     classes: list[str]
     images: list[LabelledImage] = field(default_factory=list)
 
-    def class_ids(self, names: list[str] | None) -> list[int]:
-        """Class indices for names or integer strings; ``None`` → all classes."""
+    def class_ids(self, names: list[str] | None, flag: str = "--classes") -> list[int]:
+        """Class indices for names or integer strings (``flag``: where they were given, for errors); ``None`` → all classes."""
         if names is None:
             return list(range(len(self.classes))) if self.classes else sorted({b.cls for im in self.images for b in im.boxes})
         out = []
+        have = f"the dataset {self.root} has classes {self.classes or '(unnamed, use numbers)'}"
         for n in names:
             n = n.strip()
+            if not n:
+                raise ValueError(f"{flag}: an empty class name in {','.join(names)!r}; expected class names or numbers, "
+                                 f"comma-separated ({have})")
             if n in self.classes:
                 out.append(self.classes.index(n))
-            elif n.isdigit():
+            elif n.isdigit() and (not self.classes or int(n) < len(self.classes)):
                 out.append(int(n))
+            elif n.isdigit():
+                raise ValueError(f"{flag}: class {n} not in the dataset; {have} (0..{len(self.classes) - 1})")
             else:
-                raise ValueError(f"unknown class {n!r}; the dataset {self.root} has classes {self.classes or '(unnamed, use numbers)'}")
+                raise ValueError(f"{flag}: unknown class {n!r}; {have}")
         return out
 
 
-def read_yolo_dataset(root: str | Path) -> YoloDataset:
-    """Read a YOLO-layout dataset (see the module doc); raises ``ValueError`` on a wrong layout or label line."""
+LABEL_FORMAT = "'class cx cy w h': a whole class number >= 0, then the box's centre and size as shares of the image (0..1)"
+EDGE_TOLERANCE = 1e-3  # a box may reach this far past the image's edge (rounded normalisation); it is clipped there
+
+
+@dataclass(frozen=True)
+class CheckedLayout:
+    """What :func:`check_yolo_dataset` found: the class names, the image paths and each image's label rows
+    (class, x0, y0, x1, y1 as shares of the image, clipped to 0..1)."""
+
+    root: Path
+    classes: list[str]
+    images: list[Path]
+    labels: dict[str, list[tuple[int, float, float, float, float]]]
+
+
+def check_yolo_dataset(root: str | Path, headers: bool = True) -> CheckedLayout:
+    """Check a YOLO-layout dataset without decoding its images: the folders, classes.txt, every label line
+    (see :func:`read_yolo_dataset`) and, with ``headers``, that each image file is one OpenCV can read
+    (its header); ``ValueError`` naming the folder, file or line."""
+    from sarbot.victims.checks import input_dir, input_file, quiet_opencv, read_text
+
     root = Path(root)
+    input_dir(root, "dataset", expected="a YOLO dataset folder (images/, labels/, classes.txt)")
     img_dir, lab_dir = root / "images", root / "labels"
     if not img_dir.is_dir():
-        raise ValueError(f"{root} is not a YOLO dataset: no images/ directory")
+        raise ValueError(f"{root} is not a YOLO dataset: no images/ folder; expected images/, labels/ and classes.txt in it")
+    if not lab_dir.is_dir():
+        raise ValueError(f"{root} is not a YOLO dataset: no labels/ folder; expected labels/ with a .txt file per image "
+                         "(an image with nobody in it has an empty one)")
     classes = []
-    if (root / "classes.txt").is_file():
-        classes = [c.strip() for c in (root / "classes.txt").read_text(encoding="utf-8").splitlines() if c.strip()]
-    ds = YoloDataset(root, classes)
+    names_file = root / "classes.txt"
+    if names_file.exists():
+        classes = [c.strip() for c in read_text(names_file, "class names file").splitlines() if c.strip()]
+        twice = sorted({c for c in classes if classes.count(c) > 1})
+        if twice:
+            raise ValueError(f"{names_file}: class {twice[0]!r} named twice; expected one class name per line, each once")
     paths = sorted(p for p in img_dir.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
     if not paths:
-        raise ValueError(f"{img_dir} holds no images ({', '.join(IMAGE_SUFFIXES)})")
+        raise ValueError(f"{img_dir} holds no images; expected image files ({', '.join(IMAGE_SUFFIXES)})")
+    stems = {p.stem for p in paths}
+    orphans = sorted(p for p in lab_dir.iterdir() if p.suffix == ".txt" and p.stem not in stems)
+    if orphans:
+        raise ValueError(f"{orphans[0]}: label file with no image {orphans[0].stem}.* in {img_dir} "
+                         f"({len(orphans)} such in {lab_dir}); expected one label file per image, with the image's name")
+    labels = {}
     for p in paths:
-        size = _image_size(p)
-        boxes = []
+        if headers:
+            input_file(p, "image", expected="a PNG or JPEG image")
+            with quiet_opencv():
+                ok = cv2.haveImageReader(str(p))
+            if not ok:
+                raise ValueError(f"image {p}: not an image OpenCV can read (corrupt or another format); expected a PNG or JPEG image")
         lab = lab_dir / f"{p.stem}.txt"
-        if lab.is_file():
-            for ln, line in enumerate(lab.read_text(encoding="utf-8").splitlines(), 1):
-                parts = line.split()
-                if not parts:
-                    continue
-                if len(parts) < 5:
-                    raise ValueError(f"{lab}:{ln}: expected 'class cx cy w h', got {line!r}")
-                try:
-                    c = int(parts[0])
-                    cx, cy, bw, bh = (float(v) for v in parts[1:5])
-                except ValueError:
-                    raise ValueError(f"{lab}:{ln}: expected an integer class and four numbers, got {line!r}") from None
-                if classes and not 0 <= c < len(classes):
-                    raise ValueError(f"{lab}:{ln}: class {c} not in classes.txt ({len(classes)} classes)")
-                W, H = size
-                boxes.append(Box(c, (cx - bw / 2) * W, (cy - bh / 2) * H, (cx + bw / 2) * W, (cy + bh / 2) * H))
-        ds.images.append(LabelledImage(p, size[0], size[1], tuple(boxes)))
+        labels[p.stem] = _label_rows(lab, classes) if lab.exists() else []
+    return CheckedLayout(root, classes, paths, labels)
+
+
+def read_yolo_dataset(root: str | Path) -> YoloDataset:
+    """Read a YOLO-layout dataset (see the module doc); raises ``ValueError`` naming the folder, file or
+    line on a wrong layout (no images/ or labels/, a label file of no image), an unreadable image, an
+    unreadable or malformed classes.txt (a name twice) or label line: not five fields, a class that is
+    not a whole number >= 0 (or not in classes.txt), a coordinate that is not a finite number, a box of
+    no size or outside the image (more than :data:`EDGE_TOLERANCE` past an edge)."""
+    layout = check_yolo_dataset(root, headers=False)
+    ds = YoloDataset(layout.root, layout.classes)
+    for p in layout.images:
+        W, H = _image_size(p)
+        boxes = tuple(Box(c, x0 * W, y0 * H, x1 * W, y1 * H) for c, x0, y0, x1, y1 in layout.labels[p.stem])
+        ds.images.append(LabelledImage(p, W, H, boxes))
     return ds
 
 
+def _label_rows(lab: Path, classes: list[str]) -> list[tuple[int, float, float, float, float]]:
+    """The boxes of one label file as (class, x0, y0, x1, y1), shares of the image (see :func:`read_yolo_dataset`)."""
+    import math
+
+    from sarbot.victims.checks import read_text
+
+    rows = []
+    for ln, line in enumerate(read_text(lab, "label file").splitlines(), 1):
+        parts = line.split()
+        if not parts:
+            continue
+        where = f"{lab}:{ln}"
+        if len(parts) != 5:
+            raise ValueError(f"{where}: {len(parts)} fields ({line.strip()[:60]!r}); expected {LABEL_FORMAT}")
+        try:
+            c = int(parts[0])
+        except ValueError:
+            raise ValueError(f"{where}: {parts[0]!r} is not an integer class; expected {LABEL_FORMAT}") from None
+        try:
+            cx, cy, bw, bh = (float(v) for v in parts[1:5])
+        except ValueError:
+            raise ValueError(f"{where}: {line.strip()[:60]!r} has a coordinate that is not a number; expected {LABEL_FORMAT}") from None
+        if c < 0 or (classes and c >= len(classes)):
+            have = f"classes.txt names {len(classes)} (0..{len(classes) - 1})" if classes else "classes are numbered from 0"
+            raise ValueError(f"{where}: class {c} not known ({have}); expected {LABEL_FORMAT}")
+        if not all(math.isfinite(v) for v in (cx, cy, bw, bh)):
+            raise ValueError(f"{where}: {line.strip()[:60]!r} has a coordinate that is not a finite number; expected {LABEL_FORMAT}")
+        if bw <= 0 or bh <= 0:
+            raise ValueError(f"{where}: box size {bw:g} x {bh:g}; expected a size > 0 in {LABEL_FORMAT}")
+        x0, y0, x1, y1 = cx - bw / 2, cy - bh / 2, cx + bw / 2, cy + bh / 2
+        t = EDGE_TOLERANCE
+        if x0 < -t or y0 < -t or x1 > 1 + t or y1 > 1 + t:
+            raise ValueError(f"{where}: box ({x0:.4g}, {y0:.4g})..({x1:.4g}, {y1:.4g}) reaches outside the image; "
+                             f"expected {LABEL_FORMAT}, the box inside 0..1")
+        rows.append((c, max(0.0, x0), max(0.0, y0), min(1.0, x1), min(1.0, y1)))
+    return rows
+
+
 def _image_size(path: Path) -> tuple[int, int]:
-    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise ValueError(f"cannot read image {path}")
+    from sarbot.victims.checks import read_image
+
+    img = read_image(path, "image", flags=cv2.IMREAD_UNCHANGED)
     return img.shape[1], img.shape[0]
 
 
 def read_grey(path: str | Path) -> np.ndarray:
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if img is None:
-        raise ValueError(f"cannot read image {path}")
-    return img
+    from sarbot.victims.checks import read_image
+
+    return read_image(path, "image", flags=cv2.IMREAD_GRAYSCALE)
 
 
 def window_box(box: Box | tuple, window: tuple[int, int], margin: float = 1.0) -> tuple[float, float, float, float]:
@@ -221,12 +299,20 @@ def backgrounds(ds: YoloDataset | None, negatives_dir: str | Path | None = None,
                         b.y1 + exclude_margin * b.h) for b in im.boxes)
             out.append(Background(im.path, ex))
     if negatives_dir is not None:
-        d = Path(negatives_dir)
-        if not d.is_dir():
-            raise ValueError(f"--negatives {d} is not a directory")
+        from sarbot.victims.checks import input_dir, input_file, quiet_opencv
+
+        d = input_dir(negatives_dir, "background images folder", "--negatives",
+                      expected="a folder of background images (nobody in them)")
         paths = sorted(p for p in d.rglob("*") if p.suffix.lower() in IMAGE_SUFFIXES)
         if not paths:
-            raise ValueError(f"--negatives {d} holds no images")
+            raise ValueError(f"--negatives {d}: holds no images; expected background images ({', '.join(IMAGE_SUFFIXES)})")
+        for p in paths:  # the header only: a file that is no image is named now, not in the middle of training
+            input_file(p, "background image", expected="a PNG or JPEG image")
+            with quiet_opencv():
+                ok = cv2.haveImageReader(str(p))
+            if not ok:
+                raise ValueError(f"background image {p} (under --negatives {d}): not an image OpenCV can read; "
+                                 "expected a PNG or JPEG image")
         out += [Background(p) for p in paths]
     return out
 

@@ -59,7 +59,11 @@ def draw_drive_map(scored: dict, out: Path, match_m: float = 2.0) -> Path:
                  f"{scored['false_reports']} false reports (circles: {match_m:g} m)", fontsize=10)
     ax.legend(fontsize=7, loc="best", framealpha=0.8)
     ax.grid(alpha=0.3)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, bbox_inches="tight")
-    plt.close(fig)
+    from sarbot.victims.checks import atomic_path
+
+    try:
+        with atomic_path(out) as tmp:  # a temporary .png beside it, then a rename: no half a map
+            fig.savefig(tmp, bbox_inches="tight", format="png")
+    finally:
+        plt.close(fig)
     return out

@@ -39,7 +39,7 @@ def verifier_samples(job):
                                                   "min_neighbors": min_neighbors})
         source = LyingCascade(lc, cfg.search)
     ds = read_yolo_dataset(root)
-    priors = dataset_priors(Path(root), full, VictimDetector([source], cfg.stereo)) if stereo else None
+    priors = dataset_priors(Path(root), full, VictimDetector([source], cfg.stereo), ds.images) if stereo else None
     t0 = time.perf_counter()
     ids = tuple(ds.class_ids(classes.split(","))) if classes else None
     x, y, t, counts = candidate_samples(source, ds, VerifierSpec(patch, context), priors_fn=priors, classes=ids,
@@ -55,14 +55,18 @@ def collect_verifier_samples(jobs: list[tuple], cache: Path | None = None, worke
     from concurrent.futures import ProcessPoolExecutor
 
     log = log or sys.stderr
-    key = json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])  # what the samples were collected with (config path aside)
+    key = verifier_cache_key(jobs)
     done = {}
-    if cache is not None and cache.is_file():
-        with np.load(cache, allow_pickle=False) as z:
-            if str(z["key"]) != key:
-                raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
+    if cache is not None and cache.exists():
+        z = load_npz(cache, ("key", "roots"))
+        if str(z["key"]) != key:
+            raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
+        try:
             for i, root in enumerate(z["roots"]):
                 done[str(root)] = (z[f"x{i}"], z[f"y{i}"], z[f"t{i}"])
+        except KeyError as e:
+            raise ValueError(f"{cache}: not a samples file of this command (no {e}); expected an NPZ "
+                             "'sarbot victims train-verifier --samples' wrote, or a new file name") from None
         print(f"samples read from {cache}", file=log)
         return done
     with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
@@ -73,8 +77,70 @@ def collect_verifier_samples(jobs: list[tuple], cache: Path | None = None, worke
     if cache is not None:
         roots = list(done)
         arrays = {f"{k}{i}": done[r][j] for i, r in enumerate(roots) for j, k in enumerate("xyt")}
-        np.savez_compressed(cache, key=np.array(key), roots=np.array(roots), **arrays)
+        from sarbot.victims.checks import atomic_path
+
+        with atomic_path(cache) as tmp, open(tmp, "wb") as fp:  # a run stopped while writing leaves no half a cache
+            np.savez_compressed(fp, key=np.array(key), roots=np.array(roots), **arrays)
     return done
+
+
+def load_npz(path: Path, keys: tuple[str, ...], read: tuple[str, ...] | None = None) -> dict:
+    """The arrays of an NPZ cache, which must hold ``keys``: those named in ``read`` (None: all), the rest left
+    unread; ValueError naming the file when it is a folder, empty, not an NPZ or without those arrays."""
+    import zipfile
+
+    from sarbot.victims.checks import first_line, input_file
+
+    want = "an NPZ this command wrote with --samples, or a new file name (it is then written)"
+    input_file(path, "samples file", "--samples", expected=want)
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            missing = [k for k in keys if k not in z.files]
+            if missing:
+                raise ValueError(f"--samples {path}: not a samples file of this command (no {', '.join(missing)}); expected {want}")
+            return {k: z[k] for k in (z.files if read is None else read)}
+    except (OSError, EOFError, zipfile.BadZipFile) as e:
+        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None
+    except ValueError as e:
+        if str(e).startswith("--samples"):
+            raise
+        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None
+
+
+def verifier_cache_key(jobs: list[tuple]) -> str:
+    """What :func:`verifier_samples` jobs collect with (config path aside): the key an NPZ cache holds."""
+    return json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])
+
+
+def check_verifier_cache(cache: Path | None, jobs: list[tuple]) -> None:
+    """An existing ``--samples`` cache checked to hold these jobs' samples (only its key is read)."""
+    if cache is not None and cache.exists():
+        if str(load_npz(cache, ("key", "roots"), read=("key",))["key"]) != verifier_cache_key(jobs):
+            raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
+
+
+def box_head_made_of(roots, network_path: Path, sample_threshold: float, jitter: int, background: int, seed: int,
+                     every: int) -> dict:
+    """What box-head crops are made of (the ``info`` an NPZ cache holds)."""
+    from sarbot.victims.learned import roi
+
+    return {"datasets": [str(Path(d).resolve()) for d in roots], "network": str(Path(network_path).resolve()),
+            "sample_threshold": sample_threshold, "jitter": jitter, "background": background,
+            "seed": seed, "every": every, "crop": list(roi.CROP), "context": roi.CONTEXT}
+
+
+def check_box_head_cache(cache: Path | None, made_of: dict) -> None:
+    """An existing box-head cache checked to hold crops ``made_of`` that (only its info is read)."""
+    if cache is not None and cache.exists():
+        info = str(load_npz(cache, ("x", "cls", "target", "has_box", "info"), read=("info",))["info"])
+        try:
+            got = json.loads(info)
+        except json.JSONDecodeError:
+            raise ValueError(f"--samples {cache}: not a samples file of this command (its info is not JSON); "
+                             "expected an NPZ this command wrote, or a new file name") from None
+        if got != json.loads(json.dumps(made_of, sort_keys=True)):
+            raise ValueError(f"{cache} holds crops of {info}, not of {json.dumps(made_of, sort_keys=True)}; "
+                             "delete it or name another cache")
 
 
 def stack(done: dict, roots: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -116,12 +182,11 @@ def box_head_samples(roots: list[str | Path], network, network_path: Path, cache
     from sarbot.victims.learned import roi
 
     log = log or sys.stderr
-    made_of = {"datasets": [str(Path(d).resolve()) for d in roots], "network": str(Path(network_path).resolve()),
-               "sample_threshold": sample_threshold, "jitter": jitter, "background": background,
-               "seed": seed, "every": every, "crop": list(roi.CROP), "context": roi.CONTEXT}
-    if cache and cache.is_file():
-        print(f"reading crops from {cache}", file=log, flush=True)
-        return roi.Samples.load(cache, made_of)
+    made_of = box_head_made_of(roots, network_path, sample_threshold, jitter, background, seed, every)
+    if cache and cache.exists():
+        s = roi.Samples.load(cache, made_of)
+        print(f"read crops from {cache}", file=log, flush=True)
+        return s
     s = roi.collect([Path(d) for d in roots], network, sample_threshold, jitter, background, seed, every)
     if cache:
         s.save(cache, made_of)

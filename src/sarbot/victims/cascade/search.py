@@ -15,23 +15,48 @@ import cv2
 import numpy as np
 
 
+CASCADE_EXPECTED = "an OpenCV cascade XML (as 'sarbot victims train' or opencv_traincascade write it)"
+
+
 def load_cascade(path: str | Path, stages: int | None = None) -> cv2.CascadeClassifier:
     """An OpenCV cascade from its XML; with ``stages`` only its first that many stages (the
-    cascade is read, cut and handed to OpenCV from memory). ValueError if it cannot be loaded."""
+    cascade is read, cut and handed to OpenCV from memory). ValueError if it cannot be loaded
+    (one line: "cannot load cascade PATH: what is wrong; expected ..."), also for a file OpenCV
+    itself chokes on (its ``cv2.error`` / ``SystemError``)."""
+    from sarbot.victims.checks import first_line, input_file, quiet_opencv
+
+    p = Path(path)
+    name = f"cannot load cascade {p}"
+    try:
+        input_file(p, "cascade", expected=CASCADE_EXPECTED, missing=ValueError)
+    except ValueError as err:
+        raise ValueError(f"{name}: {str(err).split(': ', 1)[1]}") from None
     if stages is None:
-        c = cv2.CascadeClassifier(str(path))
+        with quiet_opencv():
+            try:
+                c = cv2.CascadeClassifier(str(p))
+            except (cv2.error, SystemError) as err:  # OpenCV's parser on a truncated, random or foreign file
+                cause = err.__cause__ or err.__context__ or err
+                raise ValueError(f"{name}: not an OpenCV cascade (truncated, corrupt or another kind of file: "
+                                 f"{first_line(cause)}); expected {CASCADE_EXPECTED}") from None
         if c.empty():
-            raise ValueError(f"cannot load cascade {path}")
+            raise ValueError(f"{name}: not an OpenCV cascade (OpenCV found no cascade in it); expected {CASCADE_EXPECTED}")
         return c
     from sarbot.victims.cascade.xml import cascade_to_xml, read_cascade
 
-    full = read_cascade(path)
+    full = read_cascade(p)
     if not 1 <= stages <= len(full.stages):
-        raise ValueError(f"stages must be 1..{len(full.stages)} for {path}, got {stages}")
-    fs = cv2.FileStorage(cascade_to_xml(full.truncated(stages).compact()), cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
-    c = cv2.CascadeClassifier()
-    if not c.read(fs.getFirstTopLevelNode()) or c.empty():
-        raise ValueError(f"OpenCV cannot read the first {stages} stages of {path}")
+        raise ValueError(f"{name}: stages must be 1..{len(full.stages)} (the stages it has), got {stages}")
+    with quiet_opencv():
+        try:
+            fs = cv2.FileStorage(cascade_to_xml(full.truncated(stages).compact()), cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
+            c = cv2.CascadeClassifier()
+            ok = c.read(fs.getFirstTopLevelNode()) and not c.empty()
+        except (cv2.error, SystemError) as err:
+            raise ValueError(f"{name}: OpenCV cannot read its first {stages} stages ({first_line(err)}); "
+                             f"expected {CASCADE_EXPECTED}") from None
+    if not ok:
+        raise ValueError(f"{name}: OpenCV cannot read its first {stages} stages; expected {CASCADE_EXPECTED}")
     return c
 
 

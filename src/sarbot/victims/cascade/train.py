@@ -230,10 +230,20 @@ def _save_checkpoint(out: Path, cascade: Cascade, params: TrainParams, reports: 
 
 
 def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[StageReport]] | None:
+    from sarbot.victims.checks import read_json
+
     d = _ckpt_dir(out)
-    if not (d / "state.json").is_file() or not (d / "cascade.xml").is_file():
+    if not (d / "state.json").exists() or not (d / "cascade.xml").exists():
         return None
-    state = json.loads((d / "state.json").read_text(encoding="utf-8"))
+    remedy = "delete it or train with --restart"
+    try:
+        cascade = read_cascade(d / "cascade.xml")
+        state = read_json(d / "state.json", "checkpoint state")
+    except ValueError as err:
+        raise ValueError(f"checkpoint {d}: {err}; {remedy}") from None
+    if not isinstance(state.get("params"), dict) or not isinstance(state.get("reports", []), list):
+        raise ValueError(f"checkpoint {d / 'state.json'}: no params (or reports); expected the state 'sarbot victims train' "
+                         f"wrote; {remedy}")
     saved = dict(state["params"])
     now = params.model_dump()
     # stages already trained stay valid when only these change (the later ones follow the new values)
@@ -242,11 +252,22 @@ def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[Stag
     differ = sorted(k for k in now if k not in free and saved.get(k) != now[k])
     if differ:
         raise ValueError(f"checkpoint {d} was made with other parameters ({', '.join(f'{k}: {saved.get(k)} -> {now[k]}' for k in differ)}); "
-                         f"delete it or train with --restart")
-    cascade = read_cascade(d / "cascade.xml")
+                         f"{remedy}")
+    if (cascade.width, cascade.height) != params.window:
+        raise ValueError(f"checkpoint {d / 'cascade.xml'}: a {cascade.width} x {cascade.height} cascade, the window is "
+                         f"{params.width} x {params.height}; {remedy}")
+    try:
+        reports = [StageReport(**r) for r in state.get("reports", [])][: len(cascade.stages)]
+    except TypeError:
+        raise ValueError(f"checkpoint {d / 'state.json'}: malformed stage reports; {remedy}") from None
     cascade.params = params.cascade_params()
     cascade.mode = params.mode
-    return cascade, [StageReport(**r) for r in state["reports"]][: len(cascade.stages)]
+    return cascade, reports
+
+
+def check_checkpoint(out: str | Path, params: TrainParams) -> None:
+    """ValueError naming ``OUT.ckpt/`` when a checkpoint there cannot be resumed with ``params`` (before any work)."""
+    _load_checkpoint(Path(out), params)
 
 
 # ------------------------------------------------------------------ training

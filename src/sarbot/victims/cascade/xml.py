@@ -85,50 +85,92 @@ def write_cascade(cascade: Cascade, path: str | Path) -> None:
     atomic_write_text(path, cascade_to_xml(cascade))
 
 
+class _Bad(Exception):
+    """A malformed cascade element (turned into one ValueError naming the file)."""
+
+
 def _nums(el: ET.Element | None, what: str) -> list[float]:
     if el is None or el.text is None:
-        raise ValueError(f"cascade XML: missing <{what}>")
-    return [float(v) for v in el.text.split()]
+        raise _Bad(f"missing <{what}>")
+    try:
+        vals = [float(v) for v in el.text.split()]
+    except ValueError:
+        raise _Bad(f"<{what}> holds {el.text.strip()[:40]!r}, not numbers") from None
+    if not all(np.isfinite(vals)):
+        raise _Bad(f"<{what}> holds a number that is not finite ({el.text.strip()[:40]!r})")
+    return vals
+
+
+def _find(el: ET.Element, tag: str) -> ET.Element:
+    found = el.find(tag)
+    if found is None:
+        raise _Bad(f"missing <{tag}>")
+    return found
+
+
+def _int(el: ET.Element, tag: str) -> int:
+    text = (el.findtext(tag) or "").strip()
+    try:
+        return int(text)
+    except ValueError:
+        raise _Bad(f"<{tag}> must be a whole number, got {text[:40]!r}") from None
 
 
 def read_cascade(path: str | Path) -> Cascade:
-    """Read an OpenCV new-format HAAR cascade of stumps (as written by :func:`write_cascade` or traincascade)."""
+    """Read an OpenCV new-format HAAR cascade of stumps (as written by :func:`write_cascade` or traincascade);
+    ValueError naming the file when it is missing, not XML or not such a cascade."""
+    from sarbot.victims.checks import input_file
+
     path = Path(path)
+    input_file(path, "cascade XML", expected="an OpenCV cascade XML", missing=ValueError)
     try:
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as err:
-        raise ValueError(f"cannot read cascade XML {path}: {err}") from None
+        raise ValueError(f"cannot read cascade XML {path}: not XML ({err}); expected an OpenCV cascade XML") from None
+    try:
+        return _cascade_of(root, path)
+    except _Bad as err:
+        raise ValueError(f"cascade XML {path}: {err}; expected an OpenCV HAAR cascade of stumps") from None
+
+
+def _cascade_of(root: ET.Element, path: Path) -> Cascade:
     c = root.find("cascade")
     if c is None:
-        raise ValueError(f"{path}: no <cascade> element (old-format cascades are not supported)")
+        raise _Bad("no <cascade> element (old-format cascades are not supported)")
     if (c.findtext("featureType") or "").strip() != "HAAR":
-        raise ValueError(f"{path}: featureType must be HAAR, got {c.findtext('featureType')!r}")
-    width, height = int(c.findtext("width")), int(c.findtext("height"))
+        raise _Bad(f"featureType must be HAAR, got {c.findtext('featureType')!r}")
+    width, height = _int(c, "width"), _int(c, "height")
+    if not (1 <= width <= 1024 and 1 <= height <= 1024):
+        raise _Bad(f"window {width} x {height} px")
     rects, weights, tilted = [], [], []
-    for fe in c.find("features").findall("_"):
-        rs = [_nums(r, "rects/_") for r in fe.find("rects").findall("_")]
-        if not 2 <= len(rs) <= 3:
-            raise ValueError(f"{path}: a feature has {len(rs)} rects, expected 2 or 3")
+    for fe in _find(c, "features").findall("_"):
+        rs = [_nums(r, "rects/_") for r in _find(fe, "rects").findall("_")]
+        if not 2 <= len(rs) <= 3 or any(len(r) != 5 for r in rs):
+            raise _Bad(f"a feature has {len(rs)} rects ({[len(r) for r in rs]} numbers), expected 2 or 3 of 5 numbers")
         while len(rs) < 3:
             rs.append([0, 0, 0, 0, 0.0])
         rects.append([r[:4] for r in rs])
         weights.append([r[4] for r in rs])
-        tilted.append(bool(int((fe.findtext("tilted") or "0").strip())))
+        tilted.append((fe.findtext("tilted") or "0").strip() not in ("0", ""))
     feats = FeatureSet(np.array(rects, np.int32).reshape(-1, 3, 4), np.array(weights, np.float32).reshape(-1, 3),
                        np.array(tilted, bool))
     stages = []
-    for i, st in enumerate(c.find("stages").findall("_")):
+    for i, st in enumerate(_find(c, "stages").findall("_")):
         fi, th, le, ri = [], [], [], []
-        for wc in st.find("weakClassifiers").findall("_"):
+        for wc in _find(st, "weakClassifiers").findall("_"):
             nodes = _nums(wc.find("internalNodes"), "internalNodes")
             leaves = _nums(wc.find("leafValues"), "leafValues")
             if len(nodes) != 4 or len(leaves) != 2 or nodes[0] != 0 or nodes[1] != -1:
-                raise ValueError(f"{path}: stage {i}: only stumps (one node, two leaves) are supported")
+                raise _Bad(f"stage {i}: only stumps (one node, two leaves) are supported")
+            if not 0 <= nodes[2] < len(feats):
+                raise _Bad(f"stage {i}: feature {int(nodes[2])} of {len(feats)}")
             fi.append(int(nodes[2]))
             th.append(nodes[3])
             le.append(leaves[0])
             ri.append(leaves[1])
-        stages.append(Stage(np.array(fi), np.array(th), np.array(le), np.array(ri), float(st.findtext("stageThreshold"))))
+        if not fi:
+            raise _Bad(f"stage {i} has no weak classifiers")
+        stages.append(Stage(np.array(fi), np.array(th), np.array(le), np.array(ri), _nums(_find(st, "stageThreshold"), "stageThreshold")[0]))
     mode = (c.findtext("featureParams/mode") or "BASIC").strip()
     sp = c.find("stageParams")
     params = {}

@@ -233,23 +233,26 @@ def search_priors(line, camera, stereo, disparity: np.ndarray | None = None, lyi
     return Priors(lp, up)
 
 
-def dataset_priors(root: str | Path, full_cfg, detector):
+def dataset_priors(root: str | Path, full_cfg, detector, images=None):
     """``fn(image_record, img) -> Priors`` for the images of an export (``right/`` and ``calib.yaml``
     beside ``images/``, as ``sarbot sim export-victims`` writes): each image's ground line and
-    disparity from its stereo pair (the traversability pipeline), at ``img``'s size."""
-    from sarbot.perception.camera import StereoCamera
+    disparity from its stereo pair (the traversability pipeline), at ``img``'s size. With ``images``
+    (image records) each one's right image is checked to be there first."""
     from sarbot.perception.traversability import TraversabilityEstimator
+    from sarbot.victims.checks import input_file, read_camera, read_image
 
     root = Path(root)
     calib = root / "calib.yaml"
-    if not calib.is_file() or not (root / "right").is_dir():
+    if not calib.exists() or not (root / "right").is_dir():
         raise ValueError(f"stereo-guided search needs {root}/calib.yaml and {root}/right/ (as 'sarbot sim export-victims' writes)")
-    cam = StereoCamera.from_yaml(calib)
+    cam = read_camera(calib)
     est = {}
+    for im in images or ():  # each stereo partner there before the run, not missed at the last image
+        input_file(root / "right" / im.path.name, "right image (stereo partner)")
 
     def fn(im, img):
-        right = cv2.imread(str(root / "right" / im.path.name), cv2.IMREAD_COLOR)
-        left = cv2.imread(str(im.path), cv2.IMREAD_COLOR)
+        right = read_image(root / "right" / im.path.name, "right image (stereo partner)")
+        left = read_image(im.path, "image")
         c = cam.scaled(img.shape[1], img.shape[0])
         if (left.shape[1], left.shape[0]) != c.size:
             left = cv2.resize(left, c.size, interpolation=cv2.INTER_AREA)

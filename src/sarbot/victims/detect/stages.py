@@ -23,6 +23,7 @@ from __future__ import annotations
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from functools import cached_property
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -103,7 +104,11 @@ class Network(Stage):
         self.path = cfg.model or shipped.default_network()
         self.model = CnnDetector(self.path)
         given = cfg.track_threshold if tracking else cfg.threshold
-        self.threshold = float(given if given is not None else self.model.meta.get("track_threshold" if tracking else "threshold", 0.3))
+        key = "track_threshold" if tracking else "threshold"
+        own = self.model.meta.get(key, 0.3)
+        if given is None and (isinstance(own, bool) or not isinstance(own, (int, float)) or not 0 < own < 1):
+            raise ValueError(f"{Path(self.path).with_suffix('.json')}: {key} {own!r}; expected a number in (0, 1)")
+        self.threshold = float(given if given is not None else own)
         self.model.threshold = self.threshold
         self.gate = cfg.gate
         self.candidate_threshold = self.threshold  # victim boxes from this heat on (lower for a second look)

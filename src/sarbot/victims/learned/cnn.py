@@ -226,8 +226,8 @@ def train(images: np.ndarray, boxes: list[np.ndarray], out: Path, settings: Trai
     out.parent.mkdir(parents=True, exist_ok=True)
     ckpt = out.with_suffix(out.suffix + ".ckpt.pt")
     history, start = [], 0
-    if ckpt.is_file() and not restart:
-        state = torch.load(ckpt, weights_only=False)
+    if ckpt.exists() and not restart:
+        state = read_checkpoint(ckpt)
         if state["settings"] != settings.__dict__ or state["images"] != len(images):
             raise ValueError(f"checkpoint {ckpt} is of other settings or data ({state['settings']}, {state['images']} images); "
                              "pass --restart to start over")
@@ -309,6 +309,29 @@ def train(images: np.ndarray, boxes: list[np.ndarray], out: Path, settings: Trai
             "seconds": round(sum(h["seconds"] for h in history), 1)}
 
 
+def read_checkpoint(ckpt: Path) -> dict:
+    """The training state :func:`train` left in ``ckpt`` (``MODEL.onnx.ckpt.pt``); ValueError naming it when it
+    cannot be resumed (a folder, truncated, foreign or random file)."""
+    import zipfile
+
+    from sarbot.victims.checks import first_line, input_file
+
+    input_file(ckpt, "checkpoint", expected="the MODEL.onnx.ckpt.pt a stopped 'sarbot victims train-cnn' left")
+    if not zipfile.is_zipfile(ckpt):  # torch.save writes a zip archive: anything else is named without importing torch
+        raise ValueError(f"checkpoint {ckpt}: cannot be resumed (not the archive torch.save writes: truncated or another "
+                         "file); delete it or pass --restart")
+    import torch
+
+    try:
+        state = torch.load(ckpt, weights_only=False)
+        keys = {"net", "opt", "sched", "epoch", "history", "settings", "images"}
+        if not isinstance(state, dict) or not keys <= set(state):
+            raise ValueError("not the state 'sarbot victims train-cnn' writes")
+    except Exception as e:  # torch's unpickler: a truncated, foreign or random file
+        raise ValueError(f"checkpoint {ckpt}: cannot be resumed ({first_line(e)}); delete it or pass --restart") from None
+    return state
+
+
 def export_onnx(net, out: Path, info: dict) -> None:
     """Write the network as ONNX (input ``image`` 1 × 3 × H × W) and ``out.json`` beside it, atomically."""
     import torch
@@ -339,7 +362,8 @@ class CnnDetector:
     def __post_init__(self) -> None:
         from sarbot.victims.learned.onnx_model import read_model
 
-        self.meta, self._net = read_model(self.path, "victim network", {"format": FORMAT, "input_size": list(INPUT_SIZE)})
+        self.meta, self._net = read_model(self.path, "victim network", {"format": FORMAT, "input_size": list(INPUT_SIZE)},
+                                          inputs=["image"], outputs=["heat", "size", "offset"])
         if not 0 < self.threshold < 1:
             raise ValueError(f"threshold must be in (0, 1), got {self.threshold}")
 

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -108,15 +107,25 @@ class Samples:
 
     def save(self, path: Path, info: dict | None = None) -> None:
         """Write an NPZ atomically, with ``info`` (what the crops were made from) inside."""
-        tmp = Path(str(path) + ".tmp.npz")
-        np.savez(tmp, x=self.x, cls=self.cls, target=self.target, has_box=self.has_box, info=json.dumps(info or {}, sort_keys=True))
-        os.replace(tmp, path)
+        from sarbot.victims.checks import atomic_path
+
+        with atomic_path(path) as tmp, open(tmp, "wb") as fp:  # a file object: NumPy adds no .npz to the name
+            np.savez(fp, x=self.x, cls=self.cls, target=self.target, has_box=self.has_box,
+                     info=json.dumps(info or {}, sort_keys=True))
 
     @classmethod
     def load(cls, path: Path, info: dict | None = None) -> "Samples":
-        """Read :meth:`save`'s NPZ; with ``info``, one made from anything else is an error that says so."""
-        z = np.load(path)
-        if info is not None and json.loads(str(z["info"])) != json.loads(json.dumps(info, sort_keys=True)):
+        """Read :meth:`save`'s NPZ; with ``info``, one made from anything else is an error that says so
+        (as is a file that is no such NPZ)."""
+        from sarbot.victims.samples import load_npz
+
+        z = load_npz(path, ("x", "cls", "target", "has_box", "info"))
+        try:
+            made_of = json.loads(str(z["info"]))
+        except json.JSONDecodeError:
+            raise ValueError(f"--samples {path}: not a samples file of this command (its info is not JSON); "
+                             "expected an NPZ this command wrote, or a new file name") from None
+        if info is not None and made_of != json.loads(json.dumps(info, sort_keys=True)):
             raise ValueError(f"{path} holds crops of {str(z['info'])}, not of {json.dumps(info, sort_keys=True)}; "
                              "delete it or name another cache")
         return cls(z["x"], z["cls"], z["target"], z["has_box"])
@@ -379,16 +388,23 @@ class RoiHead:
         from sarbot.victims.learned.onnx_model import read_model
 
         self.meta, self._net = read_model(self.path, "box head", {"format": FORMAT, "classes": list(CLASSES), "crop": list(CROP),
-                                                                  "context": CONTEXT, "min_crop_w": MIN_CROP_W})
-        if self.threshold is None:
-            self.threshold = float(self.meta.get("threshold", 0.5))
-        if self.candidate_threshold is None:
-            self.candidate_threshold = float(self.meta.get("candidate_threshold", 0.3))
+                                                                  "context": CONTEXT, "min_crop_w": MIN_CROP_W},
+                                      inputs=["crops"], outputs=["logits", "corners"])
+        side = Path(self.path).with_suffix(".json")
+        try:
+            if self.threshold is None:
+                self.threshold = float(self.meta.get("threshold", 0.5))
+            if self.candidate_threshold is None:
+                self.candidate_threshold = float(self.meta.get("candidate_threshold", 0.3))
+            if self.passes is None:
+                p = self.meta.get("passes", 1)
+                self.passes = int(p) if isinstance(p, (int, float)) and float(p).is_integer() else p
+        except (TypeError, ValueError):
+            raise ValueError(f"{side}: threshold {self.meta.get('threshold')!r}, candidate_threshold "
+                             f"{self.meta.get('candidate_threshold')!r}; expected numbers in (0, 1)") from None
         for name in ("threshold", "candidate_threshold"):
             if not 0 < getattr(self, name) < 1:
-                raise ValueError(f"box head {name} must be in (0, 1), got {getattr(self, name)}")
-        if self.passes is None:
-            self.passes = int(self.meta.get("passes", 1))
+                raise ValueError(f"box head {name} must be in (0, 1), got {getattr(self, name)} ({side})")
         if not (isinstance(self.passes, int) and 1 <= self.passes <= 4):
             raise ValueError(f"box head passes must be an integer in 1..4, got {self.passes!r}")
 

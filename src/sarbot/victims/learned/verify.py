@@ -125,62 +125,83 @@ class Verifier:
 
     @classmethod
     def load(cls, path: str | Path) -> Verifier:
-        p = Path(path)
-        if not p.is_file():
-            raise FileNotFoundError(f"verifier model {p} not found")
-        try:
-            fs = cv2.FileStorage(str(p), cv2.FILE_STORAGE_READ)
-        except (cv2.error, SystemError) as e:
-            raise ValueError(f"{p} is not readable OpenCV FileStorage XML ({str(e).splitlines()[0][:120]})") from None
-        try:
-            if not fs.isOpened() or fs.getNode("sarbot_verifier_version").empty():
-                raise ValueError(f"{p} is not a sarbot verifier model (no sarbot_verifier_version node)")
-            version = int(fs.getNode("sarbot_verifier_version").real())
-            if version != FORMAT_VERSION:
-                raise ValueError(f"{p}: verifier format {version}, this sarbot reads {FORMAT_VERSION}")
-            patch = fs.getNode("patch").mat()
-            spec = VerifierSpec((int(patch.ravel()[0]), int(patch.ravel()[1])), float(fs.getNode("context").real()))
-            threshold = float(fs.getNode("threshold").real())
-            stages, mn = (int(fs.getNode(k).real()) if not fs.getNode(k).empty() else -1 for k in ("cascade_stages", "min_neighbors"))
-            boxes = None
-            if not fs.getNode("box_weights").empty():
-                boxes = BoxRegressor(*(fs.getNode(k).mat().astype(np.float64) for k in ("box_mean", "box_scale", "box_weights")))
-                boxes.mean, boxes.scale = boxes.mean.ravel(), boxes.scale.ravel()
-                if boxes.weights.shape != (spec.size + 1, 4) or boxes.mean.shape != (spec.size,):
-                    raise ValueError(f"{p}: box regression weights {boxes.weights.shape}, expected {(spec.size + 1, 4)}")
-            target = fs.getNode("target").string() if not fs.getNode("target").empty() else "cascade"
-            cand = float(fs.getNode("candidate_threshold").real()) if not fs.getNode("candidate_threshold").empty() else None
-            if target not in ("cascade", "network") or (target == "network" and not (cand is not None and 0 < cand < 1)):
-                raise ValueError(f"{p}: target {target!r} (candidate threshold {cand}); expected 'cascade', or 'network' "
-                                 "with a candidate threshold in (0, 1)")
-        finally:
-            fs.release()
-        model = cv2.ml.Boost_load(str(p), "boost")
+        """A verifier model written by :meth:`save`; FileNotFoundError when missing, ValueError naming the file
+        when it is a folder, empty, not FileStorage XML or not a verifier of this format."""
+        from sarbot.victims.checks import first_line, input_file, quiet_opencv
+
+        p = input_file(path, "verifier model", expected="a verifier model (OpenCV FileStorage XML from 'sarbot victims train-verifier')")
+        with quiet_opencv():
+            try:
+                fs = cv2.FileStorage(str(p), cv2.FILE_STORAGE_READ)
+            except (cv2.error, SystemError) as e:
+                cause = e.__cause__ or e.__context__ or e
+                raise ValueError(f"{p} is not readable OpenCV FileStorage XML ({first_line(cause)}); "
+                                 "expected a verifier model from 'sarbot victims train-verifier'") from None
+            try:
+                v = cls._read(fs, p)
+            except (AttributeError, TypeError, IndexError, cv2.error, SystemError) as e:
+                raise ValueError(f"{p}: a malformed sarbot verifier model ({first_line(e)}); "
+                                 "expected one written by 'sarbot victims train-verifier'") from None
+            finally:
+                fs.release()
+            try:
+                model = cv2.ml.Boost_load(str(p), "boost")
+            except (cv2.error, SystemError) as e:
+                raise ValueError(f"{p}: its boosted trees cannot be read ({first_line(e.__cause__ or e)}); "
+                                 "expected a verifier model from 'sarbot victims train-verifier'") from None
+        spec, threshold, stages, mn, boxes, target, cand = v
         if model is None or model.empty() or model.getVarCount() != spec.size:
             raise ValueError(f"{p}: boosted trees missing or for {0 if model is None else model.getVarCount()} features, "
                              f"expected {spec.size}")
         return cls(spec, model, threshold, stages if stages > 0 else None, mn if mn >= 0 else None, boxes, target, cand, str(p))
 
+    @staticmethod
+    def _read(fs, p: Path):
+        if not fs.isOpened() or fs.getNode("sarbot_verifier_version").empty():
+            raise ValueError(f"{p} is not a sarbot verifier model (no sarbot_verifier_version node); "
+                             "expected one written by 'sarbot victims train-verifier'")
+        version = int(fs.getNode("sarbot_verifier_version").real())
+        if version != FORMAT_VERSION:
+            raise ValueError(f"{p}: verifier format {version}, this sarbot reads {FORMAT_VERSION}")
+        patch = fs.getNode("patch").mat()
+        spec = VerifierSpec((int(patch.ravel()[0]), int(patch.ravel()[1])), float(fs.getNode("context").real()))
+        threshold = float(fs.getNode("threshold").real())
+        if not np.isfinite(threshold):
+            raise ValueError(f"{p}: threshold {threshold}; expected a finite number")
+        stages, mn = (int(fs.getNode(k).real()) if not fs.getNode(k).empty() else -1 for k in ("cascade_stages", "min_neighbors"))
+        boxes = None
+        if not fs.getNode("box_weights").empty():
+            boxes = BoxRegressor(*(fs.getNode(k).mat().astype(np.float64) for k in ("box_mean", "box_scale", "box_weights")))
+            boxes.mean, boxes.scale = boxes.mean.ravel(), boxes.scale.ravel()
+            if boxes.weights.shape != (spec.size + 1, 4) or boxes.mean.shape != (spec.size,):
+                raise ValueError(f"{p}: box regression weights {boxes.weights.shape}, expected {(spec.size + 1, 4)}")
+        target = fs.getNode("target").string() if not fs.getNode("target").empty() else "cascade"
+        cand = float(fs.getNode("candidate_threshold").real()) if not fs.getNode("candidate_threshold").empty() else None
+        if target not in ("cascade", "network") or (target == "network" and not (cand is not None and 0 < cand < 1)):
+            raise ValueError(f"{p}: target {target!r} (candidate threshold {cand}); expected 'cascade', or 'network' "
+                             "with a candidate threshold in (0, 1)")
+        return spec, threshold, stages, mn, boxes, target, cand
+
     def save(self, path: str | Path) -> None:
-        """Write the model (FileStorage XML) atomically."""
-        p = Path(path)
-        tmp = p.with_name(p.name + ".tmp.xml")
-        fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
-        fs.write("sarbot_verifier_version", FORMAT_VERSION)
-        fs.write("patch", np.array(self.spec.patch, np.int32))
-        fs.write("context", float(self.spec.context))
-        fs.write("threshold", float(self.threshold))
-        fs.write("cascade_stages", int(self.cascade_stages or 0))
-        fs.write("min_neighbors", -1 if self.min_neighbors is None else int(self.min_neighbors))
-        fs.write("target", self.target)
-        if self.candidate_threshold is not None:
-            fs.write("candidate_threshold", float(self.candidate_threshold))
-        if self.boxes is not None:
-            for k in ("mean", "scale", "weights"):
-                fs.write(f"box_{k}", np.asarray(getattr(self.boxes, k), np.float64))
-        self.model.write(fs, "boost")
-        fs.release()
-        tmp.replace(p)
+        """Write the model (FileStorage XML) atomically (a temporary .xml beside it, then a rename)."""
+        from sarbot.victims.checks import atomic_path
+
+        with atomic_path(path) as tmp:
+            fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
+            fs.write("sarbot_verifier_version", FORMAT_VERSION)
+            fs.write("patch", np.array(self.spec.patch, np.int32))
+            fs.write("context", float(self.spec.context))
+            fs.write("threshold", float(self.threshold))
+            fs.write("cascade_stages", int(self.cascade_stages or 0))
+            fs.write("min_neighbors", -1 if self.min_neighbors is None else int(self.min_neighbors))
+            fs.write("target", self.target)
+            if self.candidate_threshold is not None:
+                fs.write("candidate_threshold", float(self.candidate_threshold))
+            if self.boxes is not None:
+                for k in ("mean", "scale", "weights"):
+                    fs.write(f"box_{k}", np.asarray(getattr(self.boxes, k), np.float64))
+            self.model.write(fs, "boost")
+            fs.release()
 
     def scores(self, image: np.ndarray, boxes, mirrored, neighbours) -> np.ndarray:
         """Boosted score (n,) per window; higher is more body-like. Keep where ≥ ``threshold``."""
