@@ -86,22 +86,32 @@ def replaced_dir(path: str | Path, flag: str, overwrite: bool, is_previous: Call
         if not is_previous(out):
             raise ValueError(f"{flag} {out} is not {kind}: --overwrite replaces only a previous export; "
                              "give a new or empty folder")
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name or 'out'}.partial-", dir=_existing_ancestor(out.parent if out.exists() else out)))
+    out = out.absolute()  # "." has no name to put a staging folder beside
+    anchor = _existing_ancestor(out.parent)
+    try:
+        stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=anchor))
+    except OSError as err:
+        raise ValueError(f"{flag} {out}: cannot write in {anchor} ({err.strerror}), where the export is staged; "
+                         "expected a folder whose parent is writable") from None
     try:
         yield stage
-        out.parent.mkdir(parents=True, exist_ok=True)
-        if out.exists() or out.is_symlink():
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
-            os.rmdir(old)
-            os.rename(out, old)
-            try:
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            if out.exists() or out.is_symlink():
+                old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+                os.rmdir(old)
+                os.rename(out, old)
+                try:
+                    os.rename(stage, out)
+                except OSError:
+                    os.rename(old, out)
+                    raise
+                old.unlink() if old.is_symlink() else shutil.rmtree(old, ignore_errors=True)
+            else:
                 os.rename(stage, out)
-            except OSError:
-                os.rename(old, out)
-                raise
-            old.unlink() if old.is_symlink() else shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.rename(stage, out)
+        except OSError as err:
+            raise ValueError(f"{flag} {out}: cannot put the finished export there ({err.strerror}); it is not "
+                             "written") from None
     finally:
         if stage.exists():
             shutil.rmtree(stage, ignore_errors=True)
