@@ -712,3 +712,27 @@ def test_bad_input_ends_in_one_clear_line(case: Case, base, tmp_path, capfd, mon
     if case.got is not None:
         assert lines[0].endswith(f"got {case.got}"), f"expected it to end in 'got {case.got}': {lines[0]}"
     assert after == before, f"files changed: {sorted(set(after.items()) ^ set(before.items()))}"
+
+
+def test_overwrite_replaces_an_existing_output_and_leaves_no_temporary_file(base, tmp_path, capfd):
+    import cv2
+
+    old = tmp_path / "boxes.png"
+    old.write_bytes(b"old output\n")
+    argv = ["victims", "detect", str(base["img"]), "--no-network", "--out", str(old)]
+    assert main(argv) == 2 and old.read_bytes() == b"old output\n"
+    assert main(argv + ["--overwrite"]) == 0
+    assert cv2.imread(str(old)).shape == cv2.imread(str(base["img"])).shape
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["boxes.png"]
+    capfd.readouterr()
+
+
+@pytest.mark.parametrize("size", [(1, 1), (7, 1), (1, 5), (3, 3)])
+def test_a_tiny_image_is_searched_without_a_crash(size, tmp_path, capfd):
+    import cv2
+    import numpy as np
+
+    img = tmp_path / "tiny.png"
+    cv2.imwrite(str(img), np.full((size[1], size[0], 3), 128, np.uint8))
+    assert main(["victims", "detect", str(img), "--no-network", "--json"]) == 0
+    assert json.loads(capfd.readouterr().out)["detections"] == []

@@ -282,7 +282,7 @@ def _detect(args: argparse.Namespace) -> int:
         dets = det.detect(img)
         ms = (time.perf_counter() - t0) * 1e3
     if out is not None:
-        ok, data = cv2.imencode(out.suffix, draw_detections(img, dets))
+        ok, data = cv2.imencode(out.suffix.lower(), draw_detections(img, dets))
         if not ok:
             raise ValueError(f"--out {out}: OpenCV cannot encode a {out.suffix} image; expected an image file name "
                              f"({', '.join(ck.IMAGE_OUT_SUFFIXES)})")

@@ -98,10 +98,10 @@ def input_dir(path, what: str, flag: str | None = None, expected: str | None = N
 
 
 def read_text(path, what: str, flag: str | None = None) -> str:
-    """A UTF-8 text file's text (an undecodable one an error naming it)."""
+    """A UTF-8 text file's text, a byte-order mark at its start dropped (an undecodable one an error naming it)."""
     p = Path(path)
     try:
-        return p.read_text(encoding="utf-8")
+        return p.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError:
         raise ValueError(f"{_name(flag, what, p)}: not UTF-8 text; expected {what} as text") from None
     except OSError as err:

@@ -306,11 +306,11 @@ def backgrounds(ds: YoloDataset | None, negatives_dir: str | Path | None = None,
         paths = sorted(p for p in d.rglob("*") if p.suffix.lower() in IMAGE_SUFFIXES)
         if not paths:
             raise ValueError(f"--negatives {d}: holds no images; expected background images ({', '.join(IMAGE_SUFFIXES)})")
-        for p in paths:  # the header only: a file that is no image is named now, not in the middle of training
+        for p in paths:  # each decoded once: a file that is no image is named now, not in the middle of training
             input_file(p, "background image", expected="a PNG or JPEG image")
             with quiet_opencv():
-                ok = cv2.haveImageReader(str(p))
-            if not ok:
+                img = cv2.imread(str(p), cv2.IMREAD_REDUCED_GRAYSCALE_8)
+            if img is None:
                 raise ValueError(f"background image {p} (under --negatives {d}): not an image OpenCV can read; "
                                  "expected a PNG or JPEG image")
         out += [Background(p) for p in paths]

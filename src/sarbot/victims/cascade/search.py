@@ -163,9 +163,13 @@ class CascadeSearch:
             win = self.window
             top = prior.top_row(win[1] / win[0]) if prior is not None else 0
             sub = img[top:]
-            if scale != 1.0:
-                sub = cv2.resize(sub, (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale))), interpolation=cv2.INTER_AREA)
-            for level, s, sizes in self.levels(np.ascontiguousarray(sub), scale):
+            size = (int(round(sub.shape[1] / scale)), int(round(sub.shape[0] / scale)))
+            if scale != 1.0 and min(size) >= 1:
+                sub = cv2.resize(sub, size, interpolation=cv2.INTER_AREA)
+            levels = self.levels(np.ascontiguousarray(sub), scale) if min(size) >= 1 else ()  # an image shrunk to nothing
+            for level, s, sizes in levels:
+                if not sizes:
+                    continue
                 r = np.asarray(c.detectMultiScale(level, scaleFactor=self.scale_factor, minNeighbors=0, minSize=sizes[0],
                                                   maxSize=sizes[-1]), np.float64).reshape(-1, 4)
                 parts.append(r * s + [0, top, 0, 0])
