@@ -176,6 +176,13 @@ def read_only(rel: str):
     return setup
 
 
+def _first_stages(env: Env, n: int, rel: str) -> None:
+    """The shipped cascade's first ``n`` stages at ``rel``."""
+    from sarbot.victims.cascade.xml import read_cascade, write_cascade
+
+    write_cascade(read_cascade(env.fmt["cascade"]).truncated(n).compact(), env.path(rel))
+
+
 def both(*setups):
     def setup(env: Env) -> None:
         for s in setups:
@@ -268,6 +275,8 @@ CASES = [
     C("victims-detect-verifier-folder", DET + " --verifier {tmp}", "{tmp}", "is a folder"),
     C("victims-detect-verifier-is-cascade", DET + " --verifier {cascade}", "{cascade}", "not a sarbot verifier"),
     C("victims-detect-verifier-of-network", DET + " --verifier {netver}", "{netver}", "network"),
+    C("victims-detect-cascade-fewer-stages-than-verifier", DET + " --cascade {tmp}/two.xml --verifier {verifier}", "{tmp}/two.xml",
+      "trained on the first", lambda env: _first_stages(env, 2, "two.xml")),
     C("victims-detect-network-missing", "victims detect {img} --network {tmp}/none.onnx", "{tmp}/none.onnx", "no such file"),
     C("victims-detect-network-folder", "victims detect {img} --network {tmp}", "{tmp}", "is a folder"),
     C("victims-detect-network-empty", "victims detect {img} --network {tmp}/n.onnx", "{tmp}/n.onnx", "is empty",
@@ -419,6 +428,8 @@ CASES = [
     C("victims-train-verifier-samples-other-npz", TV + " --samples {tmp}/s.npz", "{tmp}/s.npz", "not a samples file",
       lambda env: __import__("numpy").savez(env.path("s.npz"), a=[1, 2])),
     C("victims-train-verifier-stereo-without-right", TV + " --stereo", "right", "stereo-guided search needs"),
+    C("victims-train-verifier-cascade-with-network", TVN + " --cascade {cascade}", "--cascade", "with --network"),
+    C("victims-train-verifier-stages-with-network", TVN + " --stages 3", "--stages", "with --network"),
 
     # ------------------------------------------------------------ sarbot victims train-cnn
     C("victims-train-cnn-dataset-missing", CNN.replace("{ds}", "{tmp}/none"), "{tmp}/none", "no such folder"),

@@ -455,6 +455,11 @@ def _train_verifier(args: argparse.Namespace) -> int:
         if args.network is None and t is not None:
             raise ValueError(f"{name} {t}: only with --network (the heat the network's boxes start at); "
                              f"expected no {name} for cascade windows")
+    if args.network is not None:
+        for name, v in (("--cascade", args.cascade), ("--stages", args.stages), ("--min-neighbors", args.min_neighbors)):
+            if v is not None:
+                raise ValueError(f"{name} {v}: only for the cascade's windows; expected no {name} with --network "
+                                 "(its boxes are verified, not a cascade's)")
     candidate_threshold = 0.5 if args.candidate_threshold is None else args.candidate_threshold
     ck.whole("--stages", args.stages, 1)
     ck.whole("--min-neighbors", args.min_neighbors, 0)

@@ -223,8 +223,14 @@ class LyingCascade(Stage):
         self.stages = stages
         self.verify_threshold = verify_threshold
         self.box_aspect = cfg.box_aspect
-        self.left, self.right = (CascadeSearch(load_cascade(self.path, stages), search.scale_factor, search.octave_pyramid,
-                                               search.min_width_px) for _ in range(2))
+        try:
+            loaded = [load_cascade(self.path, stages) for _ in range(2)]
+        except ValueError as err:
+            if self.verifier is None or cfg.stages is not None or "stages must be" not in str(err):
+                raise
+            raise ValueError(f"{err} (the verifier {verifier} was trained on the first {stages} stages of its cascade; "
+                             "name a verifier trained on this cascade, or --no-verify)") from None
+        self.left, self.right = (CascadeSearch(c, search.scale_factor, search.octave_pyramid, search.min_width_px) for c in loaded)
 
     @property
     def window(self) -> tuple[int, int]:
