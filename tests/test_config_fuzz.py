@@ -10,8 +10,9 @@ import math
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from pydantic import BaseModel
 
-from sarbot.config import Config, ConfigError, _section_at, dump_config, load_config
+from sarbot.config import Config, ConfigError, dump_config, load_config
 
 SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow,
                                                                             HealthCheck.function_scoped_fixture])
@@ -37,6 +38,20 @@ _VALUE = st.one_of(
     st.lists(st.one_of(st.floats(-10, 10), st.text(max_size=5), st.booleans()), max_size=5),
     st.dictionaries(st.text(max_size=6), st.integers(0, 3), max_size=3),
 )
+
+
+def _section_at(path: tuple):
+    """The config section (a model) at ``path``, None when ``path`` leads elsewhere (a mapping, a value)."""
+    cls = Config
+    for part in path:
+        field = next((f for n, f in cls.model_fields.items() if part in (n, f.alias)), None)
+        t = None if field is None else field.annotation
+        models = [] if t is None else [x for x in (t, *getattr(t, "__args__", ())) if isinstance(x, type)
+                                       and issubclass(x, BaseModel)]
+        if not models or getattr(t, "__origin__", None) is dict:
+            return None
+        cls = models[0]
+    return cls
 
 
 def _set(doc: dict, path: tuple, value) -> None:
