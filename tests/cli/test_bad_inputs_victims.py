@@ -17,9 +17,9 @@ import os
 import shlex
 import shutil
 import subprocess
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 import pytest
 
@@ -166,9 +166,9 @@ def read_only(rel: str):
         d = env.path(rel)
         d.mkdir(parents=True, exist_ok=True)
         if os.geteuid() == 0:
-            if not shutil.which("chattr") or subprocess.run(["chattr", "+i", str(d)], capture_output=True).returncode:
+            if not shutil.which("chattr") or subprocess.run(["chattr", "+i", str(d)], capture_output=True, check=False).returncode:
                 pytest.skip("no read-only folder for root here (chattr +i)")
-            env.cleanups.append(lambda: subprocess.run(["chattr", "-i", str(d)], capture_output=True))
+            env.cleanups.append(lambda: subprocess.run(["chattr", "-i", str(d)], capture_output=True, check=False))
         else:
             d.chmod(0o555)
             env.cleanups.append(lambda: d.chmod(0o755))

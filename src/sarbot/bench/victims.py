@@ -19,7 +19,12 @@ def bench_training(jobs: int = 2, seed: int = 0) -> list[dict]:
     from sarbot.config import VictimsTrainConfig
     from sarbot.victims.cascade.train import train_cascade
     from sarbot.victims.checks import whole
-    from sarbot.victims.data import PositiveSpec, backgrounds, positive_windows, read_yolo_dataset
+    from sarbot.victims.data import (
+        PositiveSpec,
+        backgrounds,
+        positive_windows,
+        read_yolo_dataset,
+    )
     from sarbot.victims.synthetic import make_yolo_dataset
 
     whole("--jobs", jobs, 1, MAX_JOBS)
@@ -61,10 +66,9 @@ def bench_detection(dataset: Path, full_cfg, frames: int = 30, repeat: int = 3) 
     import cv2
 
     from sarbot.perception.traversability import TraversabilityEstimator
-    from sarbot.victims.detect import build_detector
-
     from sarbot.victims.checks import input_dir, read_camera, read_image, whole
     from sarbot.victims.data import IMAGE_SUFFIXES
+    from sarbot.victims.detect import build_detector
 
     whole("--frames", frames, 1)
     whole("repeat", repeat, 1)

@@ -349,7 +349,7 @@ def check_drive(root: Path, limit: int | None, poses: tuple[str, ...]) -> None:
             raise ValueError(f"{pf} line {no}: not JSON ({e.msg}); expected one JSON object per line") from None
         where = f"{pf} line {no}"
         if not isinstance(rec, dict):
-            raise ValueError(f"{where}: a JSON {type(rec).__name__}; expected an object with frame, image, x, y, yaw, boxes")
+            raise ValueError(f"{where}: a JSON {type(rec).__name__}; expected an object with frame, image, x, y, yaw, boxes")  # noqa: TRY004 - a user's file: one line via main
         missing = [k for k in ("frame", "image", "x", "y", "yaw", "boxes") if k not in rec]
         if missing:
             raise ValueError(f"{where}: missing {', '.join(missing)}; expected a frame record of {want}")
@@ -359,7 +359,7 @@ def check_drive(root: Path, limit: int | None, poses: tuple[str, ...]) -> None:
             raise ValueError(f"{where}: {', '.join(f'{k} {rec.get(k)!r}' for k in bad)}; expected finite numbers"
                              + (" (the fused and gps poses need the GPS fix and heading)" if any(k in bad for k in need[3:]) else ""))
         if not isinstance(rec["image"], str) or not isinstance(rec["boxes"], list):
-            raise ValueError(f"{where}: image {rec['image']!r}, boxes {str(rec['boxes'])[:40]}; expected a path and a list")
+            raise ValueError(f"{where}: image {rec['image']!r}, boxes {str(rec['boxes'])[:40]}; expected a path and a list")  # noqa: TRY004
         for b in rec["boxes"]:
             box = b.get("box") if isinstance(b, dict) else None
             if not (isinstance(box, list) and len(box) == 4 and all(map(_finite, box)) and "person" in b and "truncated" in b):
@@ -377,7 +377,7 @@ def check_drive(root: Path, limit: int | None, poses: tuple[str, ...]) -> None:
         raise ValueError(f"{root / 'victims.json'}: datum {str(datum)[:60]}; expected a datum with finite lat_deg, lon_deg, alt_m")
     people = truth.get("people")
     if not isinstance(people, list):
-        raise ValueError(f"{root / 'victims.json'}: people {str(people)[:40]}; expected a list of people")
+        raise ValueError(f"{root / 'victims.json'}: people {str(people)[:40]}; expected a list of people")  # noqa: TRY004
     for p in people:
         if not (isinstance(p, dict) and "id" in p and _finite(p.get("east_m")) and _finite(p.get("north_m"))):
             raise ValueError(f"{root / 'victims.json'}: person {str(p)[:60]}; expected an id and finite east_m, north_m")
@@ -442,8 +442,19 @@ def _train_verifier(args: argparse.Namespace) -> int:
     import numpy as np
 
     from sarbot.config import load_config
-    from sarbot.victims.learned.verify import BoxRegressor, VerifierSpec, kept_at, threshold_keeping, train_verifier
-    from sarbot.victims.samples import box_check, check_verifier_cache, collect_verifier_samples, stack
+    from sarbot.victims.learned.verify import (
+        BoxRegressor,
+        VerifierSpec,
+        kept_at,
+        threshold_keeping,
+        train_verifier,
+    )
+    from sarbot.victims.samples import (
+        box_check,
+        check_verifier_cache,
+        collect_verifier_samples,
+        stack,
+    )
 
     ck = _checks()
     if args.max_negatives is not None and args.max_negatives < 1:
@@ -574,7 +585,11 @@ def _train_box_head(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
     from sarbot.victims.learned import cnn, roi
     from sarbot.victims.learned.cnn import CnnDetector
-    from sarbot.victims.samples import box_head_made_of, box_head_samples, check_box_head_cache
+    from sarbot.victims.samples import (
+        box_head_made_of,
+        box_head_samples,
+        check_box_head_cache,
+    )
     from sarbot.victims.shipped import default_network
 
     ck = _checks()

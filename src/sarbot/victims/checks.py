@@ -13,9 +13,9 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator
 
 IMAGE_OUT_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm", ".tif", ".tiff")
 
@@ -121,7 +121,7 @@ def read_json(path, what: str, kind: type = dict, flag: str | None = None):
         want = {dict: "a JSON object {...}", list: "a JSON array [...]"}.get(kind, kind.__name__)
         got = type(data).__name__ if not isinstance(data, (list, dict)) else ("an empty " if not data else "") + \
             ("array" if isinstance(data, list) else "object")
-        raise ValueError(f"{_name(flag, what, p)}: holds {got}; expected {what}: {want}")
+        raise ValueError(f"{_name(flag, what, p)}: holds {got}; expected {what}: {want}")  # noqa: TRY004 - a user's file
     return data
 
 
@@ -202,11 +202,10 @@ def atomic_path(path, mkdir: bool = True) -> Iterator[Path]:
 
 def atomic_write_bytes(path, data: bytes) -> None:
     """Write ``data`` to ``path`` via :func:`atomic_path`."""
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as fp:
-            fp.write(data)
-            fp.flush()
-            os.fsync(fp.fileno())
+    with atomic_path(path) as tmp, open(tmp, "wb") as fp:
+        fp.write(data)
+        fp.flush()
+        os.fsync(fp.fileno())
 
 
 @contextmanager

@@ -114,9 +114,9 @@ def verifier_cache_key(jobs: list[tuple]) -> str:
 
 def check_verifier_cache(cache: Path | None, jobs: list[tuple]) -> None:
     """An existing ``--samples`` cache checked to hold these jobs' samples (only its key is read)."""
-    if cache is not None and cache.exists():
-        if str(load_npz(cache, ("key", "roots"), read=("key",))["key"]) != verifier_cache_key(jobs):
-            raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
+    if cache is not None and cache.exists() and \
+            str(load_npz(cache, ("key", "roots"), read=("key",))["key"]) != verifier_cache_key(jobs):
+        raise ValueError(f"{cache} holds samples of other datasets or settings; remove it or name another --samples file")
 
 
 def box_head_made_of(roots, network_path: Path, sample_threshold: float, jitter: int, background: int, seed: int,

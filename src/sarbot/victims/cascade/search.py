@@ -14,7 +14,6 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-
 CASCADE_EXPECTED = "an OpenCV cascade XML (as 'sarbot victims train' or opencv_traincascade write it)"
 
 

@@ -242,7 +242,7 @@ def _load_checkpoint(out: Path, params: TrainParams) -> tuple[Cascade, list[Stag
     except ValueError as err:
         raise ValueError(f"checkpoint {d}: {err}; {remedy}") from None
     if not isinstance(state.get("params"), dict) or not isinstance(state.get("reports", []), list):
-        raise ValueError(f"checkpoint {d / 'state.json'}: no params (or reports); expected the state 'sarbot victims train' "
+        raise ValueError(f"checkpoint {d / 'state.json'}: no params (or reports); expected the state 'sarbot victims train' "  # noqa: TRY004
                          f"wrote; {remedy}")
     saved = dict(state["params"])
     now = params.model_dump()

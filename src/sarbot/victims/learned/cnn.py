@@ -327,7 +327,7 @@ def read_checkpoint(ckpt: Path) -> dict:
         keys = {"net", "opt", "sched", "epoch", "history", "settings", "images"}
         if not isinstance(state, dict) or not keys <= set(state):
             raise ValueError("not the state 'sarbot victims train-cnn' writes")
-    except Exception as e:  # torch's unpickler: a truncated, foreign or random file
+    except Exception as e:  # noqa: BLE001 - torch's unpickler raises many kinds on a truncated, foreign or random file
         raise ValueError(f"checkpoint {ckpt}: cannot be resumed ({first_line(e)}); delete it or pass --restart") from None
     return state
 
