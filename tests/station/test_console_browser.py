@@ -382,8 +382,11 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         assert all(p["motors"]["v_mps"] == 0.0 for p in rest), (way, rest)
         moved = max(math.hypot(p["x"] - rest[0]["x"], p["y"] - rest[0]["y"]) for p in rest)
         spread = max(p["yaw"] for p in rest) - min(p["yaw"] for p in rest)
-        v_max = max(abs(p["base"]["v_mps"]) for p in rest)
-        w_max = max(abs(p["base"]["yaw_rate_radps"]) for p in rest)
+        # the base's speeds on the page are wheel odometry over its last 0.5 s: from 1 s after the key came
+        # up they show only what the base did from 0.5 s on
+        still = [p for p in rest if p["t"] >= t_up + 1.0]
+        v_max = max(abs(p["base"]["v_mps"]) for p in still)
+        w_max = max(abs(p["base"]["yaw_rate_radps"]) for p in still)
         if moved >= 0.3 or spread >= 0.1 or v_max >= 0.05 or w_max >= 0.05:
             since = None  # from when on the wheels were still (s after the key came up), if they were by the end
             for p in reversed(after):
