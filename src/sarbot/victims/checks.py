@@ -17,6 +17,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
+
 IMAGE_OUT_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm", ".tif", ".tiff")
 
 
@@ -247,3 +249,24 @@ def read_camera(path, flag: str | None = None):
         return StereoCamera.from_yaml(p)
     except ValueError as err:
         raise ValueError(f"{first_line(err)} (expected the camera YAML 'sarbot sim export-victims' writes)") from None
+
+
+def load_npz(path: Path, keys: tuple[str, ...], read: tuple[str, ...] | None = None) -> dict:
+    """The arrays of an NPZ cache, which must hold ``keys``: those named in ``read`` (None: all), the rest left
+    unread; ValueError naming the file when it is a folder, empty, not an NPZ or without those arrays."""
+    import zipfile
+
+    want = "an NPZ this command wrote with --samples, or a new file name (it is then written)"
+    input_file(path, "samples file", "--samples", expected=want)
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            missing = [k for k in keys if k not in z.files]
+            if missing:
+                raise ValueError(f"--samples {path}: not a samples file of this command (no {', '.join(missing)}); expected {want}")
+            return {k: z[k] for k in (z.files if read is None else read)}
+    except (OSError, EOFError, zipfile.BadZipFile) as e:
+        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None
+    except ValueError as e:
+        if str(e).startswith("--samples"):
+            raise
+        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sarbot.victims.checks import load_npz
+
 
 def verifier_samples(job):
     """One dataset's verifier samples (a worker process: its stages are built here).
@@ -82,29 +84,6 @@ def collect_verifier_samples(jobs: list[tuple], cache: Path | None = None, worke
         with atomic_path(cache) as tmp, open(tmp, "wb") as fp:  # a run stopped while writing leaves no half a cache
             np.savez_compressed(fp, key=np.array(key), roots=np.array(roots), **arrays)
     return done
-
-
-def load_npz(path: Path, keys: tuple[str, ...], read: tuple[str, ...] | None = None) -> dict:
-    """The arrays of an NPZ cache, which must hold ``keys``: those named in ``read`` (None: all), the rest left
-    unread; ValueError naming the file when it is a folder, empty, not an NPZ or without those arrays."""
-    import zipfile
-
-    from sarbot.victims.checks import first_line, input_file
-
-    want = "an NPZ this command wrote with --samples, or a new file name (it is then written)"
-    input_file(path, "samples file", "--samples", expected=want)
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            missing = [k for k in keys if k not in z.files]
-            if missing:
-                raise ValueError(f"--samples {path}: not a samples file of this command (no {', '.join(missing)}); expected {want}")
-            return {k: z[k] for k in (z.files if read is None else read)}
-    except (OSError, EOFError, zipfile.BadZipFile) as e:
-        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None
-    except ValueError as e:
-        if str(e).startswith("--samples"):
-            raise
-        raise ValueError(f"--samples {path}: not a samples file (not an NPZ: {first_line(e)}); expected {want}") from None
 
 
 def verifier_cache_key(jobs: list[tuple]) -> str:

@@ -117,7 +117,7 @@ class Samples:
     def load(cls, path: Path, info: dict | None = None) -> "Samples":
         """Read :meth:`save`'s NPZ; with ``info``, one made from anything else is an error that says so
         (as is a file that is no such NPZ)."""
-        from sarbot.victims.samples import load_npz
+        from sarbot.victims.checks import load_npz
 
         z = load_npz(path, ("x", "cls", "target", "has_box", "info"))
         try:
