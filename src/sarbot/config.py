@@ -367,6 +367,9 @@ class PlannerConfig(Section):
     # paths stay within this of the box of the waypoints and the start (a geofence): round a wall's
     # end, A* took the robot out of the site (passages seeds 12 and 1, with 10 m here)
     geofence_margin_m: float = Field(5.0, gt=0.0)
+    # and within this of where the robot was when the waypoints came: room to turn and back off there,
+    # no more (with 5 m round a start 4 m in from the site's edge, passages 18 drove off the site)
+    geofence_start_margin_m: float = Field(2.0, gt=0.0)
 
 
 class LocalizationConfig(Section):

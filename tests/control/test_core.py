@@ -113,3 +113,21 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_o
     # the goal straight ahead behind the obstacle: nothing to turn towards
     ahead = _held_by(ControlCore(cfg), cfg, 0.85, (10.0, 0.0))
     assert ahead.motor.v_mps == 0.0 and "turning in place" not in ahead.motor.reason
+
+
+@pytest.mark.parametrize("strategy", ["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"])
+def test_teleop_stick_at_rest_stands_and_a_sideways_stick_turns_in_place(strategy):
+    """At v = 0 the fusion's α means nothing (every behaviour scores v = 0 alike): with an obstacle on
+    the right pulling the avoidance left, a released stick (v 0, α 0) must not turn the base in place,
+    neither on the tick nor in what the motors repeat between ticks; a stick held sideways at v 0 does."""
+    f = np.where(ALPHA < 0, 0.1, 1.0)
+    near = np.where(ALPHA < 0, 1.5, np.inf)
+    trav = Traversability(alpha_rad=ALPHA, f=f, nearest_m=near, stamp_ns=0)
+    core = ControlCore(ControlConfig(), strategy=strategy)
+    out = core.step(ControlInputs(0, joystick=Joystick(v_mps=0.0, alpha_rad=0.0, stamp_ns=0), traversability=trav))
+    assert out.motor.v_mps == 0.0 and out.motor.alpha_rad == 0.0, out.motor
+    assert core.command_at(int(0.1 * NS)).alpha_rad == 0.0
+    out = core.step(ControlInputs(NS // 10, joystick=Joystick(v_mps=0.0, alpha_rad=-0.4, stamp_ns=NS // 10),
+                                  traversability=trav))
+    assert out.motor.v_mps == 0.0 and out.motor.alpha_rad == pytest.approx(-0.4), out.motor
+    assert core.command_at(int(0.15 * NS)).alpha_rad == pytest.approx(-0.4)

@@ -169,3 +169,22 @@ def test_a_cell_seen_through_leaves_the_map_and_one_behind_the_nearest_obstacle_
     assert not occupied and node.counts["cells cleared"] == 1
     # no obstacle but not known free (f < 1: too few disparities): nothing is cleared
     assert noise_then([(np.inf, 0.5), (np.inf, 0.5)])[1]
+
+
+def test_the_geofence_is_the_waypoints_box_with_its_margin_grown_a_little_round_the_start():
+    """5 m round the waypoints' box, 2 m round where the robot was when they came (the start may lie near
+    the site's edge: a 5 m margin there took the robot off the site)."""
+    cfg = NavigationConfig()
+    p = cfg.planner
+    node = NavigationNode(waypoint_list([(20.0, 5.0), (30.0, 20.0)], cfg), cfg, ONE_HIT)
+    box = Inbox(node.subscribes)
+    box.put("localization/pose", _pose(-4.0, -6.0, 0.0))
+    node.step(0, box)
+    fence = node.navigator.planner.grid.fence
+    m, s = p.geofence_margin_m, p.geofence_start_margin_m
+    assert s < m
+    assert fence == pytest.approx((-4.0 - s, -6.0 - s, 30.0 + m, 20.0 + m))
+    # a later pose outside does not move it: the fence is set once per waypoint list
+    box.put("localization/pose", _pose(-20.0, -6.0, 0.0, 1.0))
+    node.step(NS, box)
+    assert node.navigator.planner.grid.fence == fence

@@ -147,6 +147,11 @@ class ControlCore:
         teleop = res.weights.get("obey_joystick", 0.0) > 0.0
         if teleop:
             self._backing_until = None
+            if motor.v_mps == 0.0 and inputs.joystick is not None:
+                # at v = 0 every behaviour scores α alike, so the fusion's α is noise and the base would
+                # turn in place on it: standing, the robot turns only as the operator's stick asks
+                a = float(np.clip(inputs.joystick.alpha_rad, -self.alpha_max, self.alpha_max))
+                self._hold = (0.0, a, "turning in place on the stick" if a else "stick at rest")
         elif self._backing_until is not None and now < self._backing_until and self._clear_behind(known):
             # a back-off goes on for backup_time_s once begun: one tick back and the next forward
             # again would rock the robot in place for good

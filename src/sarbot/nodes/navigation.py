@@ -8,8 +8,8 @@ column's ray up to its nearest obstacle was seen free: a frame takes ``mission.m
 a hit off each cell there from ``mission.map_clear_from_m`` on, so stereo noise, say in a doorway,
 leaves the map again once seen through), ``victims/reports`` (each reported victim is a keep-out
 disc of ``planner.victim_clearance_m`` on the map: the path goes around people),
-paths stay inside a geofence ``planner.geofence_margin_m`` round the box of the waypoints and the
-robot's position when they came,
+paths stay inside a geofence ``planner.geofence_margin_m`` round the box of the waypoints, grown to
+``planner.geofence_start_margin_m`` round the robot's position when they came,
 ``operator/waypoints`` (a new list replaces the mission; the map is kept) and ``operator/control``
 (mode and e-stop, for the mission state).
 
@@ -84,7 +84,7 @@ class NavigationNode(Node):
         self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
         self._hits: Counter[tuple[int, int]] = Counter()  # evidence per cell (of the planner's size): +1 a hit, -miss_weight seen free
-        self._fence: tuple[np.ndarray, np.ndarray, bool] | None = None  # waypoints' box (m), robot yet to join it
+        self._fence: tuple[np.ndarray, np.ndarray, bool] | None = None  # fence box (m), robot yet to join it
         self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
         self._state_at: int | None = None
@@ -116,15 +116,13 @@ class NavigationNode(Node):
                 occ = np.argwhere(old.occupied)
                 if occ.size:
                     nav.planner.grid.mark(np.array([old.center(r, c) for r, c in occ]))
+        margin = self.nav_cfg.planner.geofence_margin_m
+        lo, hi = lo - margin, hi + margin
         self._fence = (lo, hi, True)  # the robot's next pose joins the box (it may start outside)
-        self._set_fence(lo, hi, nav)
+        nav.planner.grid.set_fence(lo[0], lo[1], hi[0], hi[1])
         self.navigator = nav
         self.status_text = f"{len(nav.waypoints)} waypoints"
         return True
-
-    def _set_fence(self, lo, hi, nav: Navigator) -> None:
-        margin = self.nav_cfg.planner.geofence_margin_m
-        nav.planner.grid.set_fence(lo[0] - margin, lo[1] - margin, hi[0] + margin, hi[1] + margin)
 
     def _pose_at(self, stamp_ns: int) -> msgs.Pose | None:
         if not self._poses:
@@ -143,9 +141,10 @@ class NavigationNode(Node):
         if nav is not None and self._fence is not None and self._fence[2] and latest is not None:
             p = np.array([latest.x_m, latest.y_m])
             if np.all(np.isfinite(p)):
-                lo, hi = np.minimum(self._fence[0], p), np.maximum(self._fence[1], p)
+                m = self.nav_cfg.planner.geofence_start_margin_m
+                lo, hi = np.minimum(self._fence[0], p - m), np.maximum(self._fence[1], p + m)
                 self._fence = (lo, hi, False)
-                self._set_fence(lo, hi, nav)
+                nav.planner.grid.set_fence(lo[0], lo[1], hi[0], hi[1])
         if nav is not None:
             for vid, (e, n) in self._victims.items():
                 if math.isfinite(e) and math.isfinite(n):
