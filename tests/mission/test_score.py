@@ -55,3 +55,23 @@ def test_the_closest_approach_to_each_waypoint_is_measured_along_the_whole_path(
     path = np.array([[0, 0], [5, 0], [10, 0], [10, 5]], float)
     assert waypoint_closest_m(path, [(5, 3.0), (10, 5), (-3, 4)]) == [3.0, 0.0, 5.0]
     assert waypoint_closest_m(np.zeros((0, 2)), [(1, 1)]) == [None]
+
+
+def test_the_missions_summary_sums_per_strategy_and_weights_the_error_by_victims_found():
+    from sarbot.mission.bench import summarize
+
+    def row(strat, wp, wpt, own, vf, vt, err, sim, wall, why="all waypoints done", person=0):
+        return {"strategy": strat, "lambda": None, "resolution": "320x240", "waypoints_reached": wp,
+                "waypoints_total": wpt, "waypoints_reached_robot": own, "collisions_person": person,
+                "collisions_obstacle": 1, "victims_found": vf, "victims_total": vt, "false_reports": 2,
+                "victim_position_error_m": err, "sim_time_s": sim, "wall_time_s": wall, "stopped_reason": why}
+
+    rows = [row("a", 5, 6, 6, 3, 4, 1.0, 100.0, 200.0), row("a", 2, 6, 3, 1, 4, 3.0, 240.0, 480.0, "time limit"),
+            row("a", 0, 6, 0, 0, 4, None, 10.0, 20.0, "stuck", person=1), row("b", 6, 6, 6, 4, 4, 0.5, 60.0, 30.0)]
+    a, b = summarize(rows)
+    assert (a["missions"], a["waypoints_reached"], a["waypoints_total"], a["waypoints_reached_robot"]) == (3, 7, 18, 9)
+    assert a["waypoints_rate"] == round(7 / 18, 3) and a["waypoints_robot_rate"] == 0.5
+    assert (a["victims_found"], a["victims_total"], a["false_reports"], a["collisions_person"]) == (4, 12, 6, 1)
+    assert a["victim_position_error_m"] == pytest.approx((3 * 1.0 + 1 * 3.0) / 4)
+    assert a["real_time_factor"] == 0.5 and a["wall_time_per_mission_s"] == pytest.approx(700 / 3, abs=0.05)
+    assert a["completed"] == 1 and b["completed"] == 1 and b["real_time_factor"] == 2.0

@@ -137,7 +137,7 @@ def add_commands(subparsers) -> None:
 
 def _bench(args: argparse.Namespace) -> int:
     from sarbot.cli._common import print_json
-    from sarbot.mission.bench import format_table, run_missions_table
+    from sarbot.mission.bench import SUMMARY_COLUMNS, format_table, run_missions_table, summarize
     from sarbot.sim.scenarios import check_scenario_name
 
     for s in args.scenarios:
@@ -154,10 +154,13 @@ def _bench(args: argparse.Namespace) -> int:
         raise ValueError(f"--time-limit must be > 0 s, got {args.time_limit}")
     rows = run_missions_table(args.scenarios, args.seeds, strategies, lambdas, _resolution(args.resolution),
                               args.time_limit, load_config(args.config), out_dir=args.out)
+    totals = summarize(rows)
     if args.json:
-        print_json({"benchmark": "missions", "rows": rows})
+        print_json({"benchmark": "missions", "rows": rows, "totals": totals})
     else:
         print(format_table(rows))
+        print()
+        print(format_table(totals, SUMMARY_COLUMNS))
     return 0
 
 

@@ -73,14 +73,51 @@ def run_missions_table(scenarios, seeds, strategies, lambdas=(None,), resolution
     return rows
 
 
-def format_table(rows: list[dict]) -> str:
+def summarize(rows: list[dict]) -> list[dict]:
+    """One line per strategy, λ and resolution over its missions: sums of the counts (waypoints reached
+    by the true path and by the robot's own pose, collisions, victims found, false reports), their
+    rates, the mean victim position error (over the missions that have one, weighted by victims found),
+    the mean wall time per mission and the real-time factor of the whole (simulated / wall time)."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        groups.setdefault((r.get("strategy"), r.get("lambda"), r.get("resolution")), []).append(r)
+    out = []
+    for (strat, lam, res), rs in groups.items():
+        tot = lambda k: sum(int(r.get(k) or 0) for r in rs)  # noqa: E731
+        wp, wpt, vf, vt = tot("waypoints_reached"), tot("waypoints_total"), tot("victims_found"), tot("victims_total")
+        errs = [(r["victim_position_error_m"], r["victims_found"]) for r in rs
+                if r.get("victim_position_error_m") is not None and r.get("victims_found")]
+        sim, wall = sum(float(r.get("sim_time_s") or 0) for r in rs), sum(float(r.get("wall_time_s") or 0) for r in rs)
+        out.append({
+            "strategy": strat, "lambda": lam, "resolution": res, "missions": len(rs),
+            "waypoints_reached": wp, "waypoints_total": wpt, "waypoints_rate": round(wp / wpt, 3) if wpt else None,
+            "waypoints_reached_robot": tot("waypoints_reached_robot"),
+            "waypoints_robot_rate": round(tot("waypoints_reached_robot") / wpt, 3) if wpt else None,
+            "collisions_person": tot("collisions_person"), "collisions_obstacle": tot("collisions_obstacle"),
+            "victims_found": vf, "victims_total": vt, "victims_rate": round(vf / vt, 3) if vt else None,
+            "false_reports": tot("false_reports"),
+            "victim_position_error_m": round(sum(e * n for e, n in errs) / sum(n for _, n in errs), 3) if errs else None,
+            "wall_time_per_mission_s": round(wall / len(rs), 1),
+            "real_time_factor": round(sim / wall, 3) if wall > 0 else None,
+            "completed": sum(r.get("stopped_reason") == "all waypoints done" for r in rs),
+        })
+    return out
+
+
+SUMMARY_COLUMNS = ("strategy", "lambda", "resolution", "missions", "waypoints_reached", "waypoints_total",
+                   "waypoints_rate", "waypoints_reached_robot", "waypoints_robot_rate", "collisions_person",
+                   "collisions_obstacle", "victims_found", "victims_total", "false_reports",
+                   "victim_position_error_m", "wall_time_per_mission_s", "real_time_factor")
+
+
+def format_table(rows: list[dict], columns: tuple[str, ...] = COLUMNS) -> str:
     """A plain-text table of the main columns."""
     def cell(v):
         if v is None:
             return "-"
         return f"{v:.3g}" if isinstance(v, float) else str(v)
 
-    cols = [c for c in COLUMNS if any(c in r for r in rows)]
+    cols = [c for c in columns if any(c in r for r in rows)]
     table = [cols] + [[cell(r.get(c)) for c in cols] for r in rows]
     widths = [max(len(row[i]) for row in table) for i in range(len(cols))]
     return "\n".join("  ".join(v.ljust(w) for v, w in zip(row, widths)).rstrip() for row in table)
