@@ -178,7 +178,9 @@ class ControlCore:
         remembered is within ``safety.turn_clearance_m`` of its centre (turning sweeps the footprint's
         corners); too close to turn, it backs off at ``safety.backup_speed_mps`` (for
         ``safety.backup_time_s``, see :meth:`step`) if nothing remembered lies behind within
-        ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through)."""
+        ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through).
+        Columns whose nearest obstacle is unknown (NaN: a frame not trusted, the camera blind) hold
+        it still, not turning either (the fusion's α at v = 0 is noise)."""
         if goal is None:
             return None
         theta = wrap_angle(math.atan2(goal.target_y_m - goal.y_m, goal.target_x_m - goal.x_m) - goal.yaw_rad)
@@ -188,7 +190,7 @@ class ControlCore:
         if trav is not None:
             seen = np.asarray(trav.nearest_m, dtype=float)
             if seen.size and np.isnan(seen).any():
-                return None  # unreadable columns: do not move blind
+                return 0.0, 0.0, "standing: obstacles unknown"  # unreadable columns: do not move blind, nor turn
             if seen.size:
                 near = min(near, float(seen.min()))
         if near > self.turn_clearance:
