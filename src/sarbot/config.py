@@ -168,6 +168,10 @@ class TraversabilityConfig(Section):
     # No ground line in a frame: still label obstacles against the nominal mounting
     # (camera.height_m, camera.pitch_rad) when it is known; f(α) stays 0 (blocked).
     nominal_fallback: bool = True
+    # the traversability node trusts a frame only when this share of the pixels of the image's lower half
+    # (the ground ahead) has a disparity: simulated frames at 320x240 had 0.93-0.96, random bytes 0.13,
+    # a frozen right image 0.32-0.38 (docs/faults.md); below it the frame is blocked
+    min_valid_fraction: float = Field(0.5, ge=0.0, le=1.0)
     ground: GroundLineConfig = GroundLineConfig()
 
     @model_validator(mode="after")
@@ -380,7 +384,8 @@ class LocalizationConfig(Section):
     ``heading_sigma_rad``. Odometry errs by ``odom_trans_sigma`` of each distance, by
     ``odom_yaw_sigma_per_m`` rad per metre and ``odom_yaw_sigma_per_rad`` of each turn, plus
     ``slip_sigma_m`` per step. A fix or heading with squared Mahalanobis distance above
-    ``gate_chi2`` is rejected; ``max_rejections`` rejected fixes in a row restart the filter.
+    ``gate_chi2`` is rejected; ``max_rejections`` rejected fixes in a row over at least
+    ``restart_after_s`` restart the filter.
     """
 
     gps_sigma_m: float = Field(1.0, gt=0.0)
@@ -392,6 +397,9 @@ class LocalizationConfig(Section):
     slip_sigma_m: float = Field(0.02, ge=0.0)
     gate_chi2: float = Field(13.8, gt=0.0)  # 99.9 % for 2 degrees of freedom
     max_rejections: int = Field(5, ge=1)
+    # ... and only once the rejections have gone on this long (s, the fixes' stamps): a GPS jump shorter
+    # than this is ridden out on odometry (after 5 rejected fixes, 1 s, a 50 m jump moved the pose 50 m)
+    restart_after_s: float = Field(20.0, ge=0.0)
 
 
 class NavigationConfig(Section):
@@ -725,6 +733,13 @@ class MissionConfig(Section):
     # the victims node places a frame's detections with the pose nearest the frame, if at most this old
     victim_pose_age_s: float = Field(0.5, ge=0.0)
     snapshot_width_px: int = Field(160, ge=16, le=1024)  # JPEG crop in each victim report, at most this wide
+    # a sensor message stamped more than this ahead of a node's clock or behind it is dropped and counted
+    # (traversability, localization: a clock step, a late frame); 0.5 s is control.safety.obstacle_timeout_s,
+    # beyond which a camera frame could not drive the robot anyway
+    stamp_tolerance_s: float = Field(0.5, gt=0.0)
+    # a sensor that gave nothing usable for this long is reported degraded; for the camera the traversability
+    # node then says "blind" each camera period (f 0, nearest unknown), which stops the robot
+    sensor_timeout_s: float = Field(1.0, gt=0.0)
     # the live robot (sarbot robot, sarbot run) keeps its victims tracker in this SQLite file, so a restarted
     # robot goes on with the same victims and ids (sarbot.victims.state); null or "": not kept. Headless
     # missions and benchmarks never keep one (they stay reproducible)

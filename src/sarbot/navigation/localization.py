@@ -10,8 +10,10 @@ transform (:attr:`PoseFilter.map_to_odom`) is what REP 105 publishes.
 
 Bad sensor data never raises in the loop: a non-finite value or a fix that the
 χ² gate finds implausible is rejected and counted in :attr:`PoseFilter.rejected`;
-after ``max_rejections`` GPS rejections in a row the filter restarts from the
-fixes (it had lost itself, e.g. after the robot was carried).
+after ``max_rejections`` GPS rejections in a row, spanning at least ``restart_after_s``
+of the fixes' stamps when they are given, the filter restarts from the fixes (it had
+lost itself, e.g. after the robot was carried); a shorter run of rejected fixes (a
+GPS jump) is ridden out on odometry and the compass.
 
 The filter's algorithm works on plain (x, y, yaw) tuples; at its edges it takes an
 :class:`sarbot.msgs.Odometry` (:meth:`PoseFilter.predict_odometry`) and gives a
@@ -47,6 +49,7 @@ class PoseFilter:
         self._odom: Pose2D | None = None
         self._odom_at_x: Pose2D | None = None
         self._misses = 0
+        self._first_miss_ns: int | None = None  # stamp of the first of the rejected fixes in a row
         self.rejected: Counter = Counter()
 
     @property
@@ -82,7 +85,7 @@ class PoseFilter:
 
     def reset(self) -> None:
         """Forget the pose (the next fix and heading place the robot afresh)."""
-        self.x, self._odom, self._odom_at_x, self._misses = None, None, None, 0
+        self.x, self._odom, self._odom_at_x, self._misses, self._first_miss_ns = None, None, None, 0, None
 
     # ------------------------------------------------------------------ odometry
     def predict(self, odom: Pose2D) -> None:
@@ -124,9 +127,16 @@ class PoseFilter:
         self.P = I_KH @ self.P @ I_KH.T + K @ R @ K.T  # Joseph form: stays symmetric, positive
         return True
 
-    def update_gps(self, east: float, north: float, heading: float | None = None) -> bool:
+    @property
+    def misses(self) -> int:
+        """GPS fixes rejected in a row (beyond the gate) since the last one taken."""
+        return self._misses
+
+    def update_gps(self, east: float, north: float, heading: float | None = None, stamp_ns: int | None = None) -> bool:
         """Correct with a GPS fix of the antenna (map frame, m); the first fix needs ``heading`` (rad)
-        to place the robot. Returns False when the fix was rejected (not finite, or beyond the gate)."""
+        to place the robot. ``stamp_ns`` (the fix's time, ns) times the run of rejected fixes for the
+        restart (``restart_after_s``); without it the count alone decides. Returns False when the fix
+        was rejected (not finite, or beyond the gate)."""
         if not (math.isfinite(east) and math.isfinite(north)):
             self.rejected["GPS fix not finite"] += 1
             return False
@@ -137,7 +147,7 @@ class PoseFilter:
             ae, an = self._antenna(heading)
             self.x = np.array([east - ae, north - an, wrap_angle(heading)])
             self.P = np.diag([cfg.gps_sigma_m ** 2, cfg.gps_sigma_m ** 2, cfg.heading_sigma_rad ** 2])
-            self._odom_at_x, self._misses = self._odom, 0
+            self._odom_at_x, self._misses, self._first_miss_ns = self._odom, 0, None
             return True
         ax, ay = cfg.gps_antenna_m
         yaw = self.x[2]
@@ -146,16 +156,20 @@ class PoseFilter:
         innovation = np.array([east - (self.x[0] + ae), north - (self.x[1] + an)])
         H = np.array([[1.0, 0.0, -s * ax - c * ay], [0.0, 1.0, c * ax - s * ay]])
         if self._correct(innovation, H, np.eye(2) * cfg.gps_sigma_m ** 2, cfg.gate_chi2):
-            self._misses = 0
+            self._misses, self._first_miss_ns = 0, None
             return True
         self.rejected["GPS fix beyond the gate"] += 1
         self._misses += 1
-        if self._misses >= cfg.max_rejections:  # lost: start again from the fixes
+        if self._first_miss_ns is None and stamp_ns is not None:
+            self._first_miss_ns = int(stamp_ns)
+        long_enough = (stamp_ns is None or self._first_miss_ns is None
+                       or (int(stamp_ns) - self._first_miss_ns) / 1e9 >= cfg.restart_after_s)
+        if self._misses >= cfg.max_rejections and long_enough:  # lost: start again from the fixes
             self.rejected["restarts"] += 1
             odom = self._odom
             self.reset()
             self._odom = odom
-            return self.update_gps(east, north, heading)
+            return self.update_gps(east, north, heading, stamp_ns)
         return False
 
     def update_heading(self, yaw: float) -> bool:

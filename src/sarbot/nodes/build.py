@@ -28,7 +28,7 @@ def build_node(name: str, cfg: Config) -> Node:
 
         return VictimsNode(cfg, cfg.sim.camera_x_m)
     if name == "localization":
-        return LocalizationNode(cfg.navigation, m.localization_rate_hz)
+        return LocalizationNode(cfg.navigation, m.localization_rate_hz, m)
     if name == "navigation":
         return NavigationNode(None, cfg.navigation, m, camera_x_m=cfg.sim.camera_x_m)
     if name == "control":

@@ -4,7 +4,18 @@ obstacles seen as ground points for the map (chapter §4.4; :mod:`sarbot.percept
 Reads ``camera/stereo``; writes, stamped with the frame's stamp, ``perception/traversability``
 (f(α) per column with the obstacle image), ``perception/disparity`` (float32 px, NaN = none; the
 victims node runs on it) and ``perception/obstacles`` (:func:`obstacle_ground_points`). A frame
-that cannot be processed gives a Traversability with f = 0 (blocked) and a status saying why.
+that cannot be processed, or whose disparity covers less than ``traversability.min_valid_fraction``
+of the image's lower half (the ground ahead; random bytes, a dead or frozen camera), gives a Traversability with f = 0 and
+nearest obstacles unknown (NaN, which the safety layer reads as blocked: the robot stops) and a
+status saying why, and no disparity or obstacles.
+
+Frames stamped more than ``mission.stamp_tolerance_s`` behind the node's clock (late) or ahead of it
+(a clock step), and frames no newer than the last one taken (out of order), are dropped and counted.
+When no frame was taken for ``mission.sensor_timeout_s`` (the camera stopped, or every frame was
+dropped) the node publishes, every camera period (``mission.camera_rate_hz``), a "blind"
+Traversability stamped with its own clock (f = 0, nearest NaN: the robot stops and does not turn
+blind) until a frame is taken again. ``status()["degraded"]`` says why while it lasts (empty when
+nothing was dropped, blocked or blind in the last ``sensor_timeout_s``).
 """
 
 from __future__ import annotations
@@ -101,6 +112,7 @@ class TraversabilityNode(Node):
             raise ValueError(f"need a finite camera_x_m, max_range_m > 0 and max_points >= 0, got {camera_x_m}, "
                              f"{max_range_m}, {max_points}")
         self.config = config
+        self._now_ns = 0
         self.camera_x_m = float(camera_x_m)
         self.cell_m = float(config.navigation.planner.resolution_m if cell_m is None else cell_m)
         self.max_range_m = float(max_range_m)
@@ -108,9 +120,19 @@ class TraversabilityNode(Node):
         self.camera: StereoCamera | None = None
         self.info: msgs.CameraInfo | None = None
         self.estimator: TraversabilityEstimator | None = None
-        self.counts = {"frames": 0, "blocked": 0, "no_ground_line": 0, "skipped": 0}
+        self.counts = {"frames": 0, "blocked": 0, "no_ground_line": 0, "skipped": 0, "late": 0, "from_the_future": 0,
+                       "out_of_order": 0, "blind": 0}
         self.last_status = ""
         self.last_ms = 0.0
+        self.tolerance_ns = int(round(m.stamp_tolerance_s * msgs.NS_PER_S))
+        self.timeout_ns = int(round(m.sensor_timeout_s * msgs.NS_PER_S))
+        self.blind_period_ns = int(round(msgs.NS_PER_S / m.camera_rate_hz))
+        self.degraded = ""
+        self._last_stamp: int | None = None  # stamp of the last frame taken
+        self._taken_ns: int | None = None  # the node's clock when it last took a frame, said blind, went wrong
+        self._blind_ns: int | None = None
+        self._bad_ns: int | None = None
+        self._bad_why = ""
 
     def _estimator(self, info: msgs.CameraInfo) -> TraversabilityEstimator:
         if self.estimator is None:
@@ -120,21 +142,76 @@ class TraversabilityNode(Node):
             self.estimator = TraversabilityEstimator(self.camera, self.config.traversability, self.config.stereo)
         return self.estimator
 
+    @staticmethod
+    def _unknown(info: msgs.CameraInfo, stamp_ns: int, status: str) -> msgs.Traversability:
+        """A Traversability that knows nothing: f = 0, nearest obstacle NaN in every column."""
+        alpha = StereoCamera.from_info(info).column_angles()
+        n = alpha.shape[0]
+        return msgs.Traversability(stamp_ns=stamp_ns, alpha_rad=alpha, f=np.zeros(n), nearest_m=np.full(n, np.nan),
+                                   ground_line_found=False, status=status)
+
     def _blocked(self, frame: msgs.StereoFrame, status: str) -> Outbox:
         self.counts["blocked"] += 1
         self.last_status = status
-        alpha = StereoCamera.from_info(frame.camera).column_angles()
-        n = alpha.shape[0]
-        return [("perception/traversability", msgs.Traversability(
-            stamp_ns=frame.stamp_ns, alpha_rad=alpha, f=np.zeros(n), nearest_m=np.full(n, np.inf),
-            ground_line_found=False, status=status))]
+        self._bad(status)
+        return [("perception/traversability", self._unknown(frame.camera, frame.stamp_ns, status))]
+
+    def _bad(self, why: str) -> None:
+        self._bad_ns, self._bad_why = self._now_ns, why
+
+    def due(self, now_ns: int, last_ns: int | None, inbox: Inbox) -> bool:
+        """On each frame, and every camera period once no frame was taken for ``sensor_timeout_s``."""
+        if inbox.has_new("camera/stereo"):
+            return True
+        return self._blind_due(int(now_ns))
+
+    def _blind_due(self, now: int) -> bool:
+        if self.info is None or self._taken_ns is None or now - self._taken_ns < self.timeout_ns:
+            return False
+        return self._blind_ns is None or now - self._blind_ns >= self.blind_period_ns
+
+    def _take(self, frames: list[msgs.StereoFrame], now: int) -> msgs.StereoFrame | None:
+        """The newest frame stamped within the tolerance and newer than the last one taken; the
+        others counted (late, from the future, out of order, skipped)."""
+        ok = []
+        for f in frames:
+            off = f.stamp_ns - now
+            if off < -self.tolerance_ns:
+                self.counts["late"] += 1
+                self._bad(f"camera frames late ({-off / msgs.NS_PER_S:.1f} s old): dropped")
+            elif off > self.tolerance_ns:
+                self.counts["from_the_future"] += 1
+                self._bad(f"camera frames stamped {off / msgs.NS_PER_S:.1f} s ahead of the clock: dropped")
+            elif self._last_stamp is not None and f.stamp_ns <= self._last_stamp:
+                self.counts["out_of_order"] += 1
+                self._bad(f"camera frames out of order ({(self._last_stamp - f.stamp_ns) / 1e6:.0f} ms back): dropped")
+            else:
+                ok.append(f)
+        if not ok:
+            return None
+        frame = max(ok, key=lambda f: f.stamp_ns)
+        self.counts["skipped"] += len(ok) - 1
+        self._last_stamp = frame.stamp_ns
+        return frame
 
     def step(self, now_ns: int, inbox: Inbox) -> Outbox:
-        frames = inbox.new("camera/stereo")
-        if not frames:
-            return []
-        self.counts["skipped"] += len(frames) - 1
-        frame = frames[-1]
+        now = self._now_ns = int(now_ns)
+        frame = self._take(inbox.new("camera/stereo"), now)
+        if frame is None:
+            out: Outbox = []
+            if self._blind_due(now):
+                self._blind_ns = now
+                self.counts["blind"] += 1
+                since = (now - self._taken_ns) / msgs.NS_PER_S
+                why = f"blind: no camera frame taken for {since:.1f} s" + (f" ({self._bad_why})" if self._bad_why and
+                                                                          now - self._bad_ns <= self.timeout_ns else "")
+                self.last_status = why
+                out = [("perception/traversability", self._unknown(self.info, now, why))]
+                self._bad_ns = now
+                self._bad_why = self._bad_why if self._bad_why.startswith("camera") else "camera stopped"
+            self._update_degraded(now)
+            return out
+        self._taken_ns = now
         t0 = time.perf_counter()
         try:
             return self._process(frame)
@@ -143,6 +220,16 @@ class TraversabilityNode(Node):
         finally:
             self.counts["frames"] += 1
             self.last_ms = (time.perf_counter() - t0) * 1e3
+            self._update_degraded(now)
+
+    def _update_degraded(self, now: int) -> None:
+        recent = self._bad_ns is not None and now - self._bad_ns <= self.timeout_ns
+        if not recent:
+            self.degraded = ""
+        elif self._taken_ns is not None and now - self._taken_ns >= self.timeout_ns:
+            self.degraded = self.last_status  # blind
+        else:
+            self.degraded = self._bad_why
 
     def _process(self, frame: msgs.StereoFrame) -> Outbox:
         est = self._estimator(frame.camera)
@@ -154,6 +241,12 @@ class TraversabilityNode(Node):
             if blank_image(img):
                 return self._blocked(frame, f"not processed: the {side} image is blank (all {int(img.flat[0])})")
         res = est.process(frame.left, frame.right)
+        lower = res.disparity[res.disparity.shape[0] // 2:]
+        with np.errstate(invalid="ignore"):
+            valid = float(np.mean(lower > 0)) if lower.size else 0.0  # NaN (no match) is not > 0
+        if valid < self.config.traversability.min_valid_fraction:
+            return self._blocked(frame, f"not trusted: disparity in {valid:.0%} of the image's lower half (a "
+                                        f"corrupt frame or a dead camera)")
         cam = self.camera
         if res.line is not None:
             pitch = res.line.pitch_rad(cam)
@@ -172,4 +265,5 @@ class TraversabilityNode(Node):
         ]
 
     def status(self) -> dict:
-        return {**self.counts, "last_status": self.last_status, "last_ms": round(self.last_ms, 1)}
+        return {**self.counts, "last_status": self.last_status, "last_ms": round(self.last_ms, 1),
+                "degraded": self.degraded}

@@ -9,7 +9,9 @@ their rates (simulated time, from :class:`sarbot.config.MissionConfig`):
 - ``sensors/compass``: the noisy heading (:class:`~sarbot.msgs.Heading`, map frame);
 - ``sensors/odometry``: wheel odometry (:class:`~sarbot.msgs.Odometry`, odom frame, drifting).
 
-:meth:`WorldNode.drive` is the base's input (the motors node calls it). The simulator's truth
+:meth:`WorldNode.drive` is the base's input (the motors node calls it). What the sensors send passes
+through :attr:`WorldNode.output_filters` before any node sees it (a fault injector in simulated
+missions, :mod:`sarbot.nodes.faults`). The simulator's truth
 (true pose, path driven, collisions with obstacles and people, the people) stays here, for
 scoring only (:meth:`WorldNode.truth`): no other node sees it.
 """
@@ -72,6 +74,8 @@ class WorldNode(Node):
         x, y, yaw = sim.pose()
         self.trajectory: list[tuple[float, float, float, float]] = [(sim.time_s, x, y, yaw)]  # truth: t s, x, y, yaw
         self.path_length_m = 0.0
+        # each called as f(now_ns, outbox) -> outbox on what the sensors send (faults); the truth stays
+        self.output_filters: list = []
 
     def drive(self, v_mps: float, alpha_rad: float) -> None:
         """The base's command from now on: speed (m/s, base_link x) and direction (rad, positive = left).
@@ -104,6 +108,8 @@ class WorldNode(Node):
             left, right = sim.render_stereo()
             self.frames += 1
             out.append(("camera/stereo", msgs.StereoFrame(left=left, right=right, camera=self._info, stamp_ns=now)))
+        for f in self.output_filters:
+            out = f(now, out)
         return out
 
     # ------------------------------------------------------------------ truth, for scoring only
