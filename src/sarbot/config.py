@@ -169,9 +169,10 @@ class TraversabilityConfig(Section):
     # (camera.height_m, camera.pitch_rad) when it is known; f(α) stays 0 (blocked).
     nominal_fallback: bool = True
     # the traversability node trusts a frame only when this share of the pixels of the image's lower half
-    # (the ground ahead) has a disparity: simulated frames at 320x240 had 0.93-0.96, random bytes 0.13,
-    # a frozen right image 0.32-0.38 (docs/faults.md); below it the frame is blocked
-    min_valid_fraction: float = Field(0.5, ge=0.0, le=1.0)
+    # (the ground ahead) has a disparity: simulated frames on the site had 0.88-0.96 (320x240 and 160x120),
+    # random bytes 0.13-0.49 (up to 0.49 at 160x120), a frozen right image 0.30-0.38 (docs/faults.md);
+    # below it the frame is blocked
+    min_valid_fraction: float = Field(0.7, ge=0.0, le=1.0)
     ground: GroundLineConfig = GroundLineConfig()
 
     @model_validator(mode="after")

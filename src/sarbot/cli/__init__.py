@@ -14,10 +14,10 @@ import re
 import sys
 
 from sarbot import __version__
-from sarbot.cli import control, replay, robot, run, sim, station, traversability, victims
+from sarbot.cli import control, faults, replay, robot, run, sim, station, traversability, victims
 from sarbot.config import ConfigError, dump_config, load_config
 
-COMMANDS = (sim, traversability, control, victims, run, robot, station, replay)
+COMMANDS = (sim, traversability, control, victims, run, robot, station, replay, faults)
 
 
 def _config_cmd(args: argparse.Namespace) -> int:

@@ -13,6 +13,7 @@ samples the time to a safe stop, the speed while the fault lasted and the time t
 from __future__ import annotations
 
 import math
+import re
 import sys
 from dataclasses import dataclass, field
 
@@ -147,6 +148,7 @@ class FaultRun:
     result: MissionResult
     injected: dict[str, int]
     samples: list[Sample] = field(repr=False)
+    statuses: dict[str, dict] = field(default_factory=dict)  # each node's status() at the end
 
     def window(self, t0: float, t1: float) -> list[Sample]:
         return [s for s in self.samples if t0 <= s.t_s < t1]
@@ -157,7 +159,9 @@ def run_fault_mission(spec: MissionSpec, plan: FaultPlan, cfg: Config | None = N
     """Run one mission (:func:`~sarbot.mission.runner.run_mission`) with ``plan`` injected."""
     keep: dict = {}
     res = run_mission(spec, cfg, builder=fault_builder(plan, seed, base, keep=keep), log=log)
-    return FaultRun(plan=plan, result=res, injected=dict(keep["injector"].counts), samples=keep["probe"].samples)
+    probe = keep["probe"]
+    return FaultRun(plan=plan, result=res, injected=dict(keep["injector"].counts), samples=probe.samples,
+                    statuses={n.name: n.status() for n in probe.nodes})
 
 
 def _matched_victims(report: dict, people: list[dict], match_m: float) -> set[int]:
@@ -176,17 +180,39 @@ def _matched_victims(report: dict, people: list[dict], match_m: float) -> set[in
     return used_v
 
 
+def _common(run: FaultRun) -> dict:
+    """What a baseline and a run with a fault both report."""
+    rep = run.result.report()
+    trav, loc = run.statuses.get("traversability", {}), run.statuses.get("localization", {})
+    return {
+        "injected": sum(run.injected.values()),
+        "waypoints_reached": rep["waypoints_reached"], "waypoints_total": rep["waypoints_total"],
+        "victims_found": rep["victims_found"], "duplicate_reports": rep["duplicate_reports"],
+        "false_reports": rep["false_reports"], "collisions": rep["collisions_obstacle"] + rep["collisions_person"],
+        "frames_blocked": trav.get("blocked"), "blind": trav.get("blind"),
+        "frames_dropped": sum(trav.get(k, 0) for k in ("late", "from_the_future", "out_of_order")) if trav else None,
+        "gps_rejected": loc.get("rejected", {}).get("GPS fix beyond the gate", 0) if loc else None,
+        "filter_restarts": loc.get("rejected", {}).get("restarts", 0) if loc else None,
+        "stopped_reason": rep["stopped_reason"], "sim_time_s": rep["sim_time_s"], "wall_time_s": rep["wall_time_s"],
+        "node_errors": rep["node_errors"],
+    }
+
+
+def _kind_of(text: str) -> str:
+    """A degraded status without its numbers (one entry per kind of complaint)."""
+    return re.sub(r"[-+]?\d+(\.\d+)?", "#", text)
+
+
 def summarize_fault_run(run: FaultRun, baseline: MissionResult | None = None) -> dict:
-    """The figures of one run (see :data:`COLUMNS`): ``stop_s`` from the fault's start to the first
-    moment the true speed stays below ``STOPPED_MPS`` for ``STOP_HOLD_S`` while the fault lasts
-    (None: it did not stop), ``max_speed_mps`` the largest true speed from 2 s after the start to
+    """The figures of one run with one fault (:func:`_common` and): ``stop_s`` from the fault's start
+    to the first moment the true speed stays below ``STOPPED_MPS`` for ``STOP_HOLD_S`` while the fault
+    lasts (None: it did not stop), ``max_speed_mps`` the largest true speed from 2 s after the start to
     the end of the fault (what it drove at once the fault was known), ``recover_s`` from the fault's
     end until every node's degraded status is empty and the robot drives again (above
-    ``MOVING_MPS``; None: not within the mission), ``degraded`` the first degraded status of each
-    node after the start, the pose error (largest while the fault lasted and in the 10 s after),
-    victims lost (found in ``baseline``, not here) and gained, doubled reports."""
+    ``MOVING_MPS``; None: not within the mission), ``degraded`` each node's degraded statuses after
+    the start (the first of each kind), the pose error (largest while the fault lasted and in the 10 s
+    after), victims lost (found in ``baseline``, not here) and gained."""
     f = run.plan.faults[0]
-    rep = run.result.report()
     end_t = run.result.sim_time_s
     during = run.window(f.start_s, min(f.end_s, end_t + 1))
     stop_s = None
@@ -203,25 +229,19 @@ def summarize_fault_run(run: FaultRun, baseline: MissionResult | None = None) ->
             if not any(s.degraded.values()) and s.speed_mps > MOVING_MPS:
                 recover_s = round(s.t_s - f.end_s, 1)
                 break
-    degraded: dict[str, str] = {}
+    degraded: dict[str, list[str]] = {}
     for s in run.window(f.start_s, math.inf):
         for name, text in s.degraded.items():
-            if text and name not in degraded:
-                degraded[name] = text
+            seen = degraded.setdefault(name, [])
+            if text and _kind_of(text) not in {_kind_of(t) for t in seen}:
+                seen.append(text)
     errs = [s.pose_error_m for s in run.window(f.start_s, f.end_s + 10.0) if s.pose_error_m is not None]
-    row = {
-        "fault": f.describe(), "kind": f.kind, "injected": sum(run.injected.values()),
-        "waypoints_reached": rep["waypoints_reached"], "waypoints_total": rep["waypoints_total"],
-        "victims_found": rep["victims_found"], "duplicate_reports": rep["duplicate_reports"],
-        "false_reports": rep["false_reports"], "stop_s": stop_s,
-        "max_speed_mps": None if max_speed is None else round(max_speed, 2), "recover_s": recover_s,
-        "degraded": degraded, "pose_error_max_m": round(max(errs), 2) if errs else None,
-        "collisions": rep["collisions_obstacle"] + rep["collisions_person"],
-        "stopped_reason": rep["stopped_reason"], "sim_time_s": rep["sim_time_s"], "wall_time_s": rep["wall_time_s"],
-        "node_errors": rep["node_errors"],
-    }
+    row = {"fault": f.describe(), "kind": f.kind, **_common(run), "stop_s": stop_s,
+           "max_speed_mps": None if max_speed is None else round(max_speed, 2), "recover_s": recover_s,
+           "degraded": {k: v for k, v in degraded.items() if v},
+           "pose_error_max_m": round(max(errs), 2) if errs else None}
     if baseline is not None:
-        base = baseline.report()
+        rep, base = run.result.report(), baseline.report()
         people, match = run.result.truth["people"], run.result.cfg.mission.match_radius_m
         got, had = _matched_victims(rep, people, match), _matched_victims(base, people, match)
         row.update(baseline_waypoints=base["waypoints_reached"], baseline_victims=base["victims_found"],
@@ -230,20 +250,24 @@ def summarize_fault_run(run: FaultRun, baseline: MissionResult | None = None) ->
     return row
 
 
-def baseline_row(res: MissionResult) -> dict:
-    rep = res.report()
-    return {"fault": "none (baseline)", "kind": "none", "injected": 0, "waypoints_reached": rep["waypoints_reached"],
-            "waypoints_total": rep["waypoints_total"], "victims_found": rep["victims_found"],
-            "duplicate_reports": rep["duplicate_reports"], "false_reports": rep["false_reports"],
-            "collisions": rep["collisions_obstacle"] + rep["collisions_person"], "stopped_reason": rep["stopped_reason"],
-            "sim_time_s": rep["sim_time_s"], "wall_time_s": rep["wall_time_s"], "node_errors": rep["node_errors"]}
+def baseline_row(run: FaultRun) -> dict:
+    """The row of the mission without a fault."""
+    errs = [s.pose_error_m for s in run.samples if s.pose_error_m is not None]
+    return {"fault": "none (baseline)", "kind": "none", **_common(run),
+            "pose_error_max_m": round(max(errs), 2) if errs else None}
 
 
 def run_fault_bench(scenario: str = "field", seed: int = 3, resolution: tuple[int, int] | None = (320, 240),
                     time_limit_s: float = 90.0, at_s: float = 20.0, names=None, cfg: Config | None = None,
-                    log=None) -> list[dict]:
+                    log=None, out_path=None) -> list[dict]:
     """The baseline mission, then one mission per fault ``names`` (default all of :data:`CATALOGUE`),
-    each starting at ``at_s``; rows of :func:`baseline_row` and :func:`summarize_fault_run`."""
+    each starting at ``at_s``; rows of :func:`baseline_row` and :func:`summarize_fault_run`. With
+    ``out_path`` the rows so far are written there (JSON) after each mission, and rows already there
+    from a run with the same arguments and config are taken instead of run again (the baseline is
+    run again when a fault's row is missing: the fault rows are scored against it)."""
+    import json
+    from pathlib import Path
+
     names = list(CATALOGUE) if names is None else list(names)
     plans = [catalogue_plan(n, at_s) for n in names]  # every name checked before the first mission
     if not (math.isfinite(time_limit_s) and at_s < time_limit_s):
@@ -252,17 +276,43 @@ def run_fault_bench(scenario: str = "field", seed: int = 3, resolution: tuple[in
     spec = MissionSpec(scenario, int(seed), resolution=resolution, time_limit_s=time_limit_s)
     if stream:
         print(f"faults: baseline, {scenario} seed {seed}", file=stream, flush=True)
-    base = run_fault_mission(spec, FaultPlan(()), cfg, log=False).result
-    rows = [baseline_row(base)]
+    stamp = {"config": (cfg or Config()).model_dump(mode="json", by_alias=True), "scenario": scenario, "seed": int(seed),
+             "resolution": None if resolution is None else list(resolution), "time_limit_s": time_limit_s, "at_s": at_s}
+    out = None if out_path is None else Path(out_path)
+    done: dict[str, dict] = {}
+    if out is not None and out.exists():
+        try:
+            old = json.loads(out.read_text())
+            if old.get("run") == stamp:
+                done = {r["name"]: r for r in old["rows"]}
+        except (ValueError, KeyError, TypeError):
+            done = {}
+
+    def keep(rows: list[dict]) -> None:
+        if out is not None:
+            tmp = out.with_name(out.name + ".part")
+            tmp.write_text(json.dumps({"run": stamp, "rows": rows}, indent=1))
+            tmp.replace(out)  # never a half-written file
+
+    if "baseline" in done and all(n in done for n in names):
+        return [done["baseline"]] + [done[n] for n in names]
+    base_run = run_fault_mission(spec, FaultPlan(()), cfg, log=False)
+    base = base_run.result
+    rows = [{"name": "baseline", **baseline_row(base_run)}]
+    keep(rows)
     for k, (name, plan) in enumerate(zip(names, plans), 1):
         if stream:
             print(f"faults: {k}/{len(names)} {name}", file=stream, flush=True)
+        if name in done and done[name].get("baseline_waypoints") == rows[0]["waypoints_reached"]:
+            rows.append(done[name])
+            keep(rows)
+            continue
         run = run_fault_mission(spec, plan, cfg, log=False)
         rows.append({"name": name, **summarize_fault_run(run, base)})
+        keep(rows)
         if stream:
             r = rows[-1]
             print(f"faults: {name}: waypoints {r['waypoints_reached']}/{r['baseline_waypoints']}, victims lost "
                   f"{r['victims_lost']}, stop {r['stop_s']}, recover {r['recover_s']}, {r['stopped_reason']} "
                   f"({r['wall_time_s']:.0f} s wall)", file=stream, flush=True)
-    rows[0]["name"] = "baseline"
     return rows

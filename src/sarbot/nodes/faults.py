@@ -12,7 +12,8 @@ Kinds and their parameters (defaults in :data:`PARAMS`):
 - ``camera_stop``: no ``camera/stereo`` frames.
 - ``camera_corrupt``: ``mode`` ``noise`` (every pixel of both images random bytes) or ``size``
   (half-size images with a camera info saying so: a driver in the wrong video mode).
-- ``camera_late``: each frame delivered ``delay_s`` after its stamp (held back, then sent in order).
+- ``camera_late``: each frame delivered ``delay_s`` after its stamp (held back; after the fault the
+  backlog comes between the fresh frames).
 - ``camera_reorder``: frames swapped pairwise (the newer of two first): stamps go back every second frame.
 - ``camera_right_dead``: the right image ``black`` (zeros), ``constant`` (one grey) or ``frozen``
   (the last right image before the fault, again and again: a stuck frame buffer).
@@ -36,7 +37,7 @@ from sarbot import msgs
 from sarbot.nodes.base import Outbox
 from sarbot.sim.gps import nmea_checksum
 
-EARTH_RADIUS_M = 6378137.0  # WGS-84 equatorial radius: metres to degrees for the GPS offsets
+WGS84_A_M, WGS84_E2 = 6378137.0, 6.69437999014e-3  # semi-major axis, first eccentricity squared
 
 # each kind's parameters and their defaults
 PARAMS: dict[str, dict[str, object]] = {
@@ -153,8 +154,8 @@ def _deg_to_ddmm(value_deg: float, lon: bool) -> tuple[str, str]:
 
 
 def rewrite_nmea(text: str, east_m: float = 0.0, north_m: float = 0.0, no_fix: bool = False) -> str:
-    """A GGA or RMC sentence with its position moved ``east_m``, ``north_m`` (m, a sphere's
-    approximation, fine for offsets of km) or marked as no fix (GGA quality 0, RMC status V), with
+    """A GGA or RMC sentence with its position moved ``east_m``, ``north_m`` (m, on the WGS-84
+    ellipsoid's radii of curvature at the fix: within millimetres for offsets of 100 m) or marked as no fix (GGA quality 0, RMC status V), with
     its checksum made again; any other sentence comes back as it was."""
     if not text.startswith("$") or "*" not in text:
         return text
@@ -171,8 +172,10 @@ def rewrite_nmea(text: str, east_m: float = 0.0, north_m: float = 0.0, no_fix: b
     elif (east_m or north_m) and f[i] and f[i + 2]:
         lat = _ddmm_to_deg(f[i], f[i + 1], False)
         lon = _ddmm_to_deg(f[i + 2], f[i + 3], True)
-        lat2 = lat + math.degrees(north_m / EARTH_RADIUS_M)
-        lon2 = lon + math.degrees(east_m / (EARTH_RADIUS_M * math.cos(math.radians(lat))))
+        w = 1.0 - WGS84_E2 * math.sin(math.radians(lat)) ** 2
+        meridian, normal = WGS84_A_M * (1.0 - WGS84_E2) / w ** 1.5, WGS84_A_M / math.sqrt(w)
+        lat2 = lat + math.degrees(north_m / meridian)
+        lon2 = lon + math.degrees(east_m / (normal * math.cos(math.radians(lat))))
         f[i], f[i + 1] = _deg_to_ddmm(lat2, False)
         f[i + 2], f[i + 3] = _deg_to_ddmm(lon2, True)
     body = ",".join(f)
@@ -227,9 +230,9 @@ class FaultInjector:
         for i, fault in enumerate(self.plan.faults):
             if i in self._swap and fault not in active:
                 self._hold(now_ns, "camera/stereo", self._swap.pop(i))
-        due = sorted(h for h in self._held if h[0] <= now_ns)
+        due = sorted((h for h in self._held if h[0] <= now_ns), key=lambda h: h[:2])
         self._held = [h for h in self._held if h[0] > now_ns]
-        result += [(topic, msg) for _, _, topic, msg in due]
+        result = [(topic, msg) for _, _, topic, msg in due] + result  # what was held up comes first
         if self.plan.faults and any(f.kind == "camera_right_dead" for f in self.plan.faults):
             for topic, msg in out:
                 if topic == "camera/stereo" and not any(f.kind == "camera_right_dead" for f in active):
@@ -259,7 +262,7 @@ class FaultInjector:
                 return None
             if kind == "camera_reorder":
                 if i in self._swap:
-                    self._hold(now_ns, topic, self._swap.pop(i))  # after this newer one
+                    self._hold(now_ns + 1, topic, self._swap.pop(i))  # the older one at the next step, after this one
                     return msg
                 self._swap[i] = msg
                 return None
