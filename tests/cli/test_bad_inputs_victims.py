@@ -577,6 +577,54 @@ CASES = [
     C("eval-victims-stereo-right-image-corrupt", EV.replace("{ds}", "{tmp}/drive") + " --stereo", "{tmp}/drive/right/000001.png",
       "not an image", dataset("drive", "drive", edit=lambda root: (root / "right" / "000001.png").write_text("no"))),
 
+    # ------------------------------------------------------------ class maps and formats (issue 19)
+    C("eval-victims-class-map-name-in-no-dataset", EV + " --class-map nobody=victim", "--class-map", "is in no dataset given"),
+    C("eval-victims-class-map-not-a-sarbot-class", EV + " --class-map head-left=lying", "--class-map", "'lying' is not a sarbot class"),
+    C("eval-victims-class-map-no-equals", EV + " --class-map head-left", "--class-map", "has no '='"),
+    C("eval-victims-class-map-twice", EV + " --class-map head-left=victim,head-left=ignore", "--class-map", "mapped twice"),
+    C("eval-victims-class-map-empty", EV + " --class-map ''", "--class-map", "empty"),
+    C("eval-victims-class-map-leaves-a-class-out", EV.replace("{ds}", "{tmp}/ds") + " --class-map Fall=victim", "--class-map",
+      "class 'Stand'", dataset(classes="Fall\nStand\n")),
+    C("eval-victims-format-voc-of-a-yolo-folder", EV + " --format voc", "{ds}", "no .xml annotations"),
+    C("eval-victims-format-unknown", EV + " --format csv", "--format", "invalid choice", argparse=True),
+    C("eval-victims-no-layout", EV.replace("{ds}", "{tmp}/d"), "{tmp}/d", "no images/ folder", folder("d/pictures")),
+    C("eval-victims-coco-not-json", EV.replace("{ds}", "{tmp}/ann.json"), "{tmp}/ann.json", "not JSON", write("ann.json", "{oops")),
+    C("eval-victims-coco-no-images-list", EV.replace("{ds}", "{tmp}/ann.json"), "{tmp}/ann.json", "'images' is missing",
+      write("ann.json", '{"annotations": [], "categories": []}')),
+    C("eval-victims-coco-image-missing", EV.replace("{ds}", "{tmp}/ann.json"), "{tmp}/ann.json", "'gone.jpg' is not in",
+      write("ann.json", '{"images": [{"id": 1, "file_name": "gone.jpg"}], "annotations": [], "categories": []}')),
+    C("eval-victims-coco-two-jsons", EV.replace("{ds}", "{tmp}/c") + " --format coco", "{tmp}/c", "2 .json files",
+      both(write("c/a.json", "{}"), write("c/b.json", "{}"))),
+    C("eval-victims-voc-not-xml", EV.replace("{ds}", "{tmp}/v"), "{tmp}/v/Annotations/a.xml", "not XML",
+      write("v/Annotations/a.xml", "<annotation><filename>")),
+    C("eval-victims-voc-image-missing", EV.replace("{ds}", "{tmp}/v"), "{tmp}/v/Annotations/a.xml", "is not in",
+      write("v/Annotations/a.xml", "<annotation><filename>a.jpg</filename></annotation>")),
+    C("eval-victims-voc-box-not-numbers", EV.replace("{ds}", "{tmp}/v"), "{tmp}/v/Annotations/0000.xml object 1", "four numbers",
+      both(copy_of("img", "v/JPEGImages/0000.png"), write("v/Annotations/0000.xml", "<annotation><filename>0000.png</filename>"
+           "<object><name>p</name><bndbox><xmin>a</xmin></bndbox></object></annotation>"))),
+    C("eval-victims-pr-curve-not-png", EV + " --pr-curve {tmp}/c.jpg", "--pr-curve", "expected a PNG file name"),
+    C("eval-victims-pr-curve-exists", EV + " --pr-curve {tmp}/c.png", "--pr-curve", "already exists", write("c.png")),
+    C("eval-victims-pr-curve-folder", EV + " --pr-curve {tmp}", "--pr-curve", "is a folder"),
+    C("victims-train-class-map-name-in-no-dataset", TRAIN + " --class-map nobody=victim", "--class-map", "is in no dataset given"),
+    C("victims-train-classes-not-in-mapped", TRAIN + " --class-map head-left=victim --classes sitting", "--classes",
+      "unknown class 'sitting'"),
+    C("victims-train-verifier-class-map-bad", TV + " --class-map head-left=lying", "--class-map", "not a sarbot class"),
+    C("victims-train-cnn-class-map-name-in-no-dataset", CNN + " --class-map Fall=victim", "--class-map", "is in no dataset given"),
+    C("victims-train-cnn-class-map-leaves-a-class-out", CNN.replace("{ds}", "{tmp}/ds") + " --class-map Fall=victim", "--class-map",
+      "class 'Stand'", dataset(classes="Fall\nStand\n")),
+    C("victims-train-box-head-class-map-bad", BH + " --class-map head-left", "--class-map", "has no '='"),
+    C("victims-prepare-dataset-missing", "victims prepare {tmp}/none --out {tmp}/o", "{tmp}/none", "no such folder"),
+    C("victims-prepare-valid-no-images", "victims prepare {ds} --valid {tmp}/d --out {tmp}/o", "images", "no images/ folder",
+      folder("d")),
+    C("victims-prepare-holdout-bad", "victims prepare {ds} --out {tmp}/o --holdout frames", "--holdout", "expected FAMILY:FIRST-LAST"),
+    C("victims-prepare-holdout-backwards", "victims prepare {ds} --out {tmp}/o --holdout x:9-3", "--holdout", "ends before it starts"),
+    C("victims-prepare-holdout-unknown-family", "victims prepare {ds} --out {tmp}/o --holdout cam:1-3", "--holdout",
+      "no video family 'cam'"),
+    C("victims-prepare-upright-classes-unknown", "victims prepare {ds} --out {tmp}/o --upright-classes Sit", "--upright-classes",
+      "class 'Sit'"),
+    C("victims-prepare-out-exists", "victims prepare {ds} --out {tmp}/o", "--out", "already exists", write("o/mine.txt")),
+    C("victims-prepare-out-is-file", "victims prepare {ds} --out {tmp}/o", "--out", "is a file", write("o")),
+
     # ------------------------------------------------------------ sarbot eval tracking
     C("eval-tracking-dataset-missing", ET.replace("{drive}", "{tmp}/none"), "{tmp}/none", "no such folder"),
     C("eval-tracking-dataset-is-file", ET.replace("{drive}", "{img}"), "{img}", "is a file"),
@@ -653,7 +701,7 @@ CASES = [
     C("bench-train-cascade-jobs-huge", "bench train-cascade --jobs 100000", "--jobs", "must be", got="100000"),
 ]
 
-PREFIXES = ("victims-detect-", "victims-train-verifier-", "victims-train-cnn-", "victims-train-box-head-", "victims-train-",
+PREFIXES = ("victims-detect-", "victims-prepare-", "victims-train-verifier-", "victims-train-cnn-", "victims-train-box-head-", "victims-train-",
             "eval-victims-", "eval-tracking-", "bench-detect-", "bench-train-cascade-")
 
 

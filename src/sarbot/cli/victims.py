@@ -80,6 +80,7 @@ def _train(args: argparse.Namespace) -> int:
     if ckpt.exists() and not ckpt.is_dir():
         raise ValueError(f"--out {out}: its checkpoint {ckpt} is a file, not a folder; expected none there, or the folder "
                          "a stopped run left")
+    args.dataset = _sources(args, args.dataset)
     datasets = [read_yolo_dataset(p) for p in args.dataset]
     classes = [c for c in args.classes.split(",")] if args.classes is not None else None
     mirror = [c for c in args.mirror_classes.split(",")] if args.mirror_classes is not None else None
@@ -93,6 +94,7 @@ def _train(args: argparse.Namespace) -> int:
 
         check_checkpoint(out, params)  # one that does not fit is named before any work
     positives, bgs, summary = training_data(datasets, params, classes, mirror, args.flip, args.negatives)
+    summary += _unused_victims(datasets, set(classes or []) | set(mirror or []) if classes is not None else None)
     if len(positives) < 10:
         raise ValueError(f"only {len(positives)} positive windows in {', '.join(args.dataset)} ({'; '.join(summary)}); "
                          "expected at least 10: label more people, name other --classes or relax the size limits")
@@ -107,6 +109,76 @@ def _train(args: argparse.Namespace) -> int:
               "per_stage": [{"stage": r.stage, "weak": r.weak, "seconds": r.seconds, "positives": r.positives,
                              "false_alarm": r.false_alarm, "acceptance": r.acceptance} for r in res.reports]}
     _report(args, report, f"wrote {args.out}: {report['stages']} stages, {report['weak']} weak classifiers, {total:.1f} s")
+    return 0
+
+
+def _sources(args, paths: list[str], profile: str | None = None) -> list:
+    """The datasets as :class:`~sarbot.victims.data.DatasetSource` with ``--format`` and ``--class-map``
+    (the map's names checked against them); ``profile`` (``sim``: the sim's four classes) only when a
+    format or map is given, so a plain sim export is read as before."""
+    from sarbot.victims.formats import sources
+
+    fmt, cmap = getattr(args, "format", None), getattr(args, "class_map", None)
+    return sources(paths, fmt, cmap, profile if (fmt or cmap) else None)
+
+
+def _train_and_validation(args, profile: str | None = None) -> tuple[list, list]:
+    """``args.dataset`` and ``args.validation`` as sources (:func:`_sources`), the map checked against all of them."""
+    both = _sources(args, list(args.dataset) + list(args.validation), profile)
+    return both[:len(args.dataset)], both[len(args.dataset):]
+
+
+def _unused_victims(datasets, used: set[str] | None) -> list[str]:
+    """Lines naming the ``victim`` boxes (orientation not known) a cascade trainer leaves out: it needs
+    head-left / head-right (``used``: the classes taken; None: all, victims included)."""
+    from sarbot.victims.data import VICTIM
+
+    out = []
+    for ds in datasets:
+        if VICTIM in ds.classes and (used is not None and VICTIM not in used):
+            n = sum(b.cls == ds.classes.index(VICTIM) for im in ds.images for b in im.boxes)
+            if n:
+                out.append(f"{ds.root.name}: {n} victim boxes not used (head-left / head-right not known; "
+                           "name --classes victim to take them as they are)")
+    return out
+
+
+def _dataset_args(p, what: str = "the datasets") -> None:
+    """``--format`` and ``--class-map`` for a command that reads datasets."""
+    from sarbot.victims.data import CLASS_MAP_FORMAT
+    from sarbot.victims.formats import FORMATS
+
+    p.add_argument("--format", choices=FORMATS, help=f"layout of {what} (default: found from each one's files)")
+    p.add_argument("--class-map", metavar="MAP", help=f"the class names of {what} onto sarbot's: {CLASS_MAP_FORMAT}")
+
+
+def _prepare(args: argparse.Namespace) -> int:
+    from sarbot.victims.data import check_yolo_dataset
+    from sarbot.victims.prepare import parse_holdout, prepare
+
+    ck = _checks()
+    holdout = parse_holdout(args.holdout)
+    layout = check_yolo_dataset(args.dataset, headers=False)
+    if args.valid:
+        check_yolo_dataset(args.valid, headers=False)
+    upright = set()
+    names = layout.classes
+    for n in (args.upright_classes.split(",") if args.upright_classes else (["standing"] if "standing" in names else [])):
+        n = n.strip()
+        if n not in names and not (n.isdigit() and (not names or int(n) < len(names))):
+            raise ValueError(f"--upright-classes: class {n!r} is not in {args.dataset} (its classes: {', '.join(names) or 'numbers'}); "
+                             "expected the names of classes whose people stand or sit, comma-separated")
+        upright.add(names.index(n) if n in names else int(n))
+    out = ck.output_dir(args.out, "--out", "a folder for the prepared dataset (made; train/, valid-shared/, valid-heldout/, split.json)")
+    if out.exists() and not args.overwrite:
+        raise ValueError(f"--out {out}: already exists; expected a new folder, or --overwrite to replace it")
+    r = prepare(Path(args.dataset), out, Path(args.valid) if args.valid else None, upright, args.drop_rotated, holdout,
+                args.overwrite, log=sys.stderr)
+    _report(args, r, f"wrote {out}: {r['train_frames']} training frames of {r['frames']} ({r.get('upright', 0)} upright copies, "
+                     f"{r.get('turned_back', 0)} turned back, {r.get('dropped_no_upright_copy', 0)} dropped, "
+                     f"{r.get('train_frames_held_out', 0)} in held-out videos); {r['videos']} videos"
+                     + (f"; validation: {r['valid_shared']} frames share a video with training, {r['valid_heldout']} do not"
+                        if args.valid else ""))
     return 0
 
 
@@ -138,8 +210,23 @@ def add_commands(subparsers) -> None:
     t.add_argument("--jobs", type=int, help="worker processes/threads (default 2)")
     t.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     t.add_argument("--overwrite", action="store_true", help="replace an existing OUT (its checkpoint is still resumed; --restart ignores it)")
+    _dataset_args(t)
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_train)
+    pp = sub.add_parser("prepare", help="a Roboflow-augmented YOLO dataset made fit for training: one upright copy per frame, "
+                                         "a split by video (YOLO out)")
+    pp.add_argument("dataset", help="YOLO dataset with augmented copies (NAME_jpg.rf.HASH.jpg; copies share NAME)")
+    pp.add_argument("--out", required=True, help="folder to write: train/, and with --valid valid-shared/, valid-heldout/; split.json")
+    pp.add_argument("--valid", help="upright, unaugmented frames of the same source (YOLO): the way-up reference and the "
+                                    "split's validation side")
+    pp.add_argument("--drop-rotated", action="store_true", help="leave out frames with no upright copy (default: turn one back)")
+    pp.add_argument("--holdout", metavar="RANGES", help="videos kept out of training, by frame-number ranges: FAMILY:FIRST-LAST,... "
+                                                       "(e.g. frame:1000-1499); a video touching a range is held out whole")
+    pp.add_argument("--upright-classes", metavar="NAMES", help="classes of people standing or sitting, comma-separated "
+                                                              "(their boxes are taller than wide in an upright image; default: standing)")
+    pp.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
+    pp.add_argument("--json", action="store_true")
+    pp.set_defaults(func=_prepare)
     d = sub.add_parser("detect", help="detect victims in one image")
     d.add_argument("image")
     d.add_argument("--out", help="PNG with the boxes drawn (head-left red, head-right yellow, upper body blue)")
@@ -181,6 +268,7 @@ def add_commands(subparsers) -> None:
     v.add_argument("--samples", help="NPZ cache of the window features: read if it exists (same datasets and settings), else written")
     v.add_argument("--jobs", type=int, default=2)
     v.add_argument("--overwrite", action="store_true", help="replace an existing --out model")
+    _dataset_args(v)
     v.add_argument("--json", action="store_true")
     v.set_defaults(func=_train_verifier)
     c = sub.add_parser("train-cnn", help="train the centre-point network (PyTorch; writes ONNX, run by ONNX Runtime)")
@@ -199,6 +287,7 @@ def add_commands(subparsers) -> None:
     c.add_argument("--threads", type=int)
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     c.add_argument("--overwrite", action="store_true", help="replace an existing MODEL.onnx / MODEL.json (its checkpoint is still resumed; --restart ignores it)")
+    _dataset_args(c)
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
     r = sub.add_parser("train-box-head", help="train the second stage at the network's boxes (a small CNN on full-resolution "
@@ -220,6 +309,7 @@ def add_commands(subparsers) -> None:
     r.add_argument("--seed", type=int)
     r.add_argument("--threads", type=int)
     r.add_argument("--overwrite", action="store_true", help="replace an existing HEAD.onnx / HEAD.json")
+    _dataset_args(r)
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=_train_box_head)
 
@@ -303,13 +393,19 @@ def _detect(args: argparse.Namespace) -> int:
 def _eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
     from sarbot.evaluation.detection import evaluate
+    from sarbot.evaluation.detection import draw_curve
     from sarbot.victims.data import read_yolo_dataset
     from sarbot.victims.detect.priors import dataset_priors
 
-    _checks().whole("--limit", args.limit, 1, expected="a whole number >= 1 (the first N images)")
+    ck = _checks()
+    ck.whole("--limit", args.limit, 1, expected="a whole number >= 1 (the first N images)")
+    pr_out = ck.output_file(args.pr_curve, "--pr-curve", args.overwrite, (".png",), "a PNG file name") if args.pr_curve else None
     full = load_config(args.config)
     cfg = full.victims
-    ds = read_yolo_dataset(args.dataset)
+    (source,) = _sources(args, [args.dataset])
+    ds = read_yolo_dataset(source)
+    if args.stereo and source.format not in (None, "yolo"):
+        raise ValueError(f"--stereo: needs a sim export (YOLO layout with right/ and calib.yaml); {args.dataset} is {source.format}")
     images = ds.images[:args.limit] if args.limit else ds.images
     with _detector(args, cfg) as det:
         priors = dataset_priors(Path(args.dataset), full, det, images) if args.stereo else None
@@ -319,6 +415,13 @@ def _eval(args: argparse.Namespace) -> int:
         r["stereo_guided"] = bool(args.stereo)
         r["upper_body"] = det.stage("upper_body") is not None
         r["lying_cascade"] = str(lying.path) if lying else None
+        r["class_map"] = str(source.class_map) if source.class_map else None
+    pr = r.pop("_curve")
+    if pr_out is not None:
+        title = (f"{Path(args.dataset).name}: {r['ground_truth']} boxes, {r['images']} images, IoU >= 0.5"
+                 + (f" ({r['class_map']})" if r["class_map"] else ""))
+        draw_curve(pr, pr_out, title, {"recall": r["recall"], "fp_per_image": r["fp_per_image"], "precision": r["precision"]})
+        r["pr_curve"] = str(pr_out)
     _report(args, r, json.dumps(r, indent=1))
     return 0
 
@@ -411,11 +514,17 @@ def _track_eval(args: argparse.Namespace) -> int:
 
 def _check_datasets(roots: list[str], sim_classes: tuple[str, ...] | None = None) -> list:
     """Each dataset's layout and label files checked before any work (:func:`~sarbot.victims.data.check_yolo_dataset`);
-    with ``sim_classes`` its classes.txt must name only those (the sim's classes, read by name)."""
-    from sarbot.victims.data import check_yolo_dataset
+    with ``sim_classes`` its classes.txt must name only those (the sim's classes, read by name). A
+    :class:`~sarbot.victims.data.DatasetSource` with a format or class map is read whole (its map applied)."""
+    from sarbot.victims.data import CheckedLayout, DatasetSource, check_yolo_dataset
+    from sarbot.victims.formats import read_dataset
 
     out = []
     for root in roots:
+        if isinstance(root, DatasetSource) and root.mapped:
+            ds = read_dataset(root)
+            out.append(CheckedLayout(ds.root, ds.classes, [im.path for im in ds.images], {}))
+            continue
         layout = check_yolo_dataset(root)
         unknown = [n for n in layout.classes if n not in (sim_classes or layout.classes)]
         if unknown:
@@ -489,7 +598,12 @@ def _train_verifier(args: argparse.Namespace) -> int:
     spec = VerifierSpec(tuple(args.patch), args.context)
     lc = cfg.lying_cascade
     mn = args.min_neighbors if args.min_neighbors is not None else (lc.min_neighbors if lc.min_neighbors is not None else 3)
+    args.dataset, args.validation = _train_and_validation(args)
     layouts = _check_datasets(args.dataset + args.validation)
+    if args.classes is None and getattr(args, "class_map", None):  # every person a body, "don't care" boxes not
+        from sarbot.victims.data import SARBOT_CLASSES
+
+        args.classes = ",".join(SARBOT_CLASSES)
     if args.classes is not None:
         from sarbot.victims.data import YoloDataset
 
@@ -598,6 +712,7 @@ def _train_box_head(args: argparse.Namespace) -> int:
     ck.whole("--jitter", args.jitter, 0, 100)
     ck.whole("--background", args.background, 0, 100)
     settings = roi.TrainSettings(**_net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads")))
+    args.dataset, args.validation = _train_and_validation(args, "sim")
     _check_datasets(args.dataset + args.validation, cnn.CLASSES)
     network = Path(args.network or load_config(args.config).victims.network.model or default_network())
     det = CnnDetector(network)
@@ -644,10 +759,11 @@ def _train_cnn(args: argparse.Namespace) -> int:
         raise ValueError(f"--out {out}: its checkpoint {ckpt} is a folder; expected none there, or the file a stopped run left")
     if ckpt.exists() and not args.restart:
         cnn.read_checkpoint(ckpt)  # one that cannot be resumed is named before any frame is read
-    _check_datasets([str(d) for d in args.dataset + args.validation], cnn.CLASSES)
+    args.dataset, args.validation = _train_and_validation(args, "sim")
+    _check_datasets(args.dataset + args.validation, cnn.CLASSES)
     _needs_torch("train-cnn")
-    images, boxes = cnn.load_frames([Path(d) for d in args.dataset], args.every, log=sys.stderr)
-    val = cnn.load_frames([Path(d) for d in args.validation], args.every, log=sys.stderr) if args.validation else None
+    images, boxes = cnn.load_frames(list(args.dataset), args.every, log=sys.stderr)
+    val = cnn.load_frames(list(args.validation), args.every, log=sys.stderr) if args.validation else None
     print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
           + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
     info = {"datasets": [str(d) for d in args.dataset], "validation": [str(d) for d in args.validation], "every": args.every}
@@ -716,6 +832,9 @@ def add_eval(esub) -> None:
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
     e.add_argument("--limit", type=int, help="first N images only")
+    e.add_argument("--pr-curve", metavar="FILE.png", help="draw precision against recall and recall against FP per image (IoU >= 0.5)")
+    e.add_argument("--overwrite", action="store_true", help="replace an existing --pr-curve picture")
+    _dataset_args(e, "the dataset")
     _network_args(e)
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=_eval)

@@ -5,6 +5,11 @@ A dataset in YOLO layout is a directory with ``images/`` (PNG/JPEG) and ``labels
 and size normalised to [0, 1] by the image size), and optionally ``classes.txt``
 (one class name per line; line i names class i). An image without a label file
 has no labelled object. Boxes here are (x0, y0, x1, y1) in pixels.
+
+Other layouts (Pascal VOC, COCO: :mod:`sarbot.victims.formats`) and other class names are read
+through a :class:`DatasetSource`: a dataset path with its format and a :class:`ClassMap` onto
+sarbot's classes (:data:`SARBOT_CLASSES`; ``victim`` is a person lying whose orientation is not
+known, ``ignore`` a "don't care" box: neither a person to find nor a false positive).
 """
 
 from __future__ import annotations
@@ -16,6 +21,106 @@ import cv2
 import numpy as np
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm")
+SIM_CLASSES = ("head-left", "head-right", "other-pose", "standing")  # what 'sarbot sim export-victims' labels
+VICTIM = "victim"  # a person lying, head-left / head-right not known (real photos)
+IGNORE = "ignore"  # a "don't care" box
+SARBOT_CLASSES = (*SIM_CLASSES, VICTIM)
+IGNORE_NAMES = ("", "-", IGNORE)  # NAME=, NAME=- and NAME=ignore all mean: ignore NAME's boxes
+LYING_KINDS = ("head-left", "head-right", "other-pose")  # detection kinds that find a 'victim'
+CLASS_MAP_FORMAT = ("NAME=CLASS,... (e.g. Fall-Action=victim,Sit=ignore,Stand=standing; CLASS one of "
+                    f"{', '.join(SARBOT_CLASSES)}, or ignore / - / nothing; *=CLASS for every class not named)")
+
+
+@dataclass(frozen=True)
+class ClassMap:
+    """A dataset's class names mapped onto sarbot's: ``pairs`` (name, sarbot class or :data:`IGNORE`).
+    The name ``*`` stands for every class not named. A dataset class that is already one of
+    :data:`SARBOT_CLASSES` (a sim export) keeps its name unless the map names it."""
+
+    pairs: tuple[tuple[str, str], ...]
+
+    @classmethod
+    def parse(cls, text: str, flag: str = "--class-map") -> ClassMap:
+        """``NAME=CLASS,...`` (:data:`CLASS_MAP_FORMAT`); ``ValueError`` naming ``flag`` on a bad item."""
+        pairs, seen = [], set()
+        items = [t for t in str(text).split(",")]
+        if not str(text).strip():
+            raise ValueError(f"{flag}: empty; expected {CLASS_MAP_FORMAT}")
+        for item in items:
+            if "=" not in item:
+                raise ValueError(f"{flag}: {item.strip()!r} has no '='; expected {CLASS_MAP_FORMAT}")
+            name, target = (t.strip() for t in item.split("=", 1))
+            if not name:
+                raise ValueError(f"{flag}: {item.strip()!r} names no dataset class before '='; expected {CLASS_MAP_FORMAT}")
+            if name in seen:
+                raise ValueError(f"{flag}: class {name!r} mapped twice; expected each dataset class once in {CLASS_MAP_FORMAT}")
+            seen.add(name)
+            if target.lower() in IGNORE_NAMES:
+                target = IGNORE
+            elif target not in SARBOT_CLASSES:
+                raise ValueError(f"{flag}: {name}={target}: {target!r} is not a sarbot class; expected {CLASS_MAP_FORMAT}")
+            pairs.append((name, target))
+        return cls(tuple(pairs))
+
+    def __str__(self) -> str:
+        return ",".join(f"{n}={t}" for n, t in self.pairs)
+
+    def targets(self, names: list[str], where: str, flag: str = "--class-map") -> list[str]:
+        """The sarbot class (or :data:`IGNORE`) of each dataset class name; ``ValueError`` naming ``flag``
+        and ``where`` (the dataset) for a class the map does not cover."""
+        m = dict(self.pairs)
+        out = []
+        for n in names:
+            if n in m:
+                out.append(m[n])
+            elif n in SARBOT_CLASSES or n == IGNORE:
+                out.append(n)
+            elif "*" in m:
+                out.append(m["*"])
+            else:
+                raise ValueError(f"{flag}: class {n!r} of {where} is not mapped (its classes: {', '.join(names)}); "
+                                 f"expected {n}=CLASS for it, {n}=ignore, or *=CLASS for the rest")
+        return out
+
+    def unknown(self, names_seen: set[str]) -> list[str]:
+        """Names of the map that no dataset had (``*`` aside)."""
+        return [n for n, _ in self.pairs if n != "*" and n not in names_seen]
+
+
+class DatasetSource(str):
+    """A dataset path (the ``str`` itself, so it goes wherever a path does, also to worker processes)
+    with how to read it: ``format`` (``yolo``, ``voc``, ``coco``; None: found from the layout),
+    ``class_map`` (a :class:`ClassMap` or None) and ``profile``: None keeps every class the map gives
+    (also ``victim`` and ``ignore``); ``"sim"`` gives the sim's four classes only, for trainers that need
+    one of them per box (the network, the box head): ``victim`` boxes become ``other-pose`` (a victim
+    whose orientation is not known), ``ignore`` boxes are left out."""
+
+    format: str | None
+    class_map: ClassMap | None
+    profile: str | None
+
+    def __new__(cls, path, format: str | None = None, class_map: ClassMap | None = None, profile: str | None = None):
+        s = super().__new__(cls, str(path))
+        s.format, s.class_map, s.profile = format, class_map, profile
+        return s
+
+    def __reduce__(self):
+        return (DatasetSource, (str(self), self.format, self.class_map, self.profile))
+
+    @property
+    def mapped(self) -> bool:
+        return self.format not in (None, "yolo") or self.class_map is not None or self.profile is not None
+
+    def key(self) -> str:
+        """The path, with the format, map and profile when given (what a samples cache was made of)."""
+        extra = [f"{k}={v}" for k, v in (("format", self.format), ("class-map", self.class_map),
+                                          ("profile", self.profile)) if v is not None]
+        return str(self) + (f" [{'; '.join(extra)}]" if extra else "")
+
+
+def source_key(root) -> str:
+    """What a samples cache records of a dataset: its path, and for a :class:`DatasetSource` its reading."""
+    return root.key() if isinstance(root, DatasetSource) else str(root)
 
 
 @dataclass(frozen=True)
@@ -129,11 +234,16 @@ def check_yolo_dataset(root: str | Path, headers: bool = True) -> CheckedLayout:
 
 
 def read_yolo_dataset(root: str | Path) -> YoloDataset:
-    """Read a YOLO-layout dataset (see the module doc); raises ``ValueError`` naming the folder, file or
+    """Read a YOLO-layout dataset (see the module doc); a :class:`DatasetSource` with a format, class map
+    or profile is read by :func:`sarbot.victims.formats.read_dataset` instead. Raises ``ValueError`` naming the folder, file or
     line on a wrong layout (no images/ or labels/, a label file of no image), an unreadable image, an
     unreadable or malformed classes.txt (a name twice) or label line: not five fields, a class that is
     not a whole number >= 0 (or not in classes.txt), a coordinate that is not a finite number, a box of
     no size or outside the image (more than :data:`EDGE_TOLERANCE` past an edge)."""
+    if isinstance(root, DatasetSource) and root.mapped:
+        from sarbot.victims.formats import read_dataset
+
+        return read_dataset(root)
     layout = check_yolo_dataset(root, headers=False)
     ds = YoloDataset(layout.root, layout.classes)
     for p in layout.images:

@@ -88,7 +88,9 @@ def collect_verifier_samples(jobs: list[tuple], cache: Path | None = None, worke
 
 def verifier_cache_key(jobs: list[tuple]) -> str:
     """What :func:`verifier_samples` jobs collect with (config path aside): the key an NPZ cache holds."""
-    return json.dumps([list(j[:1]) + list(j[2:]) for j in jobs])
+    from sarbot.victims.data import source_key
+
+    return json.dumps([[source_key(j[0])] + list(j[2:]) for j in jobs])
 
 
 def check_verifier_cache(cache: Path | None, jobs: list[tuple]) -> None:
@@ -103,7 +105,9 @@ def box_head_made_of(roots, network_path: Path, sample_threshold: float, jitter:
     """What box-head crops are made of (the ``info`` an NPZ cache holds)."""
     from sarbot.victims.learned import roi
 
-    return {"datasets": [str(Path(d).resolve()) for d in roots], "network": str(Path(network_path).resolve()),
+    from sarbot.victims.data import source_key
+
+    return {"datasets": [str(Path(d).resolve()) + source_key(d)[len(str(d)):] for d in roots], "network": str(Path(network_path).resolve()),
             "sample_threshold": sample_threshold, "jitter": jitter, "background": background,
             "seed": seed, "every": every, "crop": list(roi.CROP), "context": roi.CONTEXT}
 
@@ -166,7 +170,9 @@ def box_head_samples(roots: list[str | Path], network, network_path: Path, cache
         s = roi.Samples.load(cache, made_of)
         print(f"read crops from {cache}", file=log, flush=True)
         return s
-    s = roi.collect([Path(d) for d in roots], network, sample_threshold, jitter, background, seed, every)
+    from sarbot.victims.data import DatasetSource
+
+    s = roi.collect([d if isinstance(d, DatasetSource) else Path(d) for d in roots], network, sample_threshold, jitter, background, seed, every)
     if cache:
         s.save(cache, made_of)
     return s
