@@ -199,8 +199,8 @@ def _common(run: FaultRun) -> dict:
 
 
 def _kind_of(text: str) -> str:
-    """A degraded status without its numbers (one entry per kind of complaint)."""
-    return re.sub(r"[-+]?\d+(\.\d+)?", "#", text)
+    """A degraded status's kind: its text before the first number or bracket."""
+    return re.split(r"[-+(]?\d|\(", text, maxsplit=1)[0]
 
 
 def summarize_fault_run(run: FaultRun, baseline: MissionResult | None = None) -> dict:

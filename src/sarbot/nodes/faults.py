@@ -233,9 +233,10 @@ class FaultInjector:
         due = sorted((h for h in self._held if h[0] <= now_ns), key=lambda h: h[:2])
         self._held = [h for h in self._held if h[0] > now_ns]
         result = [(topic, msg) for _, _, topic, msg in due] + result  # what was held up comes first
-        if self.plan.faults and any(f.kind == "camera_right_dead" for f in self.plan.faults):
+        dead = [f for f in self.plan.faults if f.kind == "camera_right_dead"]
+        if dead and not any(f in active for f in dead):  # the last right image before a freeze
             for topic, msg in out:
-                if topic == "camera/stereo" and not any(f.kind == "camera_right_dead" for f in active):
+                if topic == "camera/stereo":
                     self._good_right = msg.right
         return self._stamp_shift(result, active, t)
 
