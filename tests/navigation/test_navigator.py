@@ -88,3 +88,19 @@ def test_a_detour_round_something_newly_seen_restarts_the_progress_count():
     assert not nav.tracker.skipped
     out = nav.step(_fix(2.0, 0.5), 0.0, None, 15.5 * s)
     assert nav.tracker.skipped == [0]
+
+
+def test_a_waypoint_the_map_holds_no_way_to_is_given_up_once_the_robot_is_as_near_as_it_can_get():
+    cfg = NavigationConfig()
+    wps = [FRAME.to_geodetic(8.0, 0.0)[:2], FRAME.to_geodetic(0.0, 8.0)[:2]]
+    nav = Navigator.from_config(wps, cfg, size_m=40.0)
+    xs, ys = np.meshgrid(np.arange(5.0, 11.0, 0.1), np.arange(-8.0, 8.0, 0.1))  # the waypoint lies in it
+    out = nav.step(_fix(0.0, 0.0), 0.0, np.column_stack([xs.ravel(), ys.ravel()]), 0)
+    assert out.path is not None and out.path.short_m > 2.0 and "unreachable on the map" in out.status
+    end = out.path.points[-1]
+    assert end[0] < 5.0 and not nav.tracker.skipped
+    assert 0.0 < out.goal.target_x_m < end[0] and out.goal.distance_m == pytest.approx(out.path.length_m, abs=0.3)
+    out = nav.step(_fix(end[0] - 0.5, end[1]), 0.0, None, 10**9)  # 0.5 m from it, within the reach radius
+    assert nav.tracker.skipped == [0] and out.waypoint_index == 1 and not out.done
+    assert "unreachable on the map, came within" in out.status
+    assert out.path is not None and out.path.short_m == 0.0  # and on to the next one

@@ -86,7 +86,9 @@ def test_a_geofence_keeps_paths_inside_its_box():
     free = planner.plan((-5.0, 0.0), (5.0, 0.0))
     assert free is not None and np.abs(free.points[:, 1]).max() > 15.0  # round an end of the wall
     grid.set_fence(-10.0, -10.0, 10.0, 10.0)  # the ends lie outside: no way round
-    assert planner.plan((-5.0, 0.0), (5.0, 0.0)) is None
+    near = planner.plan((-5.0, 0.0), (5.0, 0.0))  # no way: as near as the map lets it, on this side
+    assert near is not None and near.short_m > 5.0 and -1.5 < near.points[-1, 0] < 0.0
+    assert near.short_m == pytest.approx(np.hypot(near.points[-1, 0] - 5.0, near.points[-1, 1]))
     p = planner.plan((-5.0, -5.0), (-5.0, 5.0))
     assert p is not None and np.all(np.abs(p.points) <= 10.0)
     with pytest.raises(ValueError, match="geofence"):
@@ -99,7 +101,7 @@ def test_a_gap_closed_by_the_inflation_is_planned_through_with_the_tight_one():
     grid.mark(np.column_stack([np.zeros((np.abs(ys) >= 0.5).sum()), ys[np.abs(ys) >= 0.5]]))  # a 1 m gap at y = 0
     grid.set_fence(-10.0, -10.0, 10.0, 10.0)  # no way round the wall
     wide = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0)
-    assert wide.plan((-5.0, 0.0), (5.0, 0.0)) is None  # the gap's cells lie 0.5 m from the wall's
+    assert wide.plan((-5.0, 0.0), (5.0, 0.0)).short_m > 4.0  # the gap's cells lie 0.5 m from the wall's
     tight = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45)
     p = tight.plan((-5.0, 0.0), (5.0, 3.0))
     assert p is not None and p.inflate_m == 0.45
@@ -107,4 +109,22 @@ def test_a_gap_closed_by_the_inflation_is_planned_through_with_the_tight_one():
     assert abs(crossing) < 0.25
     assert not tight.blocked(p)  # checked at the inflation it was planned with, so it is not replanned each tick
     grid.mark(np.array([[0.0, 0.1]]))  # the gap closes
-    assert tight.blocked(p) and tight.plan((-5.0, 0.0), (5.0, 3.0)) is None
+    assert tight.blocked(p) and tight.plan((-5.0, 0.0), (5.0, 3.0)).short_m > 4.0
+    assert p.short_m == 0.0
+
+
+def test_a_goal_inside_an_obstacle_gets_the_path_to_the_nearest_reachable_cell():
+    """A waypoint on the far bank of a ditch the map holds as a 6 × 12 m obstacle: the path ends at the
+    reachable cell nearest it; walled in, the robot gets as near as it can inside the wall."""
+    grid = OccupancyGrid(40.0, 0.25)
+    xs, ys = np.meshgrid(np.arange(2.0, 8.0, 0.1), np.arange(-6.0, 6.0, 0.1))
+    grid.mark(np.column_stack([xs.ravel(), ys.ravel()]))
+    planner = PathPlanner(grid, inflate_m=0.5, margin_m=0.0, margin_cost=0.0, tight_inflate_m=0.4)
+    p = planner.plan((-3.0, 0.0), (5.0, 0.0))
+    assert p is not None and p.short_m == pytest.approx(np.hypot(p.points[-1, 0] - 5.0, p.points[-1, 1]))
+    assert 1.3 < p.points[-1, 0] < 2.0 and abs(p.points[-1, 1]) < 0.3 and 3.0 < p.short_m < 3.7
+    assert planner.plan((-3.0, 0.0), (-3.0, 5.0)).short_m == 0.0  # a goal it can reach: the whole way
+    ring = np.array([[10.0 + 1.5 * np.cos(a), 10.0 + 1.5 * np.sin(a)] for a in np.linspace(0, 2 * np.pi, 200)])
+    grid.mark(ring)
+    inside = planner.plan((10.0, 10.0), (-3.0, 0.0))  # walled in: as near as it can get inside the ring
+    assert inside.short_m > 14.0 and np.hypot(*(inside.points - 10.0).T).max() < 1.5 - 0.4

@@ -41,7 +41,9 @@ class Navigator:
     """Waypoints (lat/lon, validated), reached one after the other; the path is replanned on the map of
     obstacles seen so far every ``replan_period_s``, when the waypoint changes, or when new obstacles
     block it. The go-to-goal target is the path point ``lookahead_m`` ahead; without a path on the map
-    it is the waypoint itself. A waypoint whose distance along the path (straight, without one) has
+    it is the waypoint itself. A waypoint the map holds no way to (``PlannedPath.short_m`` > 0: the
+    path ends at the reachable point nearest it) is given up once the robot is within the reach radius
+    of that point. A waypoint whose distance along the path (straight, without one) has
     not come down by ``give_up_progress_m`` in ``give_up_s`` is given up (``tracker.skipped``) and the
     next one taken: the robot tells the operator and goes on with the mission."""
 
@@ -106,6 +108,24 @@ class Navigator:
             self._planned_at, self._planned_for = now_ns, self.tracker.index
             self.replans += 1
             replanned = True
+        if self.path is not None and self.path.short_m > 0:
+            tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
+            if remaining <= self.tracker.radius:
+                # as near as the map lets it: waiting give_up_s there, held at an obstacle, helps nothing
+                near = math.hypot(current.east_m - x, current.north_m - y)
+                status = f"waypoint {self.tracker.index} given up: unreachable on the map, came within {near:.1f} m"
+                self.last_given_up = status
+                current = self.tracker.skip()
+                self.path = None
+                if current is None:
+                    return NavOutput(None, self.position, self.tracker.index, True, False, None, "all waypoints reached")
+                self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
+                self._planned_at, self._planned_for = now_ns, self.tracker.index
+                self.replans += 1
+                replanned = True
+            else:
+                status = status or (f"waypoint {self.tracker.index} unreachable on the map: to the nearest reachable "
+                                    f"point, {self.path.short_m:.1f} m short")
         if self.path is not None:
             tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
         else:

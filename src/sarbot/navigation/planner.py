@@ -91,6 +91,7 @@ class PlannedPath:
     points: np.ndarray
     length_m: float
     inflate_m: float | None = None  # the inflation it was planned with, when not the planner's own
+    short_m: float = 0.0  # how far its end lies from the goal asked for (> 0: the goal cannot be reached on the map)
 
     def lookahead_point(self, x_m: float, y_m: float, lookahead_m: float) -> tuple[float, float, float]:
         """The trajectory point ``lookahead_m`` further along the path than the robot's projection onto it.
@@ -238,7 +239,11 @@ class PathPlanner:
     (the margin's cost then spans both, keeping the path in the middle of a gap): stereo
     noise on a doorway's edges narrows it on the map, and 2 × 0.55 m of inflation closed
     doorways 1.6–2.4 m wide to a 0.8 m wide robot (passages seeds 1, 2).
-    ``plan`` returns ``None`` when no path exists on the grid.
+    When the goal cannot be reached even so (it lies on what the map holds as an obstacle, e.g.
+    the steep bank of a ditch, or beyond a wall with no way round inside the geofence), ``plan``
+    returns the path to the reachable cell nearest the goal, its ``short_m`` how far that is from
+    the goal: the robot gets as near as the map lets it instead of driving blind at the waypoint.
+    ``plan`` returns ``None`` only when the robot cannot move on the grid at all.
     """
 
     def __init__(self, grid: OccupancyGrid, inflate_m: float, margin_m: float, margin_cost: float,
@@ -285,12 +290,15 @@ class PathPlanner:
         path = self._plan(start_xy, goal_xy, self.inflate)
         if path is None and self.tight is not None:
             path = self._plan(start_xy, goal_xy, self.tight)
+        if path is None:
+            path = self._plan_nearest(start_xy, goal_xy, self.inflate if self.tight is None else self.tight)
         return path
 
-    def _plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
+    def _start_costs(self, s: tuple[int, int], inflate: float) -> np.ndarray:
+        """The cost map with the blocked (not occupied) cells round the start cell ``s`` opened when the
+        robot stands in an obstacle's inflation, so it can leave."""
         g = self.grid
         cost = self._costs(inflate)
-        s, t = g.cell(*start_xy), g.cell(*goal_xy)
         if not np.isfinite(cost[s]):
             cost = cost.copy()
             k = int(math.ceil((inflate + g.res) / g.res))
@@ -298,6 +306,36 @@ class PathPlanner:
             sl = (slice(max(r0 - k, 0), r0 + k + 1), slice(max(c0 - k, 0), c0 + k + 1))
             patch = cost[sl]
             patch[~np.isfinite(patch) & ~g.occupied[sl]] = 1.0 + self.margin_cost
+        return cost
+
+    def _plan_nearest(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
+        """The path to the cell nearest ``goal_xy`` among those reachable from the start (4-connected,
+        which A*'s no-corner-cutting 8-connected moves always reach), or None when the start is shut in."""
+        g = self.grid
+        s = g.cell(*start_xy)
+        cost = self._start_costs(s, inflate)
+        free = np.isfinite(cost)
+        if not free[s]:
+            return None
+        _, labels = cv2.connectedComponents(free.astype(np.uint8), connectivity=4)
+        rr, cc = np.nonzero(labels == labels[s])
+        xy = np.column_stack([g.x0 + (cc + 0.5) * g.res, g.y0 + (rr + 0.5) * g.res])
+        d = np.hypot(xy[:, 0] - goal_xy[0], xy[:, 1] - goal_xy[1])
+        j = int(np.argmin(d))
+        t = (int(rr[j]), int(cc[j]))
+        cells = astar(cost, s, t) if t != s else [s]
+        if cells is None:
+            return None
+        pts = np.array([g.center(r, c) for r, c in cells], dtype=float).reshape(-1, 2)
+        pts[0] = start_xy
+        pts = _simplify(pts)
+        length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+        return PlannedPath(pts, length, None if inflate == self.inflate else inflate, short_m=float(d[j]))
+
+    def _plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
+        g = self.grid
+        s, t = g.cell(*start_xy), g.cell(*goal_xy)
+        cost = self._start_costs(s, inflate)
         if not np.isfinite(cost[t]):
             rr, cc = np.nonzero(np.isfinite(cost))
             if rr.size == 0:
@@ -312,11 +350,14 @@ class PathPlanner:
             return None
         pts = np.array([g.center(r, c) for r, c in cells])
         pts[0] = start_xy
+        short = 0.0
         if t == g.cell(*goal_xy):
             pts[-1] = goal_xy
+        else:  # the goal's cell is blocked: the path ends at the nearest open cell (within 2 m)
+            short = float(np.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]))
         pts = _simplify(pts)
         length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
-        return PlannedPath(pts, length, None if inflate == self.inflate else inflate)
+        return PlannedPath(pts, length, None if inflate == self.inflate else inflate, short_m=short)
 
 
 def _simplify(pts: np.ndarray) -> np.ndarray:
