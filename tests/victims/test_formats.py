@@ -176,3 +176,87 @@ def test_a_source_is_its_path_and_survives_pickling(tmp_path):
     assert (t.format, t.class_map, t.profile) == ("voc", s.class_map, "sim")
     assert s.key().startswith(str(tmp_path)) and "a=victim" in s.key()
     assert DatasetSource(tmp_path).key() == str(tmp_path)  # a plain path: caches made before still fit
+
+
+def _as_voc(yolo: Path, root: Path, names: dict[int, str]) -> Path:
+    """A YOLO dataset written again as Pascal VOC (Annotations/, JPEGImages/) with other class names."""
+    import shutil
+
+    ds = read_yolo_dataset(yolo)
+    (root / "Annotations").mkdir(parents=True)
+    (root / "JPEGImages").mkdir()
+    for im in ds.images:
+        shutil.copy(im.path, root / "JPEGImages" / im.path.name)
+        objs = "".join(f"<object><name>{names[b.cls]}</name><bndbox><xmin>{b.x0:.1f}</xmin><ymin>{b.y0:.1f}</ymin>"
+                       f"<xmax>{b.x1:.1f}</xmax><ymax>{b.y1:.1f}</ymax></bndbox></object>" for b in im.boxes)
+        (root / "Annotations" / f"{im.path.stem}.xml").write_text(f"<annotation><filename>{im.path.name}</filename>{objs}</annotation>")
+    return root
+
+
+def test_cascade_trainer_on_voc_with_a_map_leaves_unknown_orientations_out(synth_dataset, tmp_path, capsys):
+    from sarbot.cli import main
+
+    voc = _as_voc(synth_dataset, tmp_path / "voc", {0: "body-l", 1: "body"})
+    out = tmp_path / "c.xml"
+    rc = main(["victims", "train", str(voc), "--class-map", "body-l=head-left,body=victim", "--out", str(out),
+               "--classes", "head-left", "--width", "24", "--height", "8", "--stages", "1", "--num-neg", "50",
+               "--features", "100", "--max-weak", "2", "--jobs", "1", "--json"])
+    captured = capsys.readouterr()
+    n_victims = sum(b.cls == 1 for im in read_yolo_dataset(synth_dataset).images for b in im.boxes)
+    assert rc == 0 and out.is_file()
+    assert f"voc: {n_victims} victim boxes not used" in captured.err
+    plain = tmp_path / "p.xml"
+    assert main(["victims", "train", str(synth_dataset), "--out", str(plain), "--classes", "head-left", "--width", "24",
+                 "--height", "8", "--stages", "1", "--num-neg", "50", "--features", "100", "--max-weak", "2", "--jobs", "1",
+                 "--json"]) == 0
+    a, b = json.loads(captured.out), json.loads(capsys.readouterr().out)
+    assert a["positives"] == b["positives"]  # the same head-left boxes as the YOLO original
+
+
+def test_network_trainer_reads_a_mapped_dataset(synth_dataset, tmp_path, capsys):
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    from sarbot.cli import main
+    from sarbot.victims.learned import cnn
+
+    voc = _as_voc(synth_dataset, tmp_path / "voc", {0: "body-l", 1: "body"})
+    (src,) = sources([str(voc)], None, "body-l=head-left,body=victim", "sim")
+    images, boxes = cnn.load_frames([src])
+    classes = sorted({int(c) for b in boxes for c in b[:, 0]})
+    assert classes == [cnn.CLASSES.index("head-left"), cnn.CLASSES.index("other-pose")]  # victim -> other-pose
+    out = tmp_path / "n.onnx"
+    assert main(["victims", "train-cnn", str(voc), "--class-map", "body-l=head-left,body=victim", "--out", str(out),
+                 "--epochs", "1", "--batch", "4", "--width", "4", "--json"]) == 0
+    assert out.is_file() and json.loads(capsys.readouterr().out)["datasets"] == [str(voc)]
+
+
+def test_verifier_trainer_with_a_map_and_its_cache(synth_dataset, tmp_path, capsys, tiny_cascade_path):
+    from sarbot.cli import main
+    from sarbot.victims.synthetic import make_yolo_dataset
+
+    voc = _as_voc(synth_dataset, tmp_path / "voc", {0: "body-l", 1: "body"})
+    val = _as_voc(make_yolo_dataset(tmp_path / "val", n_images=12, seed=9), tmp_path / "valvoc", {0: "body-l", 1: "body"})
+    model, cache = tmp_path / "v.xml", tmp_path / "s.npz"
+    args = ["victims", "train-verifier", str(voc), "--validation", str(val), "--out", str(model), "--cascade",
+            str(tiny_cascade_path), "--min-neighbors", "1", "--patch", "48", "16", "--weak", "20", "--samples", str(cache),
+            "--jobs", "1", "--json", "--class-map", "body-l=head-left,body=victim"]
+    assert main(args) == 0
+    rep = json.loads(capsys.readouterr().out)
+    assert model.is_file() and rep["training"]["bodies"] > 0 and rep["classes"] == "head-left,head-right,other-pose,standing,victim"
+    args[args.index("--class-map") + 1] = "body-l=head-left,body=ignore"  # another map: the cache is of other samples
+    assert main(args + ["--overwrite"]) == 2
+    assert "other datasets or settings" in capsys.readouterr().err
+
+
+def test_the_real_validation_set_through_its_class_map():
+    """fall_action_valid (../shared, licensed: never copied here) as PROVENANCE.md counts it."""
+    from tests.conftest import SHARED
+
+    root = SHARED / "data" / "victims_real" / "fall_action_valid"
+    if not root.is_dir():
+        pytest.skip(f"real photos not found at {root} (set SARBOT_SHARED)")
+    (src,) = sources([str(root)], None, "Fall-Action=victim,Sit=ignore,Stand=standing")
+    ds = read_yolo_dataset(src)
+    kinds = [ds.classes[b.cls] for im in ds.images for b in im.boxes]
+    assert len(ds.images) == 416 and (kinds.count("victim"), kinds.count(IGNORE), kinds.count("standing")) == (101, 152, 165)
+    across = [b for im in ds.images for b in im.boxes if ds.classes[b.cls] == "victim" and b.w >= 1.3 * b.h]
+    assert len(across) == 24

@@ -18,8 +18,10 @@ known takes the best match with the reference (``unsure``).
 Frames of one video are near-duplicates; names carry a video family and frame number
 (``frame_1008``, ``rgb_0074``, ``not-fallen12``). :func:`segments` orders each family's frames
 (the training frames and the validation set's together) by number and starts a new video where
-neighbours stop looking alike (correlation < :data:`SAME_VIDEO`, mirrored or not) or the
-numbers jump by more than :data:`MAX_GAP`. Whole videos can be held out of training
+no frame of the :data:`BRIDGE` before looks like one of the :data:`BRIDGE` after (correlation <
+:data:`SAME_VIDEO`, mirrored or not, numbers at most :data:`BRIDGE_GAP` apart: a fall moves fast, and some videos show every fifth frame
+zoomed in, so neighbours alone would cut a video into pieces) or the numbers jump by more than
+:data:`MAX_GAP`. Whole videos can be held out of training
 (``holdout``: number ranges per family); the validation frames whose video has no training
 frame make the held-out-by-video validation subset.
 """
@@ -38,11 +40,12 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from sarbot.victims.data import IMAGE_SUFFIXES
 
 NEAR = 0.8  # a copy this correlated with an upright image (turned, mirrored or not) is a near-duplicate of it
 SAME_VIDEO = 0.8  # neighbouring frames at least this correlated belong to one video
 MAX_GAP = 100  # frame numbers further apart start a new video
+BRIDGE = 3  # frames on each side of a place a video may end there that are compared across it
+BRIDGE_GAP = 10  # ... if their numbers are at most this far apart
 LINKED = 0.6  # copies of one frame this correlated (one turned) are taken as turned versions of each other
 PRIOR_UPRIGHT = 0.3  # a copy is more often upright than turned, and seldom upside down (Roboflow's turns)
 TALL = 1.5  # boxes of people standing or sitting this many times taller than wide: an upright image (on
@@ -225,7 +228,7 @@ def segments(frames: list[Frame]) -> list[dict]:
         start = 0
         for i in range(1, len(fs) + 1):
             new = i == len(fs) or fs[i].key is None or fs[i - 1].key is None \
-                or fs[i].key[1] - fs[i - 1].key[1] > MAX_GAP or similarity(th[i - 1:i], th[i:i + 1])[0, 0] < SAME_VIDEO
+                or fs[i].key[1] - fs[i - 1].key[1] > MAX_GAP or not _bridged(fs, th, i)
             if new:
                 part = fs[start:i]
                 lo, hi = (part[0].key[1], part[-1].key[1]) if part[0].key else (None, None)
@@ -238,8 +241,16 @@ def segments(frames: list[Frame]) -> list[dict]:
     return out
 
 
-def _list_images(root: Path) -> list[Path]:
-    return sorted(p for p in (root / "images").iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+def _bridged(fs: list[Frame], th: np.ndarray, i: int) -> bool:
+    """Whether a frame of the :data:`BRIDGE` before position ``i`` looks like one of the :data:`BRIDGE` from it
+    on (correlation ≥ :data:`SAME_VIDEO`; numbers at most :data:`BRIDGE_GAP` apart, or :data:`MAX_GAP` for the
+    two neighbours): one video across ``i``."""
+    lo, hi = max(0, i - BRIDGE), min(len(fs), i + BRIDGE)
+    sim = similarity(th[lo:i], th[i:hi])
+    gaps = np.array([[fs[b].key[1] - fs[a].key[1] for b in range(i, hi)] for a in range(lo, i)])
+    reach = np.full(gaps.shape, BRIDGE_GAP)
+    reach[-1, 0] = MAX_GAP  # the two neighbours themselves
+    return bool(np.any((sim >= SAME_VIDEO) & (gaps <= reach)))
 
 
 def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes: set[int] = frozenset(),
@@ -249,8 +260,9 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
     ``out``/``valid-shared`` and ``out``/``valid-heldout`` (its frames whose video has / has no
     frame in ``out``/``train``), and ``out``/``split.json`` (the videos, which frames went where,
     how each frame's way up was found). ``upright_classes``: class ids of people standing or sitting
-    (their boxes are taller than wide in an upright image: a clue). Frames of ``holdout`` videos are left out of training. The whole of ``out``
-    is written under a temporary name beside it, then renamed. Returns the summary."""
+    (their boxes are taller than wide in an upright image: a clue). Frames of ``holdout`` videos are
+    left out of training. The whole of ``out`` is written under a temporary name beside it, then
+    renamed. Returns the summary."""
     from sarbot.victims.data import check_yolo_dataset
 
     layout = check_yolo_dataset(dataset, headers=False)
@@ -292,10 +304,10 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
         else:
             i = max(range(len(paths)), key=lambda q: (not _grey(imgs[q]), ors[q].score))
             stats["turned_back"] += 1
-        chosen[base] = (paths[i], ors[i], rows[i], imgs[i])
+        chosen[base] = (paths[i], ors[i], rows[i], thumb(np.rot90(imgs[i], ors[i].k)))  # the image is read again to write it
         if log and no % 200 == 0:
             print(f"prepare {no}/{len(groups)} frames", file=log, flush=True)
-    frames = [Frame(b, "train", frame_key(b), thumb(np.rot90(c[3], c[1].k))) for b, c in chosen.items()]
+    frames = [Frame(b, "train", frame_key(b), c[3]) for b, c in chosen.items()]
     vframes = []
     if vlayout is not None:
         vframes = [Frame(base_name(p.name), "valid", frame_key(base_name(p.name)), ref[i]) for i, p in enumerate(ref_names)]
@@ -315,12 +327,12 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
             if f.video in held:
                 stats["train_frames_held_out"] += 1
                 continue
-            path, o, rows, img = chosen[f.base]
+            path, o, rows, _ = chosen[f.base]
             if o.k == 0:
                 shutil.copyfile(path, tr / "images" / path.name)
             else:
                 ok, data = cv2.imencode(path.suffix.lower() if path.suffix.lower() in (".png", ".jpg", ".jpeg") else ".png",
-                                        np.ascontiguousarray(np.rot90(img, o.k)), [cv2.IMWRITE_JPEG_QUALITY, 95])
+                                        np.ascontiguousarray(np.rot90(_read(path), o.k)), [cv2.IMWRITE_JPEG_QUALITY, 95])
                 (tr / "images" / path.name).write_bytes(data.tobytes())
             _write_rows(tr / "labels" / f"{path.stem}.txt", turn_labels(rows, o.k))
             n_train += 1
