@@ -392,8 +392,7 @@ def _detect(args: argparse.Namespace) -> int:
 
 def _eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
-    from sarbot.evaluation.detection import evaluate
-    from sarbot.evaluation.detection import draw_curve
+    from sarbot.evaluation.detection import draw_curve, evaluate
     from sarbot.victims.data import read_yolo_dataset
     from sarbot.victims.detect.priors import dataset_priors
 
