@@ -102,5 +102,5 @@ def test_a_waypoint_the_map_holds_no_way_to_is_given_up_once_the_robot_is_as_nea
     assert 0.0 < out.goal.target_x_m < end[0] and out.goal.distance_m == pytest.approx(out.path.length_m, abs=0.3)
     out = nav.step(_fix(end[0] - 0.5, end[1]), 0.0, None, 10**9)  # 0.5 m from it, within the reach radius
     assert nav.tracker.skipped == [0] and out.waypoint_index == 1 and not out.done
-    assert "unreachable on the map, came within" in out.status
+    assert "waypoint 1/2 given up: unreachable on the map, came within" in out.status
     assert out.path is not None and out.path.short_m == 0.0  # and on to the next one

@@ -128,3 +128,16 @@ def test_a_goal_inside_an_obstacle_gets_the_path_to_the_nearest_reachable_cell()
     grid.mark(ring)
     inside = planner.plan((10.0, 10.0), (-3.0, 0.0))  # walled in: as near as it can get inside the ring
     assert inside.short_m > 14.0 and np.hypot(*(inside.points - 10.0).T).max() < 1.5 - 0.4
+
+
+def test_of_two_ends_near_an_unreachable_goal_the_one_beside_the_robot_wins_over_a_nearer_far_one():
+    """The goal inside a 7 × 12 m blob, 2.9 m from its east face and 4.9 m from its west face, where the
+    robot stands: it stays at the west face instead of driving round the blob for 2 m of nearness."""
+    grid = OccupancyGrid(40.0, 0.25)
+    xs, ys = np.meshgrid(np.arange(2.0, 9.0, 0.1), np.arange(-6.0, 6.0, 0.1))
+    grid.mark(np.column_stack([xs.ravel(), ys.ravel()]))
+    planner = PathPlanner(grid, inflate_m=0.5, margin_m=0.0, margin_cost=0.0, tight_inflate_m=0.4)
+    p = planner.plan((1.2, 2.5), (6.5, 2.5))
+    assert p.length_m < 1.0 and p.points[-1, 0] < 2.0 and 4.6 < p.short_m < 5.2
+    far = planner.plan((12.0, 2.5), (6.5, 2.5))  # from the east, the east face
+    assert far.points[-1, 0] > 9.0 and far.short_m < 3.2

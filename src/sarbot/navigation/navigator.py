@@ -95,7 +95,8 @@ class Navigator:
         x, y = self.position
         current = self.tracker.update(x, y)
         if current is not None and self._given_up(now_ns):
-            status = f"waypoint {self.tracker.index} given up: no progress in {self.give_up_ns / 1e9:g} s"
+            status = (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: "
+                      f"no progress in {self.give_up_ns / 1e9:g} s")
             self.last_given_up = status
             current = self.tracker.skip()
             self.path = None
@@ -113,7 +114,8 @@ class Navigator:
             if remaining <= self.tracker.radius:
                 # as near as the map lets it: waiting give_up_s there, held at an obstacle, helps nothing
                 near = math.hypot(current.east_m - x, current.north_m - y)
-                status = f"waypoint {self.tracker.index} given up: unreachable on the map, came within {near:.1f} m"
+                status = (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: unreachable on the map, "
+                          f"came within {near:.1f} m")
                 self.last_given_up = status
                 current = self.tracker.skip()
                 self.path = None
@@ -124,7 +126,7 @@ class Navigator:
                 self.replans += 1
                 replanned = True
             else:
-                status = status or (f"waypoint {self.tracker.index} unreachable on the map: to the nearest reachable "
+                status = status or (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} unreachable on the map: to the nearest reachable "
                                     f"point, {self.path.short_m:.1f} m short")
         if self.path is not None:
             tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)

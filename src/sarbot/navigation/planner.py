@@ -84,6 +84,9 @@ def astar(cost: np.ndarray, start: tuple[int, int], goal: tuple[int, int]) -> li
     return path[::-1]
 
 
+NEAREST_DRIVE_WEIGHT = 0.5  # m of nearness to an unreachable goal given up per m of the robot's distance
+
+
 @dataclass(frozen=True)
 class PlannedPath:
     """A planned trajectory in the map frame: points (M, 2) [x east, y north] in metres."""
@@ -310,7 +313,8 @@ class PathPlanner:
 
     def _plan_nearest(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
         """The path to the cell nearest ``goal_xy`` among those reachable from the start (4-connected,
-        which A*'s no-corner-cutting 8-connected moves always reach), or None when the start is shut in."""
+        which A*'s no-corner-cutting 8-connected moves always reach; nearness is the goal's distance plus
+        ``NEAREST_DRIVE_WEIGHT`` × the start's), or None when the start is shut in."""
         g = self.grid
         s = g.cell(*start_xy)
         cost = self._start_costs(s, inflate)
@@ -321,7 +325,9 @@ class PathPlanner:
         rr, cc = np.nonzero(labels == labels[s])
         xy = np.column_stack([g.x0 + (cc + 0.5) * g.res, g.y0 + (rr + 0.5) * g.res])
         d = np.hypot(xy[:, 0] - goal_xy[0], xy[:, 1] - goal_xy[1])
-        j = int(np.argmin(d))
+        # nearest the goal, but a metre nearer is not worth two more of driving: by the goal's distance
+        # alone the end flipped from one side of a ditch to the other as cells were seen (field 16)
+        j = int(np.argmin(d + NEAREST_DRIVE_WEIGHT * np.hypot(xy[:, 0] - start_xy[0], xy[:, 1] - start_xy[1])))
         t = (int(rr[j]), int(cc[j]))
         cells = astar(cost, s, t) if t != s else [s]
         if cells is None:
