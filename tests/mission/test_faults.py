@@ -110,3 +110,19 @@ def test_a_slow_gps_drift_is_not_told_from_the_truth_and_the_pose_follows_it():
     assert max(drift) > 1.0 and max(drift) < 0.2 * 15.0 + 1.0
     assert all(s.degraded["localization"] == "" for s in run.samples if s.t_s > 2.0)
     assert max(s.pose_error_m for s in run.window(GPS_AT + 15.0 + 3.0, math.inf)) < max(drift)
+
+
+@pytest.mark.parametrize("argv, says", [
+    (["--at", "100"], "--at must lie in [0, --time-limit)"),
+    (["--at", "nan"], "--at must lie"),
+    (["--time-limit", "-1"], "--time-limit must be > 0"),
+    (["--resolution", "big"], "--resolution must be WxH"),
+    (["--scenario", "moon"], "unknown scenario"),
+    (["--seed", "-2"], "--seed must be >= 0"),
+])
+def test_bench_faults_refuses_bad_arguments_in_one_line_before_any_mission(argv, says, capsys):
+    from sarbot.cli import main
+
+    assert main(["bench", "faults", *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert says in err and "\n" not in err and "Traceback" not in err
