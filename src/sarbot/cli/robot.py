@@ -1,8 +1,8 @@
 """``sarbot robot --listen ENDPOINT`` (the robot on the bus; ``--external NAME ...`` leaves those nodes
 to other processes) and ``sarbot node NAME --connect ENDPOINT`` (one of its nodes in a process of its
 own; ``--sim-time`` runs it on the robot's clock, as a node the robot takes as external must). The robot
-keeps its victims in ``--victims-state`` (default ``mission.victims_state_path``) and goes on from them
-when restarted; ``--fresh`` starts a new mission."""
+keeps its victims in ``--victims-state`` (default ``mission.victims_state_path``) and its mission progress
+beside that file, and goes on from them when restarted; ``--fresh`` starts a new mission."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ def _interrupt(signum, frame) -> None:
 
 
 def _robot(args: argparse.Namespace) -> int:
-    from sarbot.launch.robot import check_external, open_victims_state, run_robot
+    from sarbot.launch.robot import check_external, open_navigation_state, open_victims_state, run_robot
     from sarbot.mission import MissionSpec
     from sarbot.sim.scenarios import check_scenario_name
 
@@ -43,10 +43,16 @@ def _robot(args: argparse.Namespace) -> int:
     if "victims" in external and (args.fresh or args.victims_state):
         raise ValueError("--fresh/--victims-state: with --external victims the victims node runs in another process")
     state = None if "victims" in external else open_victims_state(spec, cfg, args.victims_state, args.fresh)
+    try:  # the navigation node's progress, beside the victims state
+        nav_state = None if "navigation" in external else open_navigation_state(spec, cfg, args.victims_state, args.fresh)
+    except BaseException:
+        if state is not None:
+            state.close()
+        raise
     signal.signal(signal.SIGTERM, _interrupt)  # a stop from the launcher ends the mission as Ctrl-C does
     res = run_robot(spec, cfg, listen=args.listen, connect=args.connect,
                     realtime=not args.fast, map_path=_writable(args.map, "--map"), record=_writable(args.record, "--record"),
-                    linger_s=args.linger, external=external, victims_state=state)
+                    linger_s=args.linger, external=external, victims_state=state, navigation_state=nav_state)
     text = json.dumps(res.report(), indent=2, allow_nan=False)
     if report is not None:
         report.write_text(text + "\n", encoding="utf-8")

@@ -16,7 +16,9 @@ the graph and run in other processes (``sarbot node NAME --connect ENDPOINT --si
 since the last one, as it came from the bus. What came in from the bus never goes back out on it.
 
 The victims node keeps its tracker on disk (:func:`open_victims_state`, ``mission.victims_state_path``),
-so a robot restarted on the same mission goes on with the same victims and ids.
+so a robot restarted on the same mission goes on with the same victims and ids; the navigation node
+keeps its mission progress beside it (:func:`open_navigation_state`), so the restarted robot goes on
+from the waypoint it was driving to, on the map it had seen.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from sarbot.mission.runner import (
 )
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.nodes.build import NODE_NAMES, build_node
+from sarbot.navigation.progress import NavigationState, beside
 from sarbot.victims.state import VictimsState, describe, mission_identity
 
 OPERATOR_TOPICS = ("operator/joystick", "operator/control", "operator/waypoints")
@@ -229,12 +232,50 @@ class RobotResult(MissionResult):
     and what came from the external ones (``external``: nodes, graph_nodes, received per topic)."""
 
     external: dict = field(default_factory=dict)
+    navigation_state: dict = field(default_factory=dict)
 
     def report(self) -> dict:
         rep = super().report()
         if self.external:
             rep["external"] = self.external
+        if self.navigation_state:
+            rep["navigation_state"] = self.navigation_state
         return rep
+
+
+def open_navigation_state(spec: MissionSpec, cfg: Config, victims_path: str | None = None, fresh: bool = False,
+                          log=sys.stderr) -> NavigationState | None:
+    """The navigation node's progress file for the mission of ``spec``: beside the victims state
+    (``victims_path``, else ``mission.victims_state_path``; "" or None: none), named by
+    :func:`sarbot.navigation.progress.beside`. A file that cannot be read is kept aside and a new one
+    made (said in a line on ``log``); one another robot process holds raises
+    :class:`~sarbot.navigation.progress.StateError`. ``fresh`` starts a new mission."""
+    path = cfg.mission.victims_state_path if victims_path is None else victims_path
+    if not path:
+        return None
+    nav = cfg.navigation
+    state = NavigationState(beside(path), mission_identity(cfg.mission.robot_name,
+                                                           (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m),
+                                                           spec.scenario, spec.seed), fresh=fresh)
+    h = state.held
+    if state.notice:
+        what = state.notice
+    elif h is not None:
+        what = (f"holds waypoint {min(h.index + 1, len(h.waypoints))}/{len(h.waypoints)} ({h.reached} reached, "
+                f"{len(h.skipped)} given up) and {len(h.cells)} map cells; resumed if the mission's list is the same")
+    else:
+        what = "no mission progress kept yet"
+    if log:
+        print(f"sarbot robot: navigation state {state.path}: {what}", file=log, flush=True)
+    return state
+
+
+def _navigation_report(state: NavigationState) -> dict:
+    r = state.resumed
+    return {"file": str(state.path), "resumed_at_waypoint": None if r is None else r.index,
+            "reached_before": 0 if r is None else r.reached, "given_up_before": 0 if r is None else len(r.skipped),
+            "map_cells_with_evidence": 0 if r is None else len(r.cells), "start": 1 if r is None else r.runs,
+            "kept_aside": None if state.kept_aside is None else str(state.kept_aside), "error": state.error}
 
 
 def open_victims_state(spec: MissionSpec, cfg: Config, path: str | None = None, fresh: bool = False,
@@ -266,27 +307,33 @@ def open_victims_state(spec: MissionSpec, cfg: Config, path: str | None = None, 
 
 def run_robot(spec: MissionSpec, cfg: Config, listen=(), connect=(), realtime: bool = True,
               map_path=None, record=None, log=None, linger_s: float = 0.0, external: Iterable[str] = (),
-              victims_state: VictimsState | None = None) -> RobotResult:
+              victims_state: VictimsState | None = None, navigation_state: NavigationState | None = None) -> RobotResult:
     """Run the mission of ``spec`` as the robot on the bus (robot name ``mission.robot_name``) until it
     ends; then keep serving the victim reports for ``linger_s`` (so a station can collect them).
     ``external``: names of nodes left out of the graph, their messages taken from the bus (see the module);
     they need ``realtime`` (a robot as fast as it can would not wait for them). The robot does not wait
     for them either: start them first (they connect once it listens); what goes out once, as the
     mission's waypoints at time 0 for an external navigation, reaches only the nodes already up.
-    ``victims_state`` (:func:`open_victims_state`) goes to the victims node, which closes it."""
+    ``victims_state`` (:func:`open_victims_state`) goes to the victims node, ``navigation_state``
+    (:func:`open_navigation_state`) to the navigation node; each closes its own."""
     topics = external_topics(external)
     if topics and not realtime:
         raise ValueError("external nodes need the robot in real time: as fast as it can, it would not wait for them")
     if victims_state is not None and "victims" in topics:
         raise ValueError("the victims state goes with the victims node, which runs in another process here")
+    if navigation_state is not None and "navigation" in topics:
+        raise ValueError("the navigation state goes with the navigation node, which runs in another process here")
     try:
-        return _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state)
+        return _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state,
+                          navigation_state)
     finally:
-        if victims_state is not None:
-            victims_state.close()  # if the node was never built
+        for st in (victims_state, navigation_state):
+            if st is not None:
+                st.close()  # if the node was never built
 
 
-def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state) -> RobotResult:
+def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, linger_s, topics, victims_state,
+               navigation_state) -> RobotResult:
     with Bus(cfg.mission.robot_name, listen=listen, connect=connect) as bus:
         link = OperatorLink(bus, realtime)
         ext = ExternalLink(bus, topics) if topics else None
@@ -304,7 +351,7 @@ def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, ling
             return build_node(name, c)
 
         def builder(world, c, s):
-            if ext is None and victims_state is None:
+            if ext is None and victims_state is None and navigation_state is None:
                 nodes = default_nodes(world, c, s)
             else:
                 perception = [perception_node(n, c) for n in ("traversability", "victims") if n not in topics]
@@ -312,6 +359,12 @@ def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, ling
                 for n in robot_nodes(world, c, s, perception):
                     if n.name in topics:
                         n.close()  # runs in another process
+                    elif n.name == "navigation" and navigation_state is not None:
+                        from sarbot.nodes.navigation import NavigationNode
+
+                        n.close()
+                        nodes.append(NavigationNode(None, c.navigation, c.mission, camera_x_m=c.sim.camera_x_m,
+                                                    state=navigation_state))
                     else:
                         nodes.append(n)
             nodes = [nodes[0], link, *([ext] if ext else []), *nodes[1:]]
@@ -324,7 +377,8 @@ def _run_robot(spec, cfg, listen, connect, realtime, map_path, record, log, ling
         res = run_mission(spec, cfg, builder=builder, taps=[tap], map_path=map_path, record=record, log=log)
         info = ({"nodes": list(topics), "graph_nodes": graph_nodes, "received": dict(sorted(ext.counts.items()))}
                 if ext else {})
-        result = RobotResult(**{f.name: getattr(res, f.name) for f in fields(MissionResult)}, external=info)
+        result = RobotResult(**{f.name: getattr(res, f.name) for f in fields(MissionResult)}, external=info,
+                             navigation_state=_navigation_report(navigation_state) if navigation_state is not None else {})
         if linger_s > 0:
             time.sleep(linger_s)
         return result

@@ -22,11 +22,21 @@ The core is :class:`sarbot.navigation.navigator.Navigator`; it takes a receiver 
 filtered pose goes in as the fix of base_link (its lat/lon at the datum). The map is a square
 around the waypoints (its centre on a whole number of cells), at least ``navigation.planner.size_m``
 wide.
+
+With a :class:`~sarbot.navigation.progress.NavigationState` (the live robot's; never a headless
+mission, which stays reproducible) the node keeps its mission progress on disk: the waypoint list,
+the current waypoint, those given up and the map's evidence, written whole in one transaction on
+every change of waypoint and at most every ``grid_period_s`` while the map changes, before that
+step's messages go out. Started on the same mission and list it goes on from there (the waypoints
+done stay done, the map is the one seen; the mission state says "resumed at waypoint k/n" until
+the robot is on its way to another one); a failed write makes it say ``degraded`` once on stderr
+and in :meth:`NavigationNode.status`, and it goes on (the next write that succeeds takes it all).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from collections import Counter, deque
 
 import numpy as np
@@ -36,6 +46,7 @@ from sarbot.config import MissionConfig, NavigationConfig
 from sarbot.navigation.evidence import free_cells
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.navigation.navigator import Navigator
+from sarbot.navigation.progress import NavigationState, Progress
 from sarbot.nodes.base import Inbox, Node, Outbox
 
 
@@ -59,7 +70,8 @@ def waypoint_list(points_enu, nav: NavigationConfig, stamp_ns: int = 0) -> msgs.
 
 class NavigationNode(Node):
     """``waypoints`` the mission at start (a :class:`~sarbot.msgs.WaypointList`, or None: wait for
-    ``operator/waypoints``); ``nav`` the navigation section; ``mission`` the rates."""
+    ``operator/waypoints``); ``nav`` the navigation section; ``mission`` the rates; ``state`` the
+    progress kept on disk (see the module; the node closes it)."""
 
     name = "navigation"
     subscribes = ("localization/pose", "perception/obstacles", "perception/traversability", "victims/reports",
@@ -67,7 +79,8 @@ class NavigationNode(Node):
     publishes = ("navigation/goal", "navigation/path", "navigation/grid", "mission/state")
 
     def __init__(self, waypoints: msgs.WaypointList | None = None, nav: NavigationConfig | None = None,
-                 mission: MissionConfig | None = None, camera_x_m: float = 0.0):
+                 mission: MissionConfig | None = None, camera_x_m: float = 0.0,
+                 state: NavigationState | None = None):
         self.nav_cfg = nav or NavigationConfig()
         m = mission or MissionConfig()
         self.period_s = 1.0 / m.navigation_rate_hz
@@ -89,6 +102,15 @@ class NavigationNode(Node):
         self._grid_at: int | None = None
         self._state_at: int | None = None
         self._state: tuple | None = None
+        self.state = state
+        self.resumed_at: int | None = None  # the waypoint index the mission resumed at (None: not resumed)
+        self._runs = 1
+        self._geo: list[tuple[float, float]] = []
+        self._list_no = 0  # lists begun: a new one is a change to write
+        self._saved_key: tuple | None = None
+        self._saved_at: int | None = None
+        self._map_dirty = False
+        self._degraded = False
         if waypoints is not None:
             self.set_waypoints(waypoints)
 
@@ -122,7 +144,55 @@ class NavigationNode(Node):
         nav.planner.grid.set_fence(lo[0], lo[1], hi[0], hi[1])
         self.navigator = nav
         self.status_text = f"{len(nav.waypoints)} waypoints"
+        self._geo, self._list_no, self.resumed_at, self._runs = geo, self._list_no + 1, None, 1
+        if self.state is not None:
+            self._resume(nav, self.state.begin(geo))
         return True
+
+    # -- the progress on disk ----------------------------------------------------------------------
+    def _resume(self, nav: Navigator, held: Progress | None) -> None:
+        """Go on from ``held`` (the progress kept of this mission and list), if any: the waypoints done,
+        the map's evidence (when it is of this map's cell size)."""
+        if held is None:
+            return
+        n = len(nav.waypoints)
+        nav.tracker.index = min(held.index, n)
+        nav.tracker.skipped = [i for i in held.skipped if i < nav.tracker.index]
+        cell_m = self.nav_cfg.planner.resolution_m
+        kept = 0
+        if held.cells and held.cell_m == cell_m:
+            self._hits.update(held.cells)
+            on = [k for k, v in held.cells.items() if v >= self.min_hits]
+            if on:
+                nav.planner.grid.mark((np.array(on, dtype=float) + 0.5) * cell_m)
+            kept = len(on)
+        self.resumed_at, self._runs = nav.tracker.index, held.runs
+        where = (f"resumed at waypoint {nav.tracker.index + 1}/{n}" if nav.tracker.index < n
+                 else f"resumed with all {n} waypoints done")
+        self.status_text = where
+        print(f"sarbot: navigation node: {where} ({held.reached} reached, {len(nav.tracker.skipped)} given up before; "
+              f"{kept} map cells kept; start {held.runs})", file=sys.stderr, flush=True)
+
+    def _keep(self, now_ns: int) -> None:
+        """Write the progress when the waypoint changed, or the map did and ``grid_period_s`` has passed
+        since the last write; a failed write is said once (stderr, :meth:`status`) and retried at the next step."""
+        nav = self.navigator
+        if self.state is None or nav is None:
+            return
+        key = (self._list_no, nav.tracker.index, len(nav.tracker.skipped))
+        due = key != self._saved_key or self._degraded or (
+            self._map_dirty and (self._saved_at is None or now_ns - self._saved_at >= self.grid_ns - 1))
+        if not due:
+            return
+        ok = self.state.save(Progress(self._geo, nav.tracker.index, list(nav.tracker.skipped), dict(self._hits),
+                                      self.nav_cfg.planner.resolution_m, self._runs))
+        if ok:
+            self._saved_key, self._saved_at, self._map_dirty = key, now_ns, False
+        if ok == self._degraded:  # a change: say it once
+            self._degraded = not ok
+            text = (f"degraded, the mission progress is no longer kept on disk: {self.state.error}" if not ok
+                    else f"navigation state {self.state.path} written again")
+            print(f"sarbot: navigation node: {text}", file=sys.stderr, flush=True)
 
     def _pose_at(self, stamp_ns: int) -> msgs.Pose | None:
         if not self._poses:
@@ -161,6 +231,7 @@ class NavigationNode(Node):
             p = p[np.all(np.isfinite(p), axis=1)]
             for key in sorted(set(map(tuple, np.floor(p / cell_m).astype(np.int64).tolist()))):  # one hit per cell and frame
                 hit_now.add(key)
+                self._map_dirty = True
                 before = self._hits[key]
                 self._hits[key] = before + 1.0
                 if before < self.min_hits <= before + 1.0:  # (again) on the map
@@ -178,6 +249,7 @@ class NavigationNode(Node):
                 if n <= 0:
                     continue
                 self._hits[key] = max(n - self.miss_weight, 0.0)
+                self._map_dirty = True
                 if self._hits[key] < self.min_hits <= n:  # it was on the map: it leaves it
                     cleared.append((np.array(key, dtype=float) + 0.5) * cell_m)
         if cleared and nav is not None:
@@ -203,6 +275,8 @@ class NavigationNode(Node):
                 done_text = "all waypoints reached" if not skipped else f"all waypoints done, {skipped} given up"
                 res_status = done_text if res.done else (res.status if res.status != "no fix" else "")
             self.status_text = res_status or f"to waypoint {res.waypoint_index + 1}/{len(nav.waypoints)}"
+            if self.resumed_at == res.waypoint_index and not res.done and res_status in ("", "no pose yet"):
+                self.status_text = f"resumed at waypoint {res.waypoint_index + 1}/{len(nav.waypoints)}"
             if res.goal is not None:
                 out.append(("navigation/goal", res.goal))
             if res.replanned and res.path is not None:
@@ -219,10 +293,17 @@ class NavigationNode(Node):
             self._state, self._state_at = state, now
             out.append(("mission/state", msgs.MissionState(mode=mode, waypoint_index=index, waypoints_total=total,
                                                            done=done, estop=estop, status=self.status_text, stamp_ns=now)))
+        self._keep(now)
         return out
 
     def status(self) -> dict:
         nav = self.navigator
         return {"status": self.status_text, "counts": dict(self.counts),
                 "replans": nav.replans if nav else 0,
-                "occupied_cells": int(nav.planner.grid.occupied.sum()) if nav else 0}
+                "occupied_cells": int(nav.planner.grid.occupied.sum()) if nav else 0,
+                "state": "off" if self.state is None else (f"degraded: {self.state.error}" if self._degraded else "kept"),
+                "resumed_at": self.resumed_at}
+
+    def close(self) -> None:
+        if self.state is not None:
+            self.state.close()
