@@ -166,11 +166,11 @@ def test_the_nodes_give_the_reports_of_the_offline_tracking_evaluation(drive):
 
 # --- the state kept on disk (the live robot's) -------------------------------------------------
 
-def _state(path):
+def _state(path, **kw):
     from sarbot.victims.state import VictimsState, mission_identity
 
     nav = CFG.navigation
-    return VictimsState(path, mission_identity("robot", (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m), "field", 3))
+    return VictimsState(path, mission_identity("robot", (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m), "field", 3), **kw)
 
 
 def _reports(out):
@@ -203,7 +203,8 @@ def test_a_restarted_node_goes_on_with_the_same_victims_ids_and_a_later_clock(tm
 
 def test_a_node_whose_state_cannot_be_written_says_so_and_goes_on(tmp_path, capsys):
     path = tmp_path / "victims.db"
-    node = VictimsNode(CFG, CAMERA_X_M, detector=Scripted(), state=_state(path))
+    now = [0.0]  # the state's clock (s), for its backoff
+    node = VictimsNode(CFG, CAMERA_X_M, detector=Scripted(), state=_state(path, clock=lambda: now[0]))
     for k in range(3):
         feed(node, k, pose_at(k))
     pages = node.state._db.execute("PRAGMA page_count").fetchone()[0]
@@ -218,10 +219,15 @@ def test_a_node_whose_state_cannot_be_written_says_so_and_goes_on(tmp_path, caps
     assert [r.sightings for r in got] == list(range(4, k + 2))  # the reports still go out, one a frame
     err = capsys.readouterr().err
     assert err.count("degraded") == 1 and str(path) in err
+    assert node.state.failures == 1 and node.status()["unsaved"] == 1  # the next tries wait for the backoff
     node.state._db.execute("PRAGMA max_page_count = 1073741823")
     feed(node, k + 1, pose_at(k + 1))
+    assert node.status()["state"].startswith("degraded: ")  # 0.5 s not gone by yet
+    now[0] += node.state.RETRY_S
+    feed(node, k + 2, pose_at(k + 2))
     assert node.status()["state"] == "kept" and "written again" in capsys.readouterr().err
+    assert node.status()["unsaved"] == 0 and node.state.retried == 1
     node.close()
     from sarbot.victims.state import read_state
 
-    assert read_state(path)[1].tracks[0].hits == list(range(k + 2))  # what failed went with the next write
+    assert read_state(path)[1].tracks[0].hits == list(range(k + 3))  # what failed went with the next write

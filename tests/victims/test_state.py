@@ -203,7 +203,8 @@ def test_a_sigkill_at_any_moment_leaves_the_last_committed_update(tmp_path, seed
 def test_a_full_disk_degrades_the_writes_and_they_catch_up_once_there_is_room(tmp_path):
     path = tmp_path / "victims.db"
     a = tracker()
-    state = VictimsState(path, MISSION)
+    now = [0.0]  # the state's clock (s), for its backoff
+    state = VictimsState(path, MISSION, clock=lambda: now[0])
     run(a, range(10), state)
     pages = state._db.execute("PRAGMA page_count").fetchone()[0]
     state._db.execute(f"PRAGMA max_page_count = {pages}")  # SQLite's own "disk full" from here on
@@ -214,6 +215,10 @@ def test_a_full_disk_degrades_the_writes_and_they_catch_up_once_there_is_room(tm
             break
     assert not ok and "full" in state.error and str(path) in state.error
     state._db.execute("PRAGMA max_page_count = 1073741823")  # room again
+    fn += 1
+    a.update(fn, observations(fn), fn * NS)
+    assert not state.save(a, fn + 1, fn * NS, {}) and state.failures == 1  # not tried before the backoff's end
+    now[0] += state.RETRY_S
     for fn in range(fn + 1, fn + 3):
         a.update(fn, observations(fn), fn * NS)
         assert state.save(a, fn + 1, fn * NS, {})

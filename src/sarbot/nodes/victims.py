@@ -113,6 +113,7 @@ class VictimsNode(Node):
             self._pending = [("victims/reports", msgspec.structs.replace(r, snapshot=self._snapshots.get(r.victim_id, b"")))
                              for r in self.tracker.reports]
         self._degraded = False
+        self._clock_ns = 0  # the mission time of the last write tried
 
     # -- inputs ------------------------------------------------------------------------------
     def _remember(self, inbox: Inbox) -> None:
@@ -193,22 +194,32 @@ class VictimsNode(Node):
 
     def _keep(self, clock_ns: int) -> None:
         """Write the state (before the frame's reports go out); a failed write is reported once (stderr,
-        :meth:`status`) and the node goes on: what was not written goes with the next write."""
+        :meth:`status`) and the node goes on: what was not written stays in memory and goes with the
+        next write that goes through (tried again at later frames, with the state's backoff)."""
         if self.state is None:
             return
+        self._clock_ns = clock_ns
         ok = self.state.save(self.tracker, self.frame_no, clock_ns, self._snapshots)
+        self._said(ok)
+
+    def _said(self, ok: bool) -> None:
         if ok == self._degraded:  # a change: say it once
             self._degraded = not ok
-            text = (f"degraded, the victims are no longer kept on disk: {self.state.error}" if not ok
-                    else f"victims state {self.state.path} written again")
+            text = (f"degraded, the victims are kept in memory only: {self.state.error}" if not ok
+                    else f"victims state {self.state.path} written again, nothing kept in memory only")
             print(f"sarbot: victims node: {text}", file=sys.stderr, flush=True)
 
     def status(self) -> dict:
         st = "off" if self.state is None else (f"degraded: {self.state.error}" if self._degraded else "kept")
-        return {**self.counts, "victims": len(self.tracker.reports), "last_error": self.last_error,
-                "last_ms": round(self.last_ms, 1), "state": st}
+        out = {**self.counts, "victims": len(self.tracker.reports), "last_error": self.last_error,
+               "last_ms": round(self.last_ms, 1), "state": st}
+        if self.state is not None:
+            out["unsaved"] = len(self.state.unsaved(self.tracker, self._snapshots))
+        return out
 
     def close(self) -> None:
         self.detector.close()
         if self.state is not None:
+            if self._degraded:  # a last try for what is kept in memory only
+                self._said(self.state.save(self.tracker, self.frame_no, self._clock_ns, self._snapshots, force=True))
             self.state.close()

@@ -194,8 +194,16 @@ class VictimsState:
     (and :attr:`warning` when its ids could not be carried over), :attr:`error` the last write's
     failure ("" when the file is up to date)."""
 
-    def __init__(self, path: str | Path, mission: dict, *, fresh: bool = False):
+    RETRY_S = 0.5  # after a failed write the next try waits this long, doubled at each failure up to RETRY_MAX_S
+    RETRY_MAX_S = 8.0
+
+    def __init__(self, path: str | Path, mission: dict, *, fresh: bool = False, clock=time.monotonic):
         self.path = Path(path)
+        self._clock = clock
+        self._backoff_s = 0.0
+        self._next_try = 0.0
+        self.failures = 0  # failed writes since the last one that went through
+        self.retried = 0  # writes that went through after a failure (each took everything that was due)
         self.mission = json.loads(json.dumps(mission))  # as the file will give it back (lists, not tuples)
         self.kept_aside: Path | None = None
         self.warning = ""  # what ``fresh`` could not carry over
@@ -289,25 +297,22 @@ class VictimsState:
 
     def _transaction(self, work) -> None:
         db = self._db
+        if db.in_transaction:  # a rollback that failed before (a full disk)
+            db.execute("ROLLBACK")
         db.execute("BEGIN IMMEDIATE")
         try:
             work(db)
             db.execute("COMMIT")
         except BaseException:
             if db.in_transaction:
-                db.execute("ROLLBACK")
+                try:
+                    db.execute("ROLLBACK")
+                except sqlite3.Error:
+                    pass  # tried again before the next transaction
             raise
 
     # -- writing ---------------------------------------------------------------------------------
-    def save(self, tracker: VictimTracker, frame_no: int, clock_ns: int, snapshots: dict[int, bytes]) -> bool:
-        """Keep what changed in the tracker's reported tracks since the last save, with the next frame
-        number ``frame_no`` and the mission time ``clock_ns`` (ns), in one transaction; nothing when no
-        reported track changed. False (and :attr:`error` says why) when the write failed: what was not
-        written stays due and goes with the next save. A file found broken is kept aside (``FILE.broken``)
-        and a new one gets the whole state."""
-        if self._db is None:
-            self.error = self.error or "closed"
-            return False
+    def _due(self, tracker: VictimTracker, snapshots: dict[int, bytes]) -> list:
         due = []
         for t in tracker.tracks:
             if not t.reported:
@@ -317,8 +322,29 @@ class VictimsState:
             if w is not None and w.n_obs == len(t.east) and len(w.hits) == len(t.hits) and w.snapshot is snap:
                 continue
             due.append((t, w, snap))
+        return due
+
+    def unsaved(self, tracker: VictimTracker, snapshots: dict[int, bytes]) -> list[int]:
+        """The ids of the reported tracks whose latest state is not on disk yet (kept in memory, due)."""
+        return [t.id for t, _, _ in self._due(tracker, snapshots)]
+
+    def save(self, tracker: VictimTracker, frame_no: int, clock_ns: int, snapshots: dict[int, bytes], *,
+             force: bool = False) -> bool:
+        """Keep what changed in the tracker's reported tracks since the last save, with the next frame
+        number ``frame_no`` and the mission time ``clock_ns`` (ns), in one transaction; nothing when no
+        reported track changed. False (and :attr:`error` says why) when the write failed: what was not
+        written stays due (in memory) and goes with the next save that goes through. After a failure
+        the next try waits :attr:`RETRY_S`, doubled at each failure up to :attr:`RETRY_MAX_S` (a save
+        called before then returns False at once; ``force`` tries anyway). A file found broken is kept
+        aside (``FILE.broken``) and a new one gets the whole state."""
+        if self._db is None:
+            self.error = self.error or "closed"
+            return False
+        due = self._due(tracker, snapshots)
         if not due:
             return True
+        if self.error and not force and self._clock() < self._next_try:
+            return False
 
         def write(db):
             for t, w, snap in due:
@@ -340,12 +366,17 @@ class VictimsState:
             self._transaction(write)
         except (sqlite3.Error, OSError) as err:
             self.error = f"victims state {self.path}: {err}"
+            self.failures += 1
+            self._backoff_s = min(self.RETRY_MAX_S, self._backoff_s * 2 if self._backoff_s else self.RETRY_S)
+            self._next_try = self._clock() + self._backoff_s
             if isinstance(err, sqlite3.DatabaseError) and not isinstance(err, sqlite3.OperationalError):
                 self._start_over()  # the file itself is broken: keep it aside, write everything anew next time
             return False
         for t, w, snap in due:
             self._written[t.id] = _Written(len(t.east), set(t.hits), snap)
-        self.error = ""
+        if self.error:
+            self.retried += 1
+        self.error, self.failures, self._backoff_s = "", 0, 0.0
         return True
 
     def _start_over(self) -> None:
