@@ -125,7 +125,10 @@ def test_robot_killed_and_restarted_goes_on_with_the_same_victims(tmp_path):
 
     for vid, row in before.items():
         now = after[vid]
-        assert (now["first_seen_ns"], now["kind"]) == (row["first_seen_ns"], row["kind"]) and now["sightings"] >= row["sightings"]
+        assert now["first_seen_ns"] == row["first_seen_ns"] and now["sightings"] >= row["sightings"]
+        # the kind is the one seen most: new sightings may change it (the restarted robot drives on the map
+        # it kept, so it does not see the first frames again as they were)
+        assert now["kind"] == row["kind"] or now["sightings"] > row["sightings"], (row, now)
         assert person(row) is None or person(now) == person(row), (row, now)
     found = {v: person(after[v]) for v in after}
     print(f"the person of each victim after the restart: {found}")

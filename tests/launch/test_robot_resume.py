@@ -119,3 +119,38 @@ def test_robot_killed_after_a_waypoint_resumes_there_with_the_same_victims(tmp_p
         assert min(math.hypot(after[v]["east_m"] - after[k]["east_m"], after[v]["north_m"] - after[k]["north_m"])
                    for k in ids) > gate, v
     assert sorted(r["victim_id"] for r in rep["victim_reports"]) == sorted(after)
+
+
+def test_a_broken_navigation_state_is_said_in_one_line_and_kept_aside(tmp_path):
+    import io
+
+    from sarbot.launch.robot import open_navigation_state
+    from sarbot.mission import MissionSpec
+
+    victims = tmp_path / "robot-victims.db"
+    beside(victims).write_text("not a database\n" * 300)
+    log = io.StringIO()
+    st = open_navigation_state(MissionSpec("field", 3), Config(), str(victims), log=log)
+    try:
+        line = log.getvalue()
+        assert len(line.strip().splitlines()) == 1 and "Traceback" not in line
+        assert f"{beside(victims)} is not a usable sarbot navigation state (not readable: file is not a database)" in line
+        assert "starting afresh" in line and st.held is None and Path(f"{beside(victims)}.broken").is_file()
+    finally:
+        st.close()
+    assert open_navigation_state(MissionSpec("field", 3), Config(), "", log=log) is None
+
+
+def test_a_navigation_state_another_robot_holds_stops_the_robot_with_one_line(tmp_path, capsys):
+    from sarbot.cli import main
+    from sarbot.navigation.progress import NavigationState
+
+    victims = tmp_path / "robot-victims.db"
+    held = NavigationState(beside(victims), {})
+    try:
+        assert main(["robot", "--listen", "tcp/127.0.0.1:1", "--victims-state", str(victims)]) == 2
+    finally:
+        held.close()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "Traceback" not in "\n".join(err) and len([e for e in err if "error" in e.lower() or "in use" in e]) == 1
+    assert f"navigation state {beside(victims)} is in use by another robot process" in err[-1]
