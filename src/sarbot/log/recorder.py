@@ -250,13 +250,11 @@ class Recorder:
         if not isinstance(msg, typ):
             raise TypeError(f"topic {topic} carries {typ.__name__}, got {type(msg).__name__}")
         with self._lock:
-            if self.closed or self.state in ("closed", "stopped") or (self.state == "thinned" and topic in THINNED_TOPICS):
-                self.dropped += 1
+            if self._dropping(topic):
                 return
         data = msgs.encode(msg)
         with self._lock:
-            if self.closed or self.state in ("closed", "stopped"):
-                self.dropped += 1
+            if self._dropping(topic):
                 return
             channel = sarbot_channel(topic)
             if not self._write(channel, MSGPACK, lossless_schema(typ), {"sarbot_topic": topic}, msg.stamp_ns, data):
@@ -276,6 +274,14 @@ class Recorder:
             if now - self._last_flush >= self.flush_every_s:
                 self._flush_chunk()
                 self._last_flush = now
+
+    def _dropping(self, topic: str) -> bool:
+        """Whether ``topic``'s message is left out (counted in :attr:`dropped` while degraded; after a
+        normal :meth:`close` it is not counted: the run is over). Under the lock."""
+        if self.state in ("closed", "stopped") or (self.state == "thinned" and topic in THINNED_TOPICS):
+            self.dropped += 1
+            return True
+        return self.closed
 
     def _flush_chunk(self) -> None:
         if self._guarded(self._writer.flush):
