@@ -10,7 +10,8 @@ import pytest
 
 from sarbot.evaluation.detection import draw_curve, evaluate
 from sarbot.msgs import Detection
-from sarbot.victims.data import ClassMap, DatasetSource, read_yolo_dataset
+from sarbot.victims.data import ClassMap, DatasetSource
+from sarbot.victims.formats import load_dataset
 
 
 class Scripted:
@@ -48,7 +49,7 @@ def real(tmp_path):
         _yolo(0, 100, 100, 90, 100) + _yolo(2, 400, 100, 60, 200),
         "",
     ])
-    return read_yolo_dataset(DatasetSource(root, None, ClassMap.parse("Fall-Action=victim,Sit=ignore,Stand=standing")))
+    return load_dataset(DatasetSource(root, None, ClassMap.parse("Fall-Action=victim,Sit=ignore,Stand=standing")))
 
 
 def test_a_victim_is_found_by_any_lying_kind_and_not_by_a_standing_box(real):
@@ -92,6 +93,6 @@ def test_sim_classes_keep_their_rules(tmp_path):
     """A sim export's classes (no map): found by any kind, the kind only in kind_right, as the sim figures are quoted."""
     root = _dataset(tmp_path / "sim", [_yolo(0, 100, 200, 200, 60)])
     (root / "classes.txt").write_text("head-left\nhead-right\nother-pose\nstanding\n")
-    r = evaluate(Scripted([[Detection("other-pose", 100, 200, 200, 60, 0.9)]]), read_yolo_dataset(root))
+    r = evaluate(Scripted([[Detection("other-pose", 100, 200, 200, 60, 0.9)]]), load_dataset(root))
     assert r["per_class"]["head-left"]["recall"] == 1.0 and r["per_class"]["head-left"]["kind_right"] == 0.0
     assert set(r["per_class"]) == {"head-left", "head-right", "other-pose", "standing"}

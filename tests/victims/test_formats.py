@@ -9,7 +9,9 @@ import cv2
 import numpy as np
 import pytest
 
-from sarbot.victims.data import IGNORE, SARBOT_CLASSES, SIM_CLASSES, ClassMap, DatasetSource, read_yolo_dataset
+from sarbot.victims.data import IGNORE, SARBOT_CLASSES, SIM_CLASSES, ClassMap, DatasetSource
+from sarbot.victims.data import read_yolo_dataset as data_read_yolo
+from sarbot.victims.formats import load_dataset
 from sarbot.victims.formats import detect_format, read_dataset, sources
 
 
@@ -158,8 +160,10 @@ def test_yolo_with_a_class_map_and_names_the_datasets_lack(tmp_path):
     root = make_yolo_dataset(tmp_path / "ds", n_images=2, seed=1)  # classes head-left, head-right
     (root / "classes.txt").write_text("Fall-Action\nStand\n")
     (src,) = sources([str(root)], None, "Fall-Action=victim,Stand=standing")
-    ds = read_yolo_dataset(src)  # the YOLO reader hands a mapped source on
-    plain = read_yolo_dataset(root)
+    ds = load_dataset(src)  # a mapped source through its map
+    with pytest.raises(ValueError, match="load_dataset"):
+        data_read_yolo(src)  # the plain YOLO reader does not take one: it would ignore the map
+    plain = load_dataset(root)
     assert ds.classes == [*SARBOT_CLASSES, IGNORE]
     assert [[ds.classes[b.cls] for b in im.boxes] for im in ds.images] == \
         [[{"Fall-Action": "victim", "Stand": "standing"}[plain.classes[b.cls]] for b in im.boxes] for im in plain.images]
@@ -182,7 +186,7 @@ def _as_voc(yolo: Path, root: Path, names: dict[int, str]) -> Path:
     """A YOLO dataset written again as Pascal VOC (Annotations/, JPEGImages/) with other class names."""
     import shutil
 
-    ds = read_yolo_dataset(yolo)
+    ds = load_dataset(yolo)
     (root / "Annotations").mkdir(parents=True)
     (root / "JPEGImages").mkdir()
     for im in ds.images:
@@ -202,7 +206,7 @@ def test_cascade_trainer_on_voc_with_a_map_leaves_unknown_orientations_out(synth
                "--classes", "head-left", "--width", "24", "--height", "8", "--stages", "1", "--num-neg", "50",
                "--features", "100", "--max-weak", "2", "--jobs", "1", "--json"])
     captured = capsys.readouterr()
-    n_victims = sum(b.cls == 1 for im in read_yolo_dataset(synth_dataset).images for b in im.boxes)
+    n_victims = sum(b.cls == 1 for im in load_dataset(synth_dataset).images for b in im.boxes)
     assert rc == 0 and out.is_file()
     assert f"voc: {n_victims} victim boxes not used" in captured.err
     plain = tmp_path / "p.xml"
@@ -255,7 +259,7 @@ def test_the_real_validation_set_through_its_class_map():
     if not root.is_dir():
         pytest.skip(f"real photos not found at {root} (set SARBOT_SHARED)")
     (src,) = sources([str(root)], None, "Fall-Action=victim,Sit=ignore,Stand=standing")
-    ds = read_yolo_dataset(src)
+    ds = load_dataset(src)
     kinds = [ds.classes[b.cls] for im in ds.images for b in im.boxes]
     assert len(ds.images) == 416 and (kinds.count("victim"), kinds.count(IGNORE), kinds.count("standing")) == (101, 152, 165)
     across = [b for im in ds.images for b in im.boxes if ds.classes[b.cls] == "victim" and b.w >= 1.3 * b.h]

@@ -63,7 +63,7 @@ def _train(args: argparse.Namespace) -> int:
 
     from sarbot.config import VictimsTrainConfig, load_config
     from sarbot.victims.cascade.train import train_cascade, training_data
-    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.formats import load_dataset
 
     ck = _checks()
     cfg = load_config(args.config).victims.train
@@ -81,7 +81,7 @@ def _train(args: argparse.Namespace) -> int:
         raise ValueError(f"--out {out}: its checkpoint {ckpt} is a file, not a folder; expected none there, or the folder "
                          "a stopped run left")
     args.dataset = _sources(args, args.dataset)
-    datasets = [read_yolo_dataset(p) for p in args.dataset]
+    datasets = [load_dataset(p) for p in args.dataset]
     classes = [c for c in args.classes.split(",")] if args.classes is not None else None
     mirror = [c for c in args.mirror_classes.split(",")] if args.mirror_classes is not None else None
     for ds in datasets:
@@ -393,7 +393,7 @@ def _detect(args: argparse.Namespace) -> int:
 def _eval(args: argparse.Namespace) -> int:
     from sarbot.config import load_config
     from sarbot.evaluation.detection import draw_curve, evaluate
-    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.formats import load_dataset
     from sarbot.victims.detect.priors import dataset_priors
 
     ck = _checks()
@@ -402,7 +402,7 @@ def _eval(args: argparse.Namespace) -> int:
     full = load_config(args.config)
     cfg = full.victims
     (source,) = _sources(args, [args.dataset])
-    ds = read_yolo_dataset(source)
+    ds = load_dataset(source)
     if args.stereo and source.format not in (None, "yolo"):
         raise ValueError(f"--stereo: needs a sim export (YOLO layout with right/ and calib.yaml); {args.dataset} is {source.format}")
     images = ds.images[:args.limit] if args.limit else ds.images

@@ -235,15 +235,14 @@ def check_yolo_dataset(root: str | Path, headers: bool = True) -> CheckedLayout:
 
 def read_yolo_dataset(root: str | Path) -> YoloDataset:
     """Read a YOLO-layout dataset (see the module doc); a :class:`DatasetSource` with a format, class map
-    or profile is read by :func:`sarbot.victims.formats.read_dataset` instead. Raises ``ValueError`` naming the folder, file or
+    or profile is refused: :func:`sarbot.victims.formats.load_dataset` reads every kind. Raises ``ValueError`` naming the folder, file or
     line on a wrong layout (no images/ or labels/, a label file of no image), an unreadable image, an
     unreadable or malformed classes.txt (a name twice) or label line: not five fields, a class that is
     not a whole number >= 0 (or not in classes.txt), a coordinate that is not a finite number, a box of
     no size or outside the image (more than :data:`EDGE_TOLERANCE` past an edge)."""
     if isinstance(root, DatasetSource) and root.mapped:
-        from sarbot.victims.formats import read_dataset
-
-        return read_dataset(root)
+        raise ValueError(f"dataset {root}: it has a format, class map or profile; read it with "
+                         "sarbot.victims.formats.load_dataset")
     layout = check_yolo_dataset(root, headers=False)
     ds = YoloDataset(layout.root, layout.classes)
     for p in layout.images:

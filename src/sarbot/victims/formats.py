@@ -37,6 +37,7 @@ from sarbot.victims.data import (
     LabelledImage,
     YoloDataset,
     check_yolo_dataset,
+    read_yolo_dataset,
 )
 
 FORMATS = ("yolo", "voc", "coco")
@@ -82,8 +83,6 @@ def read_raw(root: str | Path, fmt: str | None = None) -> tuple[str, Path, _Raw]
 
 
 def _read_yolo_raw(root: Path) -> _Raw:
-    from sarbot.victims.data import read_yolo_dataset
-
     layout = check_yolo_dataset(root, headers=False)
     ds = read_yolo_dataset(root)
     names = layout.classes or [str(i) for i in range(max((b.cls for im in ds.images for b in im.boxes), default=-1) + 1)]
@@ -271,6 +270,14 @@ def read_dataset(source: DatasetSource | str | Path) -> YoloDataset:
             out.append(Box(classes.index(t), x0, y0, x1, y1))
         ds.images.append(LabelledImage(path, w, h, tuple(out)))
     return ds
+
+
+def load_dataset(source: DatasetSource | str | Path) -> YoloDataset:
+    """Any dataset a command is given: a plain YOLO folder as it is (:func:`sarbot.victims.data.read_yolo_dataset`),
+    one with a format, class map or profile through :func:`read_dataset`."""
+    if isinstance(source, DatasetSource) and source.mapped:
+        return read_dataset(source)
+    return read_yolo_dataset(source)
 
 
 def class_names(source: DatasetSource | str | Path) -> set[str]:

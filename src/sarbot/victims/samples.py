@@ -25,7 +25,7 @@ def verifier_samples(job):
     stereo-guided, HOG patch (w, h), context, classes (comma-separated or None), network ONNX or
     None, the heat network boxes start at). Returns (root, features, labels, box targets, counts)."""
     from sarbot.config import load_config
-    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.formats import load_dataset
     from sarbot.victims.detect import VictimDetector
     from sarbot.victims.detect.priors import dataset_priors
     from sarbot.victims.detect.stages import LyingCascade, Network
@@ -40,7 +40,7 @@ def verifier_samples(job):
         lc = cfg.lying_cascade.model_copy(update={"model": cascade or cfg.lying_cascade.model, "stages": stages,
                                                   "min_neighbors": min_neighbors})
         source = LyingCascade(lc, cfg.search)
-    ds = read_yolo_dataset(root)
+    ds = load_dataset(root)
     priors = dataset_priors(Path(root), full, VictimDetector([source], cfg.stereo), ds.images) if stereo else None
     t0 = time.perf_counter()
     ids = tuple(ds.class_ids(classes.split(","))) if classes else None

@@ -56,12 +56,12 @@ def load_frames(roots: list[Path], every: int = 1, min_box_px: float = 6.0, log=
     input px are dropped (too small to learn). Classes are mapped by name, so a
     dataset whose classes.txt orders them differently is read right; a dataset
     without one of :data:`CLASSES` in its classes.txt is an error."""
-    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.formats import load_dataset
 
     W, H = INPUT_SIZE
     imgs, boxes = [], []
     for k, root in enumerate(roots):
-        ds = read_yolo_dataset(root)
+        ds = load_dataset(root)
         names = ds.classes or list(CLASSES)
         unknown = [n for n in names if n not in CLASSES]
         if unknown:

@@ -182,13 +182,13 @@ def collect(roots: list[Path], network, threshold: float = 0.1, jitter: int = 3,
     loosely placed copies of each labelled person's box and ``background`` random boxes per frame
     (:func:`random_boxes`; labelled by overlap like the rest). ``network``: a
     :class:`~sarbot.victims.learned.cnn.CnnDetector`. Frames are used at 640 × 480."""
-    from sarbot.victims.data import read_yolo_dataset
+    from sarbot.victims.formats import load_dataset
 
     rng = np.random.default_rng(seed)
     parts = []
     t0 = time.perf_counter()
     for k, root in enumerate(roots):
-        ds = read_yolo_dataset(root)
+        ds = load_dataset(root)
         names = ds.classes or list(CLASSES[1:])
         unknown = [n for n in names if n not in CLASSES[1:]]
         if unknown:
