@@ -193,7 +193,11 @@ class NavigationState:
             if _in_use(err):
                 raise StateError(f"navigation state {self.path} is in use by another robot process ({err})") from None
             why = str(err) if isinstance(err, ValueError) else f"not readable: {err}"
-            broken = self._set_aside(".broken")
+            try:
+                broken = self._set_aside(".broken")
+            except OSError as err2:
+                raise StateError(f"navigation state {self.path} is not usable ({why}) and cannot be kept aside "
+                                 f"({err2})") from None
             self.notice = (f"{self.path} is not a usable sarbot navigation state ({why}): kept as {broken}, "
                            "starting afresh")
             found = None
