@@ -161,8 +161,8 @@ class NavigationNode(Node):
         cell_m = self.nav_cfg.planner.resolution_m
         kept = 0
         if held.cells and held.cell_m == cell_m:
-            self._hits.update(held.cells)
-            on = [k for k, v in held.cells.items() if v >= self.min_hits]
+            self._hits.update(held.cells)  # added to what came before the list (nothing, in a new process)
+            on = [k for k in held.cells if self._hits[k] >= self.min_hits]
             if on:
                 nav.planner.grid.mark((np.array(on, dtype=float) + 0.5) * cell_m)
             kept = len(on)
