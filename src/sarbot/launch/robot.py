@@ -259,8 +259,10 @@ def open_navigation_state(spec: MissionSpec, cfg: Config, victims_path: str | No
                                                            spec.scenario, spec.seed), fresh=fresh)
     h = state.held
     if state.notice:
-        what = state.notice
-    elif h is not None:
+        if log:
+            print(f"sarbot robot: {state.notice}", file=log, flush=True)
+        return state
+    if h is not None:
         what = (f"holds waypoint {min(h.index + 1, len(h.waypoints))}/{len(h.waypoints)} ({h.reached} reached, "
                 f"{len(h.skipped)} given up) and {len(h.cells)} map cells; resumed if the mission's list is the same")
     else:

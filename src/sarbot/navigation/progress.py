@@ -163,7 +163,7 @@ class NavigationState:
     """The navigation state file at ``path`` for ``mission`` (a JSON-able dict; see the module).
 
     After opening, :attr:`held` is what the file held (None when new, ``fresh`` or broken),
-    :attr:`notice` a line on what was done at opening ("" when nothing needs saying), :attr:`kept_aside`
+    :attr:`notice` a line, naming the file, on what was done at opening ("" when nothing needs saying), :attr:`kept_aside`
     the old file's new name. :meth:`begin` with the mission's waypoint list returns the progress to
     resume from (or None); :attr:`resumed` keeps it. :attr:`error` is the last write's failure ("" when
     the file is up to date)."""
@@ -184,7 +184,7 @@ class NavigationState:
         if fresh and self._exists():
             self._refuse_if_in_use()
             self.kept_aside = self._set_aside(".old")
-            self.notice = f"a new mission (--fresh: the old state kept as {self.kept_aside})"
+            self.notice = f"navigation state {self.path}: a new mission (--fresh: the old state kept as {self.kept_aside})"
         try:
             self._db = _connect(self.path)
             found = _read(self._db)
@@ -198,8 +198,8 @@ class NavigationState:
             except OSError as err2:
                 raise StateError(f"navigation state {self.path} is not usable ({why}) and cannot be kept aside "
                                  f"({err2})") from None
-            self.notice = (f"{self.path} is not a usable sarbot navigation state ({why}): kept as {broken}, "
-                           "starting afresh")
+            self.notice = (f"navigation state {self.path} is not a usable sarbot navigation state ({why}): kept as "
+                           f"{broken}, starting afresh")
             found = None
             self._open_new()
         if found is not None:
