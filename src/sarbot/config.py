@@ -332,8 +332,10 @@ class SafetyConfig(Section):
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
     # every reported victim is an obstacle disc of this radius round its report for the safety layer
     # too (a body lying flat is below the roughness, so stereo does not stop the robot before it; field
-    # seed 1: turning round a keep-out disc the robot drove onto a supine victim)
-    person_clearance_m: float = Field(0.8, ge=0.0)
+    # seed 1: turning round a keep-out disc the robot drove onto a supine victim); 1.2 m: half a body
+    # (0.85 m) and some of the report's error (0.6-1.2 m mean) — with 0.8 m the robot's corner touched
+    # a body's end 1.4 m from its report (field 21)
+    person_clearance_m: float = Field(1.2, ge=0.0)
 
 
 class ControlConfig(Section):
@@ -368,7 +370,8 @@ class PlannerConfig(Section):
     lookahead_m: float = Field(1.5, gt=0.0)
     replan_period_s: float = Field(1.0, gt=0.0)
     size_m: float = Field(80.0, gt=0.0)
-    victim_clearance_m: float = Field(1.0, ge=0.0)
+    # the path keeps this round each reported victim (plus inflate_m): 1.5 m, the safety disc's 1.2 m and more
+    victim_clearance_m: float = Field(1.5, ge=0.0)
     # paths stay within this of the box of the waypoints and the start (a geofence): round a wall's
     # end, A* took the robot out of the site (passages seeds 12 and 1, with 10 m here)
     geofence_margin_m: float = Field(5.0, gt=0.0)

@@ -116,18 +116,19 @@ def test_a_reported_victim_ahead_stops_the_robot_though_stereo_sees_nothing():
     cfg = ControlConfig()
     node = ControlNode(cfg, "weighted-sum")
     box = _inputs(0)
-    box.put("victims/reports", msgs.VictimReport(victim_id=4, kind="head-left", east_m=2.0, north_m=0.1, lat_deg=0.0,
+    box.put("victims/reports", msgs.VictimReport(victim_id=4, kind="head-left", east_m=2.4, north_m=0.1, lat_deg=0.0,
                                                  lon_deg=0.0, confidence=0.9, first_seen_ns=0, last_seen_ns=0,
                                                  sightings=3, stamp_ns=0))
     motor, _ = _cmds(node.step(0, box))
-    # the disc's near edge is 2.0 - 0.8 = 1.2 m ahead: the cap is sqrt(2 a (1.2 - stop)) at most
-    cap = math.sqrt(2 * cfg.safety.decel_mps2 * (2.0 - cfg.safety.person_clearance_m - cfg.safety.stop_distance_m))
+    # the disc's near edge is 2.4 - 1.2 = 1.2 m ahead: the cap is sqrt(2 a (1.2 - stop)) at most
+    cap = math.sqrt(2 * cfg.safety.decel_mps2 * (2.4 - cfg.safety.person_clearance_m - cfg.safety.stop_distance_m))
+    assert cap > 0
     assert motor.v_mps <= cap + 1e-6 and "remembered obstacle" in motor.reason
     free, _ = _cmds(ControlNode(cfg, "weighted-sum").step(0, _inputs(0)))
     assert free.v_mps > motor.v_mps + 0.2
     # the same victim 3 m to the side does not slow it
     box = _inputs(NS // 10)
-    box.put("victims/reports", msgs.VictimReport(victim_id=4, kind="head-left", east_m=2.0, north_m=3.0, lat_deg=0.0,
+    box.put("victims/reports", msgs.VictimReport(victim_id=4, kind="head-left", east_m=2.4, north_m=3.0, lat_deg=0.0,
                                                  lon_deg=0.0, confidence=0.9, first_seen_ns=0, last_seen_ns=0,
                                                  sightings=4, stamp_ns=NS // 10))
     motor, _ = _cmds(node.step(NS // 10, box))
