@@ -39,12 +39,18 @@ def _limit(limit: int):
 
 
 def test_a_robot_on_a_full_disk_goes_on_and_its_state_catches_up_when_there_is_room(tmp_path):
-    proc = _robot(tmp_path, "--time-limit", "12", "--report", "report.json", preexec_fn=_limit(64 * 1024))
-    lines, t0, lifted = [], time.monotonic(), None
+    proc = _robot(tmp_path, "--time-limit", "16", "--report", "report.json", preexec_fn=_limit(64 * 1024))
+    lines, t0, lifted, full = [], time.monotonic(), None, set()
     try:
         for line in proc.stderr:
             lines.append(line)
-            if "victims node: degraded" in line and lifted is None:
+            if "victims node: degraded" in line:
+                full.add("victims")
+            if "recorder run.mcap: degraded" in line:
+                full.add("recorder")
+            # room again once both writers met the full disk (the recorder writes whole chunks, so it may
+            # meet it after the victims state does)
+            if full == {"victims", "recorder"} and lifted is None:
                 resource.prlimit(proc.pid, resource.RLIMIT_FSIZE, (resource.RLIM_INFINITY, resource.RLIM_INFINITY))
                 lifted = time.monotonic()
             if "written again" in line and lifted is not None:

@@ -108,7 +108,9 @@ def test_station_restarted_mid_mission_shows_the_same_victims(browser, tmp_path)
             if a["sightings"] == b["sightings"]:
                 assert off < 0.03 and a["last_seen_ns"] == b["last_seen_ns"], (b, a)
             else:
-                assert a["sightings"] > b["sightings"] and a["last_seen_ns"] > b["last_seen_ns"] and off < 1.0, (b, a)
+                # refined by the sightings since (reports err by 0.6-1.2 m on average): still the same person,
+                # within the match radius of the report it was
+                assert a["sightings"] > b["sightings"] and a["last_seen_ns"] > b["last_seen_ns"] and off < 2.0, (b, a)
             assert a["decision"] == b["decision"], (b, a)
             text = page.locator(f".victim[data-id='{i}']").inner_text()
             assert f"#{i} {a['kind']}" in text and ("confirmed" in text) == (i == vid), text
