@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import sqlite3
 import time
 import zlib
@@ -32,6 +31,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from sarbot import statefile
 
 APPLICATION_ID = 0x534E5653  # "SNVS" in the SQLite header: a sarbot navigation state
 SCHEMA_VERSION = 1
@@ -95,25 +96,6 @@ def decode_cells(count: int, keys: bytes, vals: bytes) -> dict[tuple[int, int], 
         raise ValueError("the map holds weights that are not finite and > 0")
     k = k.reshape(-1, 2)
     return {(int(a), int(b)): float(w) for (a, b), w in zip(k, v)}
-
-
-def _connect(path: Path) -> sqlite3.Connection:
-    db = sqlite3.connect(str(path), isolation_level=None, timeout=0.0, check_same_thread=False)
-    try:
-        db.execute("PRAGMA locking_mode=EXCLUSIVE")  # one robot process on the file; the lock is the OS's
-        db.execute("PRAGMA journal_mode=WAL")
-        db.execute("PRAGMA synchronous=FULL")
-        db.execute("BEGIN IMMEDIATE")  # takes the lock now, not at the first write
-        db.execute("COMMIT")
-    except BaseException:
-        db.close()
-        raise
-    return db
-
-
-def _in_use(err: Exception) -> bool:
-    text = str(err)
-    return isinstance(err, sqlite3.OperationalError) and ("locked" in text or "busy" in text)
 
 
 def _read(db: sqlite3.Connection) -> tuple[dict, Progress] | None:
@@ -181,20 +163,20 @@ class NavigationState:
         self._db: sqlite3.Connection | None = None
         if not self.path.parent.is_dir():
             raise StateError(f"navigation state {self.path}: directory {self.path.parent} does not exist")
-        if fresh and self._exists():
+        if fresh and statefile.exists(self.path):
             self._refuse_if_in_use()
-            self.kept_aside = self._set_aside(".old")
+            self.kept_aside = statefile.set_aside(self.path, ".old")
             self.notice = f"navigation state {self.path}: a new mission (--fresh: the old state kept as {self.kept_aside})"
         try:
-            self._db = _connect(self.path)
+            self._db = statefile.connect(self.path)
             found = _read(self._db)
         except (sqlite3.Error, ValueError) as err:
             self.close()
-            if _in_use(err):
+            if statefile.in_use(err):
                 raise StateError(f"navigation state {self.path} is in use by another robot process ({err})") from None
             why = str(err) if isinstance(err, ValueError) else f"not readable: {err}"
             try:
-                broken = self._set_aside(".broken")
+                broken = statefile.set_aside(self.path, ".broken")
             except OSError as err2:
                 raise StateError(f"navigation state {self.path} is not usable ({why}) and cannot be kept aside "
                                  f"({err2})") from None
@@ -208,33 +190,19 @@ class NavigationState:
             self._create()
 
     # -- files -----------------------------------------------------------------------------------
-    def _exists(self) -> bool:
-        return self.path.exists() or Path(f"{self.path}-wal").exists()
-
     def _refuse_if_in_use(self) -> None:
         try:
-            _connect(self.path).close()
+            statefile.connect(self.path).close()
         except sqlite3.Error as err:
-            if _in_use(err):
+            if statefile.in_use(err):
                 raise StateError(f"navigation state {self.path} is in use by another robot process ({err})") from None
-
-    def _set_aside(self, suffix: str) -> Path:
-        """Rename the file (and its WAL, which goes with it) to ``FILE<suffix>``, replacing an earlier one."""
-        aside = self.path.with_name(self.path.name + suffix)
-        for ext in ("", "-wal", "-shm"):
-            src, dst = Path(f"{self.path}{ext}"), Path(f"{aside}{ext}")
-            if dst.exists():
-                dst.unlink()
-            if src.exists():
-                os.replace(src, dst)
-        return aside
 
     def _tables(self) -> set[str]:
         return {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
 
     def _open_new(self) -> None:
         try:
-            self._db = _connect(self.path)
+            self._db = statefile.connect(self.path)
             if not self._tables():
                 self._create()
         except sqlite3.Error as err:
@@ -253,18 +221,7 @@ class NavigationState:
                            [("mission", json.dumps(self.mission, sort_keys=True)), ("waypoints", "[]"), ("index", "0"),
                             ("skipped", "[]"), ("runs", "1"), ("created_ns", now), ("updated_ns", now)])
 
-        self._transaction(init)
-
-    def _transaction(self, work) -> None:
-        db = self._db
-        db.execute("BEGIN IMMEDIATE")
-        try:
-            work(db)
-            db.execute("COMMIT")
-        except BaseException:
-            if db.in_transaction:
-                db.execute("ROLLBACK")
-            raise
+        statefile.transaction(self._db, init)
 
     # -- the mission -----------------------------------------------------------------------------
     def begin(self, waypoints) -> Progress | None:
@@ -283,7 +240,7 @@ class NavigationState:
         if held is not None and (self._held_mission != self.mission or held.waypoints != wps):
             try:
                 self.close()
-                self.kept_aside = self._set_aside(".old")
+                self.kept_aside = statefile.set_aside(self.path, ".old")
                 self._open_new()
             except (OSError, StateError) as err:
                 self.error = f"navigation state {self.path}: {err}"
@@ -313,13 +270,13 @@ class NavigationState:
                        [float(progress.cell_m), n, keys, vals])
 
         try:
-            self._transaction(write)
+            statefile.transaction(self._db, write)
         except (sqlite3.Error, OSError) as err:
             self.error = f"navigation state {self.path}: {err}"
             if isinstance(err, sqlite3.DatabaseError) and not isinstance(err, sqlite3.OperationalError):
                 try:  # the file itself is broken: keep it aside, the next save makes a new one
                     self.close()
-                    self._set_aside(".broken")
+                    statefile.set_aside(self.path, ".broken")
                 except OSError as err2:
                     self.error += f"; it cannot be kept aside either ({err2})"
             return False
@@ -341,7 +298,7 @@ def read_progress(path: str | Path) -> tuple[dict, Progress]:
     if not path.is_file():
         raise ValueError(f"navigation state {path} does not exist")
     try:
-        db = _connect(path)
+        db = statefile.connect(path)
     except sqlite3.Error as err:
         raise ValueError(f"navigation state {path} cannot be opened ({err})") from None
     try:

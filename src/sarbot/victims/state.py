@@ -30,12 +30,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import sqlite3
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sarbot import statefile
 from sarbot.victims.track import Track, VictimTracker
 
 APPLICATION_ID = 0x53565354  # "SVST" in the SQLite header: a sarbot victims state
@@ -109,23 +109,9 @@ class _Written:
     snapshot: bytes | None = None
 
 
-def _connect(path: Path) -> sqlite3.Connection:
-    db = sqlite3.connect(str(path), isolation_level=None, timeout=0.0, check_same_thread=False)
-    try:
-        db.execute("PRAGMA locking_mode=EXCLUSIVE")  # one robot process on the file; the lock is the OS's
-        db.execute("PRAGMA journal_mode=WAL")
-        db.execute("PRAGMA synchronous=FULL")
-        db.execute("BEGIN IMMEDIATE")  # takes the lock now, not at the first update
-        db.execute("COMMIT")
-    except BaseException:
-        db.close()
-        raise
-    return db
-
-
 def _explain(path: Path, err: sqlite3.Error) -> str:
     text = str(err)
-    if "locked" in text or "busy" in text:
+    if statefile.in_use(err):
         return f"victims state {path} is in use by another robot process ({text})"
     return f"victims state {path} is not a readable sarbot victims state ({text})"
 
@@ -213,11 +199,11 @@ class VictimsState:
         if not self.path.parent.is_dir():
             raise StateError(f"victims state {self.path}: directory {self.path.parent} does not exist")
         carried = 0
-        if fresh and self._exists():
+        if fresh and statefile.exists(self.path):
             carried = self._next_id_of_old()
-            self.kept_aside = self._set_aside(".old")
+            self.kept_aside = statefile.set_aside(self.path, ".old")
         try:
-            self._db = _connect(self.path)
+            self._db = statefile.connect(self.path)
             found = _read(self._db, self.path)
         except sqlite3.Error as err:
             self.close()
@@ -239,20 +225,17 @@ class VictimsState:
         self.saved = saved
         self._written = {t.id: _Written(len(t.east), set(t.hits), saved.snapshots.get(t.id)) for t in saved.tracks}
         try:
-            self._transaction(lambda db: db.execute("UPDATE meta SET value = ? WHERE key = 'runs'", [str(saved.runs)]))
+            statefile.transaction(self._db, lambda db: db.execute("UPDATE meta SET value = ? WHERE key = 'runs'", [str(saved.runs)]))
         except sqlite3.Error as err:
             self.close()
             raise StateError(_explain(self.path, err)) from None
 
     # -- files -----------------------------------------------------------------------------------
-    def _exists(self) -> bool:
-        return self.path.exists() or Path(f"{self.path}-wal").exists()
-
     def _next_id_of_old(self) -> int:
         """The old file's next id (0 when it cannot be read: then say so); StateError when another robot
         process holds it (its file is not to be set aside under it)."""
         try:
-            db = _connect(self.path)
+            db = statefile.connect(self.path)
             try:
                 found = _read(db, self.path)
             finally:
@@ -263,17 +246,6 @@ class VictimsState:
                 raise StateError(_explain(self.path, err)) from None
             self.warning = f"the old state could not be read, so victim ids start at 0 again ({err})"
             return 0
-
-    def _set_aside(self, suffix: str) -> Path:
-        """Rename the file (and its WAL, which goes with it) to ``FILE<suffix>``, replacing an earlier one."""
-        aside = self.path.with_name(self.path.name + suffix)
-        for ext in ("", "-wal", "-shm"):
-            src, dst = Path(f"{self.path}{ext}"), Path(f"{aside}{ext}")
-            if dst.exists():
-                dst.unlink()
-            if src.exists():
-                os.replace(src, dst)
-        return aside
 
     def _create(self) -> None:
         now = str(time.time_ns())
@@ -290,26 +262,10 @@ class VictimsState:
                             ("created_ns", now), ("updated_ns", now)])
 
         try:
-            self._transaction(init)
+            statefile.transaction(self._db, init)
         except sqlite3.Error as err:
             self.close()
             raise StateError(_explain(self.path, err)) from None
-
-    def _transaction(self, work) -> None:
-        db = self._db
-        if db.in_transaction:  # a rollback that failed before (a full disk)
-            db.execute("ROLLBACK")
-        db.execute("BEGIN IMMEDIATE")
-        try:
-            work(db)
-            db.execute("COMMIT")
-        except BaseException:
-            if db.in_transaction:
-                try:
-                    db.execute("ROLLBACK")
-                except sqlite3.Error:
-                    pass  # tried again before the next transaction
-            raise
 
     # -- writing ---------------------------------------------------------------------------------
     def _due(self, tracker: VictimTracker, snapshots: dict[int, bytes]) -> list:
@@ -363,7 +319,7 @@ class VictimsState:
                             (str(int(clock_ns)), "clock_ns"), (str(time.time_ns()), "updated_ns")])
 
         try:
-            self._transaction(write)
+            statefile.transaction(self._db, write)
         except (sqlite3.Error, OSError) as err:
             self.error = f"victims state {self.path}: {err}"
             self.failures += 1
@@ -382,8 +338,8 @@ class VictimsState:
     def _start_over(self) -> None:
         try:
             self._db.close()
-            self._set_aside(".broken")
-            self._db = _connect(self.path)
+            statefile.set_aside(self.path, ".broken")
+            self._db = statefile.connect(self.path)
             self._written = {}
             self._create()
         except (sqlite3.Error, OSError, StateError) as err:
@@ -403,7 +359,7 @@ def read_state(path: str | Path) -> tuple[dict, Saved]:
     if not path.is_file():
         raise StateError(f"victims state {path} does not exist")
     try:
-        db = _connect(path)
+        db = statefile.connect(path)
     except sqlite3.Error as err:
         raise StateError(_explain(path, err)) from None
     try:
