@@ -95,39 +95,27 @@ class Navigator:
         x, y = self.position
         current = self.tracker.update(x, y)
         if current is not None and self._given_up(now_ns):
-            status = (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: "
-                      f"no progress in {self.give_up_ns / 1e9:g} s")
-            self.last_given_up = status
-            current = self.tracker.skip()
-            self.path = None
+            status, current = self._give_up(f"no progress in {self.give_up_ns / 1e9:g} s")
         if current is None:
             return NavOutput(None, self.position, self.tracker.index, True, False, self.path, "all waypoints reached")
         replanned = False
         due = self._planned_at is None or now_ns - self._planned_at >= self.replan_ns
         if self.path is None or self._planned_for != self.tracker.index or due or self.planner.blocked(self.path):
-            self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
-            self._planned_at, self._planned_for = now_ns, self.tracker.index
-            self.replans += 1
+            self._plan(x, y, current, now_ns)
             replanned = True
         if self.path is not None and self.path.short_m > 0:
             tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
             if remaining <= self.tracker.radius:
                 # as near as the map lets it: waiting give_up_s there, held at an obstacle, helps nothing
                 near = math.hypot(current.east_m - x, current.north_m - y)
-                status = (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: unreachable on the map, "
-                          f"came within {near:.1f} m")
-                self.last_given_up = status
-                current = self.tracker.skip()
-                self.path = None
+                status, current = self._give_up(f"unreachable on the map, came within {near:.1f} m")
                 if current is None:
                     return NavOutput(None, self.position, self.tracker.index, True, False, None, "all waypoints reached")
-                self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
-                self._planned_at, self._planned_for = now_ns, self.tracker.index
-                self.replans += 1
+                self._plan(x, y, current, now_ns)
                 replanned = True
             else:
-                status = status or (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} unreachable on the map: to the nearest reachable "
-                                    f"point, {self.path.short_m:.1f} m short")
+                status = status or (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} unreachable on the map: "
+                                    f"to the nearest reachable point, {self.path.short_m:.1f} m short")
         if self.path is not None:
             tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
         else:
@@ -138,6 +126,18 @@ class Navigator:
         goal = Goal(x_m=x, y_m=y, yaw_rad=float(yaw_rad), target_x_m=float(tx), target_y_m=float(ty),
                     distance_m=float(remaining), stamp_ns=int(now_ns))
         return NavOutput(goal, self.position, self.tracker.index, False, replanned, self.path, status)
+
+    def _give_up(self, why: str) -> tuple[str, Waypoint | None]:
+        """Give the current waypoint up (the path with it); the status saying so and the next waypoint."""
+        status = f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: {why}"
+        self.last_given_up = status
+        self.path = None
+        return status, self.tracker.skip()
+
+    def _plan(self, x: float, y: float, current: Waypoint, now_ns: int) -> None:
+        self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
+        self._planned_at, self._planned_for = now_ns, self.tracker.index
+        self.replans += 1
 
     def _progress(self, to_go_m: float, now_ns: int, replanned: bool) -> None:
         """Note the distance still to go to the current waypoint (m, along the path); a new plan longer
