@@ -71,7 +71,8 @@ def _time(x: str) -> float | None:
     return int(m[1]) * 3600.0 + int(m[2]) * 60.0 + float(m[3])
 
 
-def _angle(value: str, hemi: str, lon: bool) -> float:
+def parse_angle(value: str, hemi: str, lon: bool) -> float:
+    """Degrees of an NMEA ``(d)ddmm.mmmm`` field and its hemisphere (negative S, W); ValueError naming what is wrong."""
     what, pattern, limit, hemis = ("longitude", _LON, 180.0, "EW") if lon else ("latitude", _LAT, 90.0, "NS")
     m = pattern.match(value)
     if not m:
@@ -91,7 +92,7 @@ def _position(f: list[str]) -> tuple[float, float]:
     """(lat, lon) degrees from the four fields lat, N/S, lon, E/W."""
     if not f[0] or not f[2]:
         raise ValueError("position fields missing in a fix")
-    return _angle(f[0], f[1], lon=False), _angle(f[2], f[3], lon=True)
+    return parse_angle(f[0], f[1], lon=False), parse_angle(f[2], f[3], lon=True)
 
 
 def parse_nmea(sentence: str, stamp_ns: int = 0) -> GnssFix:

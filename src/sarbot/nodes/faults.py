@@ -32,12 +32,13 @@ from dataclasses import dataclass, field
 
 import msgspec
 import numpy as np
+import pymap3d
 
 from sarbot import msgs
+from sarbot.navigation.nmea import parse_angle
 from sarbot.nodes.base import Outbox
-from sarbot.sim.gps import nmea_checksum
+from sarbot.sim.gps import ddmm, nmea_checksum
 
-WGS84_A_M, WGS84_E2 = 6378137.0, 6.69437999014e-3  # semi-major axis, first eccentricity squared
 
 # each kind's parameters and their defaults
 PARAMS: dict[str, dict[str, object]] = {
@@ -137,25 +138,9 @@ class FaultPlan:
         return [f for f in self.faults if f.active(t_s)]
 
 
-def _ddmm_to_deg(value: str, hemi: str, lon: bool) -> float:
-    d = 3 if lon else 2
-    deg = int(value[:d]) + float(value[d:]) / 60.0
-    return -deg if hemi in ("S", "W") else deg
-
-
-def _deg_to_ddmm(value_deg: float, lon: bool) -> tuple[str, str]:
-    hemi = ("E" if value_deg >= 0 else "W") if lon else ("N" if value_deg >= 0 else "S")
-    a = abs(value_deg)
-    deg = int(a)
-    minutes = round((a - deg) * 60.0, 6)
-    if minutes >= 60.0:
-        deg, minutes = deg + 1, 0.0
-    return (f"{deg:03d}" if lon else f"{deg:02d}") + f"{minutes:09.6f}", hemi
-
-
 def rewrite_nmea(text: str, east_m: float = 0.0, north_m: float = 0.0, no_fix: bool = False) -> str:
-    """A GGA or RMC sentence with its position moved ``east_m``, ``north_m`` (m, on the WGS-84
-    ellipsoid's radii of curvature at the fix: within millimetres for offsets of 100 m) or marked as no fix (GGA quality 0, RMC status V), with
+    """A GGA or RMC sentence with its position moved ``east_m``, ``north_m`` (m, in the ENU frame at the
+    fix, WGS-84) or marked as no fix (GGA quality 0, RMC status V), with
     its checksum made again; any other sentence comes back as it was."""
     if not text.startswith("$") or "*" not in text:
         return text
@@ -170,14 +155,13 @@ def rewrite_nmea(text: str, east_m: float = 0.0, north_m: float = 0.0, no_fix: b
         else:
             f[2] = "V"
     elif (east_m or north_m) and f[i] and f[i + 2]:
-        lat = _ddmm_to_deg(f[i], f[i + 1], False)
-        lon = _ddmm_to_deg(f[i + 2], f[i + 3], True)
-        w = 1.0 - WGS84_E2 * math.sin(math.radians(lat)) ** 2
-        meridian, normal = WGS84_A_M * (1.0 - WGS84_E2) / w ** 1.5, WGS84_A_M / math.sqrt(w)
-        lat2 = lat + math.degrees(north_m / meridian)
-        lon2 = lon + math.degrees(east_m / (normal * math.cos(math.radians(lat))))
-        f[i], f[i + 1] = _deg_to_ddmm(lat2, False)
-        f[i + 2], f[i + 3] = _deg_to_ddmm(lon2, True)
+        try:
+            lat, lon = parse_angle(f[i], f[i + 1], False), parse_angle(f[i + 2], f[i + 3], True)
+        except ValueError:  # a position it cannot read it cannot move either
+            return text
+        lat2, lon2, _ = pymap3d.enu2geodetic(east_m, north_m, 0.0, lat, lon, 0.0)
+        f[i], f[i + 1] = ddmm(lat2, False, decimals=6)
+        f[i + 2], f[i + 3] = ddmm(lon2, True, decimals=6)
     body = ",".join(f)
     return f"${body}*{nmea_checksum(body)}"
 

@@ -41,14 +41,15 @@ def nmea_checksum(body: str) -> str:
     return f"{c:02X}"
 
 
-def _ddmm(value_deg: float, lon: bool) -> tuple[str, str]:
+def ddmm(value_deg: float, lon: bool, decimals: int = 5) -> tuple[str, str]:
+    """An NMEA angle field and its hemisphere: ``(d)ddmm.mmmmm`` with ``decimals`` decimals of minutes."""
     hemi = ("E" if value_deg >= 0 else "W") if lon else ("N" if value_deg >= 0 else "S")
     a = abs(value_deg)
     deg = int(a)
-    minutes = round((a - deg) * 60.0, 5)
+    minutes = round((a - deg) * 60.0, decimals)
     if minutes >= 60.0:
         deg, minutes = deg + 1, 0.0
-    return (f"{deg:03d}" if lon else f"{deg:02d}") + f"{minutes:08.5f}", hemi
+    return (f"{deg:03d}" if lon else f"{deg:02d}") + f"{minutes:0{decimals + 3}.{decimals}f}", hemi
 
 
 def _utc(stamp_ns: int) -> dt.datetime:
@@ -58,8 +59,8 @@ def _utc(stamp_ns: int) -> dt.datetime:
 def format_gga(fix: GpsFix) -> str:
     """``$GPGGA`` sentence of a fix (time of day from ``stamp_ns`` counted from 2026-01-01 UTC)."""
     t = _utc(fix.stamp_ns)
-    lat, ns = _ddmm(fix.lat_deg, False)
-    lon, ew = _ddmm(fix.lon_deg, True)
+    lat, ns = ddmm(fix.lat_deg, False)
+    lon, ew = ddmm(fix.lon_deg, True)
     body = (f"GPGGA,{t:%H%M%S}.{t.microsecond // 10000:02d},{lat},{ns},{lon},{ew},{fix.quality},"
             f"{fix.num_satellites:02d},{fix.hdop:.1f},{fix.alt_m:.2f},M,47.00,M,,")
     return f"${body}*{nmea_checksum(body)}"
@@ -68,8 +69,8 @@ def format_gga(fix: GpsFix) -> str:
 def format_rmc(fix: GpsFix) -> str:
     """``$GPRMC`` sentence of a fix (speed in knots, course in degrees from true north)."""
     t = _utc(fix.stamp_ns)
-    lat, ns = _ddmm(fix.lat_deg, False)
-    lon, ew = _ddmm(fix.lon_deg, True)
+    lat, ns = ddmm(fix.lat_deg, False)
+    lon, ew = ddmm(fix.lon_deg, True)
     knots = fix.speed_mps / 0.514444
     course = math.degrees(fix.course_rad) % 360.0
     body = (f"GPRMC,{t:%H%M%S}.{t.microsecond // 10000:02d},A,{lat},{ns},{lon},{ew},{knots:.2f},{course:.1f},"
