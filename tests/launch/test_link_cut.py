@@ -16,7 +16,7 @@ from pathlib import Path
 
 from sarbot import msgs
 from sarbot.bus import Bus
-from tests.launch.helpers import free_port, wait_until
+from tests.launch.helpers import free_port, stop, wait_until
 from tests.launch.link import CuttableLink
 from tests.launch.test_robot_station import _station, _stored
 
@@ -116,16 +116,8 @@ def test_link_cuts_lose_no_victim_report_and_the_mission_carries_on(tmp_path):
             final = [latest[k] for k in sorted(latest)]
     finally:
         if robot.poll() is None:
-            robot.terminate()
-            try:
-                robot.wait(20)
-            except subprocess.TimeoutExpired:
-                robot.kill()
-        station.terminate()
-        try:
-            station.wait(15)
-        except subprocess.TimeoutExpired:
-            station.kill()
+            stop(robot, 20)
+        stop(station)
         if watcher is not None:
             watcher.close()
         link.close()

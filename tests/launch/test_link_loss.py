@@ -12,7 +12,7 @@ from pathlib import Path
 
 from sarbot import msgs
 from sarbot.bus import Bus
-from tests.launch.helpers import free_port, wait_until
+from tests.launch.helpers import free_port, stop, wait_until
 
 SARBOT = str(Path(sys.executable).with_name("sarbot"))
 
@@ -63,11 +63,7 @@ def test_in_teleoperation_the_robot_stops_when_the_operators_link_drops(tmp_path
             operator.close()
         if watcher is not None:
             watcher.close()
-        robot.terminate()
-        try:
-            robot.wait(20)
-        except subprocess.TimeoutExpired:
-            robot.kill()
+        stop(robot, 20)
     with lock:
         od = sorted(odom, key=lambda m: m.stamp_ns)
 

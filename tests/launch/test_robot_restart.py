@@ -25,7 +25,7 @@ from sarbot.bus import Bus
 from sarbot.config import Config
 from sarbot.sim.scenarios import generate
 from sarbot.victims.state import read_state
-from tests.launch.helpers import free_port, wait_until
+from tests.launch.helpers import free_port, stop, wait_until
 
 SARBOT = str(Path(sys.executable).with_name("sarbot"))
 FIELDS = ("victim_id", "kind", "east_m", "north_m", "first_seen_ns", "last_seen_ns", "sightings")
@@ -81,11 +81,7 @@ def test_robot_killed_and_restarted_goes_on_with_the_same_victims(tmp_path):
         for p in (first, second):
             if p is not None and p.poll() is None:
                 p.kill()
-        station.send_signal(signal.SIGTERM)
-        try:
-            station.wait(15)
-        except subprocess.TimeoutExpired:
-            station.kill()
+        stop(station)
     after = _stored(db)
     sent = {r["victim_id"]: r for r in json.loads(report.read_text())["victim_reports"]}
     log = robot_log.read_text()

@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import math
 import signal
-import subprocess
 import threading
 import time
 from pathlib import Path
@@ -20,7 +19,7 @@ from sarbot.bus import Bus
 from sarbot.config import Config
 from sarbot.navigation.progress import beside, read_progress
 from sarbot.victims.state import read_state
-from tests.launch.helpers import free_port, wait_until
+from tests.launch.helpers import free_port, stop, wait_until
 from tests.launch.test_robot_restart import SARBOT, _start, _stored
 
 
@@ -75,11 +74,7 @@ def test_robot_killed_after_a_waypoint_resumes_there_with_the_same_victims(tmp_p
         for p in (first, second):
             if p is not None and p.poll() is None:
                 p.kill()
-        station.send_signal(signal.SIGTERM)
-        try:
-            station.wait(15)
-        except subprocess.TimeoutExpired:
-            station.kill()
+        stop(station)
     after = _stored(db)
     rep = json.loads(report.read_text())
     log = robot_log.read_text()

@@ -5,21 +5,16 @@ from __future__ import annotations
 
 import json
 import signal
-import socket
 import sqlite3
 import subprocess
 import sys
 import time
 from pathlib import Path
 
+from tests.launch.helpers import free_port, stop
+
 
 SARBOT = str(Path(sys.executable).with_name("sarbot"))
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _stored(db: Path) -> list[tuple]:
@@ -41,7 +36,7 @@ def _station(endpoint: str, db: Path, log: Path) -> subprocess.Popen:
 
 
 def test_station_killed_and_restarted_gets_every_report(tmp_path):
-    endpoint = f"tcp/127.0.0.1:{_free_port()}"
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
     db, report = tmp_path / "station.db", tmp_path / "mission.json"
     with (tmp_path / "robot.log").open("wb") as out:
         robot = subprocess.Popen([SARBOT, "robot", "--listen", endpoint, "--scenario", "field", "--seed", "3",
@@ -64,11 +59,7 @@ def test_station_killed_and_restarted_gets_every_report(tmp_path):
     finally:
         if robot.poll() is None:
             robot.kill()
-        station.send_signal(signal.SIGTERM)
-        try:
-            station.wait(15)
-        except subprocess.TimeoutExpired:
-            station.kill()
+        stop(station)
     sent = json.loads(report.read_text())["victim_reports"]
     stored = _stored(db)
     assert [r[0] for r in stored] == [r["victim_id"] for r in sent], (stored, sent)  # every report, none twice
