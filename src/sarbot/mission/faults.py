@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from sarbot import msgs
 from sarbot.config import Config
 from sarbot.mission.runner import Builder, MissionResult, MissionSpec, default_nodes, robot_nodes, run_mission
+from sarbot.mission.score import match_victims
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.nodes.faults import Fault, FaultInjector, FaultPlan
 from sarbot.nodes.world import WorldNode
@@ -166,18 +167,7 @@ def run_fault_mission(spec: MissionSpec, plan: FaultPlan, cfg: Config | None = N
 
 def _matched_victims(report: dict, people: list[dict], match_m: float) -> set[int]:
     """Ids of the victims the reports found (the greedy nearest matching of :func:`score_victims`)."""
-    victims = [p for p in people if p.get("victim", True)]
-    reps = report["victim_reports"]
-    pairs = sorted((math.hypot(r["east_m"] - p["east_m"], r["north_m"] - p["north_m"]), i, p["id"])
-                   for i, r in enumerate(reps) for p in victims)
-    used_r, used_v = set(), set()
-    for d, i, pid in pairs:
-        if d > match_m:
-            break
-        if i not in used_r and pid not in used_v:
-            used_r.add(i)
-            used_v.add(pid)
-    return used_v
+    return {p["id"] for p, _ in match_victims(report["victim_reports"], people, match_m).values()}
 
 
 def _common(run: FaultRun) -> dict:

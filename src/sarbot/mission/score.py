@@ -16,6 +16,23 @@ import math
 import numpy as np
 
 
+def match_victims(reports: list[dict], people: list[dict], match_m: float) -> dict[int, tuple[dict, float]]:
+    """Greedy nearest matching of reports to victims (``people`` that are victims), within ``match_m``:
+    report index -> (the victim, distance m); each report and each victim at most once."""
+    victims = [p for p in people if p.get("victim", True)]
+    pairs = sorted((math.hypot(r["east_m"] - p["east_m"], r["north_m"] - p["north_m"]), i, j)
+                   for i, r in enumerate(reports) for j, p in enumerate(victims))
+    used_r: dict[int, tuple[dict, float]] = {}
+    used_v: set[int] = set()
+    for d, i, j in pairs:
+        if d > match_m:
+            break
+        if i not in used_r and j not in used_v:
+            used_r[i] = (victims[j], d)
+            used_v.add(j)
+    return used_r
+
+
 def score_victims(reports: list[dict], people: list[dict], match_m: float = 2.0) -> dict:
     """``reports`` (each with ``east_m``, ``north_m``; the latest of each victim id), ``people`` (``id``,
     ``victim``, ``east_m``, ``north_m``); returns the counts, the mean error of the matched reports and
@@ -23,15 +40,7 @@ def score_victims(reports: list[dict], people: list[dict], match_m: float = 2.0)
     if not match_m > 0:
         raise ValueError(f"match_m must be > 0, got {match_m}")
     victims = [p for p in people if p.get("victim", True)]
-    pairs = sorted((math.hypot(r["east_m"] - p["east_m"], r["north_m"] - p["north_m"]), i, j)
-                   for i, r in enumerate(reports) for j, p in enumerate(victims))
-    used_r: dict[int, float] = {}
-    used_v: set[int] = set()
-    for d, i, j in pairs:
-        if d > match_m:
-            break
-        if i not in used_r and j not in used_v:
-            used_r[i], used_v = d, used_v | {j}
+    used_r = {i: d for i, (_, d) in match_victims(reports, people, match_m).items()}
     verdicts = []
     counts = {"false": 0, "duplicate": 0, "responder": 0}
     for i, r in enumerate(reports):
@@ -49,7 +58,7 @@ def score_victims(reports: list[dict], people: list[dict], match_m: float = 2.0)
         counts[v] += 1
         verdicts.append(v)
     errors = list(used_r.values())
-    return {"victims_total": len(victims), "victims_found": len(used_v), "false_reports": counts["false"],
+    return {"victims_total": len(victims), "victims_found": len(used_r), "false_reports": counts["false"],
             "duplicate_reports": counts["duplicate"], "responder_reports": counts["responder"],
             "victim_position_error_m": float(np.mean(errors)) if errors else None, "verdicts": verdicts}
 
