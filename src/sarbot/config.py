@@ -404,6 +404,14 @@ class LocalizationConfig(Section):
     # ... and only once the rejections have gone on this long (s, the fixes' stamps): a GPS jump shorter
     # than this is ridden out on odometry (after 5 rejected fixes, 1 s, a 50 m jump moved the pose 50 m)
     restart_after_s: float = Field(20.0, ge=0.0)
+    # a slow GPS drift passes the gate fix by fix: the GPS's displacement over drift_window_s against
+    # odometry's (navigation.localization.GpsOdometryCheck); a gap beyond drift_threshold_m + drift_per_m
+    # x the distance driven stops the fixes (dead reckoning) until they agree again for drift_trust_after_s.
+    # drift_window_s 0: no check. Chosen on simulated drives (scripts/gps_drift_check.py, docs/faults.md)
+    drift_window_s: float = Field(20.0, ge=0.0)
+    drift_threshold_m: float = Field(3.0, gt=0.0)
+    drift_per_m: float = Field(0.05, ge=0.0)
+    drift_trust_after_s: float = Field(5.0, ge=0.0)
 
 
 class NavigationConfig(Section):

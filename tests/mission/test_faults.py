@@ -102,14 +102,30 @@ def test_a_50_m_gps_jump_is_rejected_and_ridden_out_on_odometry():
     assert after and all(s.degraded["localization"] == "" for s in after)
 
 
-def test_a_slow_gps_drift_is_not_told_from_the_truth_and_the_pose_follows_it():
-    """What the robot cannot do yet: 0.2 m/s of drift stays inside the gate (no degraded state); the
-    pose error grows with the drift and falls back once the fixes are good again."""
-    run = _gps_run("gps_drift", {"rate_mps": 0.2}, duration_s=15.0)
-    drift = [s.pose_error_m for s in run.window(GPS_AT + 10.0, GPS_AT + 15.0)]
-    assert max(drift) > 1.0 and max(drift) < 0.2 * 15.0 + 1.0
-    assert all(s.degraded["localization"] == "" for s in run.samples if s.t_s > 2.0)
-    assert max(s.pose_error_m for s in run.window(GPS_AT + 15.0 + 3.0, math.inf)) < max(drift)
+def _drift_run(check: bool):
+    """0.3 m/s of drift from 25 s for 25 s (the check's 20-s window is full by then), robot without camera."""
+    cfg = Config()
+    if not check:
+        loc = cfg.navigation.localization.model_copy(update={"drift_window_s": 0.0})
+        cfg = cfg.model_copy(update={"navigation": cfg.navigation.model_copy(update={"localization": loc})})
+    plan = FaultPlan((Fault("gps_drift", 25.0, 25.0, {"rate_mps": 0.3}),))
+    run = run_fault_mission(MissionSpec("field", 3, time_limit_s=60.0), plan, cfg, base=blind_nodes)
+    assert run.result.node_errors == {}
+    return run
+
+
+def test_a_slow_gps_drift_is_told_from_odometry_and_the_robot_dead_reckons_through_it():
+    """Inside the gate fix by fix, the drift pulls a pose that trusts every fix (7.5 m at the end);
+    against odometry it shows: the fixes are left out (dead reckoning, said) and the pose stays near."""
+    with_check, without = _drift_run(True), _drift_run(False)
+    err = lambda run: max(s.pose_error_m for s in run.window(25.0, 50.0) if s.pose_error_m is not None)
+    assert err(without) > 5.0
+    assert err(with_check) < 0.6 * err(without)
+    said = [s.t_s for s in with_check.window(25.0, 52.0) if "GPS drifting from odometry" in s.degraded["localization"]]
+    assert said and said[0] < 45.0
+    assert all("drifting" not in s.degraded["localization"] for s in with_check.samples if s.t_s < 25.0)
+    assert not any("drifting" in s.degraded["localization"] for s in without.samples)
+    assert max(s.speed_mps for s in with_check.window(said[0], said[0] + 5.0)) > 0.2  # went on
 
 
 @pytest.mark.parametrize("argv, says", [

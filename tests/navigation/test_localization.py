@@ -5,7 +5,7 @@ import pytest
 
 from sarbot.config import LocalizationConfig
 from sarbot.geometry import compose
-from sarbot.navigation.localization import PoseFilter
+from sarbot.navigation.localization import GpsOdometryCheck, PoseFilter
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.sim.gps import GpsReceiver
 from sarbot.sim.odometry import WheelOdometry
@@ -112,3 +112,39 @@ def test_odometry_message_in_pose_message_out():
     assert (msg.x_m, msg.y_m, msg.yaw_rad) == pytest.approx((12.0, 20.0, 0.0))
     cov = np.array(msg.covariance).reshape(3, 3)
     assert cov[0, 0] > cfg.gps_sigma_m ** 2 and np.allclose(cov, cov.T)  # odometry added uncertainty
+
+
+# ---------------------------------------------------------------- the GPS drift check
+
+
+def _feed(check, seconds: float, drift_mps: float = 0.0, hz: float = 5.0):
+    """Drive east at 1 m/s; fixes where the robot is, plus ``drift_mps`` × t north."""
+    out = []
+    for i in range(int(seconds * hz)):
+        t = i / hz
+        check.move(1.0 / hz, 0.0)
+        out.append(check.fix(int(t * 1e9), (i + 1) / hz, drift_mps * t))
+    return out
+
+
+def test_the_drift_check_says_nothing_until_its_window_is_full_then_finds_agreeing_sensors_agree():
+    verdicts = _feed(GpsOdometryCheck(window_s=10.0, threshold_m=3.0, per_m=0.05), 15.0)
+    assert all(v is None for v in verdicts[:50])  # 10 s of fixes and the k before: not yet
+    gaps = [v for v in verdicts if v is not None]
+    assert gaps and all(g < 1e-9 for g, _ in gaps)
+    assert all(abs(allowed - (3.0 + 0.05 * 10.0)) < 1e-6 for _, allowed in gaps)  # 10 m driven in the window
+
+
+def test_the_drift_check_measures_the_gps_moving_away_from_odometry():
+    verdicts = _feed(GpsOdometryCheck(window_s=10.0, threshold_m=3.0, per_m=0.05), 20.0, drift_mps=0.4)
+    gap, allowed = verdicts[-1]
+    assert gap == pytest.approx(0.4 * 10.0, abs=1e-6) and gap > allowed
+
+
+def test_the_drift_check_refuses_bad_settings_and_skips_bad_fixes():
+    with pytest.raises(ValueError, match="window_s > 0"):
+        GpsOdometryCheck(window_s=0.0, threshold_m=3.0, per_m=0.05)
+    check = GpsOdometryCheck(window_s=1.0, threshold_m=3.0, per_m=0.0)
+    assert check.fix(0, math.nan, 0.0) is None
+    check.fix(1_000_000_000, 0.0, 0.0)
+    assert check.fix(1_000_000_000, 5.0, 0.0) is None  # not newer than the last: not taken

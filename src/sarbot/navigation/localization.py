@@ -23,7 +23,7 @@ The filter's algorithm works on plain (x, y, yaw) tuples; at its edges it takes 
 from __future__ import annotations
 
 import math
-from collections import Counter
+from collections import Counter, deque
 
 import numpy as np
 
@@ -31,6 +31,57 @@ from sarbot.geometry import compose, invert, pose_delta, wrap_angle
 from sarbot.msgs import Odometry, Pose
 
 Pose2D = tuple[float, float, float]  # (east or x m, north or y m, yaw rad)
+
+
+class GpsOdometryCheck:
+    """Whether the GPS's displacement agrees with the wheels' over the last ``window_s`` (s).
+
+    A slow GPS drift stays inside the filter's gate fix by fix, so the pose follows it; against
+    odometry it shows. Fed the dead-reckoned track (:meth:`move`: map-frame increments of base_link,
+    m) and each fix of base_link (:meth:`fix`: map frame, m, its stamp in ns): a fix's verdict
+    compares the mean of the last ``k`` fixes with the mean of ``k`` fixes ``window_s`` earlier, each
+    against the track at the same fixes. The gap between the two displacements (m) is allowed up to
+    ``threshold_m`` + ``per_m`` × the distance driven between (the GPS bias wandering, odometry's
+    relative error). Which of the two sensors is wrong it cannot tell: its user decides.
+    """
+
+    def __init__(self, window_s: float, threshold_m: float, per_m: float, k: int = 5):
+        if not (window_s > 0 and threshold_m > 0 and per_m >= 0 and k >= 1):
+            raise ValueError(f"GpsOdometryCheck needs window_s > 0, threshold_m > 0, per_m >= 0, k >= 1; "
+                             f"got {window_s}, {threshold_m}, {per_m}, {k}")
+        self.window_ns, self.threshold_m, self.per_m, self.k = int(window_s * 1e9), threshold_m, per_m, k
+        self._track = (0.0, 0.0)
+        self._dist = 0.0
+        self._fixes: deque = deque()  # (stamp ns, fix e, fix n, track e, track n, distance driven)
+
+    def reset(self) -> None:
+        """Forget the history (the track starts again)."""
+        self._fixes.clear()
+
+    def move(self, de: float, dn: float) -> None:
+        """The robot moved by (``de``, ``dn``) m in the map frame, by odometry."""
+        if math.isfinite(de) and math.isfinite(dn):
+            self._track = (self._track[0] + de, self._track[1] + dn)
+            self._dist += math.hypot(de, dn)
+
+    def fix(self, stamp_ns: int, east: float, north: float) -> tuple[float, float] | None:
+        """Take a fix of base_link (m, map frame); return (gap m, allowed m) over the window, or None
+        while the history is shorter than it (or has a hole at its start)."""
+        if not (math.isfinite(east) and math.isfinite(north)):
+            return None
+        fx = self._fixes
+        if fx and stamp_ns <= fx[-1][0]:
+            return None
+        fx.append((int(stamp_ns), float(east), float(north), *self._track, self._dist))
+        k, start = self.k, stamp_ns - self.window_ns
+        while len(fx) > k and fx[k][0] <= start:  # keep k fixes at or before the window's start
+            fx.popleft()
+        if len(fx) < 2 * k or fx[k - 1][0] > start or start - fx[0][0] > self.window_ns // 4:
+            return None
+        old, new = list(fx)[:k], list(fx)[-k:]
+        mean = [sum(f[i] for f in new) / k - sum(f[i] for f in old) / k for i in (1, 2, 3, 4, 5)]
+        gap = math.hypot(mean[0] - mean[2], mean[1] - mean[3])
+        return gap, self.threshold_m + self.per_m * mean[4]
 
 
 def antenna_offset(antenna_m: tuple[float, float], yaw: float) -> tuple[float, float]:

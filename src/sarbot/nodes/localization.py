@@ -15,19 +15,24 @@ never raised.
 A message stamped more than ``mission.stamp_tolerance_s`` ahead of the node's clock or behind it
 (a sensor's clock stepped, a message held up) is dropped and counted ("stamps from the future",
 "stamps too old"). ``status()["degraded"]`` says what the robot's pose rests on when the GPS is not
-taken: "GPS silent", "GPS without fix" or "GPS fixes rejected" for how long (the pose goes on from
+taken: "GPS silent", "GPS without fix", "GPS fixes rejected" or "GPS drifting from odometry" (its
+displacement over ``navigation.localization.drift_window_s`` against the wheels',
+:class:`~sarbot.navigation.localization.GpsOdometryCheck`; the fixes are taken again once they agree
+for ``drift_trust_after_s``) for how long (the pose goes on from
 odometry and the compass: dead reckoning), and sensor stamps dropped in the last
 ``mission.sensor_timeout_s``; empty when all is well.
 """
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 
 from sarbot import msgs
 from sarbot.config import MissionConfig, NavigationConfig
 from sarbot.navigation.geodesy import LocalFrame
-from sarbot.navigation.localization import PoseFilter
+from sarbot.geometry import pose_delta
+from sarbot.navigation.localization import GpsOdometryCheck, PoseFilter, antenna_offset
 from sarbot.navigation.nmea import parse_nmea
 from sarbot.nodes.base import Inbox, Node, Outbox
 
@@ -50,6 +55,13 @@ class LocalizationNode(Node):
         self.period_s = 1.0 / rate_hz
         self.frame = LocalFrame.from_config(nav)
         self.filter = PoseFilter(nav.localization)
+        lc = nav.localization
+        self.check = (GpsOdometryCheck(lc.drift_window_s, lc.drift_threshold_m, lc.drift_per_m)
+                      if lc.drift_window_s > 0 else None)
+        self.trust_after_ns = int(round(lc.drift_trust_after_s * msgs.NS_PER_S))
+        self._odom: tuple[float, float, float] | None = None  # the last odometry pose (odom frame)
+        self._drift_ns: int | None = None  # node clock of the last fix that disagreed with odometry
+        self._drift_gap_m = 0.0
         self.heading: float | None = None
         self.counts: Counter[str] = Counter()
         self.tolerance_ns = int(round(m.stamp_tolerance_s * msgs.NS_PER_S))
@@ -83,10 +95,37 @@ class LocalizationNode(Node):
             self._gps_why = "GPS fix outside the map"
             return
         self.counts["GGA"] += 1
+        if self._drifting(msg.stamp_ns, float(e), float(n)):
+            self.counts["GGA drifting from odometry"] += 1
+            return
         if self.filter.update_gps(float(e), float(n), self.heading, msg.stamp_ns):
             self._fix_ns, self._gps_why = self._now_ns, ""
         elif self.filter.ready:
             self._gps_why = f"GPS fixes rejected ({self.filter.misses} in a row beyond the gate)"
+
+    def _move(self, m: msgs.Odometry) -> None:
+        """Carry the odometry increment into the drift check's track, turned by the filter's yaw."""
+        odom, self._odom = self._odom, (m.x_m, m.y_m, m.yaw_rad)
+        if self.check is None or odom is None or not self.filter.ready:
+            return
+        f, l, _ = pose_delta(odom, self._odom)
+        yaw = self.filter.pose[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        self.check.move(c * f - s * l, s * f + c * l)
+
+    def _drifting(self, stamp_ns: int, e: float, n: float) -> bool:
+        """Whether the fix (antenna, map frame) is left out because the GPS disagrees with odometry."""
+        if self.check is None or not self.filter.ready:
+            return False
+        ae, an = antenna_offset(self.filter.cfg.gps_antenna_m, self.filter.pose[2])
+        verdict = self.check.fix(stamp_ns, e - ae, n - an)
+        if verdict is not None and verdict[0] > verdict[1]:
+            self._drift_ns, self._drift_gap_m = self._now_ns, verdict[0]
+        if self._drift_ns is None or self._now_ns - self._drift_ns >= self.trust_after_ns:
+            return False
+        window_s = self.check.window_ns / msgs.NS_PER_S
+        self._gps_why = f"GPS drifting from odometry ({self._drift_gap_m:.1f} m over {window_s:.0f} s)"
+        return True
 
     def _fresh(self, topic: str, m: msgs.Message, now: int) -> bool:
         """Whether ``m`` is stamped within the tolerance of the node's clock; if not it is counted."""
@@ -114,6 +153,7 @@ class LocalizationNode(Node):
                   if self._fresh(t, m, now)]
         for _, _, _, topic, m in sorted(events, key=lambda e: e[:3]):
             if topic == "sensors/odometry":
+                self._move(m)
                 self.filter.predict_odometry(m)
             elif topic == "sensors/compass":
                 self.heading = m.yaw_rad
