@@ -750,7 +750,8 @@ class MissionConfig(Section):
     # beyond which a camera frame could not drive the robot anyway
     stamp_tolerance_s: float = Field(0.5, gt=0.0)
     # a sensor that gave nothing usable for this long is reported degraded; for the camera the traversability
-    # node then says "blind" each camera period (f 0, nearest unknown), which stops the robot
+    # node then says "blind" each camera period (f 0, nearest unknown), which stops the robot; a pose this old
+    # makes the navigation node give no goal (localization down: the robot stops)
     sensor_timeout_s: float = Field(1.0, gt=0.0)
     # the live robot (sarbot robot, sarbot run) keeps its victims tracker in this SQLite file, so a restarted
     # robot goes on with the same victims and ids (sarbot.victims.state); null or "": not kept. Headless

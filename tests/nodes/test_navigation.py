@@ -188,3 +188,20 @@ def test_the_geofence_is_the_waypoints_box_with_its_margin_grown_a_little_round_
     box.put("localization/pose", _pose(-20.0, -6.0, 0.0, 1.0))
     node.step(NS, box)
     assert node.navigator.planner.grid.fence == fence
+
+
+def test_a_pose_older_than_the_sensor_timeout_gives_no_goal_and_says_so():
+    """Localization down: steering by where the robot was would drive it blind to its goal."""
+    cfg = NavigationConfig()
+    node = NavigationNode(None, cfg, MissionConfig(sensor_timeout_s=1.0))
+    box = Inbox(node.subscribes)
+    box.put("operator/waypoints", waypoint_list([(10.0, 0.0)], cfg))
+    box.put("localization/pose", _pose(0.0, 0.0, 0.0))
+    assert _by_topic(node.step(int(0.9 * NS), box)).get("navigation/goal")  # 0.9 s old: still taken
+    assert node.status()["degraded"] == ""
+    box.clear_new()
+    got = _by_topic(node.step(int(1.2 * NS), box))
+    assert "navigation/goal" not in got
+    assert node.status()["degraded"] == "pose 1.2 s old: no goal" and got["mission/state"][-1].status == "pose 1.2 s old: no goal"
+    box.put("localization/pose", _pose(0.5, 0.0, 0.0, 1.3))
+    assert _by_topic(node.step(int(1.3 * NS), box)).get("navigation/goal") and node.status()["degraded"] == ""

@@ -68,18 +68,37 @@ def _node(args: argparse.Namespace) -> int:
     from sarbot.nodes.runner import run_node
 
     cfg = load_config(args.config)
-    node = build_node(args.name, cfg)
+    if args.robot:
+        cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"robot_name": args.robot})})
+    state = _node_state(args, cfg)
+    node = build_node(args.name, cfg, state=state)
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    with Bus(args.robot or cfg.mission.robot_name, connect=args.connect, listen=args.listen) as bus:
+    with Bus(cfg.mission.robot_name, connect=args.connect, listen=args.listen) as bus:
         clock = "the robot's clock (topic clock)" if args.sim_time else "the wall clock"
         print(f"sarbot node {args.name}: on the bus as robot {bus.robot}, on {clock}", file=sys.stderr, flush=True)
-        try:
-            counts = run_node(node, bus, stop, sim_time=args.sim_time)
+        try:  # a node started again mid-mission asks for the waypoint list it missed
+            counts = run_node(node, bus, stop, sim_time=args.sim_time, catch_up=("operator/waypoints",))
         except KeyboardInterrupt:
             counts = {}
     print(f"sarbot node {args.name}: stopped {counts}", file=sys.stderr)
     return 0
+
+
+def _node_state(args: argparse.Namespace, cfg):
+    """The state file of a victims or navigation node (``--state``), opened for the mission known by
+    the robot's name and datum; None without ``--state``."""
+    from sarbot.launch.robot import open_navigation_state, open_victims_state
+
+    if not args.state:
+        return None
+    if args.name not in ("victims", "navigation"):
+        raise ValueError(f"--state: only the victims and navigation nodes keep a state, not {args.name}")
+    path = _writable(args.state, "--state")
+    who = f"sarbot node {args.name}"
+    if args.name == "victims":
+        return open_victims_state(None, cfg, str(path), args.fresh, who=who)
+    return open_navigation_state(None, cfg, fresh=args.fresh, path=str(path), who=who)
 
 
 def _nodes(args: argparse.Namespace) -> int:
@@ -89,7 +108,11 @@ def _nodes(args: argparse.Namespace) -> int:
         raise ValueError("--connect: the node processes need the robot's Zenoh endpoint, e.g. tcp/127.0.0.1:7447")
     extra = (["--config", args.config] if args.config else [])
     flags = [*sum((["--connect", e] for e in args.connect), []), *(["--sim-time"] if args.sim_time else [])]
-    commands = {name: [sys.executable, "-m", "sarbot", *extra, "node", name, *flags] for name in args.names}
+    if args.state_dir:
+        _writable(f"{args.state_dir}/victims.db", "--state-dir")  # a folder that can be made and written
+    commands = {name: [sys.executable, "-m", "sarbot", *extra, "node", name, *flags,
+                       *(["--state", f"{args.state_dir}/{name}.db"] if args.state_dir and name in ("victims", "navigation") else [])]
+                for name in args.names}
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     with Launcher(commands):
@@ -133,12 +156,19 @@ def add_commands(sub) -> None:
     n.add_argument("--sim-time", dest="sim_time", action="store_true",
                    help="run on the robot's clock (its simulated time, topic clock) instead of the wall clock: "
                         "what a robot started with --external NAME needs")
+    n.add_argument("--state", default=None, metavar="FILE",
+                   help="victims and navigation: keep the node's state (victims known; waypoints done, the map) "
+                        "in this SQLite file and go on from it when started again")
+    n.add_argument("--fresh", action="store_true", help="with --state: a new mission (the old file kept aside)")
     n.set_defaults(func=_node)
 
     ns = sub.add_parser("nodes", help="several of the robot's nodes, each in its own process, restarted when one dies")
     ns.add_argument("names", nargs="+", choices=NODE_NAMES)
     ns.add_argument("--connect", action="append", default=[], metavar="ENDPOINT", help="Zenoh endpoint of the robot")
     ns.add_argument("--sim-time", dest="sim_time", action="store_true", help="each node on the robot's clock (see sarbot node)")
+    ns.add_argument("--state-dir", dest="state_dir", default=None, metavar="DIR",
+                    help="the victims and navigation nodes keep their state here (victims.db, navigation.db; "
+                         "see sarbot node --state), so a node the launcher starts again goes on from it")
     ns.set_defaults(func=_nodes)
 
 

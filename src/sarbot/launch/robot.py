@@ -243,24 +243,28 @@ class RobotResult(MissionResult):
         return rep
 
 
-def open_navigation_state(spec: MissionSpec, cfg: Config, victims_path: str | None = None, fresh: bool = False,
-                          log=sys.stderr) -> NavigationState | None:
+def open_navigation_state(spec: MissionSpec | None, cfg: Config, victims_path: str | None = None, fresh: bool = False,
+                          log=sys.stderr, path: str | None = None, who: str = "sarbot robot") -> NavigationState | None:
     """The navigation node's progress file for the mission of ``spec``: beside the victims state
     (``victims_path``, else ``mission.victims_state_path``; "" or None: none), named by
     :func:`sarbot.navigation.progress.beside`. A file that cannot be read is kept aside and a new one
     made (said in a line on ``log``); one another robot process holds raises
-    :class:`~sarbot.navigation.progress.StateError`. ``fresh`` starts a new mission."""
-    path = cfg.mission.victims_state_path if victims_path is None else victims_path
-    if not path:
-        return None
+    :class:`~sarbot.navigation.progress.StateError`. ``fresh`` starts a new mission. ``path`` names
+    the file itself instead (a navigation node in its own process); ``spec`` None: a mission known by
+    the robot's name and datum alone (no scenario); ``who`` begins the lines said."""
+    if path is None:
+        vpath = cfg.mission.victims_state_path if victims_path is None else victims_path
+        if not vpath:
+            return None
+        path = beside(vpath)
     nav = cfg.navigation
-    state = NavigationState(beside(path), mission_identity(cfg.mission.robot_name,
-                                                           (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m),
-                                                           spec.scenario, spec.seed), fresh=fresh)
+    state = NavigationState(path, mission_identity(cfg.mission.robot_name,
+                                                   (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m),
+                                                   *((spec.scenario, spec.seed) if spec else ())), fresh=fresh)
     h = state.held
     if state.notice:
         if log:
-            print(f"sarbot robot: {state.notice}", file=log, flush=True)
+            print(f"{who}: {state.notice}", file=log, flush=True)
         return state
     if h is not None:
         what = (f"holds waypoint {min(h.index + 1, len(h.waypoints))}/{len(h.waypoints)} ({h.reached} reached, "
@@ -268,7 +272,7 @@ def open_navigation_state(spec: MissionSpec, cfg: Config, victims_path: str | No
     else:
         what = "no mission progress kept yet"
     if log:
-        print(f"sarbot robot: navigation state {state.path}: {what}", file=log, flush=True)
+        print(f"{who}: navigation state {state.path}: {what}", file=log, flush=True)
     return state
 
 
@@ -280,18 +284,19 @@ def _navigation_report(state: NavigationState) -> dict:
             "kept_aside": None if state.kept_aside is None else str(state.kept_aside), "error": state.error}
 
 
-def open_victims_state(spec: MissionSpec, cfg: Config, path: str | None = None, fresh: bool = False,
-                       log=sys.stderr) -> VictimsState | None:
+def open_victims_state(spec: MissionSpec | None, cfg: Config, path: str | None = None, fresh: bool = False,
+                       log=sys.stderr, who: str = "sarbot robot") -> VictimsState | None:
     """The victims node's state file for the mission of ``spec`` (``path``, else ``mission.victims_state_path``;
     "" or None: none), opened and checked (:class:`sarbot.victims.state.VictimsState`: another mission's
     file raises :class:`~sarbot.victims.state.StateError`); ``fresh`` starts a new mission. What it
-    holds goes to ``log`` in a line."""
+    holds goes to ``log`` in a line, begun by ``who``; ``spec`` None: a mission known by the robot's
+    name and datum alone (a victims node in its own process)."""
     path = cfg.mission.victims_state_path if path is None else path
     if not path:
         return None
     nav = cfg.navigation
     state = VictimsState(path, mission_identity(cfg.mission.robot_name, (nav.datum_lat_deg, nav.datum_lon_deg, nav.datum_alt_m),
-                                                spec.scenario, spec.seed), fresh=fresh)
+                                                *((spec.scenario, spec.seed) if spec else ())), fresh=fresh)
     s = state.saved
     if s.tracks:
         ids = [t.id for t in s.tracks]
@@ -303,7 +308,7 @@ def open_victims_state(spec: MissionSpec, cfg: Config, path: str | None = None, 
     else:
         what = f"no victims kept yet (start {s.runs})"
     if log:
-        print(f"sarbot robot: victims state {state.path} ({describe(state.mission)}): {what}", file=log, flush=True)
+        print(f"{who}: victims state {state.path} ({describe(state.mission)}): {what}", file=log, flush=True)
     return state
 
 

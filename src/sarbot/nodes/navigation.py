@@ -86,6 +86,8 @@ class NavigationNode(Node):
         self.period_s = 1.0 / m.navigation_rate_hz
         self.grid_ns = int(round(m.grid_period_s * msgs.NS_PER_S))
         self.state_ns = int(round(m.state_period_s * msgs.NS_PER_S))
+        self.pose_timeout_ns = int(round(m.sensor_timeout_s * msgs.NS_PER_S))
+        self.degraded = ""
         self.frame = LocalFrame.from_config(self.nav_cfg)
         self.navigator: Navigator | None = None
         self.counts: Counter[str] = Counter()
@@ -256,6 +258,13 @@ class NavigationNode(Node):
             self.counts["cells cleared"] += nav.planner.grid.clear(np.array(cleared))
         out: Outbox = []
         pose = inbox.latest("localization/pose")
+        self.degraded = ""
+        if pose is not None and now - pose.stamp_ns > self.pose_timeout_ns:
+            # no pose for mission.sensor_timeout_s (localization down): no goal, so control stops
+            # rather than steering by where the robot was
+            self.degraded = f"pose {(now - pose.stamp_ns) / msgs.NS_PER_S:.1f} s old: no goal"
+            self.counts["steps with a stale pose"] += 1
+            pose = None
         ctl = inbox.latest("operator/control")
         mode, estop = (ctl.mode, ctl.estop) if ctl is not None else ("autonomous", False)
         if nav is None:
@@ -269,7 +278,7 @@ class NavigationNode(Node):
                 yaw = pose.yaw_rad
             res = nav.step(fix, yaw, points, now)
             if fix is None:
-                res_status = "no pose yet"
+                res_status = self.degraded or "no pose yet"
             else:
                 skipped = len(nav.tracker.skipped)
                 done_text = "all waypoints reached" if not skipped else f"all waypoints done, {skipped} given up"
@@ -277,7 +286,7 @@ class NavigationNode(Node):
             self.status_text = res_status or f"to waypoint {res.waypoint_index + 1}/{len(nav.waypoints)}"
             if self.resumed_at == res.waypoint_index and not res.done and res_status in ("", "no pose yet"):
                 self.status_text = f"resumed at waypoint {res.waypoint_index + 1}/{len(nav.waypoints)}"
-            if res.goal is not None:
+            if res.goal is not None and not self.degraded:
                 out.append(("navigation/goal", res.goal))
             if res.replanned and res.path is not None:
                 out.append(("navigation/path", msgs.Path(points_m=np.asarray(res.path.points, dtype=float),
@@ -298,7 +307,7 @@ class NavigationNode(Node):
 
     def status(self) -> dict:
         nav = self.navigator
-        return {"status": self.status_text, "counts": dict(self.counts),
+        return {"status": self.status_text, "counts": dict(self.counts), "degraded": self.degraded,
                 "replans": nav.replans if nav else 0,
                 "occupied_cells": int(nav.planner.grid.occupied.sum()) if nav else 0,
                 "state": "off" if self.state is None else (f"degraded: {self.state.error}" if self._degraded else "kept"),

@@ -12,7 +12,8 @@ from sarbot.bus import Bus
 from sarbot.nodes.base import Inbox, Node
 
 
-def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005, sim_time: bool = False) -> dict:
+def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005, sim_time: bool = False,
+             catch_up: tuple[str, ...] = ()) -> dict:
     """Run ``node`` on ``bus`` until ``stop`` is set: each subscribed topic feeds its inbox (a message
     that does not decode is dropped and counted by the bus); when the node is due (its period on the
     clock, or a new ``trigger`` message) it steps and its messages go on the bus, stamped by itself
@@ -27,7 +28,11 @@ def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005,
     clock the node does not step before the first clock is heard (its inputs wait in the inbox), a
     periodic node runs at most once per clock message, and a clock that goes back (the robot started
     again) starts its schedule anew. Hearing a clock does not switch a node to it: which clock a node
-    runs on is chosen at its start (``sarbot node NAME --sim-time``), so its stamps never mix two clocks."""
+    runs on is chosen at its start (``sarbot node NAME --sim-time``), so its stamps never mix two clocks.
+
+    ``catch_up``: topics the node subscribes whose latest message it asks the bus for, every second
+    until one has come (a node started again mid-mission, or before the robot's session reached it,
+    gets the waypoint list sent before it heard it); none answering is no error."""
     inbox = Inbox(node.subscribes)
     lock = threading.Lock()
     wake = threading.Event()
@@ -50,6 +55,23 @@ def run_node(node: Node, bus: Bus, stop: threading.Event, poll_s: float = 0.005,
         bus.subscribe("clock", tick)
     for t in node.subscribes:
         bus.subscribe(t, deliver(t))
+    wanted = [t for t in catch_up if t in node.subscribes]
+
+    def ask() -> None:  # until a message of each topic came (asked for or published), every second
+        while wanted and not stop.is_set():
+            for t in list(wanted):
+                with lock:
+                    has = inbox.latest(t) is not None
+                if not has:
+                    for msg in bus.query(t, timeout_s=1.0)[-1:]:
+                        deliver(t)(msg)
+                        has = True
+                if has:
+                    wanted.remove(t)
+            stop.wait(1.0)
+
+    if wanted:
+        threading.Thread(target=ask, name=f"{node.name}-catch-up", daemon=True).start()
     last: int | None = None
     steps = errors = restarts = 0
     while not stop.is_set():
