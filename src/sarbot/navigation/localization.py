@@ -183,6 +183,23 @@ class PoseFilter:
         """GPS fixes rejected in a row (beyond the gate) since the last one taken."""
         return self._misses
 
+    def _gps_innovation(self, east: float, north: float) -> tuple[np.ndarray, np.ndarray]:
+        ax, ay = self.cfg.gps_antenna_m
+        yaw = self.x[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        ae, an = self._antenna(yaw)
+        innovation = np.array([east - (self.x[0] + ae), north - (self.x[1] + an)])
+        return innovation, np.array([[1.0, 0.0, -s * ax - c * ay], [0.0, 1.0, c * ax - s * ay]])
+
+    def gps_within_gate(self, east: float, north: float) -> bool:
+        """Whether a fix of the antenna (map frame, m) would pass the χ² gate now (nothing changed);
+        False before the robot is placed or for a value not finite."""
+        if self.x is None or not (math.isfinite(east) and math.isfinite(north)):
+            return False
+        innovation, H = self._gps_innovation(east, north)
+        S = H @ self.P @ H.T + np.eye(2) * self.cfg.gps_sigma_m ** 2
+        return float(innovation @ np.linalg.solve(S, innovation)) <= self.cfg.gate_chi2
+
     def update_gps(self, east: float, north: float, heading: float | None = None, stamp_ns: int | None = None) -> bool:
         """Correct with a GPS fix of the antenna (map frame, m); the first fix needs ``heading`` (rad)
         to place the robot. ``stamp_ns`` (the fix's time, ns) times the run of rejected fixes for the
@@ -200,12 +217,7 @@ class PoseFilter:
             self.P = np.diag([cfg.gps_sigma_m ** 2, cfg.gps_sigma_m ** 2, cfg.heading_sigma_rad ** 2])
             self._odom_at_x, self._misses, self._first_miss_ns = self._odom, 0, None
             return True
-        ax, ay = cfg.gps_antenna_m
-        yaw = self.x[2]
-        c, s = math.cos(yaw), math.sin(yaw)
-        ae, an = self._antenna(yaw)
-        innovation = np.array([east - (self.x[0] + ae), north - (self.x[1] + an)])
-        H = np.array([[1.0, 0.0, -s * ax - c * ay], [0.0, 1.0, c * ax - s * ay]])
+        innovation, H = self._gps_innovation(east, north)
         if self._correct(innovation, H, np.eye(2) * cfg.gps_sigma_m ** 2, cfg.gate_chi2):
             self._misses, self._first_miss_ns = 0, None
             return True

@@ -114,18 +114,26 @@ class LocalizationNode(Node):
         self.check.move(c * f - s * l, s * f + c * l)
 
     def _drifting(self, stamp_ns: int, e: float, n: float) -> bool:
-        """Whether the fix (antenna, map frame) is left out because the GPS disagrees with odometry."""
+        """Whether the fix (antenna, map frame) is left out because the GPS disagrees with odometry.
+        A fix beyond the filter's gate is a jump, the gate's to reject: it empties the check's window
+        (whose ends it would otherwise make disagree until the window has passed it)."""
         if self.check is None or not self.filter.ready:
+            return False
+        if not self.filter.gps_within_gate(e, n) and not self._drift_recent():
+            self.check.reset()
             return False
         ae, an = antenna_offset(self.filter.cfg.gps_antenna_m, self.filter.pose[2])
         verdict = self.check.fix(stamp_ns, e - ae, n - an)
         if verdict is not None and verdict[0] > verdict[1]:
             self._drift_ns, self._drift_gap_m = self._now_ns, verdict[0]
-        if self._drift_ns is None or self._now_ns - self._drift_ns >= self.trust_after_ns:
+        if not self._drift_recent():
             return False
         window_s = self.check.window_ns / msgs.NS_PER_S
         self._gps_why = f"GPS drifting from odometry ({self._drift_gap_m:.1f} m over {window_s:.0f} s)"
         return True
+
+    def _drift_recent(self) -> bool:
+        return self._drift_ns is not None and self._now_ns - self._drift_ns < self.trust_after_ns
 
     def _fresh(self, topic: str, m: msgs.Message, now: int) -> bool:
         """Whether ``m`` is stamped within the tolerance of the node's clock; if not it is counted."""
