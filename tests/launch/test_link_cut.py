@@ -14,8 +14,11 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
+
 from sarbot import msgs
 from sarbot.bus import Bus
+from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop, wait_until
 from tests.launch.link import CuttableLink
 from tests.launch.test_robot_station import _station, _stored
@@ -28,6 +31,7 @@ FLAPS = 6
 CATCH_UP_S = 15.0
 
 
+@pytest.mark.faults
 def test_link_cuts_lose_no_victim_report_and_the_mission_carries_on(tmp_path):
     port = free_port()
     endpoint = f"tcp/127.0.0.1:{port}"
@@ -123,6 +127,14 @@ def test_link_cuts_lose_no_victim_report_and_the_mission_carries_on(tmp_path):
         link.close()
         OUT.mkdir(parents=True, exist_ok=True)
         (OUT / "link_cuts.json").write_text(json.dumps({"cuts": results, "link_connections": link.connections}, indent=1) + "\n")
+    ids = [r[0] for r in stored]
+    for r in results:
+        record(f"link-{r['fault'].split(':')[0].replace(' ', '-')}", group="link", fault=f"station ↔ robot link: {r['fault']} (autonomous)",
+               injected=FLAPS if r["fault"].startswith("flapping") else 1, completed=True,  # past mission_over()
+               lost=len({x.victim_id for x in final} - set(ids)), doubled=len(ids) - len(set(ids)),
+               safe_stop=f"drove on: {r['moved_m']} m in {r['robot_time_s']} s of its time" if r["robot_driving"] else "(not driving)",
+               recover="-" if r["caught_up_s"] is None else f"station caught up {r['caught_up_s']} s after",
+               test="tests/launch/test_link_cut.py")
     assert final, "the robot reported no victim"
     assert [r[0] for r in stored] == [r.victim_id for r in final], (stored, final)  # every report, none twice
     for (vid, east, north, _), r in zip(stored, final):

@@ -10,13 +10,17 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
+
 from sarbot import msgs
 from sarbot.bus import Bus
+from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop, wait_until
 
 SARBOT = str(Path(sys.executable).with_name("sarbot"))
 
 
+@pytest.mark.faults
 def test_in_teleoperation_the_robot_stops_when_the_operators_link_drops(tmp_path):
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     log = tmp_path / "robot.log"
@@ -77,5 +81,13 @@ def test_in_teleoperation_the_robot_stops_when_the_operators_link_drops(tmp_path
     second = msgs.NS_PER_S
     # it drove on the joystick: over 1 m in the last 2 s before the drop (0.6 m/s asked)
     assert dist(pos(last - 2 * second), pos(last)) > 0.8, od[-5:]
+    crept = dist(pos(last + second // 2), pos(last + 3 * second))
+    stood = next((t - last for t in range(last, last + 3 * second, second // 20)
+                  if dist(pos(t), pos(t + second // 2)) < 0.02), None)  # first 50-ms step from which it moved < 2 cm in 0.5 s
+    record("link-teleop-drop", group="link", fault="operator's link dropped in teleoperation", injected=1, completed=True,
+           lost=None, doubled=None,
+           safe_stop=(f"stood {stood / second:.2f} s after the last joystick message" if stood is not None else "did not stand")
+           + f"; moved {crept * 100:.1f} cm from 0.5 to 3 s after it",
+           recover="- (the operator takes the stick again)", test="tests/launch/test_link_loss.py")
     # and stood within 0.5 s of the last message: at most a few cm between 0.5 s and 3 s after it
-    assert dist(pos(last + second // 2), pos(last + 3 * second)) < 0.05
+    assert crept < 0.05

@@ -22,6 +22,7 @@ from pathlib import Path
 import pytest
 
 from sarbot.bus import Bus
+from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop, wait_until
 
 
@@ -169,6 +170,16 @@ def test_each_node_killed_once_is_restarted_and_the_mission_goes_on(tmp_path):
         "doubled_by_the_restart": doubled},
         indent=2) + "\n")
     print(OUT.read_text())
+    completed = rep["node_errors"] == {} and rep["stopped_reason"] in ("time limit", "all waypoints done")
+    for r in rows:
+        stop_text = (f"stopped after {r['stopped_after_s']} s" if r["stopped_after_s"] is not None
+                     else f"went on (≤ {r['max_speed_while_down_mps']} m/s while it was down)")
+        rec = f"talking again after {r['talking_again_after_s']} s (restarted by the launcher)"
+        if r["moving_again_after_s"] is not None:
+            rec += f", driving {r['moving_again_after_s']} s after"
+        record(f"node-kill-{r['node']}", group="processes", fault=f"node {r['node']} SIGKILLed (own process)", injected=1,
+               completed=completed, lost=len(lost), doubled=len(doubled) if r["node"] == "victims" else 0,
+               safe_stop=stop_text, recover=rec, test="tests/launch/test_node_kills.py")
     for name in NODES:
         assert f"{name} exited with code -9" in log, log[-3000:]
     assert rep["node_errors"] == {} and "failed (" not in log

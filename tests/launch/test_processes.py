@@ -7,11 +7,14 @@ import signal
 import sys
 from pathlib import Path
 
+import pytest
+
 from sarbot.bus import Bus
 from sarbot.launch.processes import Launcher
 from tests.launch.helpers import free_port, wait_until
 
 SARBOT = str(Path(sys.executable).with_name("sarbot"))
+pytestmark = pytest.mark.faults
 
 
 

@@ -14,15 +14,19 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
+
 from sarbot import msgs
 from sarbot.bus import Bus
 from sarbot.config import Config
 from sarbot.navigation.progress import beside, read_progress
 from sarbot.victims.state import read_state
+from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop, wait_until
 from tests.launch.test_robot_restart import SARBOT, _start, _stored
 
 
+@pytest.mark.faults
 def test_robot_killed_after_a_waypoint_resumes_there_with_the_same_victims(tmp_path):
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     db, state, report = tmp_path / "station.db", tmp_path / "robot-victims.db", tmp_path / "mission.json"
@@ -90,6 +94,17 @@ def test_robot_killed_after_a_waypoint_resumes_there_with_the_same_victims(tmp_p
           f"waypoints_reached_robot {rep['waypoints_reached_robot']}; station {sorted(before)} -> {sorted(after)}; "
           f"{time.monotonic() - t0:.0f} s in all")
 
+    ids_after = sorted(after)
+    new_near_kept = [v for v in set(after) - {t.id for t in victims.tracks}
+                     if any(math.hypot(after[v]["east_m"] - after[k]["east_m"], after[v]["north_m"] - after[k]["north_m"])
+                            <= Config().victims.track.gate_m for k in {t.id for t in victims.tracks} if k in after)]
+    record("robot-kill", group="processes", fault="robot process SIGKILLed after a waypoint, started again", injected=1,
+           completed=rep["stopped_reason"] in ("time limit", "all waypoints done"),
+           lost=len(set(before) - set(ids_after)), doubled=len(new_near_kept),
+           safe_stop="- (the process is gone: the simulated base stops with it)",
+           recover=(f"resumed at waypoint {kept.index + 1}/{len(kept.waypoints)} {resumed[0][0] - t_restart:.1f} s after "
+                    f"its start" if resumed else "did not say it resumed"),
+           test="tests/launch/test_robot_resume.py")
     # the file a SIGKILL left holds what the robot had said, or later (it writes before it publishes)
     assert kept.index >= before_kill >= 1 and kept.waypoints and len(kept.cells) > 0
 

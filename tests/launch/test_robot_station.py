@@ -11,6 +11,9 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
+from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop
 
 
@@ -35,6 +38,7 @@ def _station(endpoint: str, db: Path, log: Path) -> subprocess.Popen:
                                  "--token", "test-token-1"], stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
 
 
+@pytest.mark.faults
 def test_station_killed_and_restarted_gets_every_report(tmp_path):
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     db, report = tmp_path / "station.db", tmp_path / "mission.json"
@@ -62,6 +66,12 @@ def test_station_killed_and_restarted_gets_every_report(tmp_path):
         stop(station)
     sent = json.loads(report.read_text())["victim_reports"]
     stored = _stored(db)
+    ids = [r[0] for r in stored]
+    record("station-kill", group="processes", fault="station SIGKILLed mid-mission, started again 2 s later", injected=1,
+           completed=True, lost=len({r["victim_id"] for r in sent} - set(ids)), doubled=len(ids) - len(set(ids)),
+           safe_stop="- (the robot drove on: autonomous)",
+           recover=f"{len(set(ids))} of {len(sent)} reports held at the end ({len(first)} before the kill)",
+           test="tests/launch/test_robot_station.py")
     assert [r[0] for r in stored] == [r["victim_id"] for r in sent], (stored, sent)  # every report, none twice
     for (vid, east, north, _), r in zip(stored, sent):
         assert abs(east - r["east_m"]) < 1e-3 and abs(north - r["north_m"]) < 1e-3  # the final, refined positions

@@ -25,6 +25,7 @@ from sarbot import msgs
 from sarbot.log import LogError, LogReader, Recorder
 from sarbot.log import recorder as recorder_mod
 from sarbot.log.recorder import THINNED_TOPICS
+from tests.fault_rows import record
 from tests.log.test_recorder import sample_messages
 
 REPO = Path(__file__).resolve().parents[2]
@@ -42,6 +43,7 @@ def _lossless(counts: dict[str, int]) -> int:
     return sum(n for c, n in counts.items() if c.startswith("/sarbot/"))
 
 
+@pytest.mark.faults
 def test_a_mission_recording_onto_a_full_disk_goes_on_and_leaves_a_readable_log(tmp_path):
     """A real headless mission whose process may write files of 1.5 MB at most: the log fills at about
     1.4 s of the 4-s mission; the mission runs to its time limit all the same."""
@@ -61,9 +63,14 @@ def test_a_mission_recording_onto_a_full_disk_goes_on_and_leaves_a_readable_log(
     assert rep["stopped_reason"] == "time limit" and rep["sim_time_s"] == pytest.approx(4.0)  # the mission went on
     part = tmp_path / "run.mcap.part"
     assert not log.exists() and part.exists() and part.stat().st_size <= limit
+    info = LogReader(part, partial=True).info()
+    record("disk-full-recording", group="storage", fault="disk full (1.5 MB file limit) while a headless mission records",
+           injected=1, completed=rep["stopped_reason"] == "time limit", lost=None, doubled=None,
+           safe_stop="- (the mission went on; the recorder said degraded once and stopped writing)",
+           recover=f"the .part reads back with --partial: {info['messages']} messages, {info['duration_s']:.1f} s, "
+                   f"cut at a record's end ({info['cut']})", test="tests/log/test_storage_faults.py")
     with pytest.raises(LogError, match="--partial"):
         LogReader(part)
-    info = LogReader(part, partial=True).info()
     assert info["cut"] == "EndOfFile"  # cut at a record's end: nothing half-written left in it
     assert {"camera/stereo", "localization/pose", "control/motors"} <= set(info["sarbot_topics"])
     assert 0 < info["duration_s"] < 3.0 and info["messages"] > 100

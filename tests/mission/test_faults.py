@@ -17,6 +17,8 @@ from sarbot.mission.faults import blind_nodes, run_fault_mission, summarize_faul
 from sarbot.nodes.build import build_node
 from sarbot.nodes.faults import Fault, FaultPlan
 
+pytestmark = pytest.mark.faults
+
 AT, FOR = 4.0, 4.0  # the fault: from 4 s for 4 s
 CAMERA_SPEC = MissionSpec("field", 3, resolution=(160, 120), time_limit_s=AT + FOR + 3.0)
 

@@ -19,8 +19,11 @@ import textwrap
 import time
 from pathlib import Path
 
+import pytest
+
 from sarbot import msgs
 from sarbot.station.store import VictimStore
+from tests.fault_rows import record
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -116,6 +119,7 @@ _FULL = textwrap.dedent("""
 """)
 
 
+@pytest.mark.faults
 def test_a_file_size_limit_fails_the_writes_and_the_timer_flushes_them_when_it_is_lifted(tmp_path):
     path = tmp_path / "station.db"
     proc = subprocess.run([sys.executable, "-c", _FULL.format(repo=str(REPO), path=str(path))], capture_output=True,
@@ -128,8 +132,14 @@ def test_a_file_size_limit_fails_the_writes_and_the_timer_flushes_them_when_it_i
     assert proc.stderr.count("degraded") == 1 and proc.stderr.count("written again") == 1
     store = VictimStore(path)
     got = store.reports("robot")
-    assert [r.victim_id for r in got] == list(range(25)) and all(len(r.snapshot) == 20_000 for r in got[5:])
     store.close()
+    ids = [r.victim_id for r in got]
+    record("disk-full-station", group="storage", fault="station's disk full while it keeps 25 reports (file limit)",
+           injected=1, completed=None, lost=len(set(range(25)) - set(ids)), doubled=len(ids) - len(set(ids)),
+           safe_stop=f"- ({out['full']['unsaved']} reports kept in memory and shown, said once)",
+           recover=f"written by the retry timer {out['flush_s']:.2f} s after the limit was lifted",
+           test="tests/station/test_store_storage.py")
+    assert ids == list(range(25)) and all(len(r.snapshot) == 20_000 for r in got[5:])
     print(f"station store: {out['full']['unsaved']} reports kept in memory, written {out['flush_s']:.2f} s after "
           f"the limit was lifted")
 
