@@ -37,3 +37,15 @@ def test_the_mission_replays_to_the_same_reports(mission_log, capsys):
 
     assert main(["replay", str(path)]) == 0
     assert "identical to the" in capsys.readouterr().out
+
+
+def test_a_recorded_run_says_which_log_it_left_in_its_report_and_on_stderr(tmp_path, capsys):
+    log, report = tmp_path / "run.mcap", tmp_path / "report.json"
+    assert main(["run", "--headless", "--scenario", "field", "--seed", "0", "--time-limit", "1", "--resolution", "160x120",
+                 "--report", str(report), "--record", str(log)]) == 0
+    import json
+
+    rec = json.loads(report.read_text())["recording"]
+    assert rec["state"] == "recording" and rec["file"] == str(log) and rec["error"] == ""
+    assert rec["messages"] == LogReader(log).info()["messages"] > 0
+    assert f"wrote {log} ({rec['messages']} messages)" in capsys.readouterr().err

@@ -61,6 +61,8 @@ def test_a_mission_recording_onto_a_full_disk_goes_on_and_leaves_a_readable_log(
     assert len(said) == 1 and "degraded: recording stopped" in said[0] and "EFBIG" in said[0], proc.stderr
     rep = json.loads(report.read_text())
     assert rep["stopped_reason"] == "time limit" and rep["sim_time_s"] == pytest.approx(4.0)  # the mission went on
+    assert rep["recording"]["state"] == "stopped" and rep["recording"]["file"].endswith("run.mcap.part")
+    assert "recording stopped early" in proc.stderr and "wrote " + str(log) not in proc.stderr
     part = tmp_path / "run.mcap.part"
     assert not log.exists() and part.exists() and part.stat().st_size <= limit
     info = LogReader(part, partial=True).info()

@@ -12,7 +12,7 @@ import signal
 import sys
 import threading
 
-from sarbot.cli.run import _check_lambda, _check_strategy, _resolution, _writable, add_state_flags
+from sarbot.cli.run import _check_lambda, _check_strategy, _resolution, _writable, add_state_flags, print_recording
 from sarbot.config import load_config
 from sarbot.nodes.build import NODE_NAMES
 
@@ -53,12 +53,14 @@ def _robot(args: argparse.Namespace) -> int:
     res = run_robot(spec, cfg, listen=args.listen, connect=args.connect,
                     realtime=not args.fast, map_path=_writable(args.map, "--map"), record=_writable(args.record, "--record"),
                     linger_s=args.linger, external=external, victims_state=state, navigation_state=nav_state)
-    text = json.dumps(res.report(), indent=2, allow_nan=False)
+    rep = res.report()
+    text = json.dumps(rep, indent=2, allow_nan=False)
     if report is not None:
         report.write_text(text + "\n", encoding="utf-8")
         print(f"wrote {report}", file=sys.stderr)
     else:
         print(text)
+    print_recording(rep)
     return 0
 
 

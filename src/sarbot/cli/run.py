@@ -67,9 +67,11 @@ def _live(args: argparse.Namespace, spec, cfg) -> int:
     res = run_live(spec, cfg, token, port=args.port, realtime=not args.fast, map_path=map_path, record=record,
                    linger_s=args.linger, victims_state=state)
     report = _writable(args.report, "--report")
+    rep = res.report()
     if report is not None:
-        report.write_text(json.dumps(res.report(), indent=2, allow_nan=False) + "\n", encoding="utf-8")
+        report.write_text(json.dumps(rep, indent=2, allow_nan=False) + "\n", encoding="utf-8")
         print(f"wrote {report}", file=sys.stderr)
+    print_recording(rep)
     return 0
 
 
@@ -102,10 +104,23 @@ def _run(args: argparse.Namespace) -> int:
         print(f"wrote {report}", file=sys.stderr)
     else:
         print(text)
-    for p in (map_path, record):
-        if p is not None:
-            print(f"wrote {p}", file=sys.stderr)
+    if map_path is not None:
+        print(f"wrote {map_path}", file=sys.stderr)
+    print_recording(rep)
     return 0
+
+
+def print_recording(rep: dict) -> None:
+    """Say which log file a run left (the ``.part`` when the recording stopped early) and why."""
+    st = rep.get("recording")
+    if st is None:
+        return
+    if st["state"] == "stopped":
+        print(f"recording stopped early ({st['error']}): {st['file']} holds {st['messages']} messages "
+              f"(read it with sarbot replay {st['file']} --partial)", file=sys.stderr)
+    else:
+        early = {"thinned": "; thinned: the disk ran low", "closed": "; finished early: the disk ran low"}.get(st["state"], "")
+        print(f"wrote {st['file']} ({st['messages']} messages{early})", file=sys.stderr)
 
 
 def add_commands(subparsers) -> None:

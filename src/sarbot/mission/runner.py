@@ -149,6 +149,7 @@ class MissionResult:
     node_errors: dict[str, int] = field(default_factory=dict)
     messages: dict[str, int] = field(default_factory=dict)
     camera_frames: int = 0
+    recording: dict | None = None  # Recorder.status() at its close (``--record``: the file left, its state), else None
 
     def report(self) -> dict:
         cfg, t = self.cfg, self.truth
@@ -186,6 +187,7 @@ class MissionResult:
             "victim_reports": [{k: (round(v, 8 if k.endswith("deg") else 3) if isinstance(v, float) else v)
                                 for k, v in r.items()} for r in rep],
             "mujoco_warnings": t["warnings"],
+            **({} if self.recording is None else {"recording": self.recording}),
         }
 
 
@@ -265,6 +267,9 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
             waypoints_reached_robot=navn.navigator.tracker.reached if navn is not None and navn.navigator else 0,
             waypoints_given_up=len(navn.navigator.tracker.skipped) if navn is not None and navn.navigator else 0,
             node_errors=dict(graph.errors), messages=dict(sorted(graph.published.items())), camera_frames=world.frames)
+        if recorder is not None:  # closed here so that the report says what the log holds
+            recorder.close()
+            res.recording, recorder = recorder.status(), None
         if stream:
             r = res.report()
             print(f"{spec.scenario} seed {spec.seed}: {reason} at t={res.sim_time_s:.1f} s; waypoints "
