@@ -57,15 +57,21 @@ def _live(args: argparse.Namespace, spec, cfg) -> int:
     (:func:`sarbot.launch.live.run_live`), in real time unless ``--fast``."""
     from sarbot.cli.station import station_token
     from sarbot.launch.live import run_live
-    from sarbot.launch.robot import open_victims_state
+    from sarbot.launch.robot import open_navigation_state, open_victims_state
 
     if args.port is not None and not 0 <= args.port <= 65535:
         raise ValueError(f"--port must lie in 0..65535, got {args.port}")
     token = station_token(args.token, cfg.station.token)
     map_path, record = _writable(args.map, "--map"), _writable(args.record, "--record")
     state = open_victims_state(spec, cfg, args.victims_state, args.fresh)
+    try:  # the navigation node's progress, beside the victims state (as sarbot robot keeps it)
+        nav_state = open_navigation_state(spec, cfg, args.victims_state, args.fresh)
+    except BaseException:
+        if state is not None:
+            state.close()
+        raise
     res = run_live(spec, cfg, token, port=args.port, realtime=not args.fast, map_path=map_path, record=record,
-                   linger_s=args.linger, victims_state=state)
+                   linger_s=args.linger, victims_state=state, navigation_state=nav_state)
     report = _writable(args.report, "--report")
     rep = res.report()
     if report is not None:

@@ -69,9 +69,10 @@ def site_background(spec: MissionSpec, cfg: Config, cache_dir=".") -> SiteBackgr
 
 def run_live(spec: MissionSpec, cfg: Config, token: str, port: int | None = None, host: str | None = None,
              db_path: str | None = None, realtime: bool = True, map_path=None, record=None,
-             linger_s: float = 0.0, log=None, victims_state=None) -> MissionResult:
+             linger_s: float = 0.0, log=None, victims_state=None, navigation_state=None) -> MissionResult:
     """Run the mission with the station's page up; returns the mission's result. ``victims_state``: the
-    victims node's (:func:`sarbot.launch.robot.open_victims_state`)."""
+    victims node's (:func:`sarbot.launch.robot.open_victims_state`), ``navigation_state`` the navigation
+    node's (:func:`sarbot.launch.robot.open_navigation_state`)."""
     st = cfg.station
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     background = station_background(None, None, st) or site_background(spec, cfg, Path(db_path or st.db_path).parent)
@@ -86,7 +87,8 @@ def run_live(spec: MissionSpec, cfg: Config, token: str, port: int | None = None
             print(f"sarbot: the robot runs {'in real time' if realtime else 'as fast as this machine allows'}; "
                   f"Ctrl-C stops it", file=sys.stderr, flush=True)
             return run_robot(spec, cfg, connect=[endpoint], realtime=realtime, map_path=map_path, record=record,
-                             log=log, linger_s=linger_s, victims_state=victims_state)
+                             log=log, linger_s=linger_s, victims_state=victims_state,
+                             navigation_state=navigation_state)
         finally:
             server.stop()
             bridge.close()
