@@ -329,6 +329,10 @@ class SafetyConfig(Section):
     turn_clearance_m: float = Field(0.8, ge=0.0)
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
+    # a view it cannot read (columns unknown) with a remembered obstacle this near ahead (from the centre)
+    # is taken as too close to see (stereo needs stereo.min_depth_m, 1 m from the camera): it backs off as
+    # above instead of standing for good in front of a wall (passages seed 26); otherwise it stands
+    blind_backoff_m: float = Field(1.5, ge=0.0)
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
     # every reported victim is an obstacle disc of this radius round its report for the safety layer
     # too (a body lying flat is below the roughness, so stereo does not stop the robot before it; field

@@ -131,3 +131,33 @@ def test_teleop_stick_at_rest_stands_and_a_sideways_stick_turns_in_place(strateg
                                   traversability=trav))
     assert out.motor.v_mps == 0.0 and out.motor.alpha_rad == pytest.approx(-0.4), out.motor
     assert core.command_at(int(0.15 * NS)).alpha_rad == pytest.approx(-0.4)
+
+
+def _blind(t):
+    """A frame not trusted: every column's nearest obstacle unknown."""
+    return Traversability(alpha_rad=ALPHA, f=np.zeros(64), nearest_m=np.full(64, np.nan), stamp_ns=t)
+
+
+def test_a_view_it_cannot_read_holds_it_still_unless_an_obstacle_it_remembers_ahead_is_too_close_to_see():
+    cfg = ControlConfig()
+    s = cfg.safety
+    pose = Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0, stamp_ns=0)
+    goal = Goal(x_m=0.0, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=0)
+
+    def blind_with(points):
+        core = ControlCore(cfg)
+        for _ in range(s.memory_min_hits):
+            core.memory.add(np.array(points, dtype=float).reshape(-1, 2), 0.0)
+        return core.step(ControlInputs(0, traversability=_blind(0), goal=goal, pose=pose, odometer_m=0.0)).motor
+
+    # a wall remembered 1.2 m ahead (inside blind_backoff_m, beyond the turning clearance): backs off
+    near = blind_with([[1.2, y] for y in (-0.2, 0.0, 0.2)])
+    assert s.turn_clearance_m < 1.2 <= s.blind_backoff_m
+    assert near.v_mps == -s.backup_speed_mps and near.alpha_rad == 0.0 and "too close to see" in near.reason
+    # nothing remembered near ahead (a camera that failed in the open): stands, not turning
+    for points in ([], [[s.blind_backoff_m + 0.5, 0.0]]):
+        far = blind_with(points)
+        assert far.v_mps == 0.0 and far.alpha_rad == 0.0 and "obstacles unknown" in far.reason
+    # a wall ahead and something behind: stays put
+    boxed = blind_with([[1.2, 0.0], [-(s.stop_distance_m - 0.1), 0.0]])
+    assert boxed.v_mps == 0.0 and "obstacles unknown" in boxed.reason

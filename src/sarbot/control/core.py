@@ -93,6 +93,7 @@ class ControlCore:
         self._hold: tuple[float, float, str] | None = None  # (v, α, what) while unholding
         self.turn_clearance = float(cfg.safety.turn_clearance_m)
         self.backup_speed = float(cfg.safety.backup_speed_mps)
+        self.blind_backoff = float(cfg.safety.blind_backoff_m)
         self.backup_time_s = float(cfg.safety.backup_time_s)
         self._backing_until: int | None = None  # ns: a back-off under way goes on until then
         self.alpha_max = float(cfg.grid.alpha_max_rad)
@@ -180,7 +181,9 @@ class ControlCore:
         ``safety.backup_time_s``, see :meth:`step`) if nothing remembered lies behind within
         ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through).
         Columns whose nearest obstacle is unknown (NaN: a frame not trusted, the camera blind) hold
-        it still, not turning either (the fusion's α at v = 0 is noise)."""
+        it still, not turning either (the fusion's α at v = 0 is noise), unless a remembered obstacle
+        lies within ``safety.blind_backoff_m`` ahead: then the view is taken as too close to see and it
+        backs off (as above)."""
         if goal is None:
             return None
         theta = wrap_angle(math.atan2(goal.target_y_m - goal.y_m, goal.target_x_m - goal.x_m) - goal.yaw_rad)
@@ -189,8 +192,11 @@ class ControlCore:
         near = float(np.hypot(known[:, 0], known[:, 1]).min()) if len(known) else math.inf
         if trav is not None:
             seen = np.asarray(trav.nearest_m, dtype=float)
-            if seen.size and np.isnan(seen).any():
-                return 0.0, 0.0, "standing: obstacles unknown"  # unreadable columns: do not move blind, nor turn
+            if seen.size and np.isnan(seen).any():  # unreadable columns: do not move blind, nor turn ...
+                if (self.backup_speed > 0 and len(known) and self._clear_behind(known)
+                        and nearest_in_corridor(known, 0.0, self.safety.corridor) <= self.blind_backoff):
+                    return -self.backup_speed, 0.0, "backing off: too close to see"  # ... unless too close to see
+                return 0.0, 0.0, "standing: obstacles unknown"
             if seen.size:
                 near = min(near, float(seen.min()))
         if near > self.turn_clearance:
