@@ -53,3 +53,9 @@ def test_the_tracker_takes_its_own_network_threshold_and_no_second_look_unless_a
     assert VictimsConfig(stages=c.stages, track={"skip": []}).tracking_stages() == c.stages
     with pytest.raises(ValueError, match="network must come before it"):
         VictimsConfig(stages=c.stages, track={"skip": ["network"]})
+
+
+def test_a_recording_finishes_early_only_below_where_it_thins():
+    with pytest.raises(ConfigError, match=r"record_close_below_mib \(600\) must not exceed record_thin_below_mib \(512\)"):
+        config_from_dict({"mission": {"record_close_below_mib": 600}})
+    assert config_from_dict({"mission": {"record_thin_below_mib": 0, "record_close_below_mib": 0}})

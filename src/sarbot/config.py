@@ -761,6 +761,17 @@ class MissionConfig(Section):
     # robot goes on with the same victims and ids (sarbot.victims.state); null or "": not kept. Headless
     # missions and benchmarks never keep one (they stay reproducible)
     victims_state_path: str | None = "sarbot-robot-victims.db"
+    # a recording (--record) leaves out the images and viewer channels when the disk's free space falls
+    # under record_thin_below_mib, and finishes its file (a complete log) under record_close_below_mib
+    record_thin_below_mib: float = Field(512.0, ge=0.0)
+    record_close_below_mib: float = Field(64.0, ge=0.0)
+
+    @model_validator(mode="after")
+    def _record_thresholds(self):
+        if self.record_close_below_mib > self.record_thin_below_mib:
+            raise ValueError(f"record_close_below_mib ({self.record_close_below_mib:g}) must not exceed "
+                             f"record_thin_below_mib ({self.record_thin_below_mib:g})")
+        return self
 
 
 class StationConfig(Section):

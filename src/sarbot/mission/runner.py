@@ -217,7 +217,9 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
         if record is not None:
             from sarbot.log import Recorder
 
-            recorder = Recorder(record)
+            mib = 1024 * 1024
+            recorder = Recorder(record, thin_below_bytes=int(m.record_thin_below_mib * mib),
+                                close_below_bytes=int(m.record_close_below_mib * mib))
             recorder.describe_run(cfg, tick_ns=tick, scenario=spec.scenario, seed=spec.seed,
                                   strategy=spec.strategy or cfg.control.fusion.strategy)
             taps.append(recorder)
