@@ -38,7 +38,8 @@ def test_rows(folder: Path) -> list[str]:
     rows = [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
     rows.sort(key=lambda r: (ORDER.index(r["group"]) if r["group"] in ORDER else len(ORDER), r["fault"]))
     fmt = lambda v: "-" if v is None else str(v)
-    return [f"| {r['group']} | {r['fault']} | {r['injected']} | {fmt(None if r['completed'] is None else f"{int(r['completed'])}/1")} | {fmt(r['lost'])} | "
+    done = lambda r: "-" if r["completed"] is None else f"{int(r['completed'])}/1"
+    return [f"| {r['group']} | {r['fault']} | {r['injected']} | {done(r)} | {fmt(r['lost'])} | "
             f"{fmt(r['doubled'])} | {r['safe_stop']} | {r['recover']} | `pytest {r['test']}` |" for r in rows]
 
 

@@ -161,3 +161,14 @@ def test_a_view_it_cannot_read_holds_it_still_unless_an_obstacle_it_remembers_ah
     # a wall ahead and something behind: stays put
     boxed = blind_with([[1.2, 0.0], [-(s.stop_distance_m - 0.1), 0.0]])
     assert boxed.v_mps == 0.0 and "obstacles unknown" in boxed.reason
+
+
+@pytest.mark.parametrize("strategy", ["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"])
+def test_with_no_goal_and_the_stick_gone_stale_it_stands_without_turning(strategy):
+    """Teleoperation after the stick's stop has aged past the joystick's timeout: nothing asks for a move."""
+    core = ControlCore(ControlConfig(), strategy=strategy)
+    core.step(ControlInputs(0, joystick=Joystick(v_mps=0.0, alpha_rad=0.0, stamp_ns=0), traversability=_free(0)))
+    t = int(1.0 * NS)  # the stick 1 s old: stale
+    out = core.step(ControlInputs(t, joystick=Joystick(v_mps=0.0, alpha_rad=0.0, stamp_ns=0), traversability=_free(t)))
+    assert out.motor.v_mps == 0.0 and out.motor.alpha_rad == 0.0 and "no goal, no stick" in out.motor.reason
+    assert core.command_at(t + NS // 20).alpha_rad == 0.0

@@ -159,7 +159,11 @@ class ControlCore:
             self._hold = (-self.backup_speed, 0.0, "backing off to turn")
         else:
             self._backing_until = None
-            if motor.v_mps <= 0.0:
+            if motor.v_mps <= 0.0 and inputs.goal is None:
+                # no goal and no fresh stick (teleoperation once the stick's stop has aged, a mission
+                # done, no pose): at v = 0 the fusion's α is noise, and the base would turn in place on it
+                self._hold = (0.0, 0.0, "standing: no goal, no stick")
+            elif motor.v_mps <= 0.0:
                 self._hold = self._unhold(inputs.goal, trav, known)
                 if self._hold is not None and self._hold[0] < 0.0:
                     self._backing_until = now + int(round(self.backup_time_s * 1e9))
