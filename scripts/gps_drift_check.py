@@ -22,6 +22,7 @@ import numpy as np
 from sarbot import msgs
 from sarbot.config import NavigationConfig, SimConfig
 from sarbot.navigation.geodesy import LocalFrame
+from sarbot.navigation.localization import antenna_offset
 from sarbot.nodes.base import Inbox
 from sarbot.nodes.faults import Fault, FaultInjector, FaultPlan
 from sarbot.nodes.localization import LocalizationNode
@@ -69,7 +70,7 @@ def drive(seed: int, rate: float, at_s: float, duration_s: float, total_s: float
             h = yaw + float(rng.normal(0, sim_cfg.heading_sigma_rad))
             out.append(("sensors/compass", msgs.Heading(yaw_rad=math.atan2(math.sin(h), math.cos(h)), stamp_ns=now)))
         if i % 5 == 0:
-            ae, an = -0.3 * math.cos(yaw), -0.3 * math.sin(yaw)
+            ae, an = antenna_offset(nav.localization.gps_antenna_m, yaw)
             out.append(("sensors/nmea", msgs.NmeaSentence(text=format_gga(gps.fix(now, x + ae, y + an, 0.0, v, yaw)), stamp_ns=now)))
         inbox = Inbox(node.subscribes)
         for topic, m in inject(now, out):

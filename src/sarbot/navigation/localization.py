@@ -78,7 +78,8 @@ class GpsOdometryCheck:
             fx.popleft()
         if len(fx) < 2 * k or fx[k - 1][0] > start or start - fx[0][0] > self.window_ns // 4:
             return None
-        old, new = list(fx)[:k], list(fx)[-k:]
+        kept = list(fx)
+        old, new = kept[:k], kept[-k:]
         mean = [sum(f[i] for f in new) / k - sum(f[i] for f in old) / k for i in (1, 2, 3, 4, 5)]
         gap = math.hypot(mean[0] - mean[2], mean[1] - mean[3])
         return gap, self.threshold_m + self.per_m * mean[4]
