@@ -369,6 +369,12 @@ class PlannerConfig(Section):
     inflate_m: float = Field(0.55, ge=0.0)
     # no path with inflate_m: plan again with this (the robot is 0.8 m wide): doorways narrowed by stereo noise
     tight_inflate_m: float | None = Field(0.45, ge=0.0)
+    # a path at this inflation shorter by squeeze_saving_m than the one at inflate_m is taken instead:
+    # the map's doorway, narrowed by the pose's GPS noise (marks of one wall end ±0.5 m apart), is tried
+    # and the live stereo view threads it or shows it shut (passages 26: a 1.7 m gap, 1.0 m open on
+    # the map, went round a 60 m detour). None: never
+    squeeze_inflate_m: float | None = Field(0.3, ge=0.0)
+    squeeze_saving_m: float = Field(6.0, gt=0.0)
     margin_m: float = Field(0.6, ge=0.0)
     margin_cost: float = Field(4.0, ge=0.0)
     lookahead_m: float = Field(1.5, gt=0.0)
@@ -736,6 +742,9 @@ class MissionConfig(Section):
     # grows with the square of the range) and once a cell was hit in this many camera frames
     map_range_m: float = Field(6.0, gt=0.0)
     map_min_hits: int = Field(2, ge=1)
+    # a cell hit in this many frames (net of misses) is confirmed: a squeeze through a doorway
+    # (navigation.planner.squeeze_inflate_m) plans round confirmed cells only
+    map_confirm_hits: int = Field(8, ge=1)
     # a camera frame that sees free ground along a column's ray (up to its nearest obstacle, within
     # map_range_m) takes map_miss_weight of a hit off each cell there, from map_clear_from_m ahead of
     # base_link on (nearer, the camera does not see the ground); a cell below map_min_hits leaves the

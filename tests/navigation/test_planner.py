@@ -141,3 +141,91 @@ def test_of_two_ends_near_an_unreachable_goal_the_one_beside_the_robot_wins_over
     assert p.length_m < 1.0 and p.points[-1, 0] < 2.0 and 4.6 < p.short_m < 5.2
     far = planner.plan((12.0, 2.5), (6.5, 2.5))  # from the east, the east face
     assert far.points[-1, 0] > 9.0 and far.short_m < 3.2
+
+
+# The evidence the robot held of a wall's 1.7 m doorway 13 s into passages seed 26: frames that hit
+# each 0.25 m cell, net of misses ("#" 10 or more; top row y -13.5 m, rows south; columns east from
+# x = -14 m). The wall stands at x = -12 m (placed about 0.5 m west by the pose's GPS bias) with its
+# gap at y -16.23 to -14.51 m; marks of each wall end, placed with each frame's noisy pose, smear
+# into it from both sides and shut it on the map (on from 2 hits), but in few frames each.
+DOORWAY_HITS_13S = """\
+.....##1.45.....
+.....#74841.....
+.....###0.......
+....4##6........
+......07........
+.......52.......
+.......2........
+.......0........
+.......0........
+.....4#41.1.....
+....###4........
+....###50.......
+....5##1........
+....7##.2.......
+....##84........
+....##8..11....."""
+
+
+def _doorway_grid(wall_to_m: float, confirm_hits: int | None = 8) -> OccupancyGrid:
+    grid = OccupancyGrid(60.0, 0.25)
+    on, sure = [], []
+    for r, row in enumerate(DOORWAY_HITS_13S.splitlines()):
+        for c, ch in enumerate(row):
+            hits = 10 if ch == "#" else (int(ch) if ch.isdigit() else 0)
+            xy = (-14.0 + (c + 0.5) * 0.25, -13.5 + 0.125 - r * 0.25)
+            if hits >= 2:
+                on.append(xy)
+            if confirm_hits is not None and hits >= confirm_hits:
+                sure.append(xy)
+    wall = [(-12.4, y) for y in np.concatenate([np.arange(-wall_to_m, -17.4, 0.1), np.arange(-13.3, wall_to_m - 15.0, 0.1)])]
+    grid.mark(np.array(on + wall))
+    if confirm_hits is not None:
+        grid.confirm(np.array(sure + wall))
+    return grid
+
+
+def test_a_doorway_the_pose_noise_shut_on_the_map_is_squeezed_through_when_the_way_round_is_long():
+    start, goal = (-15.4, -15.5), (-9.0, -15.37)
+    grid = _doorway_grid(wall_to_m=30.0)  # the wall runs on 15 m past the doorway each way
+    plain = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45)
+    round_ = plain.plan(start, goal)
+    assert round_.short_m == 0.0 and round_.length_m > 20.0  # round the wall's end
+    squeeze = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45,
+                          squeeze_inflate_m=0.3, squeeze_saving_m=6.0)
+    p = squeeze.plan(start, goal)
+    assert p.confirmed_only and p.inflate_m == 0.3 and p.short_m == 0.0 and p.length_m < 9.0
+    crossing = np.interp(-12.4, p.points[:, 0], p.points[:, 1])
+    assert -16.0 < crossing < -14.5  # through the doorway's confirmed opening
+    assert not squeeze.blocked(p)
+    grid.confirm(np.array([[-12.4, y] for y in np.arange(-16.3, -14.4, 0.1)]))  # seen shut in many frames
+    assert squeeze.blocked(p) and squeeze.plan(start, goal).length_m > 20.0
+
+
+def test_without_confirmed_cells_a_squeeze_keeps_off_every_mark():
+    """A grid that keeps no confirmed cells (a planner used alone): the squeeze plans round all marks."""
+    grid = _doorway_grid(wall_to_m=30.0, confirm_hits=None)
+    squeeze = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45,
+                          squeeze_inflate_m=0.3, squeeze_saving_m=6.0)
+    assert squeeze.plan((-15.4, -15.5), (-9.0, -15.37)).length_m > 20.0
+
+
+def test_a_short_way_round_is_kept_over_a_squeeze():
+    start, goal = (-15.4, -15.5), (-9.0, -15.37)
+    grid = _doorway_grid(wall_to_m=18.0)  # the patch's wall alone, ~2 m past the doorway each way
+    squeeze = PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, tight_inflate_m=0.45,
+                          squeeze_inflate_m=0.3, squeeze_saving_m=6.0)
+    p = squeeze.plan(start, goal)
+    assert p.inflate_m is None and not p.confirmed_only and p.length_m < 6.4 + 6.0
+    with pytest.raises(ValueError, match="squeeze_saving_m"):
+        PathPlanner(grid, inflate_m=0.55, margin_m=0.6, margin_cost=4.0, squeeze_saving_m=0.0)
+
+
+def test_confirmed_cells_leave_with_the_cell_or_on_their_own():
+    grid = OccupancyGrid(10.0, 0.25)
+    assert grid.confirmed is None and grid.confirm(np.array([[1.0, 1.0], [2.0, 2.0]])) == 2
+    assert grid.occupied[grid.cell(1.0, 1.0)] and grid.confirmed[grid.cell(2.0, 2.0)]
+    v = grid.version
+    assert grid.confirm(np.array([[1.0, 1.0]])) == 0 and grid.version == v  # no change, no new plan
+    assert grid.confirm(np.array([[1.0, 1.0]]), on=False) == 1 and grid.occupied[grid.cell(1.0, 1.0)]
+    assert grid.clear(np.array([[2.0, 2.0]])) == 1 and not grid.confirmed[grid.cell(2.0, 2.0)]

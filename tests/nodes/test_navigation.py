@@ -205,3 +205,27 @@ def test_a_pose_older_than_the_sensor_timeout_gives_no_goal_and_says_so():
     assert node.status()["degraded"] == "pose 1.2 s old: no goal" and got["mission/state"][-1].status == "pose 1.2 s old: no goal"
     box.put("localization/pose", _pose(0.5, 0.0, 0.0, 1.3))
     assert _by_topic(node.step(int(1.3 * NS), box)).get("navigation/goal") and node.status()["degraded"] == ""
+
+
+def test_a_cell_hit_in_map_confirm_hits_frames_is_confirmed_and_seen_free_it_is_no_longer():
+    """The squeeze through a doorway keeps off confirmed cells only: a cell is confirmed from
+    mission.map_confirm_hits hits (net of misses), and drops back once seen free below it."""
+    cfg, m = NavigationConfig(), MissionConfig(map_min_hits=2, map_confirm_hits=4, map_miss_weight=0.5)
+    node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, m, camera_x_m=0.5)
+    box = Inbox(node.subscribes)
+    g = node.navigator.planner.grid
+    seen = []
+    for k in range(5):
+        t = int(k * 0.1 * NS)
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+        box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[4.0, 0.0]]), stamp_ns=t))
+        node.step(t, box.take())
+        seen.append((bool(g.occupied[g.cell(4.0, 0.0)]), bool(g.confirmed[g.cell(4.0, 0.0)])))
+    assert seen == [(False, False), (True, False), (True, False), (True, True), (True, True)]
+    for k in range(5, 8):  # seen free: 5 → 4.5 → 4.0 (still confirmed) → 3.5 (no longer, still on the map)
+        t = int(k * 0.1 * NS)
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+        box.put("perception/traversability", _trav(np.inf, t))
+        node.step(t, box.take())
+        seen.append((bool(g.occupied[g.cell(4.0, 0.0)]), bool(g.confirmed[g.cell(4.0, 0.0)])))
+    assert seen[5:] == [(True, True), (True, True), (True, False)]

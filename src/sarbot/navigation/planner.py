@@ -94,6 +94,7 @@ class PlannedPath:
     points: np.ndarray
     length_m: float
     inflate_m: float | None = None  # the inflation it was planned with, when not the planner's own
+    confirmed_only: bool = False  # planned round the grid's confirmed cells only (a squeeze)
     short_m: float = 0.0  # how far its end lies from the goal asked for (> 0: the goal cannot be reached on the map)
 
     def lookahead_point(self, x_m: float, y_m: float, lookahead_m: float) -> tuple[float, float, float]:
@@ -132,6 +133,8 @@ class OccupancyGrid:
         self.x0 = center_m[0] - self.n * self.res / 2
         self.y0 = center_m[1] - self.n * self.res / 2
         self.occupied = np.zeros((self.n, self.n), dtype=bool)
+        # cells seen in many frames (the map's keeper confirms them; None: it does not, all occupied count)
+        self.confirmed: np.ndarray | None = None
         self.keepout: dict[object, tuple[float, float, float]] = {}  # key -> (x m, y m, radius m)
         self.fence: tuple[float, float, float, float] | None = None  # (x min, y min, x max, y max) m
         self.version = 0  # bumped whenever a new cell becomes occupied or a keep-out disc changes
@@ -169,8 +172,24 @@ class OccupancyGrid:
         gone = int(self.occupied[rows, cols].sum())
         if gone:
             self.occupied[rows, cols] = False
+            if self.confirmed is not None:
+                self.confirmed[rows, cols] = False
             self.version += 1
         return gone
+
+    def confirm(self, points_xy: np.ndarray, on: bool = True) -> int:
+        """Mark the cells under points (K, 2) as confirmed (seen in many frames; ``on`` False: no longer),
+        keeping the layer from then on; a confirmed cell is occupied. Returns how many cells changed."""
+        if self.confirmed is None:
+            self.confirmed = np.zeros(self.occupied.shape, dtype=bool)
+        rows, cols = self._cells_under(points_xy)
+        changed = int((self.confirmed[rows, cols] != on).sum())
+        if changed:
+            self.confirmed[rows, cols] = on
+            if on:
+                self.occupied[rows, cols] = True
+            self.version += 1
+        return changed
 
     def set_keepout(self, key, x_m: float, y_m: float, radius_m: float) -> bool:
         """Put (or move) keep-out disc ``key`` (a victim: nobody drives over a person) at (x, y) with
@@ -204,11 +223,13 @@ class OccupancyGrid:
         x0, y0, x1, y1 = self.fence
         return ((xs[None, :] < x0) | (xs[None, :] > x1)) | ((ys[:, None] < y0) | (ys[:, None] > y1))
 
-    def obstacle_distance(self) -> np.ndarray:
-        """Metres from each cell centre to the nearest occupied cell or keep-out disc (inf: none)."""
+    def obstacle_distance(self, confirmed_only: bool = False) -> np.ndarray:
+        """Metres from each cell centre to the nearest occupied cell (``confirmed_only``: confirmed cell,
+        when the grid keeps them) or keep-out disc (inf: none)."""
         dist = np.full(self.occupied.shape, np.inf)
-        if self.occupied.any():
-            free = (~self.occupied).astype(np.uint8)
+        occ = self.confirmed if confirmed_only and self.confirmed is not None else self.occupied
+        if occ.any():
+            free = (~occ).astype(np.uint8)
             dist = cv2.distanceTransform(free, cv2.DIST_L2, 5).astype(float) * self.res
         if self.keepout:
             xs = self.x0 + (np.arange(self.n) + 0.5) * self.res
@@ -218,12 +239,12 @@ class OccupancyGrid:
                 np.minimum(dist, d, out=dist)
         return dist
 
-    def cost_map(self, inflate_m: float, margin_m: float, margin_cost: float) -> np.ndarray:
-        """Cost per cell: inf within ``inflate_m`` of an obstacle or keep-out disc and outside the
-        geofence, 1 + up to ``margin_cost`` in the margin beyond obstacles."""
+    def cost_map(self, inflate_m: float, margin_m: float, margin_cost: float, confirmed_only: bool = False) -> np.ndarray:
+        """Cost per cell: inf within ``inflate_m`` of an obstacle (``confirmed_only``: of a confirmed one)
+        or keep-out disc and outside the geofence, 1 + up to ``margin_cost`` in the margin beyond obstacles."""
         cost = np.ones(self.occupied.shape)
         if self.occupied.any() or self.keepout:
-            dist = self.obstacle_distance()  # m to the nearest obstacle
+            dist = self.obstacle_distance(confirmed_only)  # m to the nearest obstacle
             if margin_m > 0:
                 t = np.clip((inflate_m + margin_m - dist) / margin_m, 0.0, 1.0)
                 cost += margin_cost * t
@@ -247,36 +268,47 @@ class PathPlanner:
     returns the path to the reachable cell nearest the goal, its ``short_m`` how far that is from
     the goal: the robot gets as near as the map lets it instead of driving blind at the waypoint.
     ``plan`` returns ``None`` only when the robot cannot move on the grid at all.
+    A path at ``squeeze_inflate_m`` round the confirmed cells only (seen in many frames, when the
+    grid keeps them) shorter by ``squeeze_saving_m`` than the one found is taken instead: each
+    frame's marks are placed with that frame's GPS-noisy pose, so a doorway's two wall ends smear
+    into it from both sides in marks of a few frames each, and a detour round a wall is long;
+    at the doorway the stereo sees whether it is open (the safety layer holds the robot off what
+    it sees), and a doorway truly shut is confirmed soon and blocks the path again.
     """
 
     def __init__(self, grid: OccupancyGrid, inflate_m: float, margin_m: float, margin_cost: float,
-                 tight_inflate_m: float | None = None):
+                 tight_inflate_m: float | None = None, squeeze_inflate_m: float | None = None,
+                 squeeze_saving_m: float = 6.0):
         self.grid = grid
         self.inflate = float(inflate_m)
         self.margin = float(margin_m)
         self.margin_cost = float(margin_cost)
         self.tight = None if tight_inflate_m is None or tight_inflate_m >= inflate_m else float(tight_inflate_m)
-        self._cost: dict[float, tuple[int, np.ndarray]] = {}  # inflation m -> (grid version, cost map)
+        self.squeeze = None if squeeze_inflate_m is None or squeeze_inflate_m >= inflate_m else float(squeeze_inflate_m)
+        if not squeeze_saving_m > 0:
+            raise ValueError(f"squeeze_saving_m must be > 0, got {squeeze_saving_m}")
+        self.squeeze_saving = float(squeeze_saving_m)
+        self._cost: dict[tuple[float, bool], tuple[int, np.ndarray]] = {}  # (inflation m, confirmed only) -> (grid version, cost map)
 
     @classmethod
     def from_config(cls, cfg, center_m=(0.0, 0.0)) -> "PathPlanner":
         """From a :class:`sarbot.config.PlannerConfig`."""
         return cls(OccupancyGrid(cfg.size_m, cfg.resolution_m, center_m), cfg.inflate_m, cfg.margin_m, cfg.margin_cost,
-                   cfg.tight_inflate_m)
+                   cfg.tight_inflate_m, cfg.squeeze_inflate_m, cfg.squeeze_saving_m)
 
-    def _costs(self, inflate_m: float | None = None) -> np.ndarray:
+    def _costs(self, inflate_m: float | None = None, confirmed_only: bool = False) -> np.ndarray:
         inflate = self.inflate if inflate_m is None else float(inflate_m)
-        got = self._cost.get(inflate)
+        got = self._cost.get((inflate, confirmed_only))
         if got is None or got[0] != self.grid.version:
             margin = self.margin + (self.inflate - inflate)  # a tight plan still pays to pass near
-            got = (self.grid.version, self.grid.cost_map(inflate, margin, self.margin_cost))
-            self._cost[inflate] = got
+            got = (self.grid.version, self.grid.cost_map(inflate, margin, self.margin_cost, confirmed_only))
+            self._cost[(inflate, confirmed_only)] = got
         return got[1]
 
     def blocked(self, path: PlannedPath) -> bool:
         """Whether a path now crosses a blocked cell (new obstacles were seen on it), at the inflation
         it was planned with."""
-        cost = self._costs(path.inflate_m)
+        cost = self._costs(path.inflate_m, path.confirmed_only)
         g = self.grid
         pts = path.points
         for a, b in zip(pts[:-1], pts[1:]):  # sample each segment at half a cell
@@ -295,13 +327,20 @@ class PathPlanner:
             path = self._plan(start_xy, goal_xy, self.tight)
         if path is None:
             path = self._plan_nearest(start_xy, goal_xy, self.inflate if self.tight is None else self.tight)
+        if self.squeeze is not None and path is not None and path.inflate_m != self.squeeze:
+            straight = math.hypot(goal_xy[0] - start_xy[0], goal_xy[1] - start_xy[1])
+            # (a path with short_m > 0 does not get there at all: any squeeze path that does is worth it)
+            if path.short_m > 0 or path.length_m > straight + self.squeeze_saving:
+                sq = self._plan(start_xy, goal_xy, self.squeeze, confirmed_only=True)
+                if sq is not None and sq.short_m == 0 and (path.short_m > 0 or sq.length_m < path.length_m - self.squeeze_saving):
+                    path = sq
         return path
 
-    def _start_costs(self, s: tuple[int, int], inflate: float) -> np.ndarray:
+    def _start_costs(self, s: tuple[int, int], inflate: float, confirmed_only: bool = False) -> np.ndarray:
         """The cost map with the blocked (not occupied) cells round the start cell ``s`` opened when the
         robot stands in an obstacle's inflation, so it can leave."""
         g = self.grid
-        cost = self._costs(inflate)
+        cost = self._costs(inflate, confirmed_only)
         if not np.isfinite(cost[s]):
             cost = cost.copy()
             k = int(math.ceil((inflate + g.res) / g.res))
@@ -338,10 +377,11 @@ class PathPlanner:
         length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
         return PlannedPath(pts, length, None if inflate == self.inflate else inflate, short_m=float(d[j]))
 
-    def _plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float) -> PlannedPath | None:
+    def _plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float], inflate: float,
+              confirmed_only: bool = False) -> PlannedPath | None:
         g = self.grid
         s, t = g.cell(*start_xy), g.cell(*goal_xy)
-        cost = self._start_costs(s, inflate)
+        cost = self._start_costs(s, inflate, confirmed_only)
         if not np.isfinite(cost[t]):
             rr, cc = np.nonzero(np.isfinite(cost))
             if rr.size == 0:
@@ -363,7 +403,7 @@ class PathPlanner:
             short = float(np.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]))
         pts = _simplify(pts)
         length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
-        return PlannedPath(pts, length, None if inflate == self.inflate else inflate, short_m=short)
+        return PlannedPath(pts, length, None if inflate == self.inflate else inflate, confirmed_only, short_m=short)
 
 
 def _simplify(pts: np.ndarray) -> np.ndarray:

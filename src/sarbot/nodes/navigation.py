@@ -6,7 +6,8 @@ points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_h
 one frame's far, noisy stereo does not wall the robot in), ``perception/traversability`` (each
 column's ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of
 a hit off each cell there from ``mission.map_clear_from_m`` on, so stereo noise, say in a doorway,
-leaves the map again once seen through), ``victims/reports`` (each reported victim is a keep-out
+leaves the map again once seen through; a cell hit in ``mission.map_confirm_hits`` frames is
+confirmed, the cells a squeeze through a doorway keeps off), ``victims/reports`` (each reported victim is a keep-out
 disc of ``planner.victim_clearance_m`` on the map: the path goes around people),
 paths stay inside a geofence ``planner.geofence_margin_m`` round the box of the waypoints, grown to
 ``planner.geofence_start_margin_m`` round the robot's position when they came,
@@ -95,6 +96,7 @@ class NavigationNode(Node):
         self._poses: deque[msgs.Pose] = deque(maxlen=64)
         self.map_range_m = float(m.map_range_m)
         self.min_hits = int(m.map_min_hits)
+        self.confirm_hits = max(int(m.map_confirm_hits), self.min_hits)
         self.clear_from_m = float(m.map_clear_from_m)
         self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
@@ -140,10 +142,13 @@ class NavigationNode(Node):
                 occ = np.argwhere(old.occupied)
                 if occ.size:
                     nav.planner.grid.mark(np.array([old.center(r, c) for r, c in occ]))
+                conf = np.argwhere(old.confirmed) if old.confirmed is not None else np.zeros((0, 2))
+                nav.planner.grid.confirm(np.array([old.center(r, c) for r, c in conf]).reshape(-1, 2))
         margin = self.nav_cfg.planner.geofence_margin_m
         lo, hi = lo - margin, hi + margin
         self._fence = (lo, hi, True)  # the robot's next pose joins the box (it may start outside)
         nav.planner.grid.set_fence(lo[0], lo[1], hi[0], hi[1])
+        nav.planner.grid.confirm(np.zeros((0, 2)))  # this grid keeps confirmed cells (none yet)
         self.navigator = nav
         self.status_text = f"{len(nav.waypoints)} waypoints"
         self._geo, self._list_no, self.resumed_at, self._runs = geo, self._list_no + 1, None, 1
@@ -167,6 +172,8 @@ class NavigationNode(Node):
             on = [k for k in held.cells if self._hits[k] >= self.min_hits]
             if on:
                 nav.planner.grid.mark((np.array(on, dtype=float) + 0.5) * cell_m)
+            sure = [k for k in held.cells if self._hits[k] >= self.confirm_hits]
+            nav.planner.grid.confirm((np.array(sure, dtype=float).reshape(-1, 2) + 0.5) * cell_m)
             kept = len(on)
         self.resumed_at, self._runs = nav.tracker.index, held.runs
         where = (f"resumed at waypoint {nav.tracker.index + 1}/{n}" if nav.tracker.index < n
@@ -221,7 +228,7 @@ class NavigationNode(Node):
             for vid, (e, n) in self._victims.items():
                 if math.isfinite(e) and math.isfinite(n):
                     nav.planner.grid.set_keepout(("victim", vid), e, n, self.nav_cfg.planner.victim_clearance_m)
-        pts = []
+        pts, sure, unsure = [], [], []
         hit_now: set[tuple[int, int]] = set()
         cell_m = self.nav_cfg.planner.resolution_m
         for obs in inbox.new("perception/obstacles"):
@@ -238,6 +245,8 @@ class NavigationNode(Node):
                 self._hits[key] = before + 1.0
                 if before < self.min_hits <= before + 1.0:  # (again) on the map
                     pts.append((np.array(key, dtype=float) + 0.5) * cell_m)
+                if before < self.confirm_hits <= before + 1.0:
+                    sure.append((np.array(key, dtype=float) + 0.5) * cell_m)
         points = np.array(pts).reshape(-1, 2) if pts else None
         cleared = []
         for tr in inbox.new("perception/traversability"):
@@ -254,8 +263,13 @@ class NavigationNode(Node):
                 self._map_dirty = True
                 if self._hits[key] < self.min_hits <= n:  # it was on the map: it leaves it
                     cleared.append((np.array(key, dtype=float) + 0.5) * cell_m)
+                elif self._hits[key] < self.confirm_hits <= n:
+                    unsure.append((np.array(key, dtype=float) + 0.5) * cell_m)
         if cleared and nav is not None:
             self.counts["cells cleared"] += nav.planner.grid.clear(np.array(cleared))
+        if nav is not None and (sure or unsure):
+            nav.planner.grid.confirm(np.array(sure).reshape(-1, 2))
+            nav.planner.grid.confirm(np.array(unsure).reshape(-1, 2), on=False)
         out: Outbox = []
         pose = inbox.latest("localization/pose")
         self.degraded = ""
