@@ -192,3 +192,23 @@ def test_train_cnn_names_a_bad_zoom_before_reading_any_frame(tmp_path):
 
     with pytest.raises(SystemExit, match=r"--zoom needs 0.25 <= LO <= HI <= 4, got \[2.0, 1.0\]"):
         main(["victims", "train-cnn", str(tmp_path / "no-such-dataset"), "--out", str(tmp_path / "n.onnx"), "--zoom", "2", "1"])
+
+
+def test_train_cnn_writes_the_detector_thresholds_it_is_given_and_the_detector_reads_them(sim_frames, tmp_path, capsys):
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    from sarbot.cli import main
+    from sarbot.config import load_config
+    from sarbot.victims.detect import build_detector
+
+    out = tmp_path / "n.onnx"
+    args = ["victims", "train-cnn", str(sim_frames), "--out", str(out), "--epochs", "1", "--batch", "4", "--width", "4",
+            "--threads", "1"]
+    assert main(args + ["--threshold", "1.5"]) == 2  # named before any frame is read
+    assert "--threshold must be in (0, 1), got 1.5" in capsys.readouterr().err
+    assert main(args + ["--threshold", "0.65", "--track-threshold", "0.45"]) == 0
+    meta = json.loads(out.with_suffix(".json").read_text())
+    assert (meta["threshold"], meta["track_threshold"]) == (0.65, 0.45)
+    (tmp_path / "c.yaml").write_text(f"victims:\n  network:\n    model: {out}\n")
+    cfg = load_config(tmp_path / "c.yaml").victims
+    assert build_detector(cfg, ["network"]).stage("network").threshold == 0.65
+    assert build_detector(cfg, ["network"], tracking=True).stage("network").threshold == 0.45

@@ -260,3 +260,22 @@ def test_box_head_passes_are_validated_and_reach_the_head():
         config_from_dict({"victims": {"box_head": {"passes": 5}}})
     det = build_detector(config_from_dict({"victims": {"box_head": {"passes": 2}, "stages": ["network", "box_head"]}}).victims)
     assert det.stage("box_head").model.passes == 2
+
+
+def test_train_box_head_writes_the_detector_settings_it_is_given_and_the_head_reads_them(sim_frames, tmp_path, capsys):
+    pytest.importorskip("torch", reason="training needs the 'train' extra (PyTorch)")
+    from sarbot.cli import main
+    from sarbot.victims.learned.roi import RoiHead
+
+    head = tmp_path / "h.onnx"
+    args = ["victims", "train-box-head", str(sim_frames), "--out", str(head), "--epochs", "1", "--width", "4",
+            "--batch", "64", "--threads", "1"]
+    assert main(args + ["--passes", "5"]) == 2
+    assert "--passes must be" in capsys.readouterr().err
+    assert main(args + ["--candidate-threshold", "0"]) == 2
+    assert "--candidate-threshold must be in (0, 1), got 0" in capsys.readouterr().err
+    assert main(args + ["--threshold", "0.55", "--candidate-threshold", "0.25", "--passes", "2"]) == 0
+    meta = json.loads(head.with_suffix(".json").read_text())
+    assert (meta["threshold"], meta["candidate_threshold"], meta["passes"]) == (0.55, 0.25, 2)
+    h = RoiHead(head)
+    assert (h.threshold, h.candidate_threshold, h.passes) == (0.55, 0.25, 2)

@@ -287,6 +287,9 @@ def add_commands(subparsers) -> None:
     c.add_argument("--threads", type=int)
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     c.add_argument("--overwrite", action="store_true", help="replace an existing MODEL.onnx / MODEL.json (its checkpoint is still resumed; --restart ignores it)")
+    c.add_argument("--threshold", type=float, help="peak heat a box needs in the detector (written into MODEL.json; default 0.3)")
+    c.add_argument("--track-threshold", type=float, help="the same for the tracker's detector (written into MODEL.json; "
+                                                         "default 0.3)")
     _dataset_args(c)
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
@@ -309,6 +312,12 @@ def add_commands(subparsers) -> None:
     r.add_argument("--seed", type=int)
     r.add_argument("--threads", type=int)
     r.add_argument("--overwrite", action="store_true", help="replace an existing HEAD.onnx / HEAD.json")
+    r.add_argument("--threshold", type=float, help="victim probability a refined box needs in the detector (written into "
+                                                   "HEAD.json; default 0.5)")
+    r.add_argument("--candidate-threshold", type=float, help="network heat the boxes the detector gives it start at "
+                                                             "(written into HEAD.json; default 0.3)")
+    r.add_argument("--passes", type=int, help="looks at each box, each at the box placed before (1..4, written into "
+                                              "HEAD.json; default 1)")
     _dataset_args(r)
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=_train_box_head)
@@ -686,6 +695,23 @@ def _net_settings(args, flags: tuple[str, ...]) -> dict:
     return {k: getattr(args, k) for k in flags if getattr(args, k) is not None}
 
 
+def _thresholds(args, names: tuple[str, ...]) -> dict:
+    """The detector settings a trainer writes into the model's .json (each given one checked: a heat or
+    probability in (0, 1), ``passes`` 1..4), so no model file is edited by hand."""
+    out = {}
+    for name in names:
+        v = getattr(args, name, None)
+        if v is None:
+            continue
+        flag = "--" + name.replace("_", "-")
+        if name == "passes":
+            _checks().whole(flag, v, 1, 4)
+        elif not 0 < v < 1:
+            raise ValueError(f"{flag} must be in (0, 1), got {v:g}")
+        out[name] = v
+    return out
+
+
 def _needs_torch(command: str) -> None:
     """PyTorch there (the ``train`` extra), checked once the inputs are: it takes seconds to import."""
     try:
@@ -710,6 +736,7 @@ def _train_box_head(args: argparse.Namespace) -> int:
         raise ValueError(f"--sample-threshold must be in (0, 1), got {args.sample_threshold:g}")
     ck.whole("--jitter", args.jitter, 0, 100)
     ck.whole("--background", args.background, 0, 100)
+    detector_settings = _thresholds(args, ("threshold", "candidate_threshold", "passes"))
     settings = roi.TrainSettings(**_net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads")))
     args.dataset, args.validation = _train_and_validation(args, "sim")
     _check_datasets(args.dataset + args.validation, cnn.CLASSES)
@@ -735,7 +762,7 @@ def _train_box_head(args: argparse.Namespace) -> int:
     print(f"{len(train)} training crops {counts}" + (f"; {len(val)} validation crops" if val else ""), file=sys.stderr, flush=True)
     info = {"network": str(network), "sample_threshold": args.sample_threshold, "datasets": [str(d) for d in args.dataset],
             "validation": [str(d) for d in args.validation], "every": args.every, "jitter": args.jitter,
-            "background": args.background, "class_counts": counts}
+            "background": args.background, "class_counts": counts, **detector_settings}
     report = {**roi.train(train, out, settings, val, info=info), **info}
     _report(args, report, f"wrote {args.out}: {settings.epochs} epochs, {report['seconds']:.0f} s")
     return 0
@@ -748,6 +775,7 @@ def _train_cnn(args: argparse.Namespace) -> int:
     if args.zoom is not None and not 0.25 <= args.zoom[0] <= args.zoom[1] <= 4.0:
         raise SystemExit(f"--zoom needs 0.25 <= LO <= HI <= 4, got {list(map(float, args.zoom))}")
     given = _net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads", "zoom"))
+    detector_settings = _thresholds(args, ("threshold", "track_threshold"))
     if "zoom" in given:
         given["zoom"] = tuple(given["zoom"])
     settings = cnn.TrainSettings(**given)
@@ -765,7 +793,8 @@ def _train_cnn(args: argparse.Namespace) -> int:
     val = cnn.load_frames(list(args.validation), args.every, log=sys.stderr) if args.validation else None
     print(f"{len(images)} training frames, {sum(len(b) for b in boxes)} boxes"
           + (f"; {len(val[0])} validation frames" if val else ""), file=sys.stderr, flush=True)
-    info = {"datasets": [str(d) for d in args.dataset], "validation": [str(d) for d in args.validation], "every": args.every}
+    info = {"datasets": [str(d) for d in args.dataset], "validation": [str(d) for d in args.validation], "every": args.every,
+            **detector_settings}
     report = {**cnn.train(images, boxes, out, settings, val, restart=args.restart, info=info), **info}
     if args.json:
         from sarbot.cli._common import print_json
