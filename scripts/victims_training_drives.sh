@@ -9,7 +9,8 @@ which=${2:-train}
 here=$(cd "$(dirname "$0")/.." && pwd)
 sarbot=${SARBOT:-$here/.venv/bin/sarbot}
 frames=${FRAMES:-150}
-# the cascade's 38 drives, then seeds 101-124 and 74-79 taken in threes (field, rubble, passages)
+# the cascade's 38 drives, then seeds 101-124 and 74-79 taken in threes (field, rubble, passages), as
+# victims_cnn.json's "datasets" record them
 train=(field:11 rubble:12 passages:13 field:14 rubble:15 passages:16
        field:31 rubble:32 passages:33 field:34 rubble:35 passages:36 field:41 rubble:42 passages:43
        field:44 rubble:45 passages:46 field:47 rubble:48 field:51 rubble:52 passages:53 field:54
