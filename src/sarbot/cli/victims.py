@@ -287,9 +287,9 @@ def add_commands(subparsers) -> None:
     c.add_argument("--threads", type=int)
     c.add_argument("--restart", action="store_true", help="ignore an existing checkpoint")
     c.add_argument("--overwrite", action="store_true", help="replace an existing MODEL.onnx / MODEL.json (its checkpoint is still resumed; --restart ignores it)")
-    c.add_argument("--threshold", type=float, help="peak heat a box needs in the detector (written into MODEL.json; default 0.3)")
+    c.add_argument("--threshold", type=float, help="peak heat a box needs in the detector (written into MODEL.json; without it the detector's default)")
     c.add_argument("--track-threshold", type=float, help="the same for the tracker's detector (written into MODEL.json; "
-                                                         "default 0.3)")
+                                                         "without it the detector's default)")
     _dataset_args(c)
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=_train_cnn)
@@ -313,11 +313,11 @@ def add_commands(subparsers) -> None:
     r.add_argument("--threads", type=int)
     r.add_argument("--overwrite", action="store_true", help="replace an existing HEAD.onnx / HEAD.json")
     r.add_argument("--threshold", type=float, help="victim probability a refined box needs in the detector (written into "
-                                                   "HEAD.json; default 0.5)")
+                                                   "HEAD.json; without it the detector's default)")
     r.add_argument("--candidate-threshold", type=float, help="network heat the boxes the detector gives it start at "
-                                                             "(written into HEAD.json; default 0.3)")
+                                                             "(written into HEAD.json; without it the detector's default)")
     r.add_argument("--passes", type=int, help="looks at each box, each at the box placed before (1..4, written into "
-                                              "HEAD.json; default 1)")
+                                              "HEAD.json; without it the detector's default)")
     _dataset_args(r)
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=_train_box_head)
@@ -706,8 +706,8 @@ def _thresholds(args, names: tuple[str, ...]) -> dict:
         flag = "--" + name.replace("_", "-")
         if name == "passes":
             _checks().whole(flag, v, 1, 4)
-        elif not 0 < v < 1:
-            raise ValueError(f"{flag} must be in (0, 1), got {v:g}")
+        else:
+            _checks().number(flag, v, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
         out[name] = v
     return out
 

@@ -177,11 +177,20 @@ class OccupancyGrid:
             self.version += 1
         return gone
 
+    def keep_confirmed(self) -> None:
+        """Keep a layer of confirmed cells (none yet) from now on: a squeeze plans round those only."""
+        if self.confirmed is None:
+            self.confirmed = np.zeros(self.occupied.shape, dtype=bool)
+
+    def centers(self, cells: np.ndarray) -> np.ndarray:
+        """Map points (K, 2) at the centres of the True cells of an (n, n) mask."""
+        rows, cols = np.nonzero(cells)
+        return np.column_stack([self.x0 + (cols + 0.5) * self.res, self.y0 + (rows + 0.5) * self.res])
+
     def confirm(self, points_xy: np.ndarray, on: bool = True) -> int:
         """Mark the cells under points (K, 2) as confirmed (seen in many frames; ``on`` False: no longer),
         keeping the layer from then on; a confirmed cell is occupied. Returns how many cells changed."""
-        if self.confirmed is None:
-            self.confirmed = np.zeros(self.occupied.shape, dtype=bool)
+        self.keep_confirmed()
         rows, cols = self._cells_under(points_xy)
         changed = int((self.confirmed[rows, cols] != on).sum())
         if changed:
@@ -327,7 +336,7 @@ class PathPlanner:
             path = self._plan(start_xy, goal_xy, self.tight)
         if path is None:
             path = self._plan_nearest(start_xy, goal_xy, self.inflate if self.tight is None else self.tight)
-        if self.squeeze is not None and path is not None and path.inflate_m != self.squeeze:
+        if self.squeeze is not None and path is not None:
             straight = math.hypot(goal_xy[0] - start_xy[0], goal_xy[1] - start_xy[1])
             # (a path with short_m > 0 does not get there at all: any squeeze path that does is worth it)
             if path.short_m > 0 or path.length_m > straight + self.squeeze_saving:

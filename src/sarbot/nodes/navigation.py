@@ -139,16 +139,14 @@ class NavigationNode(Node):
             if (old.n, old.x0, old.y0, old.res) == (nav.planner.grid.n, nav.planner.grid.x0, nav.planner.grid.y0, nav.planner.grid.res):
                 nav.planner.grid = old
             else:  # another square: carry the cells seen over
-                occ = np.argwhere(old.occupied)
-                if occ.size:
-                    nav.planner.grid.mark(np.array([old.center(r, c) for r, c in occ]))
-                conf = np.argwhere(old.confirmed) if old.confirmed is not None else np.zeros((0, 2))
-                nav.planner.grid.confirm(np.array([old.center(r, c) for r, c in conf]).reshape(-1, 2))
+                nav.planner.grid.mark(old.centers(old.occupied))
+                if old.confirmed is not None:
+                    nav.planner.grid.confirm(old.centers(old.confirmed))
         margin = self.nav_cfg.planner.geofence_margin_m
         lo, hi = lo - margin, hi + margin
         self._fence = (lo, hi, True)  # the robot's next pose joins the box (it may start outside)
         nav.planner.grid.set_fence(lo[0], lo[1], hi[0], hi[1])
-        nav.planner.grid.confirm(np.zeros((0, 2)))  # this grid keeps confirmed cells (none yet)
+        nav.planner.grid.keep_confirmed()
         self.navigator = nav
         self.status_text = f"{len(nav.waypoints)} waypoints"
         self._geo, self._list_no, self.resumed_at, self._runs = geo, self._list_no + 1, None, 1
