@@ -29,13 +29,24 @@ case $which in
 esac
 mkdir -p "$out"
 n=0
+failed=()
 for item in "${list[@]}"; do
   n=$((n + 1))
   scn=${item%%:*} seed=${item##*:} name=${item%%:*}_${item##*:}
   if [ -s "$out/$name.json" ]; then continue; fi
   echo "[$n/${#list[@]}] $name" >&2
-  "$sarbot" sim export-victims "$out/$name" --scenario "$scn" --seed "$seed" --frames "$frames" --overwrite --json \
-    > "$out/$name.json.tmp"
-  mv "$out/$name.json.tmp" "$out/$name.json"
+  # a scenario whose free space cannot hold the drive (the robot boxed in by rubble) is named at the
+  # end and the others are still exported
+  if "$sarbot" sim export-victims "$out/$name" --scenario "$scn" --seed "$seed" --frames "$frames" --overwrite --json \
+      > "$out/$name.json.tmp"; then
+    mv "$out/$name.json.tmp" "$out/$name.json"
+  else
+    rm -f "$out/$name.json.tmp"
+    failed+=("$name")
+  fi
 done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "victims_training_drives.sh: $(( ${#list[@]} - ${#failed[@]} )) of ${#list[@]} drives in $out; not exported: ${failed[*]}" >&2
+  exit 1
+fi
 echo "victims_training_drives.sh: ${#list[@]} drives in $out" >&2
