@@ -368,23 +368,28 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         t_up = _state(page)["robot_clock_s"]
         page.wait_for_function("document.getElementById('stickinfo').textContent === 'stick released (sent a stop)'",
                                timeout=5_000)
-        after = _follow(page, 3.0, 150)
+        after = _follow(page, 3.5, 150)
         trace[way] = {"key": key, "held": held, "released_at_s": t_up, "after": after}
         SHOTS.mkdir(parents=True, exist_ok=True)
         (SHOTS / "console-live-joystick.json").write_text(json.dumps(trace, indent=1) + "\n")
         turned = held[-1]["yaw"] - held[0]["yaw"]
         print(f"joystick {way}: turned {turned:+.2f} rad in {held[-1]['t'] - held[0]['t']:.2f} s of the robot's clock")
         assert sign * turned > 0.5, (way, turned, held)  # ~1 rad/s at full turn: well over 0.5 rad in 2 s
-        # from 0.5 s of its clock after the key came up: the stop reached control (it asks no speed), and the
-        # robot stands: the wheels still, the pose put (the filter jitters a little, as under the e-stop)
-        rest = [p for p in after if t_up + 0.5 <= p["t"] <= t_up + 2.0]
+        # the stop gets through: control asks no speed within 1 s of the robot's clock after the page saw the
+        # key come up (t_up is the clock the page showed then, itself a link's delay behind the robot, so on a
+        # loaded machine the stop lands later after t_up: the standing is timed from its arrival)
+        t_stop = next((p["t"] for p in after if p["motors"]["v_mps"] == 0.0), None)
+        assert t_stop is not None and t_stop - t_up <= 1.0, (way, t_up, after)
+        # from 0.5 s after the stop reached control the robot stands: control still asks nothing, the wheels
+        # still, the pose put (the filter jitters a little, as under the e-stop)
+        rest = [p for p in after if t_stop + 0.5 <= p["t"] <= t_stop + 2.0]
         assert len(rest) >= 3 and rest[-1]["t"] - rest[0]["t"] >= 1.0, after
         assert all(p["motors"]["v_mps"] == 0.0 for p in rest), (way, rest)
         moved = max(math.hypot(p["x"] - rest[0]["x"], p["y"] - rest[0]["y"]) for p in rest)
         spread = max(p["yaw"] for p in rest) - min(p["yaw"] for p in rest)
-        # the base's speeds on the page are wheel odometry over its last 0.5 s: from 1 s after the key came
-        # up they show only what the base did from 0.5 s on
-        still = [p for p in rest if p["t"] >= t_up + 1.0]
+        # the base's speeds on the page are wheel odometry over its last 0.5 s: from 1 s after the stop
+        # reached control they show only what the base did from 0.5 s on
+        still = [p for p in rest if p["t"] >= t_stop + 1.0]
         v_max = max(abs(p["base"]["v_mps"]) for p in still)
         w_max = max(abs(p["base"]["yaw_rate_radps"]) for p in still)
         if moved >= 0.3 or spread >= 0.1 or v_max >= 0.05 or w_max >= 0.05:
@@ -392,8 +397,8 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
             for p in reversed(after):
                 if abs(p["base"]["v_mps"]) >= 0.05 or abs(p["base"]["yaw_rate_radps"]) >= 0.05:
                     break
-                since = p["t"] - t_up
-            creep.append(f"{way}: from 0.5 to 2 s after the key came up it moved {moved:.2f} m and turned {spread:.2f} rad "
+                since = p["t"] - t_stop
+            creep.append(f"{way}: from 0.5 to 2 s after the stop reached control ({t_stop - t_up:.2f} s after the page saw the key up) it moved {moved:.2f} m and turned {spread:.2f} rad "
                          f"(wheels up to {v_max:.2f} m/s, {w_max:.2f} rad/s; control asks v 0, α "
                          f"{min(p['motors']['alpha_rad'] for p in rest):+.2f}..{max(p['motors']['alpha_rad'] for p in rest):+.2f} rad); "
                          + (f"the wheels still from {since:.1f} s" if since is not None else "the wheels not still by 3 s"))
@@ -401,7 +406,7 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
     _wait(lambda: _state(page)["mission"]["mode"] == "autonomous", 30, "the robot to report autonomous")
     page.wait_for_function("document.getElementById('mode-autonomous').classList.contains('on')", timeout=5_000)
     page.close()
-    assert not creep, "the robot does not stand within 0.5 s of its clock after the key is let go: " + "; ".join(creep)
+    assert not creep, "the robot does not stand within 0.5 s of its clock after the stop reaches control: " + "; ".join(creep)
 
 
 def _follow(page, robot_s: float, timeout_s: float) -> list[dict]:
