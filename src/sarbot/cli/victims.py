@@ -577,8 +577,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
     if args.max_negatives is not None and args.max_negatives < 1:
         raise ValueError(f"--max-negatives must be >= 1, got {args.max_negatives}")
     for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
-        if args.network is not None and t is not None and not 0 < t < 1:
-            raise ValueError(f"{name} must be in (0, 1), got {t:g}")
+        if args.network is not None and t is not None:
+            ck.number(name, t, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
     for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
         if args.network is None and t is not None:
             raise ValueError(f"{name} {t}: only with --network (the heat the network's boxes start at); "
@@ -732,8 +732,7 @@ def _train_box_head(args: argparse.Namespace) -> int:
     from sarbot.victims.shipped import default_network
 
     ck = _checks()
-    if not 0 < args.sample_threshold < 1:
-        raise ValueError(f"--sample-threshold must be in (0, 1), got {args.sample_threshold:g}")
+    ck.number("--sample-threshold", args.sample_threshold, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
     ck.whole("--jitter", args.jitter, 0, 100)
     ck.whole("--background", args.background, 0, 100)
     detector_settings = _thresholds(args, ("threshold", "candidate_threshold", "passes"))
