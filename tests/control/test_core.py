@@ -110,9 +110,39 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_o
         boxed.memory.add(np.array([[-(s.stop_distance_m - 0.1), 0.0]]), 0.0)
     held = _held_by(boxed, cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
     assert held.motor.v_mps == 0.0 and "backing" not in held.motor.reason and "turning" not in held.motor.reason
-    # the goal straight ahead behind the obstacle: nothing to turn towards
+    # the goal straight ahead behind the obstacle: it turns in place to the nearest direction whose
+    # corridor clears the point (0.85 m out, half-width 0.45 m: over asin(0.45 / 0.85) = 0.56 rad off),
+    # the first of the directions tried 0.15 rad apart either side of the goal's
     ahead = _held_by(ControlCore(cfg), cfg, 0.85, (10.0, 0.0))
-    assert ahead.motor.v_mps == 0.0 and "turning in place" not in ahead.motor.reason
+    assert ahead.motor.v_mps == 0.0 and ahead.motor.reason.endswith("turning in place round an obstacle towards the goal")
+    assert abs(ahead.motor.alpha_rad) == pytest.approx(0.6)
+
+
+def _goal_at(theta):
+    return Goal(x_m=0.0, y_m=0.0, yaw_rad=0.0, target_x_m=10 * np.cos(theta), target_y_m=10 * np.sin(theta),
+                distance_m=10.0, stamp_ns=0)
+
+
+def test_the_goal_behind_an_obstacle_it_turns_to_the_nearest_clear_way_or_creeps_on_along_one_it_faces():
+    cfg = ControlConfig()
+    s = cfg.safety
+    core = ControlCore(cfg)
+    # a point 1.0 m ahead, 0.47 m to the left: the corridor along the goal's 0.1 rad holds it (0.37 m off
+    # the ray, 1.04 m out: within stop + margin), the heading's does not (0.47 > 0.45 m)
+    known = np.array([[1.0, 0.47]])
+    assert core._free_heading(0.1, _free(0), known) == pytest.approx(0.1 - 0.15)
+    v, a, what = core._unhold(_goal_at(0.1), _free(0), known)
+    assert (v, a) == (s.creep_speed_mps, 0.0) and what == "creeping round an obstacle towards the goal"
+    # the goal's own way clear: the fusion's to drive (it stands for another reason)
+    assert core._unhold(_goal_at(0.1), _free(0), np.array([[1.0, 1.5]])) is None
+    # the same point seen by the camera instead of remembered: the same way round
+    seen = _free(0)
+    seen = Traversability(alpha_rad=seen.alpha_rad, f=seen.f, stamp_ns=0,
+                          nearest_m=np.where(np.abs(ALPHA - 0.1) <= s.window_rad, 1.1, np.inf))
+    assert core._free_heading(0.1, seen, np.zeros((0, 2))) == pytest.approx(0.1 + 0.15 * 2)
+    # boxed in: no clear way within a quarter turn either side: it stands
+    wall = np.array([[1.0, y] for y in np.arange(-3.0, 3.01, 0.2)] + [[x, y] for x in np.arange(-1, 1.01, 0.2) for y in (-1.2, 1.2)])
+    assert core._free_heading(0.0, _free(0), wall) is None and core._unhold(_goal_at(0.0), _free(0), wall) is None
 
 
 @pytest.mark.parametrize("strategy", ["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"])

@@ -34,6 +34,8 @@ from sarbot.geometry import wrap_angle
 from sarbot.control.safety import ObstacleMemory, SafetyLayer, nearest_in_corridor
 from sarbot.msgs import FusedCommand, Goal, Joystick, MotorCommand, Pose, Traversability
 
+ESCAPE_STEP_RAD = 0.15  # the directions tried either side of the goal's for a way round an obstacle
+
 
 @dataclass(frozen=True)
 class ControlInputs:
@@ -95,6 +97,8 @@ class ControlCore:
         self.backup_speed = float(cfg.safety.backup_speed_mps)
         self.blind_backoff = float(cfg.safety.blind_backoff_m)
         self.backup_time_s = float(cfg.safety.backup_time_s)
+        self.escape_margin = float(cfg.safety.escape_margin_m)
+        self.creep_speed = float(cfg.safety.creep_speed_mps)
         self._backing_until: int | None = None  # ns: a back-off under way goes on until then
         self.alpha_max = float(cfg.grid.alpha_max_rad)
         self.person_clearance = float(cfg.safety.person_clearance_m)
@@ -204,11 +208,44 @@ class ControlCore:
             if seen.size:
                 near = min(near, float(seen.min()))
         if near > self.turn_clearance:
-            if abs(theta) <= self.safety.window:
+            heading = self._free_heading(theta, trav, known)
+            if heading is None:
                 return None
-            return 0.0, float(np.clip(theta, -self.alpha_max, self.alpha_max)), "turning in place towards the goal"
+            if abs(heading) > self.safety.window:
+                what = "turning in place towards the goal" if heading == theta else "turning in place round an obstacle towards the goal"
+                return 0.0, float(np.clip(heading, -self.alpha_max, self.alpha_max)), what
+            if heading == theta:
+                return None
+            # the heading is the free way nearest the goal's, but the fusion stands (the goal's own direction
+            # is capped to 0, as is every α pulled towards it): it creeps on along the heading, as capped
+            v = self.safety.apply(self.creep_speed, 0.0, goal.stamp_ns, trav, goal.stamp_ns, known).v_mps
+            return (v, 0.0, "creeping round an obstacle towards the goal") if v > 0.0 else None
         if self.backup_speed > 0 and self._clear_behind(known):
             return -self.backup_speed, 0.0, "backing off to turn"
+        return None
+
+    def _free_heading(self, theta: float, trav: Traversability | None, known: np.ndarray) -> float | None:
+        """The direction (rad, base_link) nearest the goal's ``theta`` whose corridor is clear, or None.
+
+        Clear: no remembered point within ``safety.corridor_half_width_m`` of the ray nearer than
+        ``safety.stop_distance_m`` + ``safety.escape_margin_m``, nor a seen column within the window of it
+        (directions outside the view count on the memory alone). Tried every ``ESCAPE_STEP_RAD`` either
+        side of θ up to a quarter turn: a goal behind an obstacle (the path's look-ahead point cutting the
+        corner of the obstacle it bends round) held the robot before it for good (rubble seed 32)."""
+        clear = self.safety.stop + self.escape_margin
+        for k in range(int(math.pi / 2 / ESCAPE_STEP_RAD) + 1):
+            for a in ((theta,) if k == 0 else (theta + k * ESCAPE_STEP_RAD, theta - k * ESCAPE_STEP_RAD)):
+                a = wrap_angle(a)
+                if len(known) and nearest_in_corridor(known, a, self.safety.corridor) <= clear:
+                    continue
+                if trav is not None:
+                    try:
+                        seen = self.safety.nearest_in_direction(trav, a)
+                    except ValueError:
+                        return None
+                    if seen is not None and seen <= clear:
+                        continue
+                return a
         return None
 
     def _clear_behind(self, known: np.ndarray) -> bool:
