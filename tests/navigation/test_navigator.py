@@ -104,3 +104,42 @@ def test_a_waypoint_the_map_holds_no_way_to_is_given_up_once_the_robot_is_as_nea
     assert nav.tracker.skipped == [0] and out.waypoint_index == 1 and not out.done
     assert "waypoint 1/2 given up: unreachable on the map, came within" in out.status
     assert out.path is not None and out.path.short_m == 0.0  # and on to the next one
+
+
+def test_a_replan_keeps_the_way_round_it_is_on_unless_the_other_is_switch_saving_shorter():
+    s = 10**9
+    wall = np.column_stack([np.full(41, 5.0), np.linspace(-2, 2, 41)])  # two ways round, alike
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], CFG, size_m=40.0)
+    nav.step(_fix(0.0, 0.0), 0.0, wall, 0)
+    side = np.sign(nav.path.points[:, 1][np.argmax(np.abs(nav.path.points[:, 1]))])  # +1: round the north end
+    first = nav.path
+    # 0.4 m over towards the other end: that way is now shorter, by less than switch_saving_m
+    other = nav.planner.plan((0.0, -0.4 * side), (10.0, 0.0))
+    assert np.sign(other.points[np.argmax(np.abs(other.points[:, 1])), 1]) == -side
+    assert 0 < first.to_go(0.0, -0.4 * side) - other.length_m < CFG.planner.switch_saving_m
+    out = nav.step(_fix(0.0, -0.4 * side), 0.0, None, 2 * s)  # a periodic replan
+    assert out.replanned and nav.path is first
+    # without the rule (switch_saving_m 0) it swaps to the other end
+    cfg0 = NavigationConfig.model_validate({"planner": {"switch_saving_m": 0.0}})
+    nav0 = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], cfg0, size_m=40.0)
+    nav0.step(_fix(0.0, 0.0), 0.0, wall, 0)
+    nav0.step(_fix(0.0, -0.4 * side), 0.0, None, 2 * s)
+    assert np.sign(nav0.path.points[np.argmax(np.abs(nav0.path.points[:, 1])), 1]) == -side
+    # 2 m over, the other end is well over switch_saving_m shorter: taken
+    out = nav.step(_fix(0.0, -2.0 * side), 0.0, None, 4 * s)
+    assert np.sign(nav.path.points[np.argmax(np.abs(nav.path.points[:, 1])), 1]) == -side
+    # an obstacle seen on the way it is on: a new one at once, whatever its length
+    kept = nav.path
+    block = np.column_stack([np.linspace(1.0, 4.0, 13), np.full(13, -2.5 * side)])
+    nav.step(_fix(0.0, -2.0 * side), 0.0, block, 4 * s + 10**6)
+    assert nav.path is not kept and not nav.planner.blocked(nav.path)
+
+
+def test_to_go_is_the_drive_to_the_path_and_along_it():
+    from sarbot.navigation.planner import PlannedPath
+
+    p = PlannedPath(np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0]]), 7.0)
+    assert p.to_go(1.0, 0.0) == pytest.approx(6.0)
+    assert p.to_go(2.0, -1.0) == pytest.approx(1.0 + 5.0)
+    assert p.to_go(5.0, 3.0) == pytest.approx(1.0)  # beyond the end: the end's distance
+    assert PlannedPath(np.array([[1.0, 1.0]]), 0.0).to_go(4.0, 5.0) == pytest.approx(5.0)
