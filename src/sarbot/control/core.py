@@ -193,10 +193,11 @@ class ControlCore:
         ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through).
         The goal's own way blocked (see :meth:`_free_heading`), it turns instead to the nearest clear
         direction, given room for that turn (``turn_clearance_m`` and a memory cell), and facing one
-        creeps on along it; no room, or no clear way, it backs off as above. Columns whose nearest obstacle is unknown (NaN: a frame not trusted, the camera blind) hold
-        it still, not turning either (the fusion's α at v = 0 is noise), unless a remembered obstacle
-        lies within ``safety.blind_backoff_m`` ahead: then the view is taken as too close to see and it
-        backs off (as above)."""
+        creeps on along it; no room, or no clear way, it backs off as above. Columns whose nearest
+        obstacle is unknown (NaN: a frame not trusted, the camera blind) hold it still, not turning
+        either (the fusion's α at v = 0 is noise), unless a remembered obstacle lies within
+        ``safety.blind_backoff_m`` ahead: then the view is taken as too close to see and it backs off
+        (as above)."""
         if goal is None:
             self._going_round = False
             return None
@@ -214,7 +215,8 @@ class ControlCore:
                 return 0.0, 0.0, "standing: obstacles unknown"
             if seen.size:
                 near = min(near, float(seen.min()))
-        backoff = (-self.backup_speed, 0.0, "backing off to turn") if self.backup_speed > 0 and self._clear_behind(known) else None
+        can_back = self.backup_speed > 0 and self._clear_behind(known)
+        backoff = (-self.backup_speed, 0.0, "backing off to turn") if can_back else None
         if near <= self.turn_clearance:
             return backoff
         heading = self._free_heading(theta, trav, known)
@@ -231,7 +233,8 @@ class ControlCore:
             # a barrel so, turning 0.85 m from its remembered point (rubble seed 32)
             return backoff
         if abs(heading) > self.safety.window:
-            return 0.0, float(np.clip(heading, -self.alpha_max, self.alpha_max)), "turning in place round an obstacle towards the goal"
+            a = float(np.clip(heading, -self.alpha_max, self.alpha_max))
+            return 0.0, a, "turning in place round an obstacle towards the goal"
         # the heading is the free way nearest the goal's, but the fusion stands (the goal's own direction
         # is capped to 0, as is every α pulled towards it): it creeps on along the heading, as capped
         v = self.safety.apply(self.creep_speed, 0.0, goal.stamp_ns, trav, goal.stamp_ns, known).v_mps
