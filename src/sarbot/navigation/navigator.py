@@ -45,9 +45,9 @@ class Navigator:
     path ends at the reachable point nearest it) is given up once the robot is within the reach radius
     of that point. A replan for the same waypoint keeps the path the robot is on (not blocked) unless
     the new one is ``switch_saving_m`` shorter than the old one's drive from the robot. A waypoint whose
-    distance along the path (straight, without one) has
-    not come down by ``give_up_progress_m`` in ``give_up_s`` is given up (``tracker.skipped``) and the
-    next one taken: the robot tells the operator and goes on with the mission."""
+    distance along the path (straight, without one) has not come down by ``give_up_progress_m`` in
+    ``give_up_s`` is given up (``tracker.skipped``) and the next one taken: the robot tells the operator
+    and goes on with the mission."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
