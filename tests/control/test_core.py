@@ -171,8 +171,16 @@ def test_the_goal_behind_an_obstacle_it_turns_to_the_nearest_clear_way_or_creeps
     wall = np.array([[1.0, y] for y in np.arange(-3.0, 3.01, 0.2)] + [[x, y] for x in np.arange(-1, 1.01, 0.2) for y in (-1.2, 1.2)])
     assert core._free_heading(0.0, _free(0), wall) is None
     assert core._unhold(_goal_at(0.0), _free(0), wall) == (-s.backup_speed_mps, 0.0, "backing off to turn")
-    boxed = np.vstack([wall, [[-(s.stop_distance_m - 0.1), 0.0]]])
+    boxed = np.vstack([wall, [[-(s.stop_distance_m - 0.05), 0.0]]])  # behind, beyond the turning clearance
     assert core._unhold(_goal_at(0.0), _free(0), boxed) is None
+    # boxed in behind as well, with the goal off its heading: it turns towards the goal, as before there was
+    # a way round, rather than stand for good (field seed 38 stood 15 s so, until the stuck rule)
+    v, a, what = core._unhold(_goal_at(0.7), _free(0), boxed)
+    assert (v, a, what) == (0.0, pytest.approx(0.7), "turning in place towards the goal")
+    # a way round but too near to swing into it, and no room behind: towards the goal as well
+    behind = np.array([[-(s.stop_distance_m - 0.05), 0.0]])
+    v, a, what = core._unhold(_goal_at(0.3), _free(0), np.vstack([[[s.turn_clearance_m + 0.1, 0.3]], behind]))
+    assert (v, a, what) == (0.0, pytest.approx(0.3), "turning in place towards the goal")
 
 
 @pytest.mark.parametrize("strategy", ["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"])

@@ -220,18 +220,21 @@ class ControlCore:
         if near <= self.turn_clearance:
             return backoff
         heading = self._free_heading(theta, trav, known)
-        self._going_round = heading != theta  # ... and, backing off, once there is room
-        if heading is None:
-            return backoff  # no clear way within a quarter turn of the goal's: room first
+        if heading is None or (heading != theta and near <= self.turn_clearance + self.memory.cell):
+            # no clear way within a quarter turn of the goal's, or one but too near to swing the corners
+            # past the obstacle that blocks the goal's (which the memory holds one point per cell, up to a
+            # cell further than its near face: the corner touched a barrel so, rubble seed 32): room first;
+            # with none behind either, it turns towards the goal as it always did rather than stand for
+            # good (field seed 38)
+            if backoff is not None:
+                self._going_round = True  # ... once there is room
+                return backoff
+            heading = theta
+        self._going_round = heading != theta
         if heading == theta:
             if abs(theta) <= self.safety.window:
                 return None
             return 0.0, float(np.clip(theta, -self.alpha_max, self.alpha_max)), "turning in place towards the goal"
-        if near <= self.turn_clearance + self.memory.cell:
-            # a turn off the goal's way swings the corners past the obstacle that blocks it, which the memory
-            # holds one point per cell (up to a cell further than its near face): the robot's corner touched
-            # a barrel so, turning 0.85 m from its remembered point (rubble seed 32)
-            return backoff
         if abs(heading) > self.safety.window:
             a = float(np.clip(heading, -self.alpha_max, self.alpha_max))
             return 0.0, a, "turning in place round an obstacle towards the goal"
