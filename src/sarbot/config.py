@@ -329,11 +329,6 @@ class SafetyConfig(Section):
     turn_clearance_m: float = Field(0.8, ge=0.0)
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
-    # held still with the goal's direction blocked (a corridor point or a seen column within
-    # stop_distance_m + escape_margin_m), it turns in place to the nearest clear direction instead and,
-    # facing it, creeps on at creep_speed_mps (capped as any command) while the fusion stands
-    escape_margin_m: float = Field(0.5, ge=0.0)
-    creep_speed_mps: float = Field(0.3, ge=0.0)
     # a view it cannot read (columns unknown) with a remembered obstacle this near ahead (from the centre)
     # is taken as too close to see (stereo needs stereo.min_depth_m, 1 m from the camera): it backs off as
     # above instead of standing for good in front of a wall (passages seed 26); otherwise it stands
@@ -384,9 +379,6 @@ class PlannerConfig(Section):
     margin_cost: float = Field(4.0, ge=0.0)
     lookahead_m: float = Field(1.5, gt=0.0)
     replan_period_s: float = Field(1.0, gt=0.0)
-    # a replan for the same waypoint keeps the path the robot is on (not blocked) unless the new one is
-    # this much shorter than the old one's drive from the robot (0: always the new one)
-    switch_saving_m: float = Field(1.0, ge=0.0)
     size_m: float = Field(80.0, gt=0.0)
     # the path keeps this round each reported victim (plus inflate_m): 1.5 m, the safety disc's 1.2 m and more
     victim_clearance_m: float = Field(1.5, ge=0.0)

@@ -110,77 +110,9 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_o
         boxed.memory.add(np.array([[-(s.stop_distance_m - 0.1), 0.0]]), 0.0)
     held = _held_by(boxed, cfg, s.turn_clearance_m - 0.1, (0.0, 10.0))
     assert held.motor.v_mps == 0.0 and "backing" not in held.motor.reason and "turning" not in held.motor.reason
-    # the goal straight ahead behind the obstacle, 0.85 m out: too near to swing the corners past it (within
-    # a memory cell of the turning clearance), so it backs off first ...
-    core = ControlCore(cfg)
-    ahead = _held_by(core, cfg, 0.85, (10.0, 0.0))
-    assert ahead.motor.v_mps == -s.backup_speed_mps and "backing off" in ahead.motor.reason
-    # ... and after the back-off, 0.4 m further, with the fusion free to drive at the obstacle again (1.25 m
-    # out), it turns in place to the nearest direction whose corridor clears the point (half-width 0.45 m:
-    # over asin(0.45 / 1.25) = 0.37 rad off; tried 0.15 rad apart either side of the goal's)
-    t = int(1.1 * s.backup_time_s * NS)
-    pose = Pose(x_m=-0.4, y_m=0.0, yaw_rad=0.0, stamp_ns=t)
-    goal = Goal(x_m=-0.4, y_m=0.0, yaw_rad=0.0, target_x_m=10.0, target_y_m=0.0, distance_m=10.4, stamp_ns=t)
-    fresh = ControlCore(cfg).step(ControlInputs(t, traversability=_free(t), goal=goal, pose=pose, odometer_m=0.4))
-    assert fresh.motor.v_mps > 0.0  # (what a robot not going round does there: drives at it, capped)
-    out = core.step(ControlInputs(t, traversability=_free(t), goal=goal, pose=pose, odometer_m=0.4))
-    assert out.motor.v_mps == 0.0 and out.motor.reason.endswith("turning in place round an obstacle towards the goal")
-    assert abs(out.motor.alpha_rad) == pytest.approx(0.45)
-    # turned that way, it creeps on along it, the fusion overruled, until the goal's own way is clear
-    side = np.sign(out.motor.alpha_rad)
-    pose = Pose(x_m=-0.4, y_m=0.0, yaw_rad=0.45 * side, stamp_ns=t + NS)
-    goal = Goal(x_m=-0.4, y_m=0.0, yaw_rad=0.45 * side, target_x_m=10.0, target_y_m=0.0, distance_m=10.4, stamp_ns=t + NS)
-    out = core.step(ControlInputs(t + NS, traversability=_free(t + NS), goal=goal, pose=pose, odometer_m=0.4))
-    assert (out.motor.v_mps, out.motor.alpha_rad) == (s.creep_speed_mps, 0.0) and "creeping round" in out.motor.reason
-    assert core.command_at(t + NS + NS // 20).v_mps == s.creep_speed_mps  # between ticks too
-    # past it (1.06 m from the point, which lies behind), facing the goal again: the fusion drives
-    pose = Pose(x_m=1.2, y_m=1.0 * side, yaw_rad=0.0, stamp_ns=t + 2 * NS)
-    goal = Goal(x_m=1.2, y_m=1.0 * side, yaw_rad=0.0, target_x_m=10.0, target_y_m=1.0 * side, distance_m=8.8, stamp_ns=t + 2 * NS)
-    out = core.step(ControlInputs(t + 2 * NS, traversability=_free(t + 2 * NS), goal=goal, pose=pose, odometer_m=2.0))
-    assert out.motor.v_mps > s.creep_speed_mps and "held" not in out.motor.reason and not core._going_round
-
-
-def _goal_at(theta):
-    return Goal(x_m=0.0, y_m=0.0, yaw_rad=0.0, target_x_m=10 * np.cos(theta), target_y_m=10 * np.sin(theta),
-                distance_m=10.0, stamp_ns=0)
-
-
-def test_the_goal_behind_an_obstacle_it_turns_to_the_nearest_clear_way_or_creeps_on_along_one_it_faces():
-    cfg = ControlConfig()
-    s = cfg.safety
-    core = ControlCore(cfg)
-    # a point 1.0 m ahead, 0.47 m to the left: the corridor along the goal's 0.1 rad holds it (0.37 m off
-    # the ray, 1.04 m out: within stop + margin), the heading's does not (0.47 > 0.45 m)
-    known = np.array([[1.0, 0.47]])
-    assert core._free_heading(0.1, _free(0), known) == pytest.approx(0.1 - 0.15)
-    v, a, what = core._unhold(_goal_at(0.1), _free(0), known)
-    assert (v, a) == (s.creep_speed_mps, 0.0) and what == "creeping round an obstacle towards the goal"
-    # the goal's own way clear: the fusion's to drive (it stands for another reason)
-    assert core._unhold(_goal_at(0.1), _free(0), np.array([[1.0, 1.5]])) is None
-    # the same point seen by the camera instead of remembered: the same way round
-    seen = _free(0)
-    seen = Traversability(alpha_rad=seen.alpha_rad, f=seen.f, stamp_ns=0,
-                          nearest_m=np.where(np.abs(ALPHA - 0.1) <= s.window_rad, 1.1, np.inf))
-    assert core._free_heading(0.1, seen, np.zeros((0, 2))) == pytest.approx(0.1 + 0.15 * 2)
-    # a way round, but the blocking point within a memory cell of the turning clearance: room first
-    tight = np.array([[s.turn_clearance_m + 0.1, 0.0]])
-    assert core._free_heading(0.0, _free(0), tight) is not None
-    assert core._unhold(_goal_at(0.0), _free(0), tight) == (-s.backup_speed_mps, 0.0, "backing off to turn")
-    # boxed in ahead: no clear way within a quarter turn either side: it backs off, or, boxed in behind
-    # too, stands
-    wall = np.array([[1.0, y] for y in np.arange(-3.0, 3.01, 0.2)] + [[x, y] for x in np.arange(-1, 1.01, 0.2) for y in (-1.2, 1.2)])
-    assert core._free_heading(0.0, _free(0), wall) is None
-    assert core._unhold(_goal_at(0.0), _free(0), wall) == (-s.backup_speed_mps, 0.0, "backing off to turn")
-    boxed = np.vstack([wall, [[-(s.stop_distance_m - 0.05), 0.0]]])  # behind, beyond the turning clearance
-    assert core._unhold(_goal_at(0.0), _free(0), boxed) is None
-    # boxed in behind as well, with the goal off its heading: it turns towards the goal, as before there was
-    # a way round, rather than stand for good (field seed 38 stood 15 s so, until the stuck rule)
-    v, a, what = core._unhold(_goal_at(0.7), _free(0), boxed)
-    assert (v, a, what) == (0.0, pytest.approx(0.7), "turning in place towards the goal")
-    # a way round but too near to swing into it, and no room behind: towards the goal as well
-    behind = np.array([[-(s.stop_distance_m - 0.05), 0.0]])
-    v, a, what = core._unhold(_goal_at(0.3), _free(0), np.vstack([[[s.turn_clearance_m + 0.1, 0.3]], behind]))
-    assert (v, a, what) == (0.0, pytest.approx(0.3), "turning in place towards the goal")
+    # the goal straight ahead behind the obstacle: nothing to turn towards
+    ahead = _held_by(ControlCore(cfg), cfg, 0.85, (10.0, 0.0))
+    assert ahead.motor.v_mps == 0.0 and "turning in place" not in ahead.motor.reason
 
 
 @pytest.mark.parametrize("strategy", ["weighted-sum", "interval-weights", "goal-programming", "reliability", "combined"])

@@ -34,8 +34,6 @@ from sarbot.geometry import wrap_angle
 from sarbot.control.safety import ObstacleMemory, SafetyLayer, nearest_in_corridor
 from sarbot.msgs import FusedCommand, Goal, Joystick, MotorCommand, Pose, Traversability
 
-ESCAPE_STEP_RAD = 0.15  # the directions tried either side of the goal's for a way round an obstacle
-
 
 @dataclass(frozen=True)
 class ControlInputs:
@@ -97,10 +95,7 @@ class ControlCore:
         self.backup_speed = float(cfg.safety.backup_speed_mps)
         self.blind_backoff = float(cfg.safety.blind_backoff_m)
         self.backup_time_s = float(cfg.safety.backup_time_s)
-        self.escape_margin = float(cfg.safety.escape_margin_m)
-        self.creep_speed = float(cfg.safety.creep_speed_mps)
         self._backing_until: int | None = None  # ns: a back-off under way goes on until then
-        self._going_round = False  # the goal's way blocked: turning to, or creeping along, the nearest clear one
         self.alpha_max = float(cfg.grid.alpha_max_rad)
         self.person_clearance = float(cfg.safety.person_clearance_m)
         # offsets filling a disc of that radius: a point every 0.2 m (finer than the 0.5 m corridor) and its rim
@@ -152,7 +147,7 @@ class ControlCore:
         self._hold = None
         teleop = res.weights.get("obey_joystick", 0.0) > 0.0
         if teleop:
-            self._backing_until, self._going_round = None, False
+            self._backing_until = None
             if motor.v_mps == 0.0 and inputs.joystick is not None:
                 # at v = 0 every behaviour scores α alike, so the fusion's α is noise and the base would
                 # turn in place on it: standing, the robot turns only as the operator's stick asks
@@ -168,9 +163,7 @@ class ControlCore:
                 # no goal and no fresh stick (teleoperation once the stick's stop has aged, a mission
                 # done, no pose): at v = 0 the fusion's α is noise, and the base would turn in place on it
                 self._hold = (0.0, 0.0, "standing: no goal, no stick")
-            elif motor.v_mps <= 0.0 or self._going_round:
-                # going round, the fusion (pulled back to the goal's blocked way) is overruled until that way
-                # clears: it would drive the robot back before the obstacle
+            elif motor.v_mps <= 0.0:
                 self._hold = self._unhold(inputs.goal, trav, known)
                 if self._hold is not None and self._hold[0] < 0.0:
                     self._backing_until = now + int(round(self.backup_time_s * 1e9))
@@ -191,19 +184,14 @@ class ControlCore:
         corners); too close to turn, it backs off at ``safety.backup_speed_mps`` (for
         ``safety.backup_time_s``, see :meth:`step`) if nothing remembered lies behind within
         ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through).
-        The goal's own way blocked (see :meth:`_free_heading`), it turns instead to the nearest clear
-        direction, given room for that turn (``turn_clearance_m`` and a memory cell), and facing one
-        creeps on along it; no room, or no clear way, it backs off as above. Columns whose nearest
-        obstacle is unknown (NaN: a frame not trusted, the camera blind) hold it still, not turning
-        either (the fusion's α at v = 0 is noise), unless a remembered obstacle lies within
-        ``safety.blind_backoff_m`` ahead: then the view is taken as too close to see and it backs off
-        (as above)."""
+        Columns whose nearest obstacle is unknown (NaN: a frame not trusted, the camera blind) hold
+        it still, not turning either (the fusion's α at v = 0 is noise), unless a remembered obstacle
+        lies within ``safety.blind_backoff_m`` ahead: then the view is taken as too close to see and it
+        backs off (as above)."""
         if goal is None:
-            self._going_round = False
             return None
         theta = wrap_angle(math.atan2(goal.target_y_m - goal.y_m, goal.target_x_m - goal.x_m) - goal.yaw_rad)
         if not math.isfinite(theta):
-            self._going_round = False
             return None
         near = float(np.hypot(known[:, 0], known[:, 1]).min()) if len(known) else math.inf
         if trav is not None:
@@ -215,56 +203,12 @@ class ControlCore:
                 return 0.0, 0.0, "standing: obstacles unknown"
             if seen.size:
                 near = min(near, float(seen.min()))
-        can_back = self.backup_speed > 0 and self._clear_behind(known)
-        backoff = (-self.backup_speed, 0.0, "backing off to turn") if can_back else None
-        if near <= self.turn_clearance:
-            return backoff
-        heading = self._free_heading(theta, trav, known)
-        if heading is None or (heading != theta and near <= self.turn_clearance + self.memory.cell):
-            # no clear way within a quarter turn of the goal's, or one but too near to swing the corners
-            # past the obstacle that blocks the goal's (which the memory holds one point per cell, up to a
-            # cell further than its near face: the corner touched a barrel so, rubble seed 32): room first;
-            # with none behind either, it turns towards the goal as it always did rather than stand for
-            # good (field seed 38)
-            if backoff is not None:
-                self._going_round = True  # ... once there is room
-                return backoff
-            heading = theta
-        self._going_round = heading != theta
-        if heading == theta:
+        if near > self.turn_clearance:
             if abs(theta) <= self.safety.window:
                 return None
             return 0.0, float(np.clip(theta, -self.alpha_max, self.alpha_max)), "turning in place towards the goal"
-        if abs(heading) > self.safety.window:
-            a = float(np.clip(heading, -self.alpha_max, self.alpha_max))
-            return 0.0, a, "turning in place round an obstacle towards the goal"
-        # the heading is the free way nearest the goal's, but the fusion stands (the goal's own direction
-        # is capped to 0, as is every α pulled towards it): it creeps on along the heading, as capped
-        v = self.safety.apply(self.creep_speed, 0.0, goal.stamp_ns, trav, goal.stamp_ns, known).v_mps
-        return (v, 0.0, "creeping round an obstacle towards the goal") if v > 0.0 else None
-
-    def _free_heading(self, theta: float, trav: Traversability | None, known: np.ndarray) -> float | None:
-        """The direction (rad, base_link) nearest the goal's ``theta`` whose corridor is clear, or None.
-
-        Clear: no remembered point within ``safety.corridor_half_width_m`` of the ray nearer than
-        ``safety.stop_distance_m`` + ``safety.escape_margin_m``, nor a seen column within the window of it
-        (directions outside the view count on the memory alone). Tried every ``ESCAPE_STEP_RAD`` either
-        side of θ up to a quarter turn: a goal behind an obstacle (the path's look-ahead point cutting the
-        corner of the obstacle it bends round) held the robot before it for good (rubble seed 32)."""
-        clear = self.safety.stop + self.escape_margin
-        for k in range(int(math.pi / 2 / ESCAPE_STEP_RAD) + 1):
-            for a in ((theta,) if k == 0 else (theta + k * ESCAPE_STEP_RAD, theta - k * ESCAPE_STEP_RAD)):
-                a = wrap_angle(a)
-                if len(known) and nearest_in_corridor(known, a, self.safety.corridor) <= clear:
-                    continue
-                if trav is not None:
-                    try:
-                        seen = self.safety.nearest_in_direction(trav, a)
-                    except ValueError:
-                        return None
-                    if seen is not None and seen <= clear:
-                        continue
-                return a
+        if self.backup_speed > 0 and self._clear_behind(known):
+            return -self.backup_speed, 0.0, "backing off to turn"
         return None
 
     def _clear_behind(self, known: np.ndarray) -> bool:
@@ -278,6 +222,6 @@ class ControlCore:
             return MotorCommand(v_mps=0.0, alpha_rad=0.0, cap_mps=0.0, reason="no command yet", stamp_ns=int(now_ns))
         f = self.last.fused
         cmd = self.safety.apply(f.v_mps, f.alpha_rad, f.stamp_ns, self._traversability, int(now_ns), self._known)
-        if self._hold is not None and (cmd.v_mps <= 0.0 or self._going_round) and cmd.reason != "command stale":
+        if self._hold is not None and cmd.v_mps <= 0.0 and cmd.reason != "command stale":
             cmd = msgspec.structs.replace(cmd, v_mps=self._hold[0], alpha_rad=self._hold[1], reason=self.last.motor.reason)
         return cmd

@@ -43,15 +43,13 @@ class Navigator:
     block it. The go-to-goal target is the path point ``lookahead_m`` ahead; without a path on the map
     it is the waypoint itself. A waypoint the map holds no way to (``PlannedPath.short_m`` > 0: the
     path ends at the reachable point nearest it) is given up once the robot is within the reach radius
-    of that point. A replan for the same waypoint keeps the path the robot is on (not blocked) unless
-    the new one is ``switch_saving_m`` shorter than the old one's drive from the robot. A waypoint whose
-    distance along the path (straight, without one) has not come down by ``give_up_progress_m`` in
-    ``give_up_s`` is given up (``tracker.skipped``) and the next one taken: the robot tells the operator
-    and goes on with the mission."""
+    of that point. A waypoint whose distance along the path (straight, without one) has
+    not come down by ``give_up_progress_m`` in ``give_up_s`` is given up (``tracker.skipped``) and the
+    next one taken: the robot tells the operator and goes on with the mission."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
-                 give_up_s: float, give_up_progress_m: float, switch_saving_m: float):
+                 give_up_s: float, give_up_progress_m: float):
         self.frame = frame
         self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
         self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
@@ -64,9 +62,6 @@ class Navigator:
         self.give_up_progress = float(give_up_progress_m)
         self._best: tuple[int, float, int] | None = None  # (waypoint index, least distance to go m, since ns)
         self.lookahead = float(lookahead_m)
-        if not (math.isfinite(switch_saving_m) and switch_saving_m >= 0):
-            raise ValueError(f"switch_saving_m must be >= 0, got {switch_saving_m}")
-        self.switch_saving = float(switch_saving_m)
         self.replan_ns = int(replan_period_s * 1e9)
         self.position: tuple[float, float] | None = None
         self.path: PlannedPath | None = None
@@ -81,7 +76,7 @@ class Navigator:
         pcfg = nav_cfg.planner if size_m is None else nav_cfg.planner.model_copy(update={"size_m": size_m})
         return cls(waypoints_latlon, LocalFrame.from_config(nav_cfg), PathPlanner.from_config(pcfg, center_m),
                    nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
-                   pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m, pcfg.switch_saving_m)
+                   pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m)
 
     def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int) -> NavOutput:
         status = ""
@@ -140,16 +135,7 @@ class Navigator:
         return status, self.tracker.skip()
 
     def _plan(self, x: float, y: float, current: Waypoint, now_ns: int) -> None:
-        new = self.planner.plan((x, y), (current.east_m, current.north_m))
-        old = self.path
-        if (old is not None and self._planned_for == self.tracker.index and self.switch_saving > 0
-                and old.short_m == 0 and (new is None or new.short_m == 0) and not self.planner.blocked(old)):
-            # the way it is on stays unless the new one is switch_saving_m shorter: two ways round an
-            # obstacle near alike in length swapped from one replan to the next as cells were seen, and
-            # the robot, turning to each in turn, rocked before it until the mission's stuck rule (field 34)
-            if new is None or new.length_m > old.to_go(x, y) - self.switch_saving:
-                new = old
-        self.path = new
+        self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
         self._planned_at, self._planned_for = now_ns, self.tracker.index
         self.replans += 1
 

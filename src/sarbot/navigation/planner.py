@@ -106,36 +106,20 @@ class PlannedPath:
         pts = self.points
         if len(pts) == 1:
             return float(pts[0, 0]), float(pts[0, 1]), float(np.hypot(pts[0, 0] - x_m, pts[0, 1] - y_m))
-        a, ab, seg, cum, s0, _ = self._project(x_m, y_m)
+        a, b = pts[:-1], pts[1:]
+        ab = b - a
+        seg = np.hypot(ab[:, 0], ab[:, 1])
+        t = np.clip(((x_m - a[:, 0]) * ab[:, 0] + (y_m - a[:, 1]) * ab[:, 1]) / np.maximum(seg**2, 1e-12), 0.0, 1.0)
+        proj = a + t[:, None] * ab
+        k = int(np.argmin(np.hypot(proj[:, 0] - x_m, proj[:, 1] - y_m)))
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s0 = cum[k] + t[k] * seg[k]
         remaining = float(cum[-1] - s0)
         s1 = min(s0 + lookahead_m, cum[-1])
         j = int(np.clip(np.searchsorted(cum, s1, side="right") - 1, 0, len(seg) - 1))
         u = (s1 - cum[j]) / seg[j] if seg[j] > 0 else 0.0
         q = a[j] + u * ab[j]
         return float(q[0]), float(q[1]), remaining
-
-    def to_go(self, x_m: float, y_m: float) -> float:
-        """The drive (m) from (x, y) along this path to its end: the distance to the robot's projection
-        onto it and the path's length on from there."""
-        pts = self.points
-        if len(pts) == 1:
-            return float(np.hypot(pts[0, 0] - x_m, pts[0, 1] - y_m))
-        _, _, _, cum, s0, off = self._project(x_m, y_m)
-        return float(cum[-1] - s0 + off)
-
-    def _project(self, x_m: float, y_m: float):
-        """(segment starts (M-1, 2), segment vectors, segment lengths, cumulated lengths (M,), the
-        projection's distance along the path, its distance from (x, y)) for a path of ≥ 2 points."""
-        pts = self.points
-        a, b = pts[:-1], pts[1:]
-        ab = b - a
-        seg = np.hypot(ab[:, 0], ab[:, 1])
-        t = np.clip(((x_m - a[:, 0]) * ab[:, 0] + (y_m - a[:, 1]) * ab[:, 1]) / np.maximum(seg**2, 1e-12), 0.0, 1.0)
-        proj = a + t[:, None] * ab
-        d = np.hypot(proj[:, 0] - x_m, proj[:, 1] - y_m)
-        k = int(np.argmin(d))
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        return a, ab, seg, cum, float(cum[k] + t[k] * seg[k]), float(d[k])
 
 
 class OccupancyGrid:
