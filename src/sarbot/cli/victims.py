@@ -577,10 +577,9 @@ def _train_verifier(args: argparse.Namespace) -> int:
     if args.max_negatives is not None and args.max_negatives < 1:
         raise ValueError(f"--max-negatives must be >= 1, got {args.max_negatives}")
     for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
-        if args.network is not None and t is not None:
+        if args.network is not None:
             ck.number(name, t, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
-    for name, t in (("--candidate-threshold", args.candidate_threshold), ("--sample-threshold", args.sample_threshold)):
-        if args.network is None and t is not None:
+        elif t is not None:
             raise ValueError(f"{name} {t}: only with --network (the heat the network's boxes start at); "
                              f"expected no {name} for cascade windows")
     if args.network is not None:
