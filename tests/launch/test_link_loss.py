@@ -1,5 +1,6 @@
 """The operator's link drops while they drive the robot (teleoperation): the robot, in its own process,
-stops within 0.5 s of its time after the last joystick message, and drove on the joystick before."""
+stops once the last joystick message is stale (``control.joystick.timeout_s``, 0.5 s) and stands within
+0.5 s more of its time, and drove on the joystick before."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import pytest
 
 from sarbot import msgs
 from sarbot.bus import Bus
+from sarbot.config import Config
 from tests.fault_rows import record
 from tests.launch.helpers import free_port, stop, wait_until
 
@@ -81,13 +83,17 @@ def test_in_teleoperation_the_robot_stops_when_the_operators_link_drops(tmp_path
     second = msgs.NS_PER_S
     # it drove on the joystick: over 1 m in the last 2 s before the drop (0.6 m/s asked)
     assert dist(pos(last - 2 * second), pos(last)) > 0.8, od[-5:]
-    crept = dist(pos(last + second // 2), pos(last + 3 * second))
+    # the stick's last message counts until it is control.joystick.timeout_s old; then control asks a stop on
+    # its next tick (0.1 s) and the base brakes (~2.5 cm, 0.3 s from 0.6 m/s): 0.5 s after the timeout it stands
+    settle = int((Config().control.joystick.timeout_s + 0.5) * second)
+    crept = dist(pos(last + settle), pos(last + 3 * second))
     stood = next((t - last for t in range(last, last + 3 * second, second // 20)
                   if dist(pos(t), pos(t + second // 2)) < 0.02), None)  # first 50-ms step from which it moved < 2 cm in 0.5 s
     record("link-teleop-drop", group="link", fault="operator's link dropped in teleoperation", injected=1, completed=True,
            lost=None, doubled=None,
            safe_stop=(f"stood {stood / second:.2f} s after the last joystick message" if stood is not None else "did not stand")
-           + f"; moved {crept * 100:.1f} cm from 0.5 to 3 s after it",
+           + f"; moved {crept * 100:.1f} cm from {settle / second:.1f} to 3 s after it",
            recover="- (the operator takes the stick again)", test="tests/launch/test_link_loss.py")
-    # and stood within 0.5 s of the last message: at most a few cm between 0.5 s and 3 s after it
-    assert crept < 0.05
+    # and stood by then: at most the brake's settling from then to 3 s after the last message
+    assert stood is not None and stood <= settle, (stood, od[-5:])
+    assert crept < 0.03, crept

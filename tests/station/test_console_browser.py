@@ -59,15 +59,24 @@ def _shot(page, tmp_path: Path, name: str) -> Path:
     return path
 
 
-def _wait(cond, timeout_s: float, what: str, poll_s: float = 0.2):
+def _wait(cond, timeout_s: float, what: str, why=None, poll_s: float = 0.2):
+    """Poll ``cond`` until it gives something true; on time-out fail naming ``what`` (and ``why()``'s account)."""
     end = time.monotonic() + timeout_s
     while True:
         got = cond()
         if got:
             return got
         if time.monotonic() > end:
-            raise AssertionError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+            raise AssertionError(f"timed out after {timeout_s:.0f} s waiting for {what}" + (f": {why()}" if why else ""))
         time.sleep(poll_s)
+
+
+def _robot_log(work: Path, chars: int = 1500) -> str:
+    """The end of sarbot run's output in ``work`` (for a failure's message: where the mission stood)."""
+    try:
+        return "\nsarbot run's output ends:\n" + (work / "run.log").read_text(errors="replace")[-chars:]
+    except OSError as err:
+        return f"\n(no output of sarbot run: {err})"
 
 
 def _state(page) -> dict | None:
@@ -142,8 +151,10 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     assert "the stand-in's site from above, 20×20 m" in page.locator("#bginfo").inner_text()
     # what the robot sees: the image with its boxes, its rate and age
     page.wait_for_function("document.getElementById('cam').naturalWidth === 640", timeout=10_000)
-    info = page.locator("#caminfo").inner_text()
-    assert re.search(r"320×240 · station gets [0-9.]+ fps, page draws [0-9.]+ fps · [0-9]+ ms station → page · [0-9.]+ s old · 2 detections", info), info
+    # the page's own rate and latency are drawn once it has timed a frame or two: wait for them, not for the first
+    cam_re = r"320×240 · station gets [0-9.]+ fps, page draws [0-9.]+ fps · [0-9]+ ms station → page · [0-9.]+ s old · 2 detections"
+    _wait(lambda: re.search(cam_re, page.locator("#caminfo").inner_text()), 10, "the camera's rate and latency on the page",
+          lambda: page.locator("#caminfo").inner_text())
     # a victim appears, with its snapshot; confirmed, it stays on the map
     card = page.locator(".victim[data-id='1']")
     card.wait_for(timeout=10_000)
@@ -304,13 +315,16 @@ def test_console_over_sarbot_run(browser, live_run, tmp_path):
     got = {v["victim_id"]: v for v in httpx.get(url.replace("/?", "/api/victims?")).json()}
     assert got[vid]["decision"] == "confirmed"
     _shot(page, tmp_path, "console-live-victim")
-    # new waypoints: the robot's current target and the one after (or 4 m ahead), clicked on the map
+    # new waypoints, clicked on the map: the two of the scenario's (places known to be reachable) farthest
+    # from the robot, so that it cannot reach the first (and end the mission) before the state shows it took
+    # them; 8 m ahead if the page has no list
     s = _state(page)
-    assert not s["mission"]["done"], "the mission ended before the waypoints could be changed"
-    wps, i = s["waypoints"], s["mission"]["waypoint_index"]
+    assert not s["mission"]["done"], "the mission ended before the waypoints could be changed" + _robot_log(work)
     pose = s["pose"]
-    targets = [(w["east_m"], w["north_m"]) for w in wps[i:i + 2]] or [
-        (pose["x_m"] + 4 * math.cos(pose["yaw_rad"]), pose["y_m"] + 4 * math.sin(pose["yaw_rad"]))]
+    far = sorted(((w["east_m"], w["north_m"]) for w in s["waypoints"]),
+                 key=lambda w: -math.hypot(w[0] - pose["x_m"], w[1] - pose["y_m"]))
+    targets = [w for w in far[:2] if math.hypot(w[0] - pose["x_m"], w[1] - pose["y_m"]) > 5.0] or [
+        (pose["x_m"] + 8 * math.cos(pose["yaw_rad"]), pose["y_m"] + 8 * math.sin(pose["yaw_rad"]))]
     page.get_by_role("button", name="Clear").click()
     _show(page, targets + [(pose["x_m"], pose["y_m"])])
     for e, n in targets:
@@ -318,7 +332,7 @@ def test_console_over_sarbot_run(browser, live_run, tmp_path):
     page.get_by_role("button", name="Send to robot").click()
     page.wait_for_function(f"document.getElementById('wpmsg').textContent === 'sent {len(targets)} waypoints'", timeout=10_000)
     _wait(lambda: _state(page)["mission"]["waypoints_total"] == len(targets) and _state(page)["mission"]["waypoint_index"] == 0,
-          60, "the robot to take the new waypoints")
+          60, "the robot to take the new waypoints", lambda: f"{_state(page)['mission']}{_robot_log(work)}")
     start = _state(page)["pose"]
     _wait(lambda: math.hypot(_state(page)["pose"]["x_m"] - start["x_m"], _state(page)["pose"]["y_m"] - start["y_m"]) > 1.0, 120,
           "the robot to drive towards the new waypoints")
@@ -343,15 +357,16 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
     """Teleoperation over sarbot run: the robot turns left on the arrow key and right on D (2 s of its clock
     each) and stands once the key is let go; then autonomous again. The page's state over each is kept
     beside the screenshots (``console-live-joystick.json``)."""
-    url, _ = live_run
+    url, work = live_run
     page = browser.new_page(viewport=VIEWPORT)
     assert page.goto(url).status == 200
-    page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=60_000)
+    _wait(lambda: page.evaluate("document.getElementById('robotlink').textContent.includes('heard')"), 60,
+          "the page to hear the robot", lambda: _robot_log(work))
     _wait(lambda: (_state(page) or {}).get("mission") and _state(page)["pose"], 60, "the robot's mission state and pose")
     if _state(page)["control"]["estop"]:  # left latched by a test before that failed
         page.locator("#estop").click()
     _wait(lambda: not _state(page)["control"]["estop"] and not _state(page)["mission"]["estop"], 30, "no e-stop")
-    assert not _state(page)["mission"]["done"], "the mission ended before the joystick could be tried"
+    assert not _state(page)["mission"]["done"], "the mission ended before the joystick could be tried" + _robot_log(work)
     page.get_by_role("button", name="Teleoperation").click()
     _wait(lambda: _state(page)["mission"]["mode"] == "teleoperation", 30, "the robot to report teleoperation")
     page.locator("#stickinfo").click()  # the focus off the form fields: the keys drive
