@@ -442,6 +442,15 @@ class NavigationConfig(Section):
     # given up and the next one taken: held before an obstacle, one stalled waypoint ended the mission
     give_up_s: float = Field(25.0, gt=0.0)
     give_up_progress_m: float = Field(1.0, gt=0.0)
+    # held: driving itself, the robot moved less than held_move_m in held_s (the safety layer holds it
+    # before something, or it rocks between two ways round): the path held_block_ahead_m ahead is taken
+    # as blocked (a keep-out disc of held_block_radius_m, forgotten after held_forget_s) and replanned,
+    # so it goes another way before the waypoint is given up
+    held_s: float = Field(8.0, gt=0.0)
+    held_move_m: float = Field(0.5, gt=0.0)
+    held_block_ahead_m: float = Field(1.2, gt=0.0)
+    held_block_radius_m: float = Field(0.3, gt=0.0)
+    held_forget_s: float = Field(120.0, gt=0.0)
     planner: PlannerConfig = PlannerConfig()
     localization: LocalizationConfig = LocalizationConfig()
 

@@ -39,6 +39,48 @@ def test_wall_seen_on_the_path_triggers_a_replan_around_it():
     assert out.replanned and out.path.length_m > 10.5
 
 
+def test_the_target_keeps_in_sight_round_a_bend_of_the_path():
+    """Round a wall's end, from points on the path and beside it (a robot off its path), the target is the
+    farthest path point within the look-ahead that the straight line reaches without crossing a blocked
+    cell; where the full look-ahead point is cut off, it comes nearer."""
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], CFG, size_m=40.0)
+    nav.step(_fix(0.0, 0.0), 0.0, None, 0)
+    wall = np.column_stack([np.full(41, 5.0), np.linspace(-2, 2, 41)])
+    nav.step(_fix(0.0, 0.0), 0.0, wall, 1)
+    path, look = nav.path, CFG.planner.lookahead_m
+    assert path.length_m > 10.5  # round the wall's end
+    pts = path.points
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    sight = nav.planner.in_sight
+    nearer = k = 0
+    for s in np.arange(0.0, path.length_m - look, 0.25):
+        j = min(int(np.searchsorted(cum, s, side="right") - 1), len(seg) - 1)
+        u = (pts[j + 1] - pts[j]) / seg[j]
+        for off in (0.0, 0.6, -0.6):  # on the path, and beside it on either side (the fusion smooths its corners)
+            x, y = pts[j] + (s - cum[j]) * u + off * np.array([-u[1], u[0]])
+            k += 1
+            g = nav.step(_fix(x, y), 0.0, None, 2 + k).goal
+            assert nav.path is path  # the same plan all along (no replan is due)
+            full = path.lookahead_point(g.x_m, g.y_m, look)
+            assert g.distance_m == pytest.approx(full[2])  # still to go: along the path, whatever the target
+            reach = np.hypot(g.target_x_m - g.x_m, g.target_y_m - g.y_m)
+            assert reach <= look + abs(off) + 1e-6
+            further = np.array([path.lookahead_point(g.x_m, g.y_m, d)[:2] for d in np.arange(look, 0.0, -0.05)])
+            ok = sight(path, (g.x_m, g.y_m), further)
+            if not ok.any():
+                continue  # nothing ahead in sight: the nearest candidate (checked below not to be far)
+            assert sight(path, (g.x_m, g.y_m), np.array([[g.target_x_m, g.target_y_m]]))[0], (x, y)
+            # no path point further along (within the look-ahead, a grid cell's worth) is in sight
+            along = np.hypot(further[:, 0] - g.target_x_m, further[:, 1] - g.target_y_m)
+            k_t = int(np.argmin(along))
+            assert not ok[:max(k_t - 5, 0)].any(), (x, y)
+            if not ok[0]:
+                nearer += 1
+                assert reach < look - 0.2
+    assert nearer >= 1  # beside the path the full look-ahead point was cut off, and the target came nearer
+
+
 def test_mission_done_after_the_last_waypoint():
     nav = Navigator.from_config([FRAME.to_geodetic(3.0, 0.0)[:2]], CFG, size_m=40.0)
     out = nav.step(_fix(2.5, 0.0), 0.0, None, 0)
@@ -104,3 +146,60 @@ def test_a_waypoint_the_map_holds_no_way_to_is_given_up_once_the_robot_is_as_nea
     assert nav.tracker.skipped == [0] and out.waypoint_index == 1 and not out.done
     assert "waypoint 1/2 given up: unreachable on the map, came within" in out.status
     assert out.path is not None and out.path.short_m == 0.0  # and on to the next one
+
+
+def _path_clearance(path, x, y) -> float:
+    """Least distance (m) from the point (x, y) to the polyline of ``path``."""
+    a, b = path.points[:-1], path.points[1:]
+    ab = b - a
+    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / np.maximum((ab ** 2).sum(1), 1e-12), 0, 1)
+    q = a + t[:, None] * ab
+    return float(np.hypot(q[:, 0] - x, q[:, 1] - y).min())
+
+
+def test_a_robot_held_in_place_takes_the_way_ahead_as_blocked_and_goes_another_way():
+    cfg = NavigationConfig()
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], cfg, size_m=40.0)
+    s = 10**9
+    for k in range(8):  # held at (2, 0), jittering a little (the pose filter): nothing yet
+        out = nav.step(_fix(2.0 + 0.05 * (k % 2), 0.0), 0.0, None, k * s)
+        assert not nav.held_blocks and "held" not in out.status
+    assert _path_clearance(out.path, 3.2, 0.0) < 0.2  # straight on through where it is held
+    out = nav.step(_fix(2.0, 0.05), 0.0, None, 8 * s)  # 8 s (navigation.held_s) within 0.5 m
+    assert out.replanned and "held 8 s" in out.status and len(nav.held_blocks) == 1
+    bx, by, _ = nav.held_blocks[1]
+    assert (bx, by) == pytest.approx((2.0 + cfg.held_block_ahead_m, 0.0), abs=0.15)
+    # the new way keeps the disc and the planner's inflation off, and gets there
+    clear = _path_clearance(out.path, bx, by)
+    assert clear >= cfg.held_block_radius_m + cfg.planner.inflate_m - cfg.planner.resolution_m, clear
+    assert np.allclose(out.path.points[-1], (10.0, 0.0), atol=0.01) and out.path.short_m == 0
+    assert not nav.tracker.skipped
+    # held on: another disc 8 s later, where the new way was blocked
+    for k in range(9, 16):
+        nav.step(_fix(2.0, 0.05), 0.0, None, k * s)
+    assert len(nav.held_blocks) == 1
+    nav.step(_fix(2.0, 0.05), 0.0, None, 16 * s)
+    assert len(nav.held_blocks) == 2
+    # driving on, the discs are forgotten navigation.held_forget_s after they were placed
+    t = 8 * s + int(cfg.held_forget_s * s)
+    nav.step(_fix(2.0, 3.0), 0.0, None, t - 1)
+    assert len(nav.held_blocks) == 2
+    nav.step(_fix(2.0, 4.0), 0.0, None, t)
+    assert list(nav.held_blocks) == [2] and list(k for k in nav.planner.grid.keepout if k[0] == "held") == [("held", 2)]
+
+
+def test_no_clock_runs_while_the_robot_does_not_drive_itself():
+    """Teleoperation or the e-stop for a minute: nothing given up, nothing taken as held; driving itself
+    again, the waypoint gets its whole give_up_s anew."""
+    cfg = NavigationConfig.model_validate({"give_up_s": 10.0})
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2], FRAME.to_geodetic(0.0, 10.0)[:2]], cfg, size_m=40.0)
+    s = 10**9
+    for k in range(61):
+        out = nav.step(_fix(0.0, 0.0), 0.0, None, k * s, driving=False)
+    assert not nav.tracker.skipped and not nav.held_blocks and out.waypoint_index == 0
+    for k in range(61, 71):  # driving itself again, held where it stands: a disc at 8 s, given up at 10 s
+        out = nav.step(_fix(0.0, 0.0), 0.0, None, k * s)
+        assert not nav.tracker.skipped, k
+    assert len(nav.held_blocks) == 1
+    out = nav.step(_fix(0.0, 0.0), 0.0, None, 71 * s)
+    assert nav.tracker.skipped == [0] and out.waypoint_index == 1

@@ -45,11 +45,19 @@ class Navigator:
     path ends at the reachable point nearest it) is given up once the robot is within the reach radius
     of that point. A waypoint whose distance along the path (straight, without one) has
     not come down by ``give_up_progress_m`` in ``give_up_s`` is given up (``tracker.skipped``) and the
-    next one taken: the robot tells the operator and goes on with the mission."""
+    next one taken: the robot tells the operator and goes on with the mission.
+
+    Held (driving itself, it moved less than ``held_move_m`` in ``held_s``: the safety layer holds it
+    before something the map does not show where it is, or it rocks between two ways round), the path
+    ``held_block_ahead_m`` ahead is taken as blocked: a keep-out disc of ``held_block_radius_m`` there,
+    forgotten after ``held_forget_s``, and a new plan, which goes another way. Not driving itself
+    (``driving`` False: teleoperation or the e-stop) neither counts as held nor as no progress: both
+    clocks start anew when it drives itself again."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
-                 give_up_s: float, give_up_progress_m: float):
+                 give_up_s: float, give_up_progress_m: float, held_s: float, held_move_m: float,
+                 held_block_ahead_m: float, held_block_radius_m: float, held_forget_s: float):
         self.frame = frame
         self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
         self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
@@ -60,6 +68,15 @@ class Navigator:
             raise ValueError(f"give_up_s and give_up_progress_m must be > 0, got {give_up_s}, {give_up_progress_m}")
         self.give_up_ns = int(round(give_up_s * 1e9))
         self.give_up_progress = float(give_up_progress_m)
+        held = (held_s, held_move_m, held_block_ahead_m, held_block_radius_m, held_forget_s)
+        if not all(v > 0 and math.isfinite(v) for v in held):
+            raise ValueError(f"held_s, held_move_m, held_block_ahead_m, held_block_radius_m and held_forget_s must be > 0, got {held}")
+        self.held_ns, self.held_move = int(round(held_s * 1e9)), float(held_move_m)
+        self.held_ahead, self.held_radius = float(held_block_ahead_m), float(held_block_radius_m)
+        self.held_forget_ns = int(round(held_forget_s * 1e9))
+        self._anchor: tuple[float, float, int] | None = None  # (x m, y m, since ns): where the robot was last found
+        self.held_blocks: dict[int, tuple[float, float, int]] = {}  # n -> (x m, y m, placed ns): the discs placed
+        self._held_n = 0
         self._best: tuple[int, float, int] | None = None  # (waypoint index, least distance to go m, since ns)
         self.lookahead = float(lookahead_m)
         self.replan_ns = int(replan_period_s * 1e9)
@@ -76,9 +93,12 @@ class Navigator:
         pcfg = nav_cfg.planner if size_m is None else nav_cfg.planner.model_copy(update={"size_m": size_m})
         return cls(waypoints_latlon, LocalFrame.from_config(nav_cfg), PathPlanner.from_config(pcfg, center_m),
                    nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
-                   pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m)
+                   pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m, nav_cfg.held_s,
+                   nav_cfg.held_move_m, nav_cfg.held_block_ahead_m, nav_cfg.held_block_radius_m, nav_cfg.held_forget_s)
 
-    def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int) -> NavOutput:
+    def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int,
+             driving: bool = True) -> NavOutput:
+        """One tick: ``driving`` False while the robot does not drive itself (teleoperation, e-stop)."""
         status = ""
         if fix is not None and fix.valid and fix.lat_deg is not None:
             try:
@@ -93,6 +113,9 @@ class Navigator:
         if self.position is None:
             return NavOutput(None, None, self.tracker.index, self.tracker.done, False, None, status or "no position yet")
         x, y = self.position
+        self._forget_blocks(now_ns)
+        if not driving:  # no clock runs: progress and being held count anew once it drives itself
+            self._best = self._anchor = None
         current = self.tracker.update(x, y)
         if current is not None and self._given_up(now_ns):
             status, current = self._give_up(f"no progress in {self.give_up_ns / 1e9:g} s")
@@ -116,16 +139,57 @@ class Navigator:
             else:
                 status = status or (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} unreachable on the map: "
                                     f"to the nearest reachable point, {self.path.short_m:.1f} m short")
+        if driving and self.path is not None and self._held(x, y, now_ns):
+            bx, by, _ = self.path.lookahead_point(x, y, self.held_ahead)
+            self._held_n += 1
+            self.held_blocks[self._held_n] = (bx, by, int(now_ns))
+            self.planner.grid.set_keepout(("held", self._held_n), bx, by, self.held_radius)
+            self._plan(x, y, current, now_ns)
+            replanned = True
+            status = status or (f"held {self.held_ns / 1e9:g} s: the way {self.held_ahead:g} m ahead taken as blocked "
+                                f"(E {bx:.1f} N {by:.1f} m), replanned")
         if self.path is not None:
-            tx, ty, remaining = self.path.lookahead_point(x, y, self.lookahead)
+            tx, ty, remaining = self._target(x, y)
         else:
             tx, ty = current.east_m, current.north_m
             remaining = math.hypot(tx - x, ty - y)
             status = status or "no path on the map: heading for the waypoint"
-        self._progress(remaining, now_ns, replanned)
+        if driving:
+            self._progress(remaining, now_ns, replanned)
         goal = Goal(x_m=x, y_m=y, yaw_rad=float(yaw_rad), target_x_m=float(tx), target_y_m=float(ty),
                     distance_m=float(remaining), stamp_ns=int(now_ns))
         return NavOutput(goal, self.position, self.tracker.index, False, replanned, self.path, status)
+
+    def _target(self, x: float, y: float) -> tuple[float, float, float]:
+        """The go-to-goal target: the path point ``lookahead_m`` ahead, or nearer, a grid cell at a time,
+        until the straight line to it keeps off the blocked cells (:meth:`PathPlanner.in_sight`; the
+        nearest candidate, a cell ahead, if none does). The full look-ahead cut the corner of an obstacle
+        the path bends round: go-to-goal then pointed at it, and the safety layer held the robot off it
+        (rubble 32: 25 s before a barrel). Returns (x, y, m still to go along the path)."""
+        step = self.planner.grid.res
+        ds = np.arange(self.lookahead, 0.0, -step)
+        cand = [self.path.lookahead_point(x, y, float(d)) for d in ds]
+        seen = self.planner.in_sight(self.path, (x, y), np.array([(c[0], c[1]) for c in cand]))
+        k = int(np.argmax(seen)) if seen.any() else len(cand) - 1
+        return cand[k][0], cand[k][1], cand[0][2]
+
+    def _held(self, x: float, y: float, now_ns: int) -> bool:
+        """Whether the robot has stayed within ``held_move_m`` of one place for ``held_s`` (then the place
+        counts anew, so a robot held on counts again ``held_s`` later)."""
+        a = self._anchor
+        if a is None or math.hypot(x - a[0], y - a[1]) > self.held_move:
+            self._anchor = (x, y, int(now_ns))
+            return False
+        if now_ns - a[2] < self.held_ns:
+            return False
+        self._anchor = (x, y, int(now_ns))
+        return True
+
+    def _forget_blocks(self, now_ns: int) -> None:
+        for n, (_, _, at) in list(self.held_blocks.items()):
+            if now_ns - at >= self.held_forget_ns:
+                del self.held_blocks[n]
+                self.planner.grid.drop_keepout(("held", n))
 
     def _give_up(self, why: str) -> tuple[str, Waypoint | None]:
         """Give the current waypoint up (the path with it); the status saying so and the next waypoint."""

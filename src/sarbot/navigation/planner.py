@@ -213,6 +213,13 @@ class OccupancyGrid:
         self.version += 1
         return True
 
+    def drop_keepout(self, key) -> bool:
+        """Take keep-out disc ``key`` away; True when there was one."""
+        if self.keepout.pop(key, None) is None:
+            return False
+        self.version += 1
+        return True
+
     def set_fence(self, x_min: float, y_min: float, x_max: float, y_max: float) -> None:
         """Keep paths inside this rectangle of the map frame (m): the cells whose centre lies outside
         are blocked (a geofence round the mission area)."""
@@ -329,6 +336,24 @@ class PathPlanner:
             if not np.all(np.isfinite(cost[rows, cols])):
                 return True
         return False
+
+    def in_sight(self, path: PlannedPath, start_xy: tuple[float, float], ends_xy: np.ndarray) -> np.ndarray:
+        """For each point of ``ends_xy`` (K, 2) (map frame, m), whether the straight line from ``start_xy``
+        to it keeps off the cells blocked at ``path``'s inflation, the robot's own surroundings opened as
+        for planning (it may stand in an obstacle's inflation): a chord across a bend of the path must not
+        cut its corner. Returns (K,) bool."""
+        g = self.grid
+        inflate = self.inflate if path.inflate_m is None else path.inflate_m
+        cost = self._start_costs(g.cell(*start_xy), inflate, path.confirmed_only)
+        a = np.asarray(start_xy, dtype=float)
+        out = np.zeros(len(ends_xy), dtype=bool)
+        for k, b in enumerate(np.asarray(ends_xy, dtype=float).reshape(-1, 2)):
+            n = max(int(np.ceil(np.hypot(*(b - a)) / (0.5 * g.res))), 1)
+            q = a + np.linspace(0.0, 1.0, n + 1)[1:, None] * (b - a)
+            cols = np.clip(((q[:, 0] - g.x0) // g.res).astype(int), 0, g.n - 1)
+            rows = np.clip(((q[:, 1] - g.y0) // g.res).astype(int), 0, g.n - 1)
+            out[k] = np.all(np.isfinite(cost[rows, cols]))
+        return out
 
     def plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float]) -> PlannedPath | None:
         path = self._plan(start_xy, goal_xy, self.inflate)

@@ -288,7 +288,7 @@ class NavigationNode(Node):
                 lat, lon, _ = self.frame.to_geodetic(pose.x_m, pose.y_m)
                 fix = msgs.GnssFix(sentence="GGA", valid=True, lat_deg=float(lat), lon_deg=float(lon), stamp_ns=pose.stamp_ns)
                 yaw = pose.yaw_rad
-            res = nav.step(fix, yaw, points, now)
+            res = nav.step(fix, yaw, points, now, driving=mode == "autonomous" and not estop)
             if fix is None:
                 res_status = self.degraded or "no pose yet"
             else:
