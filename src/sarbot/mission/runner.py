@@ -146,6 +146,7 @@ class MissionResult:
     pose_errors: list[float]
     waypoints_reached_robot: int
     waypoints_given_up: int = 0
+    held_replans: int = 0  # times the robot, held in place, took the way ahead as blocked and replanned
     node_errors: dict[str, int] = field(default_factory=dict)
     messages: dict[str, int] = field(default_factory=dict)
     camera_frames: int = 0
@@ -169,6 +170,7 @@ class MissionResult:
             "waypoints_reached": waypoints_reached(traj[:, 1:3], t["waypoints"], cfg.mission.waypoint_radius_m),
             "waypoints_reached_robot": self.waypoints_reached_robot,
             "waypoints_given_up": self.waypoints_given_up,
+            "held_replans": self.held_replans,
             "waypoint_closest_m": waypoint_closest_m(traj[:, 1:3], t["waypoints"]),
             "collisions_obstacle": sum(c["with"] == "obstacle" for c in col),
             "collisions_person": sum(c["with"] == "person" for c in col),
@@ -268,6 +270,7 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
             estimated_path=np.array(watch.estimated).reshape(-1, 2), pose_errors=watch.pose_errors,
             waypoints_reached_robot=navn.navigator.tracker.reached if navn is not None and navn.navigator else 0,
             waypoints_given_up=len(navn.navigator.tracker.skipped) if navn is not None and navn.navigator else 0,
+            held_replans=navn.navigator.held_count if navn is not None and navn.navigator else 0,
             node_errors=dict(graph.errors), messages=dict(sorted(graph.published.items())), camera_frames=world.frames)
         if recorder is not None:  # closed here so that the report says what the log holds
             recorder.close()

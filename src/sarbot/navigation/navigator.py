@@ -76,7 +76,7 @@ class Navigator:
         self.held_forget_ns = int(round(held_forget_s * 1e9))
         self._anchor: tuple[float, float, int] | None = None  # (x m, y m, since ns): where the robot was last found
         self.held_blocks: dict[int, tuple[float, float, int]] = {}  # n -> (x m, y m, placed ns): the discs placed
-        self._held_n = 0
+        self.held_count = 0  # times held so far (each a disc and a new plan)
         self._best: tuple[int, float, int] | None = None  # (waypoint index, least distance to go m, since ns)
         self.lookahead = float(lookahead_m)
         self.replan_ns = int(replan_period_s * 1e9)
@@ -141,9 +141,9 @@ class Navigator:
                                     f"to the nearest reachable point, {self.path.short_m:.1f} m short")
         if driving and self.path is not None and self._held(x, y, now_ns):
             bx, by, _ = self.path.lookahead_point(x, y, self.held_ahead)
-            self._held_n += 1
-            self.held_blocks[self._held_n] = (bx, by, int(now_ns))
-            self.planner.grid.set_keepout(("held", self._held_n), bx, by, self.held_radius)
+            self.held_count += 1
+            self.held_blocks[self.held_count] = (bx, by, int(now_ns))
+            self.planner.grid.set_keepout(("held", self.held_count), bx, by, self.held_radius)
             self._plan(x, y, current, now_ns)
             replanned = True
             status = status or (f"held {self.held_ns / 1e9:g} s: the way {self.held_ahead:g} m ahead taken as blocked "
