@@ -444,13 +444,16 @@ class NavigationConfig(Section):
     give_up_progress_m: float = Field(1.0, gt=0.0)
     # held: driving itself, the robot moved less than held_move_m in held_s (the safety layer holds it
     # before something, or it rocks between two ways round): the path held_block_ahead_m ahead is taken
-    # as blocked (a keep-out disc of held_block_radius_m, forgotten after held_forget_s) and replanned,
-    # so it goes another way before the waypoint is given up
+    # as blocked (a keep-out disc of held_block_radius_m, forgotten after held_forget_s, when the
+    # waypoint changes, or as the oldest of more than held_max_blocks) and replanned, so it goes another
+    # way before the waypoint is given up; more discs round a robot that stands on boxed it in, and
+    # every waypoint left was given up as unreachable
     held_s: float = Field(8.0, gt=0.0)
     held_move_m: float = Field(0.5, gt=0.0)
     held_block_ahead_m: float = Field(1.2, gt=0.0)
     held_block_radius_m: float = Field(0.3, gt=0.0)
     held_forget_s: float = Field(120.0, gt=0.0)
+    held_max_blocks: int = Field(3, ge=1)
     planner: PlannerConfig = PlannerConfig()
     localization: LocalizationConfig = LocalizationConfig()
 

@@ -159,7 +159,8 @@ def _path_clearance(path, x, y) -> float:
 
 def test_a_robot_held_in_place_takes_the_way_ahead_as_blocked_and_goes_another_way():
     cfg = NavigationConfig()
-    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], cfg, size_m=40.0)
+    wps = [FRAME.to_geodetic(10.0, 0.0)[:2], FRAME.to_geodetic(10.0, 10.0)[:2]]
+    nav = Navigator.from_config(wps, cfg, size_m=40.0)
     s = 10**9
     for k in range(8):  # held at (2, 0), jittering a little (the pose filter): nothing yet
         out = nav.step(_fix(2.0 + 0.05 * (k % 2), 0.0), 0.0, None, k * s)
@@ -167,25 +168,46 @@ def test_a_robot_held_in_place_takes_the_way_ahead_as_blocked_and_goes_another_w
     assert _path_clearance(out.path, 3.2, 0.0) < 0.2  # straight on through where it is held
     out = nav.step(_fix(2.0, 0.05), 0.0, None, 8 * s)  # 8 s (navigation.held_s) within 0.5 m
     assert out.replanned and "held 8 s" in out.status and len(nav.held_blocks) == 1
-    bx, by, _ = nav.held_blocks[1]
-    assert (bx, by) == pytest.approx((2.0 + cfg.held_block_ahead_m, 0.0), abs=0.15)
+    bx, by, at, index = nav.held_blocks[1]
+    assert (bx, by) == pytest.approx((2.0 + cfg.held_block_ahead_m, 0.0), abs=0.15) and (at, index) == (8 * s, 0)
     # the new way keeps the disc and the planner's inflation off, and gets there
     clear = _path_clearance(out.path, bx, by)
     assert clear >= cfg.held_block_radius_m + cfg.planner.inflate_m - cfg.planner.resolution_m, clear
     assert np.allclose(out.path.points[-1], (10.0, 0.0), atol=0.01) and out.path.short_m == 0
-    assert not nav.tracker.skipped
-    # held on: another disc 8 s later, where the new way was blocked
+    # held on: another disc 8 s later, where the new way was blocked; then the oldest goes as the
+    # navigation.held_max_blocks + 1-th comes (more round a robot that stands box it in)
     for k in range(9, 16):
         nav.step(_fix(2.0, 0.05), 0.0, None, k * s)
     assert len(nav.held_blocks) == 1
     nav.step(_fix(2.0, 0.05), 0.0, None, 16 * s)
-    assert len(nav.held_blocks) == 2
-    # driving on, the discs are forgotten navigation.held_forget_s after they were placed
+    assert list(nav.held_blocks) == [1, 2]
+    assert not nav.tracker.skipped  # 16 s: not yet given up
+    # standing on, the new ways round its discs do not count as detours that restart the progress count:
+    # given up navigation.give_up_s after the last progress (t = 0), the discs of that waypoint with it
+    for k in range(17, int(cfg.give_up_s)):
+        nav.step(_fix(2.0, 0.05), 0.0, None, k * s)
+        assert not nav.tracker.skipped and len(nav.held_blocks) <= cfg.held_max_blocks
+    assert nav.held_count == 3 and len(nav.held_blocks) == 3
+    out = nav.step(_fix(2.0, 0.05), 0.0, None, int(cfg.give_up_s) * s)
+    assert nav.tracker.skipped == [0] and out.waypoint_index == 1 and not nav.held_blocks
+    assert not [k for k in nav.planner.grid.keepout if k[0] == "held"]
+
+
+def test_held_discs_are_forgotten_after_held_forget_s():
+    cfg = NavigationConfig.model_validate({"give_up_s": 1000.0})
+    nav = Navigator.from_config([FRAME.to_geodetic(10.0, 0.0)[:2]], cfg, size_m=40.0)
+    s = 10**9
+    for k in range(9):
+        nav.step(_fix(2.0, 0.0), 0.0, None, k * s)
+    assert len(nav.held_blocks) == 1
+    # driving on (round the disc), it is forgotten navigation.held_forget_s after it was placed
     t = 8 * s + int(cfg.held_forget_s * s)
-    nav.step(_fix(2.0, 3.0), 0.0, None, t - 1)
-    assert len(nav.held_blocks) == 2
-    nav.step(_fix(2.0, 4.0), 0.0, None, t)
-    assert list(nav.held_blocks) == [2] and list(k for k in nav.planner.grid.keepout if k[0] == "held") == [("held", 2)]
+    for k, x in enumerate(np.linspace(2.0, 6.0, 9)):
+        nav.step(_fix(x, 1.5), 0.0, None, 9 * s + k * s)
+    nav.step(_fix(7.0, 1.0), 0.0, None, t - 1)
+    assert len(nav.held_blocks) == 1 and ("held", 1) in nav.planner.grid.keepout
+    nav.step(_fix(7.2, 1.0), 0.0, None, t)
+    assert not nav.held_blocks and ("held", 1) not in nav.planner.grid.keepout
 
 
 def test_no_clock_runs_while_the_robot_does_not_drive_itself():

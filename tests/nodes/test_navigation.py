@@ -229,3 +229,29 @@ def test_a_cell_hit_in_map_confirm_hits_frames_is_confirmed_and_seen_free_it_is_
         node.step(t, box.take())
         seen.append((bool(g.occupied[g.cell(4.0, 0.0)]), bool(g.confirmed[g.cell(4.0, 0.0)])))
     assert seen[5:] == [(True, True), (True, True), (True, False)]
+
+
+@pytest.mark.parametrize("control", [msgs.OperatorControl(mode="autonomous", estop=True, stamp_ns=0),
+                                     msgs.OperatorControl(mode="teleoperation", stamp_ns=0)])
+def test_under_the_e_stop_or_in_teleoperation_no_waypoint_is_given_up_nor_the_robot_held(control):
+    """An operator who holds the e-stop (or drives) for a minute gets the mission back as it was;
+    autonomous again and standing, the waypoint is taken as held at held_s and given up at give_up_s."""
+    cfg = NavigationConfig()
+    node = NavigationNode(None, cfg, ONE_HIT)
+    box = Inbox(node.subscribes)
+    box.put("operator/waypoints", waypoint_list([(10.0, 0.0), (0.0, 10.0)], cfg))
+    box.put("operator/control", control)
+    for k in range(61):
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k))
+        got = _by_topic(node.step(k * NS, box))
+        box.clear_new()
+    nav = node.navigator
+    assert not nav.tracker.skipped and nav.held_count == 0 and got["mission/state"][-1].waypoint_index == 0
+    box.put("operator/control", msgs.OperatorControl(mode="autonomous", stamp_ns=61 * NS))
+    statuses = []
+    for k in range(61, 61 + int(cfg.give_up_s) + 1):
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k))
+        statuses += [s.status for s in _by_topic(node.step(k * NS, box)).get("mission/state", [])]
+        box.clear_new()
+    assert nav.held_count == int(cfg.give_up_s // cfg.held_s) and any("held 8 s" in s for s in statuses)
+    assert nav.tracker.skipped == [0] and any("given up" in s for s in statuses)

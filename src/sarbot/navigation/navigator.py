@@ -49,15 +49,16 @@ class Navigator:
 
     Held (driving itself, it moved less than ``held_move_m`` in ``held_s``: the safety layer holds it
     before something the map does not show where it is, or it rocks between two ways round), the path
-    ``held_block_ahead_m`` ahead is taken as blocked: a keep-out disc of ``held_block_radius_m`` there,
-    forgotten after ``held_forget_s``, and a new plan, which goes another way. Not driving itself
+    ``held_block_ahead_m`` ahead is taken as blocked: a keep-out disc of ``held_block_radius_m`` there
+    (forgotten after ``held_forget_s``, when the waypoint changes, or as the oldest of more than
+    ``held_max_blocks``: more round a robot that stands on box it in), and a new plan, which goes another way. Not driving itself
     (``driving`` False: teleoperation or the e-stop) neither counts as held nor as no progress: both
     clocks start anew when it drives itself again."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
                  give_up_s: float, give_up_progress_m: float, held_s: float, held_move_m: float,
-                 held_block_ahead_m: float, held_block_radius_m: float, held_forget_s: float):
+                 held_block_ahead_m: float, held_block_radius_m: float, held_forget_s: float, held_max_blocks: int):
         self.frame = frame
         self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
         self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
@@ -74,8 +75,13 @@ class Navigator:
         self.held_ns, self.held_move = int(round(held_s * 1e9)), float(held_move_m)
         self.held_ahead, self.held_radius = float(held_block_ahead_m), float(held_block_radius_m)
         self.held_forget_ns = int(round(held_forget_s * 1e9))
+        if not held_max_blocks >= 1:
+            raise ValueError(f"held_max_blocks must be >= 1, got {held_max_blocks}")
+        self.held_max = int(held_max_blocks)
         self._anchor: tuple[float, float, int] | None = None  # (x m, y m, since ns): where the robot was last found
-        self.held_blocks: dict[int, tuple[float, float, int]] = {}  # n -> (x m, y m, placed ns): the discs placed
+        self._moved_at: int | None = None  # when it last moved held_move_m from there (ns)
+        # n -> (x m, y m, placed ns, waypoint index): the discs in place
+        self.held_blocks: dict[int, tuple[float, float, int, int]] = {}
         self.held_count = 0  # times held so far (each a disc and a new plan)
         self._best: tuple[int, float, int] | None = None  # (waypoint index, least distance to go m, since ns)
         self.lookahead = float(lookahead_m)
@@ -94,7 +100,8 @@ class Navigator:
         return cls(waypoints_latlon, LocalFrame.from_config(nav_cfg), PathPlanner.from_config(pcfg, center_m),
                    nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
                    pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m, nav_cfg.held_s,
-                   nav_cfg.held_move_m, nav_cfg.held_block_ahead_m, nav_cfg.held_block_radius_m, nav_cfg.held_forget_s)
+                   nav_cfg.held_move_m, nav_cfg.held_block_ahead_m, nav_cfg.held_block_radius_m, nav_cfg.held_forget_s,
+                   nav_cfg.held_max_blocks)
 
     def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int,
              driving: bool = True) -> NavOutput:
@@ -113,10 +120,10 @@ class Navigator:
         if self.position is None:
             return NavOutput(None, None, self.tracker.index, self.tracker.done, False, None, status or "no position yet")
         x, y = self.position
-        self._forget_blocks(now_ns)
         if not driving:  # no clock runs: progress and being held count anew once it drives itself
-            self._best = self._anchor = None
+            self._best = self._anchor = self._moved_at = None
         current = self.tracker.update(x, y)
+        self._forget_blocks(now_ns)
         if current is not None and self._given_up(now_ns):
             status, current = self._give_up(f"no progress in {self.give_up_ns / 1e9:g} s")
         if current is None:
@@ -142,7 +149,9 @@ class Navigator:
         if driving and self.path is not None and self._held(x, y, now_ns):
             bx, by, _ = self.path.lookahead_point(x, y, self.held_ahead)
             self.held_count += 1
-            self.held_blocks[self.held_count] = (bx, by, int(now_ns))
+            if len(self.held_blocks) >= self.held_max:
+                self._drop_block(min(self.held_blocks))
+            self.held_blocks[self.held_count] = (bx, by, int(now_ns), self.tracker.index)
             self.planner.grid.set_keepout(("held", self.held_count), bx, by, self.held_radius)
             self._plan(x, y, current, now_ns)
             replanned = True
@@ -179,24 +188,32 @@ class Navigator:
         a = self._anchor
         if a is None or math.hypot(x - a[0], y - a[1]) > self.held_move:
             self._anchor = (x, y, int(now_ns))
+            self._moved_at = int(now_ns)
             return False
         if now_ns - a[2] < self.held_ns:
             return False
         self._anchor = (x, y, int(now_ns))
         return True
 
-    def _forget_blocks(self, now_ns: int) -> None:
-        for n, (_, _, at) in list(self.held_blocks.items()):
-            if now_ns - at >= self.held_forget_ns:
-                del self.held_blocks[n]
-                self.planner.grid.drop_keepout(("held", n))
+    def _forget_blocks(self, now_ns: int | None = None) -> None:
+        """Take away the discs placed for another waypoint than the current, and (``now_ns`` given) those
+        placed ``held_forget_s`` ago."""
+        for n, (_, _, at, index) in list(self.held_blocks.items()):
+            if index != self.tracker.index or (now_ns is not None and now_ns - at >= self.held_forget_ns):
+                self._drop_block(n)
+
+    def _drop_block(self, n: int) -> None:
+        del self.held_blocks[n]
+        self.planner.grid.drop_keepout(("held", n))
 
     def _give_up(self, why: str) -> tuple[str, Waypoint | None]:
         """Give the current waypoint up (the path with it); the status saying so and the next waypoint."""
         status = f"waypoint {self.tracker.index + 1}/{len(self.waypoints)} given up: {why}"
         self.last_given_up = status
         self.path = None
-        return status, self.tracker.skip()
+        nxt = self.tracker.skip()
+        self._forget_blocks()
+        return status, nxt
 
     def _plan(self, x: float, y: float, current: Waypoint, now_ns: int) -> None:
         self.path = self.planner.plan((x, y), (current.east_m, current.north_m))
@@ -205,10 +222,13 @@ class Navigator:
 
     def _progress(self, to_go_m: float, now_ns: int, replanned: bool) -> None:
         """Note the distance still to go to the current waypoint (m, along the path); a new plan longer
-        by twice the progress asked for is a detour round something newly seen: progress counts anew."""
+        by twice the progress asked for is a detour round something newly seen: progress counts anew,
+        unless the robot stands (it has not moved ``held_move_m`` in ``held_s``): held on, each new way
+        round its discs was such a detour, and a robot that stood on never gave the waypoint up."""
         b = self._best
+        moving = self._moved_at is not None and now_ns - self._moved_at < self.held_ns
         if b is None or b[0] != self.tracker.index or to_go_m <= b[1] - self.give_up_progress \
-                or (replanned and to_go_m > b[1] + 2 * self.give_up_progress):
+                or (replanned and moving and to_go_m > b[1] + 2 * self.give_up_progress):
             self._best = (self.tracker.index, float(to_go_m), int(now_ns))
 
     def _given_up(self, now_ns: int) -> bool:
