@@ -51,9 +51,9 @@ class Navigator:
     before something the map does not show where it is, or it rocks between two ways round), the path
     ``held_block_ahead_m`` ahead is taken as blocked: a keep-out disc of ``held_block_radius_m`` there
     (forgotten after ``held_forget_s``, when the waypoint changes, or as the oldest of more than
-    ``held_max_blocks``: more round a robot that stands on box it in), and a new plan, which goes another way. Not driving itself
-    (``driving`` False: teleoperation or the e-stop) neither counts as held nor as no progress: both
-    clocks start anew when it drives itself again."""
+    ``held_max_blocks``: more round a robot that stands on box it in), and a new plan, which goes
+    another way. Not driving itself (``driving`` False: teleoperation or the e-stop) neither counts as
+    held nor as no progress: both clocks start anew when it drives itself again."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
@@ -71,7 +71,8 @@ class Navigator:
         self.give_up_progress = float(give_up_progress_m)
         held = (held_s, held_move_m, held_block_ahead_m, held_block_radius_m, held_forget_s)
         if not all(v > 0 and math.isfinite(v) for v in held):
-            raise ValueError(f"held_s, held_move_m, held_block_ahead_m, held_block_radius_m and held_forget_s must be > 0, got {held}")
+            raise ValueError("held_s, held_move_m, held_block_ahead_m, held_block_radius_m and held_forget_s "
+                             f"must be finite and > 0, got {held}")
         self.held_ns, self.held_move = int(round(held_s * 1e9)), float(held_move_m)
         self.held_ahead, self.held_radius = float(held_block_ahead_m), float(held_block_radius_m)
         self.held_forget_ns = int(round(held_forget_s * 1e9))
