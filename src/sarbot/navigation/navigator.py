@@ -176,12 +176,10 @@ class Navigator:
         nearest candidate, a cell ahead, if none does). The full look-ahead cut the corner of an obstacle
         the path bends round: go-to-goal then pointed at it, and the safety layer held the robot off it
         (rubble 32: 25 s before a barrel). Returns (x, y, m still to go along the path)."""
-        step = self.planner.grid.res
-        ds = np.arange(self.lookahead, 0.0, -step)
-        cand = [self.path.lookahead_point(x, y, float(d)) for d in ds]
-        seen = self.planner.in_sight(self.path, (x, y), np.array([(c[0], c[1]) for c in cand]))
+        cand, remaining = self.path.lookahead_points(x, y, np.arange(self.lookahead, 0.0, -self.planner.grid.res))
+        seen = self.planner.in_sight(self.path, (x, y), cand)
         k = int(np.argmax(seen)) if seen.any() else len(cand) - 1
-        return cand[k][0], cand[k][1], cand[0][2]
+        return float(cand[k, 0]), float(cand[k, 1]), remaining
 
     def _held(self, x: float, y: float, now_ns: int) -> bool:
         """Whether the robot has stayed within ``held_move_m`` of one place for ``held_s`` (then the place

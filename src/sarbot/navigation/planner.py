@@ -103,9 +103,16 @@ class PlannedPath:
         Returns (x, y, remaining path length from the robot's projection to the end);
         the end point when less than ``lookahead_m`` remains.
         """
+        q, remaining = self.lookahead_points(x_m, y_m, np.array([lookahead_m], dtype=float))
+        return float(q[0, 0]), float(q[0, 1]), remaining
+
+    def lookahead_points(self, x_m: float, y_m: float, lookahead_m: np.ndarray) -> tuple[np.ndarray, float]:
+        """:meth:`lookahead_point` for several distances (K,) from one projection of the robot onto the
+        path: the points (K, 2) and the remaining path length (m)."""
         pts = self.points
+        d = np.asarray(lookahead_m, dtype=float).reshape(-1)
         if len(pts) == 1:
-            return float(pts[0, 0]), float(pts[0, 1]), float(np.hypot(pts[0, 0] - x_m, pts[0, 1] - y_m))
+            return np.repeat(pts[:1].astype(float), len(d), axis=0), float(np.hypot(pts[0, 0] - x_m, pts[0, 1] - y_m))
         a, b = pts[:-1], pts[1:]
         ab = b - a
         seg = np.hypot(ab[:, 0], ab[:, 1])
@@ -114,12 +121,10 @@ class PlannedPath:
         k = int(np.argmin(np.hypot(proj[:, 0] - x_m, proj[:, 1] - y_m)))
         cum = np.concatenate([[0.0], np.cumsum(seg)])
         s0 = cum[k] + t[k] * seg[k]
-        remaining = float(cum[-1] - s0)
-        s1 = min(s0 + lookahead_m, cum[-1])
-        j = int(np.clip(np.searchsorted(cum, s1, side="right") - 1, 0, len(seg) - 1))
-        u = (s1 - cum[j]) / seg[j] if seg[j] > 0 else 0.0
-        q = a[j] + u * ab[j]
-        return float(q[0]), float(q[1]), remaining
+        s1 = np.minimum(s0 + d, cum[-1])
+        j = np.clip(np.searchsorted(cum, s1, side="right") - 1, 0, len(seg) - 1)
+        u = np.where(seg[j] > 0, (s1 - cum[j]) / np.where(seg[j] > 0, seg[j], 1.0), 0.0)
+        return a[j] + u[:, None] * ab[j], float(cum[-1] - s0)
 
 
 class OccupancyGrid:
@@ -325,17 +330,18 @@ class PathPlanner:
         """Whether a path now crosses a blocked cell (new obstacles were seen on it), at the inflation
         it was planned with."""
         cost = self._costs(path.inflate_m, path.confirmed_only)
-        g = self.grid
         pts = path.points
-        for a, b in zip(pts[:-1], pts[1:]):  # sample each segment at half a cell
-            n = max(int(np.ceil(np.hypot(*(b - a)) / (0.5 * g.res))), 1)
-            t = np.linspace(0.0, 1.0, n + 1)[1:, None]
-            q = a + t * (b - a)
-            cols = np.clip(((q[:, 0] - g.x0) // g.res).astype(int), 0, g.n - 1)
-            rows = np.clip(((q[:, 1] - g.y0) // g.res).astype(int), 0, g.n - 1)
-            if not np.all(np.isfinite(cost[rows, cols])):
-                return True
-        return False
+        return not all(self._line_clear(cost, a, b) for a, b in zip(pts[:-1], pts[1:]))
+
+    def _line_clear(self, cost: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the segment from map point ``a`` to ``b`` (m), sampled every half cell after ``a``,
+        crosses no blocked (infinite-cost) cell of ``cost``."""
+        g = self.grid
+        n = max(int(np.ceil(np.hypot(*(b - a)) / (0.5 * g.res))), 1)
+        q = a + np.linspace(0.0, 1.0, n + 1)[1:, None] * (b - a)
+        cols = np.clip(((q[:, 0] - g.x0) // g.res).astype(int), 0, g.n - 1)
+        rows = np.clip(((q[:, 1] - g.y0) // g.res).astype(int), 0, g.n - 1)
+        return bool(np.all(np.isfinite(cost[rows, cols])))
 
     def in_sight(self, path: PlannedPath, start_xy: tuple[float, float], ends_xy: np.ndarray) -> np.ndarray:
         """For each point of ``ends_xy`` (K, 2) (map frame, m), whether the straight line from ``start_xy``
@@ -346,14 +352,7 @@ class PathPlanner:
         inflate = self.inflate if path.inflate_m is None else path.inflate_m
         cost = self._start_costs(g.cell(*start_xy), inflate, path.confirmed_only)
         a = np.asarray(start_xy, dtype=float)
-        out = np.zeros(len(ends_xy), dtype=bool)
-        for k, b in enumerate(np.asarray(ends_xy, dtype=float).reshape(-1, 2)):
-            n = max(int(np.ceil(np.hypot(*(b - a)) / (0.5 * g.res))), 1)
-            q = a + np.linspace(0.0, 1.0, n + 1)[1:, None] * (b - a)
-            cols = np.clip(((q[:, 0] - g.x0) // g.res).astype(int), 0, g.n - 1)
-            rows = np.clip(((q[:, 1] - g.y0) // g.res).astype(int), 0, g.n - 1)
-            out[k] = np.all(np.isfinite(cost[rows, cols]))
-        return out
+        return np.array([self._line_clear(cost, a, b) for b in np.asarray(ends_xy, dtype=float).reshape(-1, 2)], dtype=bool)
 
     def plan(self, start_xy: tuple[float, float], goal_xy: tuple[float, float]) -> PlannedPath | None:
         path = self._plan(start_xy, goal_xy, self.inflate)
