@@ -92,11 +92,17 @@ def test_station_restarted_mid_mission_shows_the_same_victims(browser, tmp_path)
         page.wait_for_function("document.getElementById('robotlink').textContent.includes('heard')", timeout=60_000)
         page.wait_for_function(f"document.querySelectorAll('.victim').length >= {len(before)}", timeout=30_000)
         page.wait_for_timeout(500)
-        cards, after = _listed(page)
+        # the robot drives on and may report a new victim between two reads: read the station's answer
+        # and the page until they are of one moment (the page a state behind at most)
+        def _one_moment():
+            api = [v["victim_id"] for v in httpx.get(url.replace("/?", "/api/victims?"), timeout=10).json()]
+            cards, after = _listed(page)
+            return (cards, after, api) if sorted(api) == sorted(after) else None
+        cards, after, api = _wait(_one_moment, 10, "the page and the station's answer to list the same victims",
+                                  lambda: _listed(page))
         _shot(page, tmp_path, "console-restart-after")
         # every victim once: on the page as cards, in its state, and in the station's answer
         assert len(set(cards)) == len(cards) and sorted(cards) == sorted(after), (cards, after)
-        api = [v["victim_id"] for v in httpx.get(url.replace("/?", "/api/victims?"), timeout=10).json()]
         assert sorted(api) == sorted(after), (api, after)
         assert set(before) <= set(after), (before, after)
         for i, b in before.items():
