@@ -77,6 +77,8 @@ def test_no_page_api_or_websocket_without_the_token(station):
     # the page set its cookie: the scripts it names load without the token in their URL
     assert client.get("/static/console.js").status_code == 200
     assert client.get("/static/vendor/leaflet/leaflet.js").text.startswith("/* @preserve")
+    assert "var uPlot=" in client.get("/static/vendor/uplot/uPlot.iife.min.js").text
+    assert client.get("/static/vendor/uplot/uPlot.min.css").status_code == 200
     client.cookies.clear()
     assert client.get("/static/console.js").status_code == 401
     assert client.get("/api/state", headers={"Authorization": f"Bearer {TOKEN}"}).status_code == 200

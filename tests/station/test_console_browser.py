@@ -27,7 +27,7 @@ from sarbot.config import Config
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.station import commands as cmds
 from sarbot.station.background import from_image
-from sarbot.station.bridge import StationBridge
+from sarbot.station.bridge import BEHAVIOURS, StationBridge
 from sarbot.station.server import StationServer
 from sarbot.station.store import VictimStore
 from tests.station.fake_robot import SITE_BOUNDS, FakeBus, FakeRobot, site_picture
@@ -164,6 +164,24 @@ def test_console_over_a_stand_in_robot(browser, fake_station, tmp_path):
     page.wait_for_function("document.querySelector(\".victim[data-id='1']\").classList.contains('confirmed')", timeout=5_000)
     assert bridge.store.decisions("r1")[1][0] == "confirmed"
     assert page.locator(".vicon.confirmed").count() == 1
+    # the behaviour weights over time: one uPlot chart, a series per behaviour, the stand-in's weights
+    # (obey_joystick 0, avoid_obstacles 1 - w, go_to_goal w: each point sums to 1)
+    _wait(lambda: page.evaluate("(() => { const c = window.sarbotConsole.weightsChart(); return c && c.data[0].length > 5; })()"),
+          10, "the weights chart to hold a few points")
+    chart = page.evaluate("(() => { const c = window.sarbotConsole.weightsChart(); return {"
+                          "inside: !!document.querySelector('#weights .uplot'), series: c.series.length, data: c.data,"
+                          "width: c.width, box: document.getElementById('weights').clientWidth,"
+                          "none: document.getElementById('wnone').hidden}; })()")
+    behaviours = list(BEHAVIOURS)  # the hello's order
+    assert chart["inside"] and chart["none"] and chart["series"] == len(behaviours) + 1, chart
+    assert chart["width"] == chart["box"]  # as wide as its container
+    xs, *ys = chart["data"]
+    assert xs == sorted(xs) and len(ys) == len(behaviours)
+    points = [dict(zip(behaviours, w)) for w in zip(*ys)]
+    assert all(0.0 <= w <= 1.0 for p in points for w in p.values()), points
+    assert all(p["obey_joystick"] == 0.0 and abs(sum(p.values()) - 1.0) < 1e-3 and 0.2 - 1e-3 <= p["go_to_goal"] <= 0.8 + 1e-3
+               for p in points), points
+    assert "obey joystick 0.00" in page.locator("#wlegend").inner_text()
     page.locator("#overlay").check()
     page.wait_for_timeout(800)
     _shot(page, tmp_path, "console-stand-in-robot")

@@ -6,6 +6,6 @@ list and mission state at start and again periodically; the operator's commands 
 typed messages), ``commands`` (what the console may send, checked before anything goes on the bus),
 ``server`` (FastAPI on uvicorn, token required: the console page, its WebSocket, the camera image,
 the exports), ``background`` (the site's top-down picture under the map, with its bounds in the map
-frame). The page's files are in ``web/``; its libraries (Leaflet) are vendored from npm in
+frame). The page's files are in ``web/``; its libraries (Leaflet, uPlot) are vendored from npm in
 ``web/vendor/`` (``scripts/vendor-web.sh``).
 """

@@ -451,25 +451,44 @@
     wasActive = active;
   }, 100);
 
-  // ---------------------------------------------------------------- behaviour weights over time
+  // ---------------------------------------------------------------- behaviour weights over time (uPlot)
   const WCOL = { obey_joystick: "#8e44ad", avoid_obstacles: "#e0502a", go_to_goal: "#1f9d3a" };
+  const WH = 120, AXIS = { stroke: "#5f6b76", font: "10px system-ui, sans-serif", grid: { stroke: "#dde2e7", width: 1 },
+    ticks: { stroke: "#dde2e7", width: 1, size: 3 } };
+  let chart = null, chartKey = null;
+  exposed.weightsChart = () => chart;
+  // the last 20..120 s, in steps of 10 s, ending at the newest point (as much history as there is)
+  const spanOf = (min, max) => Math.max(20, Math.min(120, Math.ceil((max - min) / 10) * 10));
+  function makeChart() {
+    const el = $("weights");
+    chart = new uPlot({
+      width: el.clientWidth, height: WH, padding: [6, 16, 0, 0], // room for the top and "now" labels
+      legend: { show: false }, cursor: { show: false }, // a live chart: no hover, no zoom; #wlegend has the current weights
+      scales: { x: { time: false, range: (u, min, max) => (max === null ? [-20, 0] : [max - spanOf(min, max), max]) },
+        y: { range: [0, 1] } },
+      axes: [
+        // the robot's clock can be anything (the epoch, the simulation's start): ticks are counted back from the newest point
+        { ...AXIS, size: 22, splits: (u, i, min, max) => { const st = max - min > 60 ? 20 : 10, s = [];
+            for (let v = max; v >= min - 1e-6; v -= st) s.unshift(v); return s; },
+          values: (u, splits) => splits.map((v) => (v === u.scales.x.max ? "now" : `−${Math.round(u.scales.x.max - v)} s`)) },
+        { ...AXIS, size: 28, splits: () => [0, 0.5, 1], values: (u, splits) => splits.map((v) => v.toFixed(1)) },
+      ],
+      series: [{}, ...hello.behaviours.map((b) => ({ label: b.replace(/_/g, " "), stroke: WCOL[b] || "#333", width: 2,
+        points: { show: false } }))],
+    }, [[], ...hello.behaviours.map(() => [])], el);
+    // the chart follows its container's width (uPlot only sizes itself when asked)
+    new ResizeObserver(() => { if (chart && el.clientWidth !== chart.width) chart.setSize({ width: el.clientWidth, height: WH }); }).observe(el);
+  }
   function renderWeights() {
-    const cv = $("weights"), g = cv.getContext("2d"), W = cv.width, H = cv.height, L0 = 24, B = 14;
-    g.clearRect(0, 0, W, H);
-    g.strokeStyle = "#dde2e7"; g.fillStyle = "#5f6b76"; g.font = "10px sans-serif";
-    [0, 0.5, 1].forEach((v) => { const y = H - B - v * (H - B - 4); g.beginPath(); g.moveTo(L0, y); g.lineTo(W, y); g.stroke(); g.fillText(v.toFixed(1), 2, y + 3); });
-    const ws_ = state.weights;
-    if (!ws_.length) { g.fillText("no fused command yet", L0 + 10, H / 2); return; }
-    const t1 = ws_[ws_.length - 1][0], span = Math.max(20, Math.min(120, Math.ceil((t1 - ws_[0][0]) / 10) * 10));
-    g.fillText(`−${span} s`, L0, H - 2); g.fillText("now (robot's clock)", W - 100, H - 2);
-    hello.behaviours.forEach((b, k) => {
-      g.strokeStyle = WCOL[b] || "#333"; g.lineWidth = 2; g.beginPath();
-      ws_.forEach((p, i) => {
-        const x = L0 + (W - L0) * (1 - (t1 - p[0]) / span), y = H - B - (p[k + 1] || 0) * (H - B - 4);
-        if (i) g.lineTo(x, y); else g.moveTo(x, y);
-      });
-      g.stroke(); g.lineWidth = 1;
-    });
+    if (!chart) makeChart();
+    const ws_ = state.weights, n = ws_.length;
+    $("wnone").hidden = n > 0;
+    // the station sends the whole history each time: hand it to uPlot only when it changed
+    const key = n ? `${n} ${ws_[0][0]} ${ws_[n - 1][0]}` : "";
+    if (key !== chartKey) {
+      chartKey = key;
+      chart.setData([ws_.map((p) => p[0]), ...hello.behaviours.map((b, k) => ws_.map((p) => p[k + 1]))]);
+    }
     const cur = state.fused ? state.fused.weights : {};
     $("wlegend").innerHTML = hello.behaviours.map((b) => `<span><i class="sw" style="border-color:${WCOL[b]};background:${WCOL[b]}"></i>${b.replace(/_/g, " ")} ${fmt(cur[b], 2)}</span>`).join(" ");
   }
