@@ -729,7 +729,7 @@ class MissionConfig(Section):
     stops, how it is scored, and the robot's name on the bus (keys ``sarbot/<robot_name>/<topic>``).
 
     A mission stops when every waypoint is reached, after ``time_limit_s`` of simulated time, or when
-    the robot is stuck: it moved less than ``stuck_distance_m`` in the last ``stuck_time_s``. A victim
+    the robot is stuck: it stayed within ``stuck_distance_m`` of one place for the last ``stuck_time_s``. A victim
     counts as found when a report lies within ``match_radius_m`` of it (as ``sarbot eval tracking``).
     """
 

@@ -154,3 +154,16 @@ def test_a_robot_that_leaves_the_site_ends_the_mission():
     # from (-21, -21) backwards out of the ±25 m site: over 4 m at about 1 m/s, well before 20 s
     assert rep["stopped_reason"] == "left the site" and rep["sim_time_s"] < 10.0
     assert rep["waypoints_reached"] == 0
+
+
+def test_stuck_is_staying_in_one_place_not_coming_back_to_it():
+    from sarbot.mission.runner import _stayed
+
+    t = np.arange(0.0, 30.01, 0.01)
+    out_and_back = np.column_stack([t, 15.0 - np.abs(t - 15.0), np.zeros_like(t), np.zeros_like(t)])  # 15 m out, back
+    rocking = np.column_stack([t, 0.2 * np.sin(t), 0.1 * np.cos(3 * t), np.zeros_like(t)])  # ±0.2 m on one spot
+    k = len(t) - 1
+    assert out_and_back[-1, 1] == pytest.approx(out_and_back[0, 1])  # the net move over the window is nil
+    assert not _stayed([tuple(r) for r in out_and_back], k, 0.5)
+    assert _stayed([tuple(r) for r in rocking], k, 0.5)
+    assert not _stayed([tuple(r) for r in rocking], k, 0.15)

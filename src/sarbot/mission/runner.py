@@ -4,8 +4,8 @@
 robot's nodes from one builder (:func:`default_nodes`: world, traversability, victims,
 localization, navigation, control, motors, in that order), and ticks the
 :class:`~sarbot.nodes.graph.Graph` every physics period (``sim.control_period_s``) of simulated
-time until the navigator says every waypoint is reached or given up, the robot is stuck (it moved less than
-``mission.stuck_distance_m`` in ``mission.stuck_time_s``), it leaves the site (its true position
+time until the navigator says every waypoint is reached or given up, the robot is stuck (it stayed within
+``mission.stuck_distance_m`` of one place for ``mission.stuck_time_s``), it leaves the site (its true position
 within 0.5 m of the height field's edge), or ``mission.time_limit_s``. Nothing
 else advances the clock, so the same scenario, seed and config give the same report bit for bit
 (except ``wall_time_s`` and ``real_time_factor``).
@@ -128,6 +128,14 @@ class _Watch:
             self.estimated.append((msg.x_m, msg.y_m))
 
 
+def _stayed(traj: list[tuple[float, float, float, float]], k: int, radius_m: float) -> bool:
+    """Whether the last ``k`` ticks of the true ``traj`` (t, x, y, yaw) all lie within ``radius_m`` of where
+    they began: the robot stood (or rocked) there. Not the net move alone: a robot that drove 15 m out
+    and came back in the window moved, and was taken as stuck while driving at 1 m/s (passages 46)."""
+    w = np.asarray(traj[-1 - k:], dtype=float)[:, 1:3]
+    return bool(np.hypot(*(w - w[0]).T).max() < radius_m)
+
+
 @dataclass
 class MissionResult:
     """A finished mission: the spec and config it ran with, why it stopped, times, the truth and what
@@ -246,11 +254,9 @@ def run_mission(spec: MissionSpec, cfg: Config | None = None, builder: Builder =
                 if abs(traj[-1][1]) > site_half or abs(traj[-1][2]) > site_half:
                     reason = "left the site"  # beyond the height field there is no ground: the run is over
                     break
-                if k >= stuck_k and k % check_k == 0 and len(traj) > stuck_k:
-                    a, b = traj[-1 - stuck_k], traj[-1]
-                    if math.hypot(b[1] - a[1], b[2] - a[2]) < m.stuck_distance_m:
-                        reason = "stuck"
-                        break
+                if k >= stuck_k and k % check_k == 0 and len(traj) > stuck_k and _stayed(traj, stuck_k, m.stuck_distance_m):
+                    reason = "stuck"
+                    break
                 if stream and k and k % progress_k == 0:
                     st = watch.state
                     wp = f"waypoint {st.waypoint_index + 1}/{st.waypoints_total}" if st else "no mission state"
