@@ -763,6 +763,10 @@ class MissionConfig(Section):
     # map again. Seeing free counts less than a hit: a small obstacle is not in every frame's columns
     map_clear_from_m: float = Field(2.0, ge=0.0)
     map_miss_weight: float = Field(0.5, ge=0.0)
+    # what places a frame's obstacles on the map: "odometry", the position dead-reckoned from the wheels
+    # (the map as a whole shifted by its offset from the pose, sarbot.navigation.reckoning: a doorway's
+    # frames agree however the GPS wanders), or "pose", each frame's own pose (GPS error and all)
+    map_anchor: Literal["odometry", "pose"] = "odometry"
     progress_period_s: float = Field(10.0, gt=0.0)  # a progress line on stderr every this much simulated time
     # the traversability node sends obstacle ground points within this range of the camera, at most this many
     obstacle_points_range_m: float = Field(15.0, gt=0.0)

@@ -255,3 +255,33 @@ def test_under_the_e_stop_or_in_teleoperation_no_waypoint_is_given_up_nor_the_ro
         box.clear_new()
     assert nav.held_count == int(cfg.give_up_s // cfg.held_s) and any("held 8 s" in s for s in statuses)
     assert nav.tracker.skipped == [0] and any("given up" in s for s in statuses)
+
+
+@pytest.mark.parametrize("anchor", ["odometry", "pose"])
+def test_a_wall_seen_with_a_jittering_pose_stays_one_cell_thick_when_the_wheels_place_the_frames(anchor):
+    """A wall 12 m east with a 2 m doorway (north -1..1 m), seen over 8 s of driving east at 1 m/s in
+    frames placed with a pose jittering 0.3 m per axis: placed by dead reckoning the wall is a line of
+    cells where the pose puts the robot and the doorway's middle free; placed by each frame's pose it
+    smears over a metre and more."""
+    cfg = NavigationConfig()
+    node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, MissionConfig(map_anchor=anchor))
+    rng = np.random.default_rng(3)
+    wall = np.array([(12.0, y) for y in np.arange(-4.0, 4.01, 0.1) if abs(y) >= 1.0])
+    for k in range(81):
+        t, x = k / 10, k / 10
+        box = Inbox(node.subscribes)
+        e = rng.normal(0, 0.3, 2)
+        box.put("localization/pose", _pose(x + e[0], e[1], 0.0, t))
+        # the odom frame turned a quarter turn from the map's: the wheels' axes are turned by the heading
+        box.put("sensors/odometry", msgs.Odometry(x_m=0.0, y_m=-x, yaw_rad=-math.pi / 2, stamp_ns=int(round(t * NS))))
+        box.put("perception/obstacles", msgs.ObstaclePoints(points_m=wall - [x, 0.0], stamp_ns=int(round(t * NS))))
+        node.step(int(round(t * NS)), box)
+    g = node.navigator.planner.grid
+    pts = g.centers(g.occupied)
+    spread = np.ptp(pts[:, 0])
+    if anchor == "pose":
+        assert spread >= 1.0, spread  # the smear the map had before
+        return
+    assert spread <= 0.5 and abs(np.median(pts[:, 0]) - 12.0) < 0.6, pts  # a line, within a cell or two of the truth
+    assert not len(pts[np.abs(pts[:, 1]) < 0.75])  # the doorway's middle free
+    assert node.counts["map shifts"] > 0

@@ -182,6 +182,22 @@ class OccupancyGrid:
             self.version += 1
         return gone
 
+    def shift(self, east_cells: int, north_cells: int) -> None:
+        """Move every obstacle cell (occupied and confirmed) by whole cells east and north: the map of
+        what was seen follows a change of where the pose puts the robot. Cells moved off the grid are
+        lost, those moved in are free; keep-out discs and the fence stay where they are in the map frame."""
+        dx, dy = int(east_cells), int(north_cells)
+        if not (dx or dy):
+            return
+        for layer in (self.occupied, self.confirmed):
+            if layer is None:
+                continue
+            moved = np.zeros_like(layer)
+            src = layer[max(0, -dy):self.n - max(0, dy), max(0, -dx):self.n - max(0, dx)]
+            moved[max(0, dy):max(0, dy) + src.shape[0], max(0, dx):max(0, dx) + src.shape[1]] = src
+            layer[...] = moved
+        self.version += 1
+
     def keep_confirmed(self) -> None:
         """Keep a layer of confirmed cells (none yet) from now on: a squeeze plans round those only."""
         if self.confirmed is None:

@@ -1,7 +1,10 @@
 """The navigation node: the operator's waypoints, the map of obstacles seen, A*, the go-to-goal target.
 
-Subscribes ``localization/pose`` (map frame), ``perception/obstacles`` (ground points in
-base_link, placed in the map frame with the pose nearest their stamp; a cell goes on the map once
+Subscribes ``localization/pose`` (map frame), ``sensors/odometry`` (odom frame: with
+``mission.map_anchor`` "odometry" each frame is placed by the position dead-reckoned from the wheels,
+the map as a whole shifted in whole cells by the pose's offset from it, :mod:`sarbot.navigation.reckoning`;
+"pose": by the pose nearest its stamp), ``perception/obstacles`` (ground points in
+base_link, placed in the map frame with the pose of their stamp; a cell goes on the map once
 points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_hits`` frames, so
 one frame's far, noisy stereo does not wall the robot in), ``perception/traversability`` (each
 column's ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of
@@ -48,6 +51,7 @@ from sarbot.navigation.evidence import free_cells
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.navigation.navigator import Navigator
 from sarbot.navigation.progress import NavigationState, Progress
+from sarbot.navigation.reckoning import DeadReckoning
 from sarbot.nodes.base import Inbox, Node, Outbox
 
 
@@ -75,8 +79,8 @@ class NavigationNode(Node):
     progress kept on disk (see the module; the node closes it)."""
 
     name = "navigation"
-    subscribes = ("localization/pose", "perception/obstacles", "perception/traversability", "victims/reports",
-                  "operator/waypoints", "operator/control")
+    subscribes = ("localization/pose", "sensors/odometry", "perception/obstacles", "perception/traversability",
+                  "victims/reports", "operator/waypoints", "operator/control")
     publishes = ("navigation/goal", "navigation/path", "navigation/grid", "mission/state")
 
     def __init__(self, waypoints: msgs.WaypointList | None = None, nav: NavigationConfig | None = None,
@@ -101,6 +105,9 @@ class NavigationNode(Node):
         self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
         self._hits: Counter[tuple[int, int]] = Counter()  # evidence per cell (of the planner's size): +1 a hit, -miss_weight seen free
+        # the cells are the dead-reckoned frame's (a map cell = a key + reckon.offset); None: the map frame's
+        self.reckon = (DeadReckoning(self.nav_cfg.planner.resolution_m, odometry_timeout_s=m.sensor_timeout_s)
+                       if m.map_anchor == "odometry" else None)
         self._fence: tuple[np.ndarray, np.ndarray, bool] | None = None  # fence box (m), robot yet to join it
         self._victims: dict[int, tuple[float, float]] = {}  # latest reported (east, north) m of each victim
         self._grid_at: int | None = None
@@ -166,12 +173,14 @@ class NavigationNode(Node):
         cell_m = self.nav_cfg.planner.resolution_m
         kept = 0
         if held.cells and held.cell_m == cell_m:
-            self._hits.update(held.cells)  # added to what came before the list (nothing, in a new process)
-            on = [k for k in held.cells if self._hits[k] >= self.min_hits]
+            ox, oy = self._offset()
+            cells = {(k[0] - ox, k[1] - oy): v for k, v in held.cells.items()}  # kept in map cells
+            self._hits.update(cells)  # added to what came before the list (nothing, in a new process)
+            on = [k for k in cells if self._hits[k] >= self.min_hits]
             if on:
-                nav.planner.grid.mark((np.array(on, dtype=float) + 0.5) * cell_m)
-            sure = [k for k in held.cells if self._hits[k] >= self.confirm_hits]
-            nav.planner.grid.confirm((np.array(sure, dtype=float).reshape(-1, 2) + 0.5) * cell_m)
+                nav.planner.grid.mark(self._centres(on))
+            sure = [k for k in cells if self._hits[k] >= self.confirm_hits]
+            nav.planner.grid.confirm(self._centres(sure))
             kept = len(on)
         self.resumed_at, self._runs = nav.tracker.index, held.runs
         where = (f"resumed at waypoint {nav.tracker.index + 1}/{n}" if nav.tracker.index < n
@@ -191,7 +200,9 @@ class NavigationNode(Node):
             self._map_dirty and (self._saved_at is None or now_ns - self._saved_at >= self.grid_ns - 1))
         if not due:
             return
-        ok = self.state.save(Progress(self._geo, nav.tracker.index, list(nav.tracker.skipped), dict(self._hits),
+        ox, oy = self._offset()
+        cells = {(k[0] + ox, k[1] + oy): v for k, v in self._hits.items()}  # in map cells: the next start's frame
+        ok = self.state.save(Progress(self._geo, nav.tracker.index, list(nav.tracker.skipped), cells,
                                       self.nav_cfg.planner.resolution_m, self._runs))
         if ok:
             self._saved_key, self._saved_at, self._map_dirty = key, now_ns, False
@@ -206,11 +217,37 @@ class NavigationNode(Node):
             return None
         return min(self._poses, key=lambda p: abs(p.stamp_ns - stamp_ns))
 
+    def _offset(self) -> tuple[int, int]:
+        """Cells (east, north) from a key of ``_hits`` to its map cell."""
+        return self.reckon.offset if self.reckon is not None else (0, 0)
+
+    def _centres(self, keys) -> np.ndarray:
+        """Map points (K, 2) at the centres of the map cells of these ``_hits`` keys."""
+        cell_m = self.nav_cfg.planner.resolution_m
+        return (np.array(list(keys), dtype=float).reshape(-1, 2) + np.array(self._offset()) + 0.5) * cell_m
+
+    def _placed(self, stamp_ns: int) -> tuple[float, float, float] | None:
+        """The pose (x, y, yaw) a frame stamped ``stamp_ns`` is placed with, in the frame of ``_hits``' keys:
+        the dead-reckoned position with the pose's heading, or the pose itself (``mission.map_anchor``)."""
+        pose = self._pose_at(stamp_ns)
+        if pose is None:
+            return None
+        if self.reckon is None:
+            return pose.x_m, pose.y_m, pose.yaw_rad
+        x, y = self.reckon.at(stamp_ns)
+        return x, y, pose.yaw_rad
+
     def step(self, now_ns: int, inbox: Inbox) -> Outbox:
         now = int(now_ns)
         for wl in inbox.new("operator/waypoints"):
             self.set_waypoints(wl)
-        self._poses.extend(inbox.new("localization/pose"))
+        new_poses = inbox.new("localization/pose")
+        self._poses.extend(new_poses)
+        if self.reckon is not None:
+            shift = self.reckon.update(inbox.new("sensors/odometry"), new_poses)
+            if shift != (0, 0) and self.navigator is not None:
+                self.navigator.planner.grid.shift(*shift)  # the map follows where the pose puts the robot
+                self.counts["map shifts"] += 1
         for rep in inbox.new("victims/reports"):
             self._victims[rep.victim_id] = (rep.east_m, rep.north_m)
         nav = self.navigator
@@ -230,11 +267,11 @@ class NavigationNode(Node):
         hit_now: set[tuple[int, int]] = set()
         cell_m = self.nav_cfg.planner.resolution_m
         for obs in inbox.new("perception/obstacles"):
-            pose = self._pose_at(obs.stamp_ns)
-            if pose is None or not len(obs.points_m):
+            placed = self._placed(obs.stamp_ns)
+            if placed is None or not len(obs.points_m):
                 continue
             near = obs.points_m[np.hypot(obs.points_m[:, 0], obs.points_m[:, 1]) <= self.map_range_m]
-            p = to_map(near, (pose.x_m, pose.y_m, pose.yaw_rad))
+            p = to_map(near, placed)
             p = p[np.all(np.isfinite(p), axis=1)]
             for key in sorted(set(map(tuple, np.floor(p / cell_m).astype(np.int64).tolist()))):  # one hit per cell and frame
                 hit_now.add(key)
@@ -242,17 +279,16 @@ class NavigationNode(Node):
                 before = self._hits[key]
                 self._hits[key] = before + 1.0
                 if before < self.min_hits <= before + 1.0:  # (again) on the map
-                    pts.append((np.array(key, dtype=float) + 0.5) * cell_m)
+                    pts.append(key)
                 if before < self.confirm_hits <= before + 1.0:
-                    sure.append((np.array(key, dtype=float) + 0.5) * cell_m)
-        points = np.array(pts).reshape(-1, 2) if pts else None
+                    sure.append(key)
+        points = self._centres(pts) if pts else None
         cleared = []
         for tr in inbox.new("perception/traversability"):
-            pose = self._pose_at(tr.stamp_ns)
-            if pose is None or not tr.ground_line_found:
+            placed = self._placed(tr.stamp_ns)
+            if placed is None or not tr.ground_line_found:
                 continue
-            seen = free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad), cell_m, self.clear_from_m, self.map_range_m,
-                              self.camera_x_m)
+            seen = free_cells(tr, placed, cell_m, self.clear_from_m, self.map_range_m, self.camera_x_m)
             for key in seen - hit_now:
                 n = self._hits.get(key, 0.0)
                 if n <= 0:
@@ -260,14 +296,14 @@ class NavigationNode(Node):
                 self._hits[key] = max(n - self.miss_weight, 0.0)
                 self._map_dirty = True
                 if self._hits[key] < self.min_hits <= n:  # it was on the map: it leaves it
-                    cleared.append((np.array(key, dtype=float) + 0.5) * cell_m)
+                    cleared.append(key)
                 elif self._hits[key] < self.confirm_hits <= n:
-                    unsure.append((np.array(key, dtype=float) + 0.5) * cell_m)
+                    unsure.append(key)
         if cleared and nav is not None:
-            self.counts["cells cleared"] += nav.planner.grid.clear(np.array(cleared))
+            self.counts["cells cleared"] += nav.planner.grid.clear(self._centres(cleared))
         if nav is not None and (sure or unsure):
-            nav.planner.grid.confirm(np.array(sure).reshape(-1, 2))
-            nav.planner.grid.confirm(np.array(unsure).reshape(-1, 2), on=False)
+            nav.planner.grid.confirm(self._centres(sure))
+            nav.planner.grid.confirm(self._centres(unsure), on=False)
         out: Outbox = []
         pose = inbox.latest("localization/pose")
         self.degraded = ""
