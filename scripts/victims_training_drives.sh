@@ -11,12 +11,16 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 sarbot=${SARBOT:-$here/.venv/bin/sarbot}
 frames=${FRAMES:-150}
 model=$here/src/sarbot/victims/models/victims_cnn.json
-# the drives the shipped network's .json names ("datasets", "validation": PREFIX_SCENARIO_SEED), as SCENARIO:SEED
+# the simulator drives the shipped network's .json names ("datasets", "validation": [DIR/][PREFIX_]SCENARIO_SEED), as
+# SCENARIO:SEED; the real datasets it also names (build/real/...) are made by `sarbot victims prepare`, not here
 drives() {
-  "$here/.venv/bin/python" -c 'import json, sys
+  "$here/.venv/bin/python" -c 'import json, re, sys
+seen = set()
 for name in json.load(open(sys.argv[1]))[sys.argv[2]]:
-    scn, seed = name.split("_")[-2:]
-    print(f"{scn}:{seed}")' "$model" "$1"
+    m = re.search(r"(?:^|_)(field|rubble|passages)_([0-9]+)$", name.rstrip("/").rsplit("/", 1)[-1])
+    if m and m.groups() not in seen:
+        seen.add(m.groups())
+        print(f"{m[1]}:{m[2]}")' "$model" "$1"
 }
 mapfile -t train < <(drives datasets)
 mapfile -t valid < <(drives validation)
