@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Export the simulated drives the shipped victim models are trained on (and the validation drives), as
-# the shipped network's victims_cnn.json names them, each named SCENARIO_SEED under OUT:
+# Export the simulated drives the shipped victim models are trained on (and the simulator drives among its
+# validation sets: none for the shipped pair, whose validation is real photos), as the shipped network's
+# victims_cnn.json names them, each named SCENARIO_SEED under OUT; heldout: seeds 21-26 for the evaluations:
 # `scripts/victims_training_drives.sh OUT [train|valid|heldout]`.
 # A drive already exported (its summary OUT/NAME.json written, last) is kept; one cut short is exported
-# again. One export is ~1 min on one core.
+# again. One export is 16-60 s on one core.
 set -euo pipefail
 out=${1:?usage: scripts/victims_training_drives.sh OUT [train|valid|heldout]}
 which=${2:-train}

@@ -33,7 +33,6 @@ class DeadReckoning:
                              f"{cell_m}, {hysteresis}, {max_step_m}, {odometry_timeout_s}")
         self.cell_m, self.hysteresis, self.max_step_m = float(cell_m), float(hysteresis), float(max_step_m)
         self.timeout_ns = int(round(odometry_timeout_s * msgs.NS_PER_S))
-        self.position: tuple[float, float] | None = None
         self.offset = (0, 0)  # cells (east, north): a map cell = a dead-reckoned cell + offset
         self.resets = 0  # odometry increments not taken (the odom frame jumped)
         self._stamps: deque[int] = deque(maxlen=keep)
@@ -41,8 +40,12 @@ class DeadReckoning:
         self._pose: msgs.Pose | None = None
         self._odom: msgs.Odometry | None = None
 
+    @property
+    def position(self) -> tuple[float, float] | None:
+        """The latest dead-reckoned position (m; None before the first pose)."""
+        return self._track[-1] if self._track else None
+
     def _record(self, stamp_ns: int, x: float, y: float) -> None:
-        self.position = (x, y)
         if self._stamps and stamp_ns < self._stamps[-1]:
             stamp_ns = self._stamps[-1]  # kept in order, for at()
         self._stamps.append(int(stamp_ns))
