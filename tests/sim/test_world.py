@@ -193,3 +193,23 @@ def test_a_zero_command_stops_the_base_within_half_a_second_after_a_turn(make_si
             sim.step(0.0, 0.0, 0.5)
             x3, y3, _ = sim.pose()
             assert math.hypot(x3 - x2, y3 - y2) < 0.005  # and has settled
+
+
+def test_a_zero_command_after_a_downhill_turn_brakes_without_backing_up(make_sim):
+    """Stopped going downhill faster than commanded (wheels slipping at their limit), the brake must not
+    drive the base back to where the stop came: it did (0.2 m back over 1.5 s), the speed integral being
+    anchored while the base still rolled."""
+    with make_sim("field", seed=0) as sim:
+        sim.place_robot(13.11, -3.63, 0.31)  # on the slope south-east of the start
+        sim.step(0.0, 0.0, 1.0)
+        sim.step(0.7, -1.57, 2.0)
+        x0, y0, _ = sim.pose()
+        track = []
+        for _ in range(40):
+            sim.step(0.0, 0.0, 0.05)
+            track.append(sim.pose()[:2])
+        track = np.array(track)
+        # stands within 0.5 s (a few cm of settling at most after that) and never heads back towards the stop
+        assert np.hypot(*(track[-1] - track[9])) < 0.03, track
+        gone = np.hypot(track[:, 0] - x0, track[:, 1] - y0)
+        assert gone[-1] >= gone.max() - 0.03, gone

@@ -35,6 +35,7 @@ ROBOT_DIR = Path(__file__).resolve().parent / "robot"
 WHEEL_RADIUS_M = 0.22
 TRACK_M = 0.66
 WHEELBASE_M = 0.60
+HOLD_SPEED_MPS = 0.05  # stopped, the brake holds the base where it is once it rolls slower than this
 
 # ground-truth classes of geoms
 GROUND, LOW, OBSTACLE, PERSON, ROBOT = 0, 1, 2, 3, 4
@@ -371,6 +372,10 @@ class Simulator:
             self._integ[stopped] = 0.0
             self._last_cmd = np.array([v, w])
             self._integ = np.clip(self._integ + np.array([v - vm, w - wm]) * dt, -3.0, 3.0)
+            if v == 0.0 and abs(vm) > HOLD_SPEED_MPS:
+                # stopping, the speed integral is where the base stood: anchored while the base still
+                # rolls, it drove the base back to where the stop came (0.2 m after a downhill turn)
+                self._integ[0] = 0.0
             kp, ki = (4.0, 20.0) if v == 0.0 else (1.0, 1.0)  # stopped, it brakes: held on a slope, not rolling back
             vc = v + kp * (v - vm) + ki * self._integ[0]
             wp, wi = (8.0, 0.0) if v == 0.0 and w == 0.0 else (4.0, 6.0)  # no slope turns it: no integral to unwind
