@@ -512,8 +512,8 @@ class VictimsTrainConfig(Section):
     ``max_weak_count`` stumps, ``num_neg`` mined negatives (at most ``max_per_image``
     from one image, scanned at ``mine_scale_factor`` steps of ``mine_step`` px) and
     ``features_per_stage`` features drawn from the set. Boxes smaller than
-    ``min_box_width_px`` × ``min_box_height_px`` are not used as positives;
-    ``jitter`` shifted/scaled copies are added per box.
+    ``min_box_width_px`` × ``min_box_height_px``, or less than ``min_box_aspect`` times as wide as
+    tall, are not used as positives; ``jitter`` shifted/scaled copies are added per box.
     """
 
     width: int = Field(40, ge=6)
@@ -535,6 +535,8 @@ class VictimsTrainConfig(Section):
     jitter: int = Field(3, ge=0)
     min_box_width_px: float = Field(30.0, ge=0.0)
     min_box_height_px: float = Field(8.0, ge=0.0)
+    # 0: any shape; e.g. 1.3 for a lying cascade fed real "victim" boxes of every pose (only bodies across the view)
+    min_box_aspect: float = Field(0.0, ge=0.0)
     seed: int = Field(0, ge=0)
     jobs: int = Field(2, ge=1)
 
@@ -763,9 +765,10 @@ class MissionConfig(Section):
     # map again. Seeing free counts less than a hit: a small obstacle is not in every frame's columns
     map_clear_from_m: float = Field(2.0, ge=0.0)
     map_miss_weight: float = Field(0.5, ge=0.0)
-    # what places a frame's obstacles on the map: "odometry", the position dead-reckoned from the wheels
-    # (the map as a whole shifted by its offset from the pose, sarbot.navigation.reckoning: a doorway's
-    # frames agree however the GPS wanders), or "pose", each frame's own pose (GPS error and all)
+    # what places a frame's obstacles on the map and in control's obstacle memory: "odometry", the
+    # position dead-reckoned from the wheels (the map as a whole shifted by its offset from the pose,
+    # sarbot.navigation.reckoning: a doorway's frames agree however the GPS wanders; the memory is
+    # read at that position too), or "pose", each frame's own pose (GPS error and all)
     map_anchor: Literal["odometry", "pose"] = "odometry"
     progress_period_s: float = Field(10.0, gt=0.0)  # a progress line on stderr every this much simulated time
     # the traversability node sends obstacle ground points within this range of the camera, at most this many

@@ -93,6 +93,26 @@ def tiny(synth_dataset, tmp_path_factory):
     return ds, pos, params, out, result
 
 
+def test_flip_classes_go_in_both_ways_and_narrow_boxes_are_left_out(synth_dataset):
+    """A real photo's victim (head side not known) goes in as it is and mirrored; a box less than
+    ``min_aspect`` times as wide as tall (a body not lying across the view) is left out and counted."""
+    ds = read_yolo_dataset(synth_dataset)
+    hl, hr = tuple(ds.class_ids(["head-left"])), tuple(ds.class_ids(["head-right"]))
+    win = (24, 8)
+    left, _ = positive_windows(ds, PositiveSpec(hl), win, np.random.default_rng(0))
+    right, st = positive_windows(ds, PositiveSpec((), hr), win, np.random.default_rng(0))  # head-right mirrored
+    both, sb = positive_windows(ds, PositiveSpec(hl, flip_classes=hr), win, np.random.default_rng(0))
+    assert st["boxes"] > 0 and len(both) == len(left) + 2 * st["boxes"]
+    got = {w.tobytes() for w in both}
+    assert all(w.tobytes() in got for w in right)  # the mirrored copies are there
+    assert all(w[:, ::-1].tobytes() in got for w in right)  # and the boxes as they are
+    aspects = sorted(b.w / b.h for im in ds.images for b in im.boxes if b.cls in hl)
+    cut = aspects[len(aspects) // 2]
+    some, sn = positive_windows(ds, PositiveSpec(hl, min_aspect=cut), win, np.random.default_rng(0))
+    assert sn["too_narrow"] == sum(a < cut for a in aspects) > 0 and sn["boxes"] + sn["too_narrow"] <= len(aspects)
+    assert 0 < len(some) < len(left)
+
+
 def test_tiny_cascade_trains_and_rejects_background(tiny):
     ds, pos, params, out, result = tiny
     assert len(result.cascade.stages) == 3

@@ -43,6 +43,7 @@ def _train_flags(args) -> dict:
         "seed": w("--seed", args.seed, 0, MAX_SEED), "jobs": w("--jobs", args.jobs, 1, MAX_JOBS),
         "min_hit_rate": n("--min-hit-rate", args.min_hit_rate, 0.5, 1.0, lo_open=True),
         "max_false_alarm": n("--max-false-alarm", args.max_false_alarm, 0.0, 1.0, lo_open=True, hi_open=True),
+        "min_box_aspect": n("--min-aspect", args.min_aspect, 0.0, 20.0),
         "mode": args.mode, "boost_type": args.boost,
     }
     if args.bins is not None and not (args.bins == 0 or 2 <= args.bins <= 256):
@@ -84,17 +85,21 @@ def _train(args: argparse.Namespace) -> int:
     datasets = [load_dataset(p) for p in args.dataset]
     classes = [c for c in args.classes.split(",")] if args.classes is not None else None
     mirror = [c for c in args.mirror_classes.split(",")] if args.mirror_classes is not None else None
+    both = [c for c in args.flip_classes.split(",")] if args.flip_classes is not None else None
     for ds in datasets:
         if classes is not None:
             ds.class_ids(classes, "--classes")
         if mirror is not None:
             ds.class_ids(mirror, "--mirror-classes")
+        if both is not None:
+            ds.class_ids(both, "--flip-classes")
     if not args.restart:
         from sarbot.victims.cascade.train import check_checkpoint
 
         check_checkpoint(out, params)  # one that does not fit is named before any work
-    positives, bgs, summary = training_data(datasets, params, classes, mirror, args.flip, args.negatives)
-    summary += _unused_victims(datasets, set(classes or []) | set(mirror or []) if classes is not None else None)
+    positives, bgs, summary = training_data(datasets, params, classes, mirror, args.flip, args.negatives, both)
+    summary += _unused_victims(datasets, set(classes or []) | set(mirror or []) | set(both or [])
+                               if classes is not None else None)
     if len(positives) < 10:
         raise ValueError(f"only {len(positives)} positive windows in {', '.join(args.dataset)} ({'; '.join(summary)}); "
                          "expected at least 10: label more people, name other --classes or relax the size limits")
@@ -139,7 +144,7 @@ def _unused_victims(datasets, used: set[str] | None) -> list[str]:
             n = sum(b.cls == ds.classes.index(VICTIM) for im in ds.images for b in im.boxes)
             if n:
                 out.append(f"{ds.root.name}: {n} victim boxes not used (head-left / head-right not known; "
-                           "name --classes victim to take them as they are)")
+                           "name --classes victim to take them as they are, --flip-classes victim both ways)")
     return out
 
 
@@ -192,6 +197,10 @@ def add_commands(subparsers) -> None:
     t.add_argument("--classes", help="comma-separated positive classes (names or numbers; default all)")
     t.add_argument("--mirror-classes", help="classes used horizontally mirrored (e.g. head-right for a head-left cascade)")
     t.add_argument("--flip", action="store_true", help="also add a mirrored copy of every positive")
+    t.add_argument("--flip-classes", help="classes taken both as they are and mirrored (e.g. victim: a real photo's "
+                   "body whose head side is not known)")
+    t.add_argument("--min-aspect", type=float, help="leave out boxes less than this many times as wide as tall "
+                   "(e.g. 1.3: real victims lying across the view; default victims.train.min_box_aspect)")
     t.add_argument("--negatives", help="directory of extra background images (no people)")
     t.add_argument("--width", type=int)
     t.add_argument("--height", type=int)

@@ -337,20 +337,23 @@ class PositiveSpec:
 
     ``classes`` are taken as they are, ``mirror_classes`` horizontally flipped (a
     head-right body flipped is a head-left one); ``flip`` adds a mirrored copy of
-    every positive (for classes symmetric under mirroring). ``jitter`` adds that
+    every positive (for classes symmetric under mirroring), ``flip_classes`` of those
+    classes' (a real photo's body whose head side is not known goes in both ways). ``jitter`` adds that
     many randomly shifted/scaled copies (±``jitter_frac`` of the size) per box.
-    Boxes smaller than ``min_width`` × ``min_height`` px or touching the image
-    border (``skip_truncated``) are not used.
+    Boxes smaller than ``min_width`` × ``min_height`` px, less than ``min_aspect`` times as wide as
+    tall, or touching the image border (``skip_truncated``) are not used.
     """
 
     classes: tuple[int, ...]
     mirror_classes: tuple[int, ...] = ()
     flip: bool = False
+    flip_classes: tuple[int, ...] = ()
     jitter: int = 0
     jitter_frac: float = 0.05
     margin: float = 1.0
     min_width: float = 0.0
     min_height: float = 0.0
+    min_aspect: float = 0.0
     skip_truncated: bool = True
 
 
@@ -358,8 +361,8 @@ def positive_windows(ds: YoloDataset, spec: PositiveSpec, window: tuple[int, int
                      rng: np.random.Generator) -> tuple[np.ndarray, dict]:
     """Positive windows (N, H, W) uint8 and a count summary."""
     out = []
-    stats = {"boxes": 0, "too_small": 0, "truncated": 0}
-    wanted = set(spec.classes) | set(spec.mirror_classes)
+    stats = {"boxes": 0, "too_small": 0, "too_narrow": 0, "truncated": 0}
+    wanted = set(spec.classes) | set(spec.mirror_classes) | set(spec.flip_classes)
     for im in ds.images:
         boxes = [b for b in im.boxes if b.cls in wanted]
         if not boxes:
@@ -369,11 +372,15 @@ def positive_windows(ds: YoloDataset, spec: PositiveSpec, window: tuple[int, int
             if b.w < spec.min_width or b.h < spec.min_height:
                 stats["too_small"] += 1
                 continue
+            if b.w < spec.min_aspect * b.h:
+                stats["too_narrow"] += 1
+                continue
             if spec.skip_truncated and (b.x0 <= 0.5 or b.y0 <= 0.5 or b.x1 >= im.width - 0.5 or b.y1 >= im.height - 0.5):
                 stats["truncated"] += 1
                 continue
             stats["boxes"] += 1
             mirror = b.cls in spec.mirror_classes and b.cls not in spec.classes
+            both = spec.flip or b.cls in spec.flip_classes
             cx, cy, w, h = window_box(b, window, spec.margin)
             variants = [(cx, cy, w, h)]
             for _ in range(spec.jitter):
@@ -383,7 +390,7 @@ def positive_windows(ds: YoloDataset, spec: PositiveSpec, window: tuple[int, int
             for v in variants:
                 win = crop_window(grey, *v, window, flip=mirror)
                 out.append(win)
-                if spec.flip:
+                if both:
                     out.append(win[:, ::-1].copy())
     arr = np.array(out, np.uint8).reshape(-1, window[1], window[0])
     stats["windows"] = len(arr)

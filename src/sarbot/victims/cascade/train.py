@@ -68,21 +68,26 @@ TrainParams = VictimsTrainConfig  # the trainer's parameters are the config sect
 
 
 def training_data(datasets, params: TrainParams, classes: list[str] | None = None, mirror_classes: list[str] | None = None,
-                  flip: bool = False, negatives: str | Path | None = None) -> tuple[np.ndarray, list[Background], list[str]]:
+                  flip: bool = False, negatives: str | Path | None = None,
+                  flip_classes: list[str] | None = None) -> tuple[np.ndarray, list[Background], list[str]]:
     """Positive windows (n, height, width) uint8 and backgrounds from YOLO ``datasets`` for a cascade
     of ``params.window``: boxes of ``classes`` (names or numbers; None: all) as they are, of
-    ``mirror_classes`` mirrored, with ``flip`` a mirrored copy of each too, ``params.jitter`` jittered
-    copies each (boxes smaller than ``params.min_box_*_px`` left out); backgrounds from the images and
+    ``mirror_classes`` mirrored, with ``flip`` a mirrored copy of each too (of ``flip_classes``' boxes
+    as well as them), ``params.jitter`` jittered copies each (boxes smaller than ``params.min_box_*_px``
+    or narrower than ``params.min_box_aspect`` left out); backgrounds from the images and
     the ``negatives`` directory. Also a summary line per dataset."""
     rng = np.random.default_rng(params.seed)
     pos, bgs, summary = [], [], []
     for ds in datasets:
         spec = PositiveSpec(tuple(ds.class_ids(classes)), tuple(ds.class_ids(mirror_classes)) if mirror_classes else (),
-                            flip=flip, jitter=params.jitter, min_width=params.min_box_width_px, min_height=params.min_box_height_px)
+                            flip=flip, flip_classes=tuple(ds.class_ids(flip_classes)) if flip_classes else (),
+                            jitter=params.jitter, min_width=params.min_box_width_px, min_height=params.min_box_height_px,
+                            min_aspect=params.min_box_aspect)
         p, st = positive_windows(ds, spec, params.window, rng)
         pos.append(p)
         bgs += backgrounds(ds, None)
-        summary.append(f"{ds.root.name}: {st['boxes']} boxes -> {st['windows']} windows ({st['too_small']} too small, {st['truncated']} truncated)")
+        summary.append(f"{ds.root.name}: {st['boxes']} boxes -> {st['windows']} windows ({st['too_small']} too small, "
+                       f"{st['too_narrow']} too narrow, {st['truncated']} truncated)")
     if negatives:
         bgs += backgrounds(None, negatives)
     positives = np.concatenate(pos) if pos else np.zeros((0, params.height, params.width), np.uint8)
