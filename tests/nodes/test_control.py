@@ -133,3 +133,29 @@ def test_a_reported_victim_ahead_stops_the_robot_though_stereo_sees_nothing():
                                                  sightings=4, stamp_ns=NS // 10))
     motor, _ = _cmds(node.step(NS // 10, box))
     assert motor.v_mps == pytest.approx(free.v_mps, abs=0.05)
+
+
+@pytest.mark.parametrize("anchor", ["odometry", "pose"])
+def test_the_memory_keeps_an_obstacle_where_the_wheels_say_when_the_gps_jumps(anchor):
+    """Standing, the robot remembers an obstacle 1.5 m ahead; then a GPS fix moves its pose 1 m to the
+    left while the wheels say it has not moved. Placed by dead reckoning the obstacle is still ahead and
+    holds it; placed by the pose it has slid 1 m to the right, out of the way (the smear this removes)."""
+    from sarbot.config import MissionConfig
+
+    node = ControlNode(ControlConfig(), "weighted-sum", MissionConfig(map_anchor=anchor, map_miss_weight=0.0))
+    t = 0
+    for k in range(8):
+        box = _inputs(t)
+        box.put("sensors/odometry", msgs.Odometry(x_m=5.0, y_m=-2.0, yaw_rad=0.3, stamp_ns=t))  # its own frame
+        if k >= 5:
+            box.put("localization/pose", msgs.Pose(x_m=0.0, y_m=1.0, yaw_rad=0.0, stamp_ns=t))
+        if k < 3:
+            box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[1.5, 0.0]]), stamp_ns=t))
+        motor, _ = _cmds(node.step(t, box))
+        if k == 4:
+            assert "remembered obstacle" in motor.reason, motor
+        t += NS // 10
+    if anchor == "odometry":
+        assert "remembered obstacle" in motor.reason and node.reckon.position == (0.0, 0.0)
+    else:
+        assert motor.reason == "" and motor.v_mps > 0.5, motor

@@ -40,8 +40,9 @@ class ControlInputs:
     """One tick's inputs; ``now_ns`` the tick's time (integer ns).
 
     ``pose`` (map frame), ``odometer_m`` (distance driven so far, m: the memory's
-    clock) and ``obstacle_points`` ((K, 2) map-frame points seen this tick) feed
-    the obstacle memory, and ``free_cells`` (the memory's cell keys a frame saw through,
+    clock) and ``obstacle_points`` ((K, 2) points seen this tick, in the memory's frame) feed
+    the obstacle memory; ``memory_pose`` (x m, y m, yaw rad) is the robot in the memory's frame (None:
+    the pose's, the map frame), and ``free_cells`` (the memory's cell keys a frame saw through,
     :func:`sarbot.navigation.evidence.free_cells`) take ``miss_weight`` off those it holds;
     ``people`` ((P, 2) map-frame positions of reported victims) are discs of
     ``safety.person_clearance_m`` the safety layer keeps off like remembered obstacles;
@@ -54,6 +55,7 @@ class ControlInputs:
     traversability: Traversability | None = None
     goal: Goal | None = None
     pose: Pose | None = None
+    memory_pose: tuple[float, float, float] | None = None
     odometer_m: float = 0.0
     obstacle_points: np.ndarray | None = field(default=None, repr=False)
     free_cells: frozenset = frozenset()
@@ -118,7 +120,7 @@ class ControlCore:
         if inputs.free_cells and self.miss_weight > 0:
             self.memory.see_free(inputs.free_cells - hit, self.miss_weight)  # what this tick hit stays
         p = inputs.pose
-        known = self.memory.local((p.x_m, p.y_m, p.yaw_rad), inputs.odometer_m)
+        known = self.memory.local(inputs.memory_pose or (p.x_m, p.y_m, p.yaw_rad), inputs.odometer_m)
         if inputs.people is not None and len(inputs.people):
             known = np.vstack([known, self._people_points(inputs.people, (p.x_m, p.y_m, p.yaw_rad))])
         return known

@@ -2,11 +2,15 @@
 
 Subscribes ``operator/joystick``, ``perception/traversability`` (f(α), nearest obstacle per
 column), ``navigation/goal``, ``localization/pose``, ``perception/obstacles`` (base_link points
-within ``memory_range_m``, put in the map frame with the pose for the obstacle memory), ``sensors/odometry`` (the distance
+within ``memory_range_m`` for the obstacle memory), ``sensors/odometry`` (the distance
 driven, the memory's clock: the wheels', so a pose corrected by GPS does not age the memory) and
 ``operator/control`` and ``victims/reports`` (every reported victim is a disc of
 ``safety.person_clearance_m`` the safety layer keeps off). Each traversability frame's rays take ``mission.map_miss_weight`` off the
 memory's cells they saw through, as on the navigation map (:mod:`sarbot.navigation.evidence`).
+With ``mission.map_anchor`` "odometry" the memory is kept in the frame dead-reckoned from the wheels
+(:class:`~sarbot.navigation.reckoning.DeadReckoning`, the pose's heading): a frame's obstacles go in,
+and come out round the robot, at its dead-reckoned position, so the GPS's jitter between frames does
+not smear them; "pose" places and reads them with the pose. Victims stay in the map frame (the pose).
 In ``teleoperation`` the goal is ignored (the joystick and obstacle
 avoidance drive); a ``strategy`` or λ in it switches the fusion live (an unknown strategy is
 counted and ignored). Publishes ``control/fused`` (why it moved) and ``control/motors`` (the
@@ -26,6 +30,7 @@ from sarbot.config import ControlConfig, MissionConfig
 from sarbot.control.core import ControlCore, ControlInputs
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.navigation.evidence import free_cells
+from sarbot.navigation.reckoning import DeadReckoning
 from sarbot.nodes.navigation import to_map
 
 
@@ -50,6 +55,8 @@ class ControlNode(Node):
         self.camera_x_m = float(camera_x_m)
         self.period_s = 1.0 / m.control_rate_hz
         self.core = ControlCore(control or ControlConfig(), strategy, miss_weight=m.map_miss_weight)
+        self.reckon = (DeadReckoning(self.core.memory.cell, odometry_timeout_s=m.sensor_timeout_s)
+                       if m.map_anchor == "odometry" else None)
         self.mode = "autonomous"
         self.odometer_m = 0.0
         self._odom: msgs.Odometry | None = None
@@ -83,26 +90,32 @@ class ControlNode(Node):
             self._operator(ctl)
         for rep in inbox.new("victims/reports"):
             self._people[rep.victim_id] = (rep.east_m, rep.north_m)
-        for od in inbox.new("sensors/odometry"):
+        odometry = inbox.new("sensors/odometry")
+        for od in odometry:
             if self._odom is not None:
                 self.odometer_m += math.hypot(od.x_m - self._odom.x_m, od.y_m - self._odom.y_m)
             self._odom = od
+        if self.reckon is not None:
+            self.reckon.update(odometry, inbox.new("localization/pose"))
         pose = inbox.latest("localization/pose")
         pts = None
         free: set[tuple[int, int]] = set()
+        held = None  # where the memory has the robot: (x, y, yaw) in its frame
         if pose is not None:
+            there = self.reckon.position if self.reckon is not None else None
+            held = (pose.x_m, pose.y_m, pose.yaw_rad) if there is None else (*there, pose.yaw_rad)
             seen = [o.points_m[np.hypot(o.points_m[:, 0], o.points_m[:, 1]) <= self.memory_range_m]
                     for o in inbox.new("perception/obstacles") if len(o.points_m)]
             if seen:
-                pts = to_map(np.concatenate(seen), (pose.x_m, pose.y_m, pose.yaw_rad))
+                pts = to_map(np.concatenate(seen), held)
             for tr in inbox.new("perception/traversability"):
                 if tr.ground_line_found:
-                    free |= free_cells(tr, (pose.x_m, pose.y_m, pose.yaw_rad), self.core.memory.cell, self.clear_from_m,
+                    free |= free_cells(tr, held, self.core.memory.cell, self.clear_from_m,
                                        self.memory_range_m, self.camera_x_m)
         goal = inbox.latest("navigation/goal") if self.mode == "autonomous" else None
         out = self.core.step(ControlInputs(
             now_ns=now, joystick=inbox.latest("operator/joystick"), traversability=inbox.latest("perception/traversability"),
-            goal=goal, pose=pose, odometer_m=self.odometer_m, obstacle_points=pts, free_cells=frozenset(free),
+            goal=goal, pose=pose, memory_pose=held, odometer_m=self.odometer_m, obstacle_points=pts, free_cells=frozenset(free),
             people=np.array(list(self._people.values()), dtype=float).reshape(-1, 2)))
         return [("control/fused", out.fused), ("control/motors", out.motor)]
 
