@@ -10,7 +10,8 @@ that explains it (and the full :class:`~sarbot.control.fusion.FusionResult`, wit
 the grids when asked for, for pictures).
 
 The obstacle points go into an :class:`~sarbot.control.safety.ObstacleMemory`
-(map frame, forgotten after ``safety.memory_distance_m`` of driving): the points
+(the frame of the inputs' ``memory_pose``: one dead-reckoned from the wheels, or the map frame;
+forgotten after ``safety.memory_distance_m`` of driving): the points
 remembered near the robot cap the speed as the camera's columns do, both in the
 fusion's admissible actions and in the safety layer's cap, so an obstacle seen
 earlier and now beside or behind the camera's view still slows the robot.

@@ -24,9 +24,10 @@ def speed_cap(distance_m: float, stop_distance_m: float, decel_mps2: float) -> f
 
 
 class ObstacleMemory:
-    """Obstacle points seen before, kept in the map frame (one per ``cell_m`` cell, newest wins).
+    """Obstacle points seen before, kept in one world-fixed frame (one per ``cell_m`` cell, newest wins):
+    the map frame, or one dead-reckoned from the wheels (the caller places the points and the pose in it).
 
-    ``add(points_xy, odometer_m)`` stores map-frame points (K, 2) with the distance
+    ``add(points_xy, odometer_m)`` stores that frame's points (K, 2) with the distance
     the robot had driven when it saw them; ``local(pose, odometer_m)`` returns those
     seen less than ``keep_distance_m`` of driving ago (older ones have drifted with
     odometry) within ``radius_m`` of the robot, in base_link (x forward, y left,
