@@ -15,7 +15,8 @@ The image goes to the network as the wheel's own code sends it (resized to the i
 boxes go through the same evaluation as ``sarbot eval victims`` (:func:`sarbot.evaluation.detection.evaluate`:
 the image at 640 × 480 first, IoU ≥ 0.5, a fallen person found by a "Fall" box). ``--confidence``
 (default 0.5, the wheel's) sets the operating point; the precision–recall curve comes from every box
-scoring at least 0.01.
+scoring at least 0.01. The network runs once per image: the operating point's boxes are those of the 0.01 pass
+scoring at least ``--confidence`` (greedy NMS never lets a lower box suppress a higher one, so they are the same).
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ class PeerDetector:
         self.input_name, (_, _, self.h, self.w) = inp.name, inp.shape
         self.fp16 = "float16" in inp.type
         self.confidence = confidence
+        self.seen: list[list] = []  # each image's detections, in the order detect() was called
 
     def detect(self, image: np.ndarray, priors=None) -> list:
         from sarbot.msgs import Detection
@@ -66,7 +68,19 @@ class PeerDetector:
                 w, h = min(W - x0, w), min(H - y0, h)
                 if w >= 1 and h >= 1:
                     out.append(Detection(KINDS.get(int(c), "other-pose"), int(x0), int(y0), int(w), int(h), float(best[sel][i])))
-        return sorted(out, key=lambda d: -d.score)
+        out = sorted(out, key=lambda d: -d.score)
+        self.seen.append(out)
+        return out
+
+
+class Replay:
+    """The detections a :class:`PeerDetector` gave, image by image in the same order, at a higher ``confidence``."""
+
+    def __init__(self, seen: list[list], confidence: float):
+        self._next, self.confidence = iter(seen), confidence
+
+    def detect(self, image: np.ndarray, priors=None) -> list:
+        return [d for d in next(self._next) if d.score >= self.confidence]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -89,9 +103,12 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     (source,) = sources([args.dataset], None, args.class_map)
     ds = load_dataset(source)
-    at = evaluate(PeerDetector(args.model, args.confidence), ds, log=sys.stderr)
-    pr = evaluate(PeerDetector(args.model, 0.01), ds)["_curve"]
+    low = PeerDetector(args.model, 0.01)
+    full = evaluate(low, ds, log=sys.stderr)
+    pr = full["_curve"]
+    at = evaluate(Replay(low.seen, args.confidence), ds)
     at.pop("_curve")
+    at["ms_per_frame"] = full["ms_per_frame"]  # the network's (the replay's own time is only filtering)
     at["recall_at_fp_per_image"] = {f"{x:g}": recall_at(pr, x) for x in (0.01, 0.1, 0.3, 0.5)}
     at.update(model=str(args.model), confidence=args.confidence)
     if args.pr_curve:
