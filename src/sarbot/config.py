@@ -488,6 +488,8 @@ class SimConfig(Section):
     render_cull_margin_m: float | None = Field(6.0, ge=0.0)
     terrain_spacing_m: float = Field(0.5, gt=0.0, le=2.0)
     ground_texture_m: float = Field(4.0, gt=0.0)  # one ground texture tile spans this many metres
+    # ground beyond the site's edge (a camera near the edge would see the sky below the horizon)
+    apron_m: float = Field(30.0, ge=0.0)  # 0: none
     gps_sigma_m: float = Field(0.5, ge=0.0)
     gps_bias_sigma_m: float = Field(0.8, ge=0.0)
     gps_bias_tau_s: float = Field(60.0, gt=0.0)

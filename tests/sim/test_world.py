@@ -5,7 +5,7 @@ import pytest
 
 from sarbot.config import CameraConfig, Config
 from sarbot.sim.scenarios import SCENARIOS
-from sarbot.sim.world import Simulator
+from sarbot.sim.world import GROUND, Simulator
 
 
 
@@ -213,3 +213,18 @@ def test_a_zero_command_after_a_downhill_turn_brakes_without_backing_up(make_sim
         assert np.hypot(*(track[-1] - track[9])) < 0.03, track
         gone = np.hypot(track[:, 0] - x0, track[:, 1] - y0)
         assert gone[-1] >= gone.max() - 0.03, gone
+
+
+@pytest.mark.parametrize("apron_m, ground_expected", [(30.0, True), (0.0, False)])
+def test_a_camera_at_the_site_edge_sees_ground_beyond_it(apron_m, ground_expected):
+    # Rubble seed 214 stood 30 s at the southern edge: its camera saw sky below the horizon, the
+    # stereo found no disparity there and the robot held as if blind. The apron is more ground.
+    base = Config()
+    cfg = base.model_copy(update={"sim": base.sim.model_copy(update={"apron_m": apron_m})})
+    with Simulator("rubble", cfg, 160, 120).reset(seed=214) as sim:
+        half = sim.scenario.terrain.half_size_m
+        sim.place_robot(-18.0, -half + 1.2, -math.pi / 2)
+        seg = sim.render("left", "segmentation")
+        lower = seg[seg.shape[0] // 2:]
+        ground = (lower >= 0) & (sim.geom_kind[np.clip(lower, 0, None)] == GROUND)
+        assert (ground.mean() > 0.99) == ground_expected, ground.mean()

@@ -8,6 +8,7 @@ All randomness comes from the ``rng`` argument.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -95,6 +96,30 @@ class Terrain:
         w = np.clip(1.0 - (dist - radius_m) / max(blend_m, 1e-6), 0.0, 1.0)
         self.heights = self.heights * (1 - w) + level * w
         self._slope_cache = None
+
+
+def apron_heights(terrain: Terrain, margin_m: float, spacing_m: float = 2.5, sink_m: float = 2.0) -> tuple[np.ndarray, float]:
+    """Heights (m) of the ground around the site, and that grid's half size (m).
+
+    The site ends at ±half; a camera looking past the edge would see the sky where a real site has
+    more ground. The apron is a coarser heightfield over [-(half + margin), half + margin]², each
+    point outside the site at the height of the nearest point on the site's edge (so the ground runs
+    on without a step) and every point inside it ``sink_m`` below the site's lowest point, under the
+    site's own heightfield. Its grid has a line exactly on each edge (spacing rounded to fit).
+    """
+    if margin_m <= 0 or spacing_m <= 0 or sink_m <= 0:
+        raise ValueError(f"apron margin_m, spacing_m and sink_m must be positive, got {margin_m}, {spacing_m}, {sink_m}")
+    half = terrain.half_size_m
+    per_half = max(1, int(round(half / spacing_m)))
+    s = half / per_half
+    k = max(1, int(math.ceil(margin_m / s)))
+    outer = half + k * s
+    coords = -outer + np.arange(2 * (per_half + k) + 1) * s
+    X, Y = np.meshgrid(coords, coords)
+    h = np.asarray(terrain.height(np.clip(X, -half, half), np.clip(Y, -half, half)), dtype=np.float64)
+    inside = (np.abs(X) < half - 1e-9) & (np.abs(Y) < half - 1e-9)
+    h[inside] = float(terrain.heights.min()) - sink_m
+    return h, outer
 
 
 def make_terrain(

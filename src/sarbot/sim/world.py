@@ -29,7 +29,7 @@ from sarbot.sim.geoms import quat_from_matrix, rot_x, rot_y, rot_z
 from sarbot.sim.gps import GpsFix, GpsReceiver
 from sarbot.sim.odometry import WheelOdometry
 from sarbot.sim.scenarios import Scenario, generate
-from sarbot.sim.terrain import ground_texture, noise_texture
+from sarbot.sim.terrain import apron_heights, ground_texture, noise_texture
 
 ROBOT_DIR = Path(__file__).resolve().parent / "robot"
 WHEEL_RADIUS_M = 0.22
@@ -136,6 +136,14 @@ def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1
     )
     off = max(rig.width, rig.height, map_px)
     half = t.half_size_m
+    apron_asset = apron_geom = ""
+    if sim.apron_m > 0:
+        ah, outer = apron_heights(t, sim.apron_m)
+        rep = 2 * outer / sim.ground_texture_m
+        apron_asset = (f'<material name="apron" texture="ground" texrepeat="{rep:.3f} {rep:.3f}" specular="0.05" shininess="0.05"/>\n    '
+                       f'<hfield name="apron" nrow="{ah.shape[0]}" ncol="{ah.shape[1]}" size="{outer} {outer} {max(float(np.ptp(ah)), 0.01):.4f} 0.5"/>')
+        apron_geom = (f'<geom name="apron" type="hfield" hfield="apron" pos="0 0 {float(ah.min()):.4f}" material="apron" '
+                      f'contype="1" conaffinity="0" friction="1.0 0.02 0.001"/>')
     return f"""<mujoco model="sarbot site {scn.name} seed {scn.seed}">
   <compiler angle="radian"/>
   <include file="robot.xml"/>
@@ -153,11 +161,13 @@ def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1
     <material name="ground" texture="ground" texrepeat="{2 * half / sim.ground_texture_m:.3f} {2 * half / sim.ground_texture_m:.3f}" specular="0.05" shininess="0.05"/>
     {materials}
     <hfield name="terrain" nrow="{t.n}" ncol="{t.n}" size="{half} {half} {zrange:.4f} 0.5"/>
+    {apron_asset}
   </asset>
   <worldbody>
     <light name="fill" directional="true" pos="0 0 30" dir="{_rgb(-sun * np.array([-1, -1, 1]))}" diffuse="0.15 0.15 0.17" specular="0 0 0" castshadow="false"/>
     <camera name="topdown" pos="0 0 {zmax + 60:.1f}" xyaxes="1 0 0 0 1 0" projection="orthographic" fovy="{2 * half:.1f}"/>
     <geom name="terrain" type="hfield" hfield="terrain" pos="0 0 {zmin:.4f}" material="ground" contype="1" conaffinity="0" friction="1.0 0.02 0.001"/>
+    {apron_geom}
     <body name="site">
       {geoms}
     </body>
@@ -205,7 +215,10 @@ class Simulator:
         rng = np.random.default_rng([self.seed, 7])
         # heightfield data (normalised 0..1 as MuJoCo stores it)
         h = scn.terrain.heights
-        m.hfield_data[:] = ((h - h.min()) / max(float(np.ptp(h)), 0.01)).ravel().astype(np.float32)
+        hid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_HFIELD, "terrain")
+        self._set_hfield(m, hid, h)
+        if self.sim_cfg.apron_m > 0:
+            self._set_hfield(m, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_HFIELD, "apron"), apron_heights(scn.terrain, self.sim_cfg.apron_m)[0])
         # textures
         tid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXTURE, "ground")
         self._set_texture(m, tid, ground_texture(rng, int(m.tex_width[tid])))
@@ -254,6 +267,14 @@ class Simulator:
             raise RuntimeError("call reset(seed=...) first")
 
     @staticmethod
+    def _set_hfield(m, hid: int, h: np.ndarray) -> None:
+        """Heights (m) into heightfield ``hid``'s data, which MuJoCo keeps normalised to 0..1."""
+        adr, n = int(m.hfield_adr[hid]), int(m.hfield_nrow[hid] * m.hfield_ncol[hid])
+        if h.size != n:
+            raise ValueError(f"heightfield {hid}: expected {n} heights, got {h.size}")
+        m.hfield_data[adr: adr + n] = ((h - h.min()) / max(float(np.ptp(h)), 0.01)).ravel().astype(np.float32)
+
+    @staticmethod
     def _set_texture(m, tid: int, img: np.ndarray) -> None:
         adr, n = int(m.tex_adr[tid]), int(m.tex_width[tid] * m.tex_height[tid] * m.tex_nchannel[tid])
         flat = np.ascontiguousarray(img[..., : int(m.tex_nchannel[tid])]).ravel()
@@ -284,7 +305,7 @@ class Simulator:
         robot_root = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
         for i in range(m.ngeom):
             name = m.geom(i).name
-            if name == "terrain":
+            if name in ("terrain", "apron"):
                 self.geom_kind[i] = GROUND
             elif name in kinds:
                 self.geom_kind[i], self.geom_owner[i] = kinds[name]
