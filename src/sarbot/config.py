@@ -173,6 +173,12 @@ class TraversabilityConfig(Section):
     # random bytes 0.13-0.49 (up to 0.49 at 160x120), a frozen right image 0.30-0.38 (docs/faults.md);
     # below it the frame is blocked
     min_valid_fraction: float = Field(0.7, ge=0.0, le=1.0)
+    # ... counting only its textured pixels (7x7 intensity std of at least trust_texture_std grey levels):
+    # sky and blank surfaces match in no stereo, and a robot pitched up on a bank has sky in the lower
+    # half (field seed 217: 35 % sky, 0.93 of the rest matched; random bytes 0.10, a frozen right image
+    # 0.32); with less than min_textured_fraction of it textured the frame is not trusted either
+    trust_texture_std: float = Field(2.0, ge=0.0)
+    min_textured_fraction: float = Field(0.3, ge=0.0, le=1.0)
     ground: GroundLineConfig = GroundLineConfig()
 
     @model_validator(mode="after")

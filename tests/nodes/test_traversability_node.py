@@ -162,3 +162,31 @@ def test_of_several_waiting_frames_the_newest_is_processed(wall_pair):
     out = step(node, frame(1, *wall_pair), frame(2, *wall_pair))
     assert out["perception/traversability"].stamp_ns == 2 and node.status()["skipped"] == 1
     assert step(node) == {}
+
+
+def test_sky_in_the_lower_half_is_not_taken_for_a_dead_camera():
+    # A robot pitched up on a bank (field seed 217) sees sky in much of the image's lower half: sky
+    # matches in no stereo, so only the textured pixels count. Random bytes still fail, and so does a
+    # frame that is nearly all sky.
+    from sarbot.nodes.traversability import untrusted
+
+    tcfg = CFG.traversability
+    disp = scene_disparity(wall=False)
+    left, right = stereo_pair(disp)
+    h = CAM.height
+    sky_rows = slice(h // 2, h // 2 + int(0.45 * (h - h // 2)))  # 45 % of the lower half
+    for img in (left, right):
+        img[sky_rows] = (200, 170, 120)
+    node = TraversabilityNode(CFG, CAMERA_X_M)
+    tr = step(node, frame(1, left, right))["perception/traversability"]
+    assert tr.status == "ok" and not np.isnan(tr.nearest_m).any()
+    # the same frame without the texture test is taken for a broken camera
+    matched = node.estimator.process(left, right).disparity
+    legacy = tcfg.model_copy(update={"trust_texture_std": 0.0})
+    assert untrusted(left, matched, legacy).startswith("disparity in")
+    rng = np.random.default_rng(3)
+    noise = rng.integers(0, 256, left.shape, dtype=np.uint8)
+    assert untrusted(noise, np.full(disp.shape, np.nan, np.float32), tcfg).startswith("disparity in 0%")
+    sky = left.copy()
+    sky[h // 2: h - 10] = (200, 170, 120)
+    assert untrusted(sky, disp, tcfg).startswith("texture in")

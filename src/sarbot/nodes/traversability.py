@@ -5,7 +5,8 @@ Reads ``camera/stereo``; writes, stamped with the frame's stamp, ``perception/tr
 (f(α) per column with the obstacle image), ``perception/disparity`` (float32 px, NaN = none; the
 victims node runs on it) and ``perception/obstacles`` (:func:`obstacle_ground_points`). A frame
 that cannot be processed, or whose disparity covers less than ``traversability.min_valid_fraction``
-of the image's lower half (the ground ahead; random bytes, a dead or frozen camera), gives a Traversability with f = 0 and
+of the textured pixels of the image's lower half (the ground ahead; random bytes, a dead or frozen
+camera; sky and blank surfaces match in no stereo, see :func:`untrusted`), gives a Traversability with f = 0 and
 nearest obstacles unknown (NaN, which the safety layer reads as blocked: the robot stops) and a
 status saying why, and no disparity or obstacles.
 
@@ -23,12 +24,14 @@ from __future__ import annotations
 import math
 import time
 
+import cv2
 import numpy as np
 
 from sarbot import msgs
 from sarbot.config import Config
 from sarbot.nodes.base import Inbox, Node, Outbox
 from sarbot.perception.camera import StereoCamera
+from sarbot.perception.disparity import low_texture
 from sarbot.perception.traversability import OBSTACLE, TraversabilityEstimator
 
 
@@ -79,6 +82,27 @@ def ground_line_fit(line) -> msgs.GroundLineFit | None:
         return None
     return msgs.GroundLineFit(slope=float(line.slope), horizon_row=float(line.horizon_row), v_top=int(line.v_top),
                               v_bottom=int(line.v_bottom), support=int(line.support))
+
+
+def untrusted(left: np.ndarray, disparity: np.ndarray, cfg) -> str:
+    """Why a frame's disparity cannot be trusted ('' if it can): less than ``cfg.min_valid_fraction`` of
+    the textured pixels of the image's lower half (the ground ahead) matched, or less than
+    ``cfg.min_textured_fraction`` of it textured. ``left``: (H, W[, 3]) uint8; ``disparity``: (H, W)
+    px, NaN = none; ``cfg``: a ``TraversabilityConfig``."""
+    h = disparity.shape[0] // 2
+    lower = disparity[h:]
+    if not lower.size:
+        return "the image has no lower half"
+    grey = left if left.ndim == 2 else cv2.cvtColor(left, cv2.COLOR_RGB2GRAY)
+    textured = ~low_texture(grey[h:], 7, cfg.trust_texture_std) if cfg.trust_texture_std > 0 else np.ones(lower.shape, bool)
+    share = float(textured.mean())
+    if share < cfg.min_textured_fraction:
+        return f"texture in {share:.0%} of the image's lower half (a covered lens, fog or a blank wall)"
+    with np.errstate(invalid="ignore"):
+        valid = float(np.mean(lower[textured] > 0))  # NaN (no match) is not > 0
+    if valid < cfg.min_valid_fraction:
+        return f"disparity in {valid:.0%} of the textured lower half of the image (a corrupt frame or a dead camera)"
+    return ""
 
 
 class TraversabilityNode(Node):
@@ -241,12 +265,9 @@ class TraversabilityNode(Node):
             if blank_image(img):
                 return self._blocked(frame, f"not processed: the {side} image is blank (all {int(img.flat[0])})")
         res = est.process(frame.left, frame.right)
-        lower = res.disparity[res.disparity.shape[0] // 2:]
-        with np.errstate(invalid="ignore"):
-            valid = float(np.mean(lower > 0)) if lower.size else 0.0  # NaN (no match) is not > 0
-        if valid < self.config.traversability.min_valid_fraction:
-            return self._blocked(frame, f"not trusted: disparity in {valid:.0%} of the image's lower half (a "
-                                        f"corrupt frame or a dead camera)")
+        why = untrusted(frame.left, res.disparity, self.config.traversability)
+        if why:
+            return self._blocked(frame, f"not trusted: {why}")
         cam = self.camera
         if res.line is not None:
             pitch = res.line.pitch_rad(cam)
