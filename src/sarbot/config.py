@@ -340,6 +340,7 @@ class SafetyConfig(Section):
     # above instead of standing for good in front of a wall (passages seed 26); otherwise it stands
     blind_backoff_m: float = Field(1.5, ge=0.0)
     memory_min_hits: int = Field(3, ge=1)  # frames that must put a point in a cell before it counts (stereo speckles stopped the robot)
+    memory_max_hits: int = Field(12, ge=1)  # ... and where its evidence stops growing (as mission.map_max_hits)
     # every reported victim is an obstacle disc of this radius round its report for the safety layer
     # too (a body lying flat is below the roughness, so stereo does not stop the robot before it; field
     # seed 1: turning round a keep-out disc the robot drove onto a supine victim); 1.2 m: half a body
@@ -767,6 +768,10 @@ class MissionConfig(Section):
     # a cell hit in this many frames (net of misses) is confirmed: a squeeze through a doorway
     # (navigation.planner.squeeze_inflate_m) plans round confirmed cells only
     map_confirm_hits: int = Field(8, ge=1)
+    # a cell's evidence stops growing here (clamped, as occupancy maps clamp their log-odds): a doorway
+    # seen aslant in many frames, its gap filled by stereo, had 40-odd hits and 80 frames of looking
+    # through it would have cleared it (passages 217); from here 8 frames unconfirm it, 20 clear it
+    map_max_hits: int = Field(12, ge=1)
     # a camera frame that sees free ground along a column's ray (up to its nearest obstacle, within
     # map_range_m) takes map_miss_weight of a hit off each cell there, from map_clear_from_m ahead of
     # base_link on (nearer, the camera does not see the ground); a cell below map_min_hits leaves the

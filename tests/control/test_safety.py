@@ -120,3 +120,18 @@ def test_a_remembered_cell_seen_through_loses_its_evidence_and_is_forgotten():
     assert len(mem.local(pose, 0.0)) == 0
     with pytest.raises(ValueError, match="weight"):
         mem.see_free({(8, 0)}, -1.0)
+
+
+def test_obstacle_memory_evidence_is_clamped_so_a_cell_can_be_seen_away():
+    from sarbot.control.safety import ObstacleMemory
+
+    mem = ObstacleMemory(keep_distance_m=20.0, radius_m=4.0, cell_m=0.25, min_hits=3, max_hits=12)
+    for _ in range(40):
+        cells = mem.add(np.array([[2.0, 0.0]]), 0.0)
+    frames = 0
+    while len(mem.local((0.0, 0.0, 0.0), 0.0)) and frames < 200:
+        mem.see_free(cells, 0.5)
+        frames += 1
+    assert frames == 19  # 12 → below 3 after 19 frames at 0.5 (40 hits unclamped: 75)
+    with pytest.raises(ValueError, match="min_hits <= max_hits"):
+        ObstacleMemory(20.0, 4.0, 0.25, min_hits=3, max_hits=2)

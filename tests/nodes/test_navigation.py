@@ -231,6 +231,33 @@ def test_a_cell_hit_in_map_confirm_hits_frames_is_confirmed_and_seen_free_it_is_
     assert seen[5:] == [(True, True), (True, True), (True, False)]
 
 
+@pytest.mark.parametrize("max_hits, frames_to_clear", [(12, 21), (1000, 77)])
+def test_a_cell_hit_in_many_frames_is_seen_away_in_a_bounded_number_of_them(max_hits, frames_to_clear):
+    """A doorway's gap filled by stereo in 40 frames seen aslant (passages 217): its evidence is
+    clamped at mission.map_max_hits, so looking through it clears it in (12 - 2) / 0.5 + 1 frames,
+    not in (40 - 2) / 0.5 + 1."""
+    cfg = NavigationConfig()
+    m = MissionConfig(map_min_hits=2, map_confirm_hits=8, map_miss_weight=0.5, map_max_hits=max_hits)
+    node = NavigationNode(waypoint_list([(20.0, 0.0)], cfg), cfg, m, camera_x_m=0.5)
+    box = Inbox(node.subscribes)
+    g = node.navigator.planner.grid
+    k = 0
+    for k in range(40):
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+        box.put("perception/obstacles", msgs.ObstaclePoints(points_m=np.array([[4.0, 0.0]]), stamp_ns=int(k * 0.1 * NS)))
+        node.step(int(k * 0.1 * NS), box.take())
+    assert g.occupied[g.cell(4.0, 0.0)] and g.confirmed[g.cell(4.0, 0.0)]
+    seen_through = 0
+    while g.occupied[g.cell(4.0, 0.0)] and seen_through < 200:
+        k += 1
+        t = int(k * 0.1 * NS)
+        box.put("localization/pose", _pose(0.0, 0.0, 0.0, k * 0.1))
+        box.put("perception/traversability", _trav(np.inf, t))
+        node.step(t, box.take())
+        seen_through += 1
+    assert seen_through == frames_to_clear
+
+
 @pytest.mark.parametrize("control", [msgs.OperatorControl(mode="autonomous", estop=True, stamp_ns=0),
                                      msgs.OperatorControl(mode="teleoperation", stamp_ns=0)])
 def test_under_the_e_stop_or_in_teleoperation_no_waypoint_is_given_up_nor_the_robot_held(control):

@@ -9,6 +9,8 @@ robot centre, stamps in integer nanoseconds. Parameters come from
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sarbot.msgs import NS_PER_S, MotorCommand, Traversability
@@ -36,13 +38,15 @@ class ObstacleMemory:
     a speckle of stereo noise seen once must not stop the robot for good once it lies
     in the blind zone right in front of it, where the camera cannot see it cleared.
     ``see_free`` takes evidence off cells a frame saw through, by the rule the navigation
-    map follows (:mod:`sarbot.navigation.evidence`).
+    map follows (:mod:`sarbot.navigation.evidence`); a cell's evidence stops growing at ``max_hits``.
     """
 
-    def __init__(self, keep_distance_m: float, radius_m: float, cell_m: float = 0.1, min_hits: int = 1):
-        if not (keep_distance_m >= 0 and radius_m > 0 and cell_m > 0 and min_hits >= 1):
-            raise ValueError(f"need keep_distance_m >= 0, radius_m > 0, cell_m > 0, min_hits >= 1; "
-                             f"got {keep_distance_m}, {radius_m}, {cell_m}, {min_hits}")
+    def __init__(self, keep_distance_m: float, radius_m: float, cell_m: float = 0.1, min_hits: int = 1,
+                 max_hits: float = math.inf):
+        if not (keep_distance_m >= 0 and radius_m > 0 and cell_m > 0 and min_hits >= 1 and max_hits >= min_hits):
+            raise ValueError(f"need keep_distance_m >= 0, radius_m > 0, cell_m > 0, 1 <= min_hits <= max_hits; "
+                             f"got {keep_distance_m}, {radius_m}, {cell_m}, {min_hits}, {max_hits}")
+        self.max_hits = float(max_hits)
         self.keep = float(keep_distance_m)
         self.radius = float(radius_m)
         self.cell = float(cell_m)
@@ -52,8 +56,9 @@ class ObstacleMemory:
     @classmethod
     def from_config(cls, cfg) -> "ObstacleMemory":
         """From a :class:`sarbot.config.SafetyConfig` (``memory_distance_m``, ``memory_radius_m``,
-        ``memory_cell_m``, ``memory_min_hits``)."""
-        return cls(cfg.memory_distance_m, cfg.memory_radius_m, cfg.memory_cell_m, cfg.memory_min_hits)
+        ``memory_cell_m``, ``memory_min_hits``, ``memory_max_hits``)."""
+        return cls(cfg.memory_distance_m, cfg.memory_radius_m, cfg.memory_cell_m, cfg.memory_min_hits,
+                   max(cfg.memory_max_hits, cfg.memory_min_hits))
 
     def add(self, points_xy: np.ndarray, odometer_m: float) -> set[tuple[int, int]]:
         """One frame's map-frame points (K, 2); returns the cells (keys floor(point / ``cell_m``)) they hit."""
@@ -62,7 +67,7 @@ class ObstacleMemory:
         for x, y in pts[np.all(np.isfinite(pts), axis=1)]:
             frame[(int(x // self.cell), int(y // self.cell))] = (float(x), float(y))
         for key, (x, y) in frame.items():
-            hits = self._pts[key][3] + 1.0 if key in self._pts else 1.0
+            hits = min(self._pts[key][3] + 1.0, max(self._pts[key][3], self.max_hits)) if key in self._pts else 1.0
             self._pts[key] = (x, y, float(odometer_m), hits)
         old = [k for k, v in self._pts.items() if odometer_m - v[2] > self.keep]
         for k in old:

@@ -9,7 +9,8 @@ points within ``mission.map_range_m`` of the robot hit it in ``mission.map_min_h
 one frame's far, noisy stereo does not wall the robot in), ``perception/traversability`` (each
 column's ray up to its nearest obstacle was seen free: a frame takes ``mission.map_miss_weight`` of
 a hit off each cell there from ``mission.map_clear_from_m`` on, so stereo noise, say in a doorway,
-leaves the map again once seen through; a cell hit in ``mission.map_confirm_hits`` frames is
+leaves the map again once seen through; the evidence is clamped at ``mission.map_max_hits``, so
+that any cell can be seen away; a cell hit in ``mission.map_confirm_hits`` frames is
 confirmed, the cells a squeeze through a doorway keeps off), ``victims/reports`` (each reported victim is a keep-out
 disc of ``planner.victim_clearance_m`` on the map: the path goes around people),
 paths stay inside a geofence ``planner.geofence_margin_m`` round the box of the waypoints, grown to
@@ -101,6 +102,7 @@ class NavigationNode(Node):
         self.map_range_m = float(m.map_range_m)
         self.min_hits = int(m.map_min_hits)
         self.confirm_hits = max(int(m.map_confirm_hits), self.min_hits)
+        self.max_hits = float(max(int(m.map_max_hits), self.confirm_hits))
         self.clear_from_m = float(m.map_clear_from_m)
         self.miss_weight = float(m.map_miss_weight)
         self.camera_x_m = float(camera_x_m)
@@ -277,7 +279,7 @@ class NavigationNode(Node):
                 hit_now.add(key)
                 self._map_dirty = True
                 before = self._hits[key]
-                self._hits[key] = before + 1.0
+                self._hits[key] = min(before + 1.0, max(before, self.max_hits))
                 if before < self.min_hits <= before + 1.0:  # (again) on the map
                     pts.append(key)
                 if before < self.confirm_hits <= before + 1.0:
