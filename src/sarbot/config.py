@@ -461,13 +461,6 @@ class NavigationConfig(Section):
     held_block_radius_m: float = Field(0.3, gt=0.0)
     held_forget_s: float = Field(120.0, gt=0.0)
     held_max_blocks: int = Field(3, ge=1)
-    # a plan to a waypoint within look_range_m that detours (longer than the straight line by
-    # planner.squeeze_saving_m, or not getting there) is first looked at: for look_s the target is on the
-    # straight line, so the camera faces it and the live view clears stereo's fill of a doorway from the
-    # map or the safety layer stops the robot before a wall; once per waypoint (passages 216-218 turned
-    # at a doorway's waypoint, the next one 6 m on through it, and drove along the wall). 0: never
-    look_s: float = Field(3.0, ge=0.0)
-    look_range_m: float = Field(8.0, gt=0.0)
     planner: PlannerConfig = PlannerConfig()
     localization: LocalizationConfig = LocalizationConfig()
 

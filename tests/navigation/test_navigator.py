@@ -225,33 +225,3 @@ def test_no_clock_runs_while_the_robot_does_not_drive_itself():
     assert len(nav.held_blocks) == 1
     out = nav.step(_fix(0.0, 0.0), 0.0, None, 71 * s)
     assert nav.tracker.skipped == [0] and out.waypoint_index == 1
-
-
-def test_a_long_way_round_to_a_near_waypoint_is_looked_at_straight_first():
-    """A wall 3 m ahead closes the straight way to a waypoint 6 m on (a doorway stereo filled): for
-    look_s the target lies on the straight line, the camera facing it; then the way round, and no
-    second look at the same waypoint."""
-    NS = 10**9
-    nav = Navigator.from_config([FRAME.to_geodetic(6.0, 0.0)[:2], FRAME.to_geodetic(6.0, 20.0)[:2]], CFG, size_m=60.0)
-    wall = np.column_stack([np.full(161, 3.0), np.linspace(-10, 10, 161)])
-    out = nav.step(_fix(0.0, 0.0), np.pi / 2, wall, 0)
-    assert out.path.length_m > 6.0 + CFG.planner.squeeze_saving_m  # round the wall's end
-    looked = []
-    for k in range(0, 50):
-        t = int(k * 0.1 * NS)
-        out = nav.step(_fix(0.0, 0.0), np.pi / 2, None, t)
-        g = out.goal
-        straight = abs(g.target_y_m) < 1e-6 and g.target_x_m == pytest.approx(CFG.planner.lookahead_m)
-        looked.append(straight)
-        if straight:
-            assert "looking at the straight way" in out.status
-    assert looked[: int(CFG.look_s * 10)] == [True] * int(CFG.look_s * 10) and not any(looked[int(CFG.look_s * 10):])
-    assert nav.looks == 1
-    # a waypoint with a short way to it is not looked at
-    nav2 = Navigator.from_config([FRAME.to_geodetic(6.0, 0.0)[:2]], CFG, size_m=40.0)
-    nav2.step(_fix(0.0, 0.0), 0.0, None, 0)
-    assert nav2.looks == 0
-    off = NavigationConfig(look_s=0.0)
-    nav3 = Navigator.from_config([FRAME.to_geodetic(6.0, 0.0)[:2]], off, size_m=60.0)
-    nav3.step(_fix(0.0, 0.0), 0.0, wall, 0)
-    assert nav3.looks == 0 and abs(nav3.step(_fix(0.0, 0.0), 0.0, None, 1).goal.target_y_m) > 1e-6

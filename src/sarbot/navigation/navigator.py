@@ -52,15 +52,13 @@ class Navigator:
     ``held_block_ahead_m`` ahead is taken as blocked: a keep-out disc of ``held_block_radius_m`` there
     (forgotten after ``held_forget_s``, when the waypoint changes, or as the oldest of more than
     ``held_max_blocks``: more round a robot that stands on box it in), and a new plan, which goes
-    another way. A detour to a waypoint within ``look_range_m`` is looked at first (:meth:`_looking`).
-    Not driving itself (``driving`` False: teleoperation or the e-stop) neither counts as
+    another way. Not driving itself (``driving`` False: teleoperation or the e-stop) neither counts as
     held nor as no progress: both clocks start anew when it drives itself again."""
 
     def __init__(self, waypoints_latlon, frame: LocalFrame, planner: PathPlanner, reach_radius_m: float,
                  max_radius_m: float, min_separation_m: float, lookahead_m: float, replan_period_s: float,
                  give_up_s: float, give_up_progress_m: float, held_s: float, held_move_m: float,
-                 held_block_ahead_m: float, held_block_radius_m: float, held_forget_s: float, held_max_blocks: int,
-                 look_s: float = 0.0, look_range_m: float = 8.0, detour_m: float = 6.0):
+                 held_block_ahead_m: float, held_block_radius_m: float, held_forget_s: float, held_max_blocks: int):
         self.frame = frame
         self.waypoints: list[Waypoint] = validate_waypoints(waypoints_latlon, frame, max_radius_m, min_separation_m)
         self.tracker = WaypointTracker(self.waypoints, reach_radius_m)
@@ -81,11 +79,6 @@ class Navigator:
         if not held_max_blocks >= 1:
             raise ValueError(f"held_max_blocks must be >= 1, got {held_max_blocks}")
         self.held_max = int(held_max_blocks)
-        if not (look_s >= 0 and look_range_m > 0 and detour_m > 0):
-            raise ValueError(f"look_s must be >= 0, look_range_m and detour_m > 0, got {look_s}, {look_range_m}, {detour_m}")
-        self.look_ns, self.look_range, self.detour = int(round(look_s * 1e9)), float(look_range_m), float(detour_m)
-        self._look: tuple[int, int] | None = None  # (waypoint index, since ns): the straight way looked at
-        self.looks = 0
         self._anchor: tuple[float, float, int] | None = None  # (x m, y m, since ns): where the robot was last found
         self._moved_at: int | None = None  # when it last moved held_move_m from there (ns)
         # n -> (x m, y m, placed ns, waypoint index): the discs in place
@@ -109,7 +102,7 @@ class Navigator:
                    nav_cfg.reach_radius_m, nav_cfg.max_radius_m, nav_cfg.min_separation_m, pcfg.lookahead_m,
                    pcfg.replan_period_s, nav_cfg.give_up_s, nav_cfg.give_up_progress_m, nav_cfg.held_s,
                    nav_cfg.held_move_m, nav_cfg.held_block_ahead_m, nav_cfg.held_block_radius_m, nav_cfg.held_forget_s,
-                   nav_cfg.held_max_blocks, nav_cfg.look_s, nav_cfg.look_range_m, pcfg.squeeze_saving_m)
+                   nav_cfg.held_max_blocks)
 
     def step(self, fix: GnssFix | None, yaw_rad: float, obstacle_points: np.ndarray | None, now_ns: int,
              driving: bool = True) -> NavOutput:
@@ -165,15 +158,7 @@ class Navigator:
             replanned = True
             status = status or (f"held {self.held_ns / 1e9:g} s: the way {self.held_ahead:g} m ahead taken as blocked "
                                 f"(E {bx:.1f} N {by:.1f} m), replanned")
-        looking = driving and self._looking(x, y, current, now_ns)
-        if looking:
-            d = math.hypot(current.east_m - x, current.north_m - y)
-            k = min(self.lookahead, d) / d if d > 0 else 0.0
-            tx, ty = x + k * (current.east_m - x), y + k * (current.north_m - y)
-            remaining = self.path.lookahead_point(x, y, self.lookahead)[2]
-            status = status or (f"waypoint {self.tracker.index + 1}/{len(self.waypoints)}: the map's way round is "
-                                f"long; looking at the straight way first")
-        elif self.path is not None:
+        if self.path is not None:
             tx, ty, remaining = self._target(x, y)
         else:
             tx, ty = current.east_m, current.north_m
@@ -195,22 +180,6 @@ class Navigator:
         seen = self.planner.in_sight(self.path, (x, y), cand)
         k = int(np.argmax(seen)) if seen.any() else len(cand) - 1
         return float(cand[k, 0]), float(cand[k, 1]), remaining
-
-    def _looking(self, x: float, y: float, current: Waypoint, now_ns: int) -> bool:
-        """Whether the target is the straight way to the waypoint this tick: for ``look_s`` once per
-        waypoint, from the first plan to it within ``look_range_m`` that detours (longer than the straight
-        line by ``detour_m``, or not getting there), while it still does."""
-        if self.look_ns <= 0 or self.path is None:
-            return False
-        straight = math.hypot(current.east_m - x, current.north_m - y)
-        along = self.path.lookahead_point(x, y, self.lookahead)[2]  # m still to go along the path
-        detour = self.path.short_m > 0 or along > straight + self.detour
-        if self._look is None or self._look[0] != self.tracker.index:
-            if not (detour and straight <= self.look_range):
-                return False
-            self._look = (self.tracker.index, int(now_ns))
-            self.looks += 1
-        return detour and now_ns - self._look[1] < self.look_ns
 
     def _held(self, x: float, y: float, now_ns: int) -> bool:
         """Whether the robot has stayed within ``held_move_m`` of one place for ``held_s`` (then the place
