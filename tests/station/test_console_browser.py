@@ -401,7 +401,7 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         t_up = _state(page)["robot_clock_s"]
         page.wait_for_function("document.getElementById('stickinfo').textContent === 'stick released (sent a stop)'",
                                timeout=5_000)
-        after = _follow(page, 3.5, 150)
+        after = _follow(page, 5.0, 200)
         trace[way] = {"key": key, "held": held, "released_at_s": t_up, "after": after}
         SHOTS.mkdir(parents=True, exist_ok=True)
         (SHOTS / "console-live-joystick.json").write_text(json.dumps(trace, indent=1) + "\n")
@@ -414,8 +414,10 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         t_stop = next((p["t"] for p in after if p["motors"]["v_mps"] == 0.0), None)
         assert t_stop is not None and t_stop - t_up <= 1.0, (way, t_up, after)
         # from 0.5 s after the stop reached control the robot stands: control still asks nothing, the wheels
-        # still, the pose put (the filter jitters a little, as under the e-stop)
-        rest = [p for p in after if t_stop + 0.5 <= p["t"] <= t_stop + 2.0]
+        # still, the pose put (the filter jitters a little, as under the e-stop); 3 s of the robot's clock, as the
+        # page's live state can stall for a second or two of it on a loaded machine (a full suite run: two states
+        # 0.5 s apart between 0.5 and 2 s after the stop)
+        rest = [p for p in after if t_stop + 0.5 <= p["t"] <= t_stop + 3.5]
         assert len(rest) >= 3 and rest[-1]["t"] - rest[0]["t"] >= 1.0, after
         assert all(p["motors"]["v_mps"] == 0.0 for p in rest), (way, rest)
         moved = max(math.hypot(p["x"] - rest[0]["x"], p["y"] - rest[0]["y"]) for p in rest)
@@ -431,10 +433,10 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
                 if abs(p["base"]["v_mps"]) >= 0.05 or abs(p["base"]["yaw_rate_radps"]) >= 0.05:
                     break
                 since = p["t"] - t_stop
-            creep.append(f"{way}: from 0.5 to 2 s after the stop reached control ({t_stop - t_up:.2f} s after the page saw the key up) it moved {moved:.2f} m and turned {spread:.2f} rad "
+            creep.append(f"{way}: from 0.5 to 3.5 s after the stop reached control ({t_stop - t_up:.2f} s after the page saw the key up) it moved {moved:.2f} m and turned {spread:.2f} rad "
                          f"(wheels up to {v_max:.2f} m/s, {w_max:.2f} rad/s; control asks v 0, α "
                          f"{min(p['motors']['alpha_rad'] for p in rest):+.2f}..{max(p['motors']['alpha_rad'] for p in rest):+.2f} rad); "
-                         + (f"the wheels still from {since:.1f} s" if since is not None else "the wheels not still by 3 s"))
+                         + (f"the wheels still from {since:.1f} s" if since is not None else "the wheels not still by 4.5 s"))
     page.get_by_role("button", name="Autonomous").click()
     _wait(lambda: _state(page)["mission"]["mode"] == "autonomous", 30, "the robot to report autonomous")
     page.wait_for_function("document.getElementById('mode-autonomous').classList.contains('on')", timeout=5_000)
