@@ -414,10 +414,15 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         t_stop = next((p["t"] for p in after if p["motors"]["v_mps"] == 0.0), None)
         assert t_stop is not None and t_stop - t_up <= 1.0, (way, t_up, after)
         # from 0.5 s after the stop reached control the robot stands: control still asks nothing, the wheels
-        # still, the pose put (the filter jitters a little, as under the e-stop); 3 s of the robot's clock, as the
-        # page's live state can stall for a second or two of it on a loaded machine (a full suite run: two states
-        # 0.5 s apart between 0.5 and 2 s after the stop)
-        rest = [p for p in after if t_stop + 0.5 <= p["t"] <= t_stop + 3.5]
+        # still, the pose put (the filter jitters a little, as under the e-stop), over 1.5 s of the robot's clock
+        # and at least three states: the page's live state can stall for a second or two of that clock on a loaded
+        # machine (a full suite run: two states 0.5 s apart between 0.5 and 2 s after the stop), so the 1.5 s
+        # may start later
+        rest = []
+        for p in (p for p in after if p["t"] >= t_stop + 0.5):
+            rest.append(p)
+            if len(rest) >= 3 and rest[-1]["t"] - rest[0]["t"] >= 1.5:
+                break
         assert len(rest) >= 3 and rest[-1]["t"] - rest[0]["t"] >= 1.0, after
         assert all(p["motors"]["v_mps"] == 0.0 for p in rest), (way, rest)
         moved = max(math.hypot(p["x"] - rest[0]["x"], p["y"] - rest[0]["y"]) for p in rest)
@@ -433,10 +438,10 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
                 if abs(p["base"]["v_mps"]) >= 0.05 or abs(p["base"]["yaw_rate_radps"]) >= 0.05:
                     break
                 since = p["t"] - t_stop
-            creep.append(f"{way}: from 0.5 to 3.5 s after the stop reached control ({t_stop - t_up:.2f} s after the page saw the key up) it moved {moved:.2f} m and turned {spread:.2f} rad "
+            creep.append(f"{way}: from {rest[0]['t'] - t_stop:.1f} to {rest[-1]['t'] - t_stop:.1f} s after the stop reached control ({t_stop - t_up:.2f} s after the page saw the key up) it moved {moved:.2f} m and turned {spread:.2f} rad "
                          f"(wheels up to {v_max:.2f} m/s, {w_max:.2f} rad/s; control asks v 0, α "
                          f"{min(p['motors']['alpha_rad'] for p in rest):+.2f}..{max(p['motors']['alpha_rad'] for p in rest):+.2f} rad); "
-                         + (f"the wheels still from {since:.1f} s" if since is not None else "the wheels not still by 4.5 s"))
+                         + (f"the wheels still from {since:.1f} s" if since is not None else "the wheels not still by the end"))
     page.get_by_role("button", name="Autonomous").click()
     _wait(lambda: _state(page)["mission"]["mode"] == "autonomous", 30, "the robot to report autonomous")
     page.wait_for_function("document.getElementById('mode-autonomous').classList.contains('on')", timeout=5_000)
