@@ -398,6 +398,7 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         if way == "left":
             _shot(page, tmp_path, "console-live-joystick")  # the key still down
         page.keyboard.up(key)
+        up_wall = time.monotonic()
         t_up = _state(page)["robot_clock_s"]
         page.wait_for_function("document.getElementById('stickinfo').textContent === 'stick released (sent a stop)'",
                                timeout=5_000)
@@ -408,11 +409,14 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         turned = held[-1]["yaw"] - held[0]["yaw"]
         print(f"joystick {way}: turned {turned:+.2f} rad in {held[-1]['t'] - held[0]['t']:.2f} s of the robot's clock")
         assert sign * turned > 0.5, (way, turned, held)  # ~1 rad/s at full turn: well over 0.5 rad in 2 s
-        # the stop gets through: control asks no speed within 1 s of the robot's clock after the page saw the
-        # key come up (t_up is the clock the page showed then, itself a link's delay behind the robot, so on a
+        # the stop gets through: the page shows control asking no speed within 1 s (wall clock) of the key
+        # coming up (t_up is the clock the page showed then, itself a link's delay behind the robot, so on a
         # loaded machine the stop lands later after t_up: the standing is timed from its arrival)
-        t_stop = next((p["t"] for p in after if p["motors"]["v_mps"] == 0.0), None)
-        assert t_stop is not None and t_stop - t_up <= 1.0, (way, t_up, after)
+        # (timed on this machine's clock: `sarbot run --fast` runs the robot's clock faster than the wall's when it
+        # can, and in a full suite run 1.28 s of the robot's clock passed from the key-up the page showed)
+        stopped = next((p for p in after if p["motors"]["v_mps"] == 0.0), None)
+        assert stopped is not None and stopped["wall"] - up_wall <= 1.0, (way, t_up, after)
+        t_stop = stopped["t"]
         # from 0.5 s after the stop reached control the robot stands: control still asks nothing, the wheels
         # still, the pose put (the filter jitters a little, as under the e-stop), over 1.5 s of the robot's clock
         # and at least three states: the page's live state can stall for a second or two of that clock on a loaded
@@ -466,7 +470,7 @@ def _follow(page, robot_s: float, timeout_s: float) -> list[dict]:
             raw = p["yaw_rad"]
             out.append({"t": t, "x": p["x_m"], "y": p["y_m"], "yaw": round(yaw, 4), "motors": s["motors"],
                         "fused": s["fused"] and {k: s["fused"][k] for k in ("v_mps", "alpha_rad", "weights")},
-                        "base": s["base"]})
+                        "base": s["base"], "wall": time.monotonic()})
         time.sleep(0.1)
     return out
 
