@@ -120,8 +120,10 @@ def robot_mjcf(scn: Scenario) -> str:
     return text.replace(marker, marker + "\n      " + sun_light(scn)[1], 1)
 
 
-def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1024) -> str:
-    """MJCF text of the scenario with the robot included (``robot.xml`` is given as an asset, see :func:`robot_mjcf`)."""
+def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1024,
+               apron: tuple[np.ndarray, float] | None = None) -> str:
+    """MJCF text of the scenario with the robot included (``robot.xml`` is given as an asset, see :func:`robot_mjcf`);
+    ``apron``: :func:`~sarbot.sim.terrain.apron_heights` of it, when already made (made here otherwise)."""
     t = scn.terrain
     zmin, zmax = float(t.heights.min()), float(t.heights.max())
     zrange = max(zmax - zmin, 0.01)
@@ -138,7 +140,7 @@ def build_mjcf(scn: Scenario, sim: SimConfig, rig: StereoCamera, map_px: int = 1
     half = t.half_size_m
     apron_asset = apron_geom = ""
     if sim.apron_m > 0:
-        ah, outer = apron_heights(t, sim.apron_m)
+        ah, outer = apron if apron is not None else apron_heights(t, sim.apron_m)
         rep = 2 * outer / sim.ground_texture_m
         apron_asset = (f'<material name="apron" texture="ground" texrepeat="{rep:.3f} {rep:.3f}" specular="0.05" shininess="0.05"/>\n    '
                        f'<hfield name="apron" nrow="{ah.shape[0]}" ncol="{ah.shape[1]}" size="{outer} {outer} {max(float(np.ptp(ah)), 0.01):.4f} 0.5"/>')
@@ -210,15 +212,16 @@ class Simulator:
         scn = generate(self.scenario_name, self.seed, self.sim_cfg)
         self.scenario = scn
         robot_xml = robot_mjcf(scn).encode("utf-8")
-        xml = build_mjcf(scn, self.sim_cfg, self.rig)
+        apron = apron_heights(scn.terrain, self.sim_cfg.apron_m) if self.sim_cfg.apron_m > 0 else None
+        xml = build_mjcf(scn, self.sim_cfg, self.rig, apron=apron)
         m = mujoco.MjModel.from_xml_string(xml, assets={"robot.xml": robot_xml})
         rng = np.random.default_rng([self.seed, 7])
         # heightfield data (normalised 0..1 as MuJoCo stores it)
         h = scn.terrain.heights
         hid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_HFIELD, "terrain")
         self._set_hfield(m, hid, h)
-        if self.sim_cfg.apron_m > 0:
-            self._set_hfield(m, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_HFIELD, "apron"), apron_heights(scn.terrain, self.sim_cfg.apron_m)[0])
+        if apron is not None:
+            self._set_hfield(m, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_HFIELD, "apron"), apron[0])
         # textures
         tid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXTURE, "ground")
         self._set_texture(m, tid, ground_texture(rng, int(m.tex_width[tid])))
