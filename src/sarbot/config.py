@@ -335,6 +335,11 @@ class SafetyConfig(Section):
     turn_clearance_m: float = Field(0.8, ge=0.0)
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
+    # ... or, held by an obstacle it remembers, until that is this far ahead (from the centre), where the
+    # camera sees the ground again (mission.map_clear_from_m, 2 m) and so sees it or sees it gone: from
+    # 0.9 m, 0.4 m back left it in the blind zone, and a phantom from a pitched frame held the robot
+    # rocking back and forth before it for 30 s (field 221). 0: backup_time_s only
+    look_again_m: float = Field(2.3, ge=0.0)
     # a view it cannot read (columns unknown) with a remembered obstacle this near ahead (from the centre)
     # is taken as too close to see (stereo needs stereo.min_depth_m, 1 m from the camera): it backs off as
     # above instead of standing for good in front of a wall (passages seed 26); otherwise it stands
@@ -409,7 +414,8 @@ class LocalizationConfig(Section):
     ``restart_after_s`` restart the filter.
     """
 
-    gps_sigma_m: float = Field(1.0, gt=0.0)
+    # the sim's differential GPS: sqrt(0.2² + 0.3²) ≈ 0.36 m (with a standalone receiver's 0.5 and 0.8: 1.0)
+    gps_sigma_m: float = Field(0.4, gt=0.0)
     gps_antenna_m: tuple[float, float] = (-0.3, 0.0)
     heading_sigma_rad: float = Field(0.03, gt=0.0)
     odom_trans_sigma: float = Field(0.05, ge=0.0)
@@ -497,9 +503,14 @@ class SimConfig(Section):
     ground_texture_m: float = Field(4.0, gt=0.0)  # one ground texture tile spans this many metres
     # ground beyond the site's edge (a camera near the edge would see the sky below the horizon)
     apron_m: float = Field(30.0, ge=0.0)  # 0: none
-    gps_sigma_m: float = Field(0.5, ge=0.0)
-    gps_bias_sigma_m: float = Field(0.8, ge=0.0)
+    # the GPS receiver's error per horizontal axis: white noise of gps_sigma_m on each fix plus a bias
+    # wandering with spread gps_bias_sigma_m and correlation time gps_bias_tau_s. The defaults are a
+    # differential GPS's, as the chapter's robot carries (95 % of fixes within 0.9 m); a standalone
+    # receiver is about 0.5 m and 0.8 m with gps_differential false (docs/robot.md, "The GPS receiver")
+    gps_sigma_m: float = Field(0.2, ge=0.0)
+    gps_bias_sigma_m: float = Field(0.3, ge=0.0)
     gps_bias_tau_s: float = Field(60.0, gt=0.0)
+    gps_differential: bool = True  # what the fixes say they are: GGA fix quality 2 (DGPS) or 1 (GPS)
     heading_sigma_rad: float = Field(0.02, ge=0.0)
     odom_trans_sigma: float = Field(0.03, ge=0.0)  # wheel odometry: relative error of each distance
     odom_yaw_sigma_per_m: float = Field(0.01, ge=0.0)  # ... yaw error per metre driven (rad/m)

@@ -92,18 +92,34 @@ def test_held_by_an_obstacle_ahead_it_turns_in_place_towards_its_goal_or_backs_o
     assert close.motor.v_mps == -s.backup_speed_mps and close.motor.alpha_rad == 0.0 and "backing off" in close.motor.reason
     assert core.command_at(int(0.05 * NS)).v_mps == -s.backup_speed_mps  # between ticks too, until stale
     assert core.command_at(int(1.0 * NS)).v_mps == 0.0
-    # once begun, the back-off goes on for backup_time_s though the way ahead looks free again
-    # (0.3 m back the obstacle is 1.0 m ahead: beyond the stop distance and the turning clearance)
-    pose = Pose(x_m=-0.3, y_m=0.0, yaw_rad=0.0, stamp_ns=0)
-    goal = Goal(x_m=-0.3, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=0)
-    t_in, t_after = int(0.5 * s.backup_time_s * NS), int(1.1 * s.backup_time_s * NS)
-    on = core.step(ControlInputs(t_in, traversability=_free(t_in), goal=goal, pose=pose, odometer_m=0.3))
-    assert on.motor.v_mps == -s.backup_speed_mps
-    # after it, 0.4 m further back, there is room to turn
-    pose = Pose(x_m=-0.5, y_m=0.0, yaw_rad=0.0, stamp_ns=t_after)
-    goal = Goal(x_m=-0.5, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=t_after)
-    after = core.step(ControlInputs(t_after, traversability=_free(t_after), goal=goal, pose=pose, odometer_m=0.5))
+    # once begun, the back-off goes on though the way ahead looks free again (0.3 m back the obstacle
+    # is 1.0 m ahead: beyond the stop distance and the turning clearance), for backup_time_s or, the
+    # obstacle being remembered in the camera's blind zone, until it is look_again_m ahead
+    first = s.turn_clearance_m - 0.1
+    backing_s = (s.look_again_m - first) / s.backup_speed_mps
+    assert backing_s > 2 * s.backup_time_s  # the look-again rule sets the time here
+
+    def at(t_s, x_m):
+        t = int(t_s * NS)
+        pose = Pose(x_m=x_m, y_m=0.0, yaw_rad=0.0, stamp_ns=t)
+        goal = Goal(x_m=x_m, y_m=0.0, yaw_rad=0.0, target_x_m=0.0, target_y_m=10.0, distance_m=10.0, stamp_ns=t)
+        return core.step(ControlInputs(t, traversability=_free(t), goal=goal, pose=pose, odometer_m=abs(x_m)))
+
+    assert at(0.5 * s.backup_time_s, -0.3).motor.v_mps == -s.backup_speed_mps
+    assert at(1.5 * s.backup_time_s, -0.5).motor.v_mps == -s.backup_speed_mps  # past backup_time_s: still
+    assert at(0.95 * backing_s, -1.3).motor.v_mps == -s.backup_speed_mps
+    # after it, the obstacle look_again_m ahead, there is room to turn
+    after = at(1.05 * backing_s, first - s.look_again_m)
     assert after.motor.v_mps >= 0.0 and "backing" not in after.motor.reason
+    # held by what the camera sees now, nothing remembered, it backs off backup_time_s only
+    seen = ControlCore(cfg)
+    near = Traversability(alpha_rad=ALPHA, f=np.ones(64), nearest_m=np.full(64, first), stamp_ns=0)
+    out = seen.step(ControlInputs(0, traversability=near, goal=_goal_ahead(0), pose=Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0, stamp_ns=0)))
+    assert out.motor.v_mps == -s.backup_speed_mps
+    t_end = int(1.1 * s.backup_time_s * NS)
+    far = Traversability(alpha_rad=ALPHA, f=np.ones(64), nearest_m=np.full(64, 5.0), stamp_ns=t_end)
+    later = seen.step(ControlInputs(t_end, traversability=far, goal=_goal_ahead(t_end), pose=Pose(x_m=-0.4, y_m=0.0, yaw_rad=0.0, stamp_ns=t_end)))
+    assert later.motor.v_mps >= 0.0 and "backing" not in later.motor.reason
     # ... unless it remembers something behind it as well: then it stays put
     boxed = ControlCore(cfg)
     for _ in range(s.memory_min_hits):

@@ -42,3 +42,16 @@ def test_noise_statistics_and_determinism():
 def test_bad_noise_parameters():
     with pytest.raises(ValueError, match="gps_sigma_m"):
         SimConfig(gps_sigma_m=-1.0)  # the receiver's noise sizes are validated where they are stated
+
+
+def test_the_default_receiver_is_a_differential_gps_and_says_so():
+    frame = LocalFrame(50.844, 4.396, 0.0)
+    errors = []
+    for seed in range(400):  # one fix of each of many receivers: white noise and bias drawn afresh
+        f = GpsReceiver(frame, np.random.default_rng(seed)).fix(0, 3.0, -2.0, 0.0)
+        errors.append(np.hypot(f.east_m - 3.0, f.north_m + 2.0))
+    assert 0.7 < np.percentile(errors, 95) < 1.1  # sub-metre, as config.SimConfig states
+    assert parse_nmea(format_gga(f)).quality == 2
+    standalone = SimConfig(gps_sigma_m=0.5, gps_bias_sigma_m=0.8, gps_differential=False)
+    g = GpsReceiver(frame, np.random.default_rng(0), standalone).fix(0, 0.0, 0.0, 0.0)
+    assert parse_nmea(format_gga(g)).quality == 1

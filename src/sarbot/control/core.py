@@ -98,6 +98,7 @@ class ControlCore:
         self.backup_speed = float(cfg.safety.backup_speed_mps)
         self.blind_backoff = float(cfg.safety.blind_backoff_m)
         self.backup_time_s = float(cfg.safety.backup_time_s)
+        self.look_again = float(cfg.safety.look_again_m)
         self._backing_until: int | None = None  # ns: a back-off under way goes on until then
         self.alpha_max = float(cfg.grid.alpha_max_rad)
         self.person_clearance = float(cfg.safety.person_clearance_m)
@@ -169,7 +170,7 @@ class ControlCore:
             elif motor.v_mps <= 0.0:
                 self._hold = self._unhold(inputs.goal, trav, known)
                 if self._hold is not None and self._hold[0] < 0.0:
-                    self._backing_until = now + int(round(self.backup_time_s * 1e9))
+                    self._backing_until = now + int(round(self._backup_duration_s(known) * 1e9))
         if self._hold is not None:
             v, a, what = self._hold
             motor = msgspec.structs.replace(motor, v_mps=v, alpha_rad=a, reason=f"{motor.reason or 'held'}: {what}")
@@ -185,7 +186,8 @@ class ControlCore:
         its goal when the goal is off its heading by more than ``window_rad`` and nothing seen or
         remembered is within ``safety.turn_clearance_m`` of its centre (turning sweeps the footprint's
         corners); too close to turn, it backs off at ``safety.backup_speed_mps`` (for
-        ``safety.backup_time_s``, see :meth:`step`) if nothing remembered lies behind within
+        ``safety.backup_time_s`` or until what it remembers ahead is ``safety.look_again_m`` off,
+        see :meth:`step`) if nothing remembered lies behind within
         ``safety.stop_distance_m`` (the camera looks forward: behind is what it drove through).
         Columns whose nearest obstacle is unknown (NaN: a frame not trusted, the camera blind) hold
         it still, not turning either (the fusion's α at v = 0 is noise), unless a remembered obstacle
@@ -213,6 +215,16 @@ class ControlCore:
         if self.backup_speed > 0 and self._clear_behind(known):
             return -self.backup_speed, 0.0, "backing off to turn"
         return None
+
+    def _backup_duration_s(self, known: np.ndarray) -> float:
+        """How long a back-off lasts (s): ``safety.backup_time_s``, or longer if a remembered obstacle
+        ahead in the corridor is nearer than ``safety.look_again_m``, until backing at
+        ``backup_speed_mps`` puts it that far (the camera cannot see the ground nearer, so without
+        this a remembered obstacle there, real or a phantom, is never seen again)."""
+        d = nearest_in_corridor(known, 0.0, self.safety.corridor) if len(known) else math.inf
+        if not (math.isfinite(d) and d < self.look_again):
+            return self.backup_time_s
+        return max(self.backup_time_s, (self.look_again - d) / self.backup_speed)
 
     def _clear_behind(self, known: np.ndarray) -> bool:
         """Nothing remembered behind within the stop distance (the camera looks forward: behind is

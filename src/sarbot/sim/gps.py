@@ -80,7 +80,8 @@ def format_rmc(fix: GpsFix) -> str:
 
 class GpsReceiver:
     """Noisy fixes of a true ENU position at a datum; the error model's sizes are ``config``'s
-    ``gps_sigma_m``, ``gps_bias_sigma_m`` and ``gps_bias_tau_s`` (the ``sim`` section, validated there)."""
+    ``gps_sigma_m``, ``gps_bias_sigma_m`` and ``gps_bias_tau_s``, its GGA fix quality ``gps_differential``'s
+    (the ``sim`` section, validated there)."""
 
     def __init__(self, frame: LocalFrame, rng: np.random.Generator, config: SimConfig | None = None, hdop: float = 0.9):
         cfg = config or SimConfig()
@@ -88,6 +89,7 @@ class GpsReceiver:
         self.frame, self.rng = frame, rng
         self.sigma_m, self.bias_sigma_m, self.bias_tau_s, self.hdop = sigma_m, bias_sigma_m, cfg.gps_bias_tau_s, hdop
         self.bias = rng.normal(0.0, bias_sigma_m, 3) * np.array([1, 1, 2])
+        self.quality = 2 if cfg.gps_differential else 1  # GGA: 2 a differential fix, 1 a standalone one
         self._last_ns: int | None = None
 
     def fix(self, stamp_ns: int, east_m: float, north_m: float, up_m: float, speed_mps: float = 0.0,
@@ -103,4 +105,4 @@ class GpsReceiver:
         lat, lon, alt = self.frame.to_geodetic(e, n, u)
         course = (math.pi / 2 - yaw_rad) % (2 * math.pi)
         return GpsFix(int(stamp_ns), float(lat), float(lon), float(alt), float(e), float(n), self.hdop,
-                      float(abs(speed_mps)), course)
+                      float(abs(speed_mps)), course, quality=self.quality)
