@@ -107,12 +107,13 @@ def test_station_restarted_mid_mission_shows_the_same_victims(browser, tmp_path)
         assert set(before) <= set(after), (before, after)
         for i, b in before.items():
             a = after[i]
-            # the same track (its first sighting, its kind), where it was: the same report, or a later one
-            # the robot sent meanwhile (refined: more sightings, the same person)
-            assert (a["kind"], a["first_seen_ns"]) == (b["kind"], b["first_seen_ns"]), (b, a)
+            # the same track (its first sighting), where it was: the same report, or a later one the robot
+            # sent meanwhile (refined: more sightings, the same person, its kind perhaps another by now:
+            # a track's kind is its sightings' majority)
+            assert a["first_seen_ns"] == b["first_seen_ns"], (b, a)
             off = math.hypot(a["east_m"] - b["east_m"], a["north_m"] - b["north_m"])
             if a["sightings"] == b["sightings"]:
-                assert off < 0.03 and a["last_seen_ns"] == b["last_seen_ns"], (b, a)
+                assert off < 0.03 and a["last_seen_ns"] == b["last_seen_ns"] and a["kind"] == b["kind"], (b, a)
             else:
                 # refined by the sightings since (reports err by 0.6-1.2 m on average): still the same person,
                 # within the match radius of the report it was
