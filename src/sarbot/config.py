@@ -448,7 +448,8 @@ class NavigationConfig(Section):
     datum_alt_m: float = 0.0
     max_radius_m: float = Field(2000.0, gt=0.0)
     # the robot counts a waypoint reached when its own pose is this close: tighter than the score's
-    # mission.waypoint_radius_m (1.5 m) because its pose is ~1 m off (the GPS bias); chosen on field seed 0
+    # mission.waypoint_radius_m (1.5 m) because its pose is off by the GPS's bias (~1 m with the
+    # standalone receiver it was chosen with, on field seed 0; ~0.4 m with the default differential one)
     reach_radius_m: float = Field(0.75, gt=0.0)
     min_separation_m: float = Field(0.5, ge=0.0)
     # a waypoint the robot came no closer to by give_up_progress_m (along its path) in give_up_s is
