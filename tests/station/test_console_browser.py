@@ -409,12 +409,12 @@ def test_joystick_over_sarbot_run(browser, live_run, tmp_path):
         turned = held[-1]["yaw"] - held[0]["yaw"]
         print(f"joystick {way}: turned {turned:+.2f} rad in {held[-1]['t'] - held[0]['t']:.2f} s of the robot's clock")
         assert sign * turned > 0.5, (way, turned, held)  # ~1 rad/s at full turn: well over 0.5 rad in 2 s
-        # the stop gets through: the page shows control asking no speed within 1 s (wall clock) of the key
-        # coming up (t_up is the clock the page showed then, itself a link's delay behind the robot, so on a
-        # loaded machine the stop lands later after t_up: the standing is timed from its arrival)
-        # (timed on the slower of the two clocks: `sarbot run --fast` runs the robot's clock faster than the
-        # wall's when it can (a full suite run saw 1.28 s of it pass from the key-up the page showed), and
-        # slower when the machine is loaded (another saw 1.08 s of the wall's pass and 0.26 s of the robot's))
+        # the stop gets through: the page shows control asking no speed within 1 s of the key coming up
+        # (t_up is the clock the page showed then, itself a link's delay behind the robot, so on a loaded
+        # machine the stop lands later after t_up: the standing is timed from its arrival), timed on the
+        # slower of the two clocks: `sarbot run --fast` runs the robot's clock faster than the wall's when it
+        # can (a full suite run saw 1.28 s of it pass from the key-up the page showed), and slower when the
+        # machine is loaded (another saw 1.08 s of the wall's pass and 0.26 s of the robot's)
         stopped = next((p for p in after if p["motors"]["v_mps"] == 0.0), None)
         assert stopped is not None and min(stopped["wall"] - up_wall, stopped["t"] - t_up) <= 1.0, (way, t_up, after)
         t_stop = stopped["t"]
