@@ -158,7 +158,7 @@ def test_rising_ground_is_released_but_an_upright_face_is_not():
     lifted = (d_ground * H / (H - 0.28)).astype(np.float32)
     disp[140:220, 40:80] = lifted[140:220, None]
     disp[140:220, 200:240] = lifted[160]
-    params = TraversabilityConfig(roughness_m=0.2, slope_release_m=0.3, slope_release_growth=0.7)
+    params = TraversabilityConfig(roughness_m=0.2, slope_release_m=0.3, slope_release_max_rad=0.35)
     d_g, below, above = ground_band(line, CAM, params)
     labels = classify(disp, d_g, below, above)
     ramp = (slice(150, 200), slice(40, 80))
@@ -197,3 +197,35 @@ def test_to_msg_carries_f_of_alpha_and_the_obstacle_image(scene):
     np.testing.assert_array_equal(img == 128, result.labels == UNKNOWN)
     assert result.to_msg(0).obstacle_image is None
 
+
+
+@pytest.mark.parametrize("rise_rad, foot_row, released", [(0.25, 200, True), (0.25, 130, True), (0.5, 200, False), (0.5, 130, False)])
+def test_a_ramp_is_released_by_its_slope_whatever_its_distance(rise_rad, foot_row, released):
+    """A plane rising ``rise_rad`` above the ground from its foot on ``foot_row`` (near: row 200,
+    1.75 m ahead; far: row 130, 3.4 m): released below ``slope_release_max_rad`` (0.35), kept
+    above it. The ratio of its disparity's growth to the ground's falls with distance (0.67 near
+    and 0.51 far for 0.25 rad), so the old threshold on that ratio (0.7) kept both."""
+    from sarbot.perception.traversability import release_slopes
+
+    line = GroundLine(slope=0.1159, horizon_row=54.0, v_top=60, v_bottom=239, support=1)
+    H, theta = line.camera_height_m(CAM), line.pitch_rad(CAM)
+    rows = np.arange(CAM.height, dtype=np.float64)
+    d_ground = line.disparity_at(rows)
+    # a plane pitched phi below the optical axis: d = (B·fx/h')·(cos phi·(v − cy)/fy + sin phi),
+    # with h' (its distance from the camera) so that it meets the ground on foot_row
+    phi = theta + rise_rad
+    shape = np.cos(phi) * (rows - CAM.cy) / CAM.fy + np.sin(phi)
+    ramp = (d_ground[foot_row] / shape[foot_row] * shape).astype(np.float32)
+    disp = np.repeat(d_ground[:, None], CAM.width, axis=1).astype(np.float32)
+    disp[:foot_row, 100:200] = np.maximum(ramp[:foot_row], d_ground[:foot_row].astype(np.float32))[:, None]
+    params = TraversabilityConfig(roughness_m=0.2, slope_release_m=0.3, slope_release_max_rad=0.35)
+    d_g, below, above = ground_band(line, CAM, params)
+    labels = classify(disp, d_g, below, above)
+    # the rows of the ramp between 0.22 and 0.28 m above the ground plane: obstacles by the band
+    h = H * (1.0 - d_ground / ramp)
+    band = np.flatnonzero((h > 0.22) & (h < 0.28) & (rows < foot_row - 16))
+    assert band.size >= 2
+    assert (labels[band, 100:200] == OBSTACLE).all()
+    release_slopes(labels, disp, d_g, line, CAM, params)
+    assert (labels[band, 100:200] == TRAVERSABLE).all() == released
+    assert (labels[band, 100:200] == OBSTACLE).all() == (not released)

@@ -116,26 +116,35 @@ def release_slopes(
     """Relabel in place as traversable the obstacle pixels that are only sloping ground.
 
     Terrain rising ahead leaves the ground surface by more than the roughness, yet
-    it is no obstacle: unlike an upright face, its disparity still grows downwards
-    at ≥ ``slope_release_growth`` of the ground's rate (over 16 rows). Only pixels
-    less than ``slope_release_m`` above the surface are released, so the tops of
-    boxes and cars (also growing like ground) stay obstacles. ``row_scale``: image
-    rows per row of the maps.
+    it is no obstacle when the robot can drive up it. A plane's disparity is linear in
+    the image: on a surface pitched φ below the optical axis (the ground plane: the
+    camera's pitch θ from the ground line), a pixel on row v with disparity d whose
+    disparity grows by g per row down the image satisfies d/g = (v − cy) + fy·tan φ,
+    whatever its distance. So the local surface rises β = φ − θ above the ground plane,
+    and the pixel is released when β ≤ ``slope_release_max_rad``; an upright face
+    (g ≈ 0) never is. g is measured over 16 rows. Only pixels less than
+    ``slope_release_m`` above the surface are released, so the tops of boxes and cars
+    (level, like ground) stay obstacles. ``row_scale``: image rows per row of the
+    maps (``camera`` is in map rows).
     """
     height = line.camera_height_m(camera)
     h = min(params.slope_release_m, 0.95 * height)
     rows, cols = disparity.shape
     k = max(1, SLOPE_ROWS // row_scale)
+    # tan φ of the steepest surface released; past the optical axis's normal every rising surface is
+    phi = line.pitch_rad(camera) + params.slope_release_max_rad
+    limit = np.float32(camera.fy * math.tan(phi)) if phi < math.pi / 2 - 1e-3 else np.float32(np.inf)
     # Only obstacle pixels can be released: work on their flat indices.
     idx = np.flatnonzero(labels.ravel() == OBSTACLE)
     idx = idx[idx < (rows - k) * cols]
     d = disparity.ravel()[idx]
-    growth = disparity.ravel()[idx + k * cols] - d
+    growth = (disparity.ravel()[idx + k * cols] - d) / np.float32(k)
     ground = np.asarray(d_ground, np.float32)
     g = ground[idx // cols] if ground.ndim == 1 else ground.ravel()[idx]
-    with np.errstate(invalid="ignore"):
-        release = (g > 0) & (d <= g * np.float32(height / (height - h)))
-        release &= growth >= np.float32(params.slope_release_growth * line.slope * k)
+    v = (idx // cols).astype(np.float32)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        release = (g > 0) & (d <= g * np.float32(height / (height - h))) & (growth > 0)
+        release &= d / growth - (v - np.float32(camera.cy)) <= limit
     labels.ravel()[idx[release]] = TRAVERSABLE
 
 
