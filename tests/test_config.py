@@ -30,6 +30,15 @@ def test_the_goal_must_slow_down_inside_the_reach_radius_not_before_it():
     assert config_from_dict({"navigation": {"reach_radius_m": 0.4}, "control": {"goal": {"slow_distance_m": 0.3}}})
 
 
+def test_the_look_again_distance_must_lie_beyond_where_the_camera_sees_the_ground():
+    with pytest.raises(ConfigError, match=r"look_again_m \(1.5\) must be 0 \(off\) or beyond mission.map_clear_from_m \(2.0\)"):
+        config_from_dict({"control": {"safety": {"look_again_m": 1.5}}})
+    with pytest.raises(ConfigError, match=r"look_again_m \(2.3\) must be 0"):
+        config_from_dict({"mission": {"map_clear_from_m": 2.5}})
+    assert config_from_dict({"control": {"safety": {"look_again_m": 0}}}).control.safety.look_again_m == 0
+    assert config_from_dict({"mission": {"map_clear_from_m": 1.5}, "control": {"safety": {"look_again_m": 1.8}}})
+
+
 def test_not_yaml_and_not_mapping(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("stereo: [unclosed")

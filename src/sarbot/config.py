@@ -338,7 +338,7 @@ class SafetyConfig(Section):
     backup_speed_mps: float = Field(0.2, ge=0.0)  # nearer than that, it backs off this fast (0: never)
     backup_time_s: float = Field(2.0, ge=0.0)  # ... for this long once begun
     # ... or, held by an obstacle it remembers, until that is this far ahead (from the centre), where the
-    # camera sees the ground again (mission.map_clear_from_m, 2 m) and so sees it or sees it gone: from
+    # camera sees the ground again (beyond mission.map_clear_from_m, 2 m: checked) and so sees it or sees it gone: from
     # 0.9 m, 0.4 m back left it in the blind zone, and a phantom from a pitched frame held the robot
     # rocking back and forth before it for 30 s (field 221). 0: backup_time_s only
     look_again_m: float = Field(2.3, ge=0.0)
@@ -880,6 +880,10 @@ class Config(Section):
         if slow >= reach:  # near the goal go-to-goal prefers v = 0: the robot would stop short of every waypoint
             raise ValueError(f"control.goal.slow_distance_m ({slow}) must be below navigation.reach_radius_m "
                              f"({reach})")
+        look, clear = self.control.safety.look_again_m, self.mission.map_clear_from_m
+        if 0 < look <= clear:  # backed off only that far, the camera still cannot see the ground under the obstacle
+            raise ValueError(f"control.safety.look_again_m ({look}) must be 0 (off) or beyond mission.map_clear_from_m "
+                             f"({clear}), from where the camera sees the ground")
         return self
 
 
