@@ -119,10 +119,10 @@ def release_slopes(
     it is no obstacle when the robot can drive up it. A plane's disparity is linear in
     the image: on a surface pitched φ below the optical axis (the ground plane: the
     camera's pitch θ from the ground line), a pixel on row v with disparity d whose
-    disparity grows by g per row down the image satisfies d/g = (v − cy) + fy·tan φ,
+    disparity grows by δ per row down the image satisfies d/δ = (v − cy) + fy·tan φ,
     whatever its distance. So the local surface rises β = φ − θ above the ground plane,
     and the pixel is released when β ≤ ``slope_release_max_rad``; an upright face
-    (g ≈ 0) never is. g is measured over 16 rows. Only pixels less than
+    (δ ≈ 0) never is. δ is measured over 16 rows. Only pixels less than
     ``slope_release_m`` above the surface are released, so the tops of boxes and cars
     (level, like ground) stay obstacles. ``row_scale``: image rows per row of the
     maps (``camera`` is in map rows).
@@ -131,7 +131,7 @@ def release_slopes(
     h = min(params.slope_release_m, 0.95 * height)
     rows, cols = disparity.shape
     k = max(1, SLOPE_ROWS // row_scale)
-    # tan φ of the steepest surface released; past the optical axis's normal every rising surface is
+    # fy·tan φ of the steepest surface released (φ at or past π/2: every rising surface is)
     phi = line.pitch_rad(camera) + params.slope_release_max_rad
     limit = np.float32(camera.fy * math.tan(phi)) if phi < math.pi / 2 - 1e-3 else np.float32(np.inf)
     # Only obstacle pixels can be released: work on their flat indices.
