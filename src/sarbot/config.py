@@ -161,10 +161,10 @@ class TraversabilityConfig(Section):
     min_obstacle_pixels: int = Field(8, ge=1)
     inflate_m: float = Field(0.45, ge=0.0)
     # Sloping terrain: obstacle pixels less than slope_release_m above the ground
-    # surface whose local surface, from the growth of their disparity down the image,
-    # rises at most slope_release_max_rad above the ground plane are ground rising, not
-    # an upright obstacle (0 = off). The sim's robot drives slopes up to 0.40 rad
-    # (sim.max_slope_rad).
+    # surface, on a surface that rises at most slope_release_max_rad above the ground
+    # plane (read from the growth of their disparity down the image), are ground rising,
+    # not an upright obstacle (slope_release_m 0 = off). The sim's robot drives slopes up
+    # to 0.40 rad (sim.max_slope_rad).
     slope_release_m: float = Field(0.3, ge=0.0)
     slope_release_max_rad: float = Field(0.35, gt=0.0, lt=1.5)
     # No ground line in a frame: still label obstacles against the nominal mounting

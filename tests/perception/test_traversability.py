@@ -198,7 +198,6 @@ def test_to_msg_carries_f_of_alpha_and_the_obstacle_image(scene):
     assert result.to_msg(0).obstacle_image is None
 
 
-
 @pytest.mark.parametrize("rise_rad, foot_row, released", [(0.25, 200, True), (0.25, 130, True), (0.5, 200, False), (0.5, 130, False)])
 def test_a_ramp_is_released_by_its_slope_whatever_its_distance(rise_rad, foot_row, released):
     """A plane rising ``rise_rad`` above the ground from its foot on ``foot_row`` (near: row 200,

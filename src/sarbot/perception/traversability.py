@@ -139,12 +139,12 @@ def release_slopes(
     idx = idx[idx < (rows - k) * cols]
     d = disparity.ravel()[idx]
     growth = (disparity.ravel()[idx + k * cols] - d) / np.float32(k)
+    row = idx // cols
     ground = np.asarray(d_ground, np.float32)
-    g = ground[idx // cols] if ground.ndim == 1 else ground.ravel()[idx]
-    v = (idx // cols).astype(np.float32)
+    g = ground[row] if ground.ndim == 1 else ground.ravel()[idx]
     with np.errstate(invalid="ignore", divide="ignore"):
         release = (g > 0) & (d <= g * np.float32(height / (height - h))) & (growth > 0)
-        release &= d / growth - (v - np.float32(camera.cy)) <= limit
+        release &= d / growth - (row.astype(np.float32) - np.float32(camera.cy)) <= limit
     labels.ravel()[idx[release]] = TRAVERSABLE
 
 
