@@ -574,7 +574,7 @@ class VictimsTrainConfig(Section):
                 "weight_trim_rate": 1.0, "max_weak_count": self.max_weak_count}
 
 
-VictimStage = Literal["network", "network_verifier", "lying_cascade", "box_head", "upper_body"]
+VictimStage = Literal["network", "network_verifier", "lying_cascade", "person_cascade", "box_head", "upper_body"]
 
 
 class VictimsNetworkConfig(Section):
@@ -638,6 +638,16 @@ class VictimsLyingCascadeConfig(Section):
     min_neighbors: int | None = Field(None, ge=0)
     box_aspect: float = Field(5.0, gt=0.0)
     verifier: VictimsVerifierConfig | None = VictimsVerifierConfig()
+
+
+class VictimsPersonCascadeConfig(VictimsLyingCascadeConfig):
+    """Stage ``person_cascade``: a second Haar cascade ``model`` (XML, null = the shipped one, trained
+    on real photos and simulated people) for fallen people of any pose seen nearer and from higher
+    than the lying cascade's low view; its positives were mirrored, so it searches the image once and
+    its boxes are ``other-pose``. The rest as ``lying_cascade`` (its ``verifier`` null = the shipped
+    one for the shipped cascade only); ``box_aspect`` is its window's, square."""
+
+    box_aspect: float = Field(1.0, gt=0.0)
 
 
 class VictimsUpperBodyConfig(Section):
@@ -713,6 +723,7 @@ class VictimsConfig(Section):
     network: VictimsNetworkConfig = VictimsNetworkConfig()
     network_verifier: VictimsNetworkVerifierConfig = VictimsNetworkVerifierConfig()
     lying_cascade: VictimsLyingCascadeConfig = VictimsLyingCascadeConfig()
+    person_cascade: VictimsPersonCascadeConfig = VictimsPersonCascadeConfig()
     box_head: VictimsBoxHeadConfig = VictimsBoxHeadConfig()
     upper_body: VictimsUpperBodyConfig = VictimsUpperBodyConfig()
     search: VictimsSearchConfig = VictimsSearchConfig()
@@ -734,7 +745,7 @@ class VictimsConfig(Section):
     def check_stages(stages: list[str], key: str = "stages") -> None:
         """ValueError unless a detector chain names each stage once and has ``network`` before the
         stages that look again at its boxes (``box_head`` or ``network_verifier``, not both) and
-        ``lying_cascade`` before ``box_head`` (which looks at its boxes too)."""
+        ``lying_cascade`` and ``person_cascade`` before ``box_head`` (which looks at their boxes too)."""
         if len(set(stages)) != len(stages):
             raise ValueError(f"{key} names a stage twice: {stages}")
         second = [s for s in ("box_head", "network_verifier") if s in stages]
@@ -743,8 +754,9 @@ class VictimsConfig(Section):
         for s in second:
             if "network" not in stages or stages.index("network") > stages.index(s):
                 raise ValueError(f"{key}: {s} looks at the network's boxes, so network must come before it")
-        if "box_head" in stages and "lying_cascade" in stages and stages.index("lying_cascade") > stages.index("box_head"):
-            raise ValueError(f"{key}: box_head looks at the lying cascade's boxes too, so lying_cascade must come before it")
+        for cascade in ("lying_cascade", "person_cascade"):
+            if "box_head" in stages and cascade in stages and stages.index(cascade) > stages.index("box_head"):
+                raise ValueError(f"{key}: box_head looks at the {cascade.replace('_', ' ')}'s boxes too, so {cascade} must come before it")
 
 
 class MissionConfig(Section):

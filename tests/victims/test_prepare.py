@@ -99,8 +99,26 @@ def test_held_out_videos_leave_training(export, tmp_path, capsys):
     assert (r["valid_shared"], r["valid_heldout"]) == (0, 2)
 
 
+def test_split_off_videos_go_to_train_val_whole(export, tmp_path, capsys):
+    train, valid = export
+    out = tmp_path / "out"
+    assert main(["victims", "prepare", str(train), "--valid", str(valid), "--out", str(out), "--split-off", "vid:11",
+                 "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["split_off_videos"] == ["vid:10-12"] and r["train_frames"] == 3 and r["train_val_frames"] == 3
+    assert sorted(p.name for p in (out / "train-val" / "images").iterdir()) == [f"vid_{f}_png.rf.c{f}.png" for f in (10, 11, 12)]
+    assert sorted(p.name for p in (out / "train" / "images").iterdir()) == ["vid_1_png.rf.c1.png", "vid_2_png.rf.c2.png",
+                                                                          "vid_3_png.rf.a3.png"]
+    assert (r["valid_shared"], r["valid_heldout"]) == (1, 1)  # video A still trains
+    split = json.loads((out / "split.json").read_text())
+    assert [v["split_off"] for v in split["video_list"]] == [False, True, False]
+    assert main(["victims", "prepare", str(train), "--out", str(tmp_path / "o2"), "--split-off", "cam:1"]) == 2
+    assert "--split-off: no video family 'cam'" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("argv, expect", [
     (["--holdout", "vid"], "--holdout: 'vid'; expected FAMILY:FIRST-LAST"),
+    (["--split-off", "vid:5-2"], "--split-off: 'vid:5-2' ends before it starts"),
     (["--holdout", "vid:9-3"], "ends before it starts"),
     (["--holdout", "cam:1-3"], "--holdout: no video family 'cam'"),
     (["--upright-classes", "Sit"], "--upright-classes: class 'Sit' is not in"),

@@ -51,7 +51,7 @@ def detector_variants(cfg) -> dict[str, list[str]]:
 
     out = {"fused": chain, "lying only": without("upper_body"), "upper body only": [s for s in chain if s == "upper_body"]}
     if "network" in chain:
-        out.update({"network only": without("lying_cascade", "upper_body"),
+        out.update({"network only": without("lying_cascade", "person_cascade", "upper_body"),
                     "cascades only": without("network", "box_head", "network_verifier")})
     return out
 

@@ -163,6 +163,7 @@ def _prepare(args: argparse.Namespace) -> int:
 
     ck = _checks()
     holdout = parse_holdout(args.holdout)
+    split_off = parse_holdout(args.split_off, "--split-off")
     layout = check_yolo_dataset(args.dataset, headers=False)
     if args.valid:
         check_yolo_dataset(args.valid, headers=False)
@@ -178,10 +179,12 @@ def _prepare(args: argparse.Namespace) -> int:
     if out.exists() and not args.overwrite:
         raise ValueError(f"--out {out}: already exists; expected a new folder, or --overwrite to replace it")
     r = prepare(Path(args.dataset), out, Path(args.valid) if args.valid else None, upright, args.drop_rotated, holdout,
-                args.overwrite, log=sys.stderr)
+                args.overwrite, log=sys.stderr, split_off=split_off)
     _report(args, r, f"wrote {out}: {r['train_frames']} training frames of {r['frames']} ({r.get('upright', 0)} upright copies, "
                      f"{r.get('turned_back', 0)} turned back, {r.get('dropped_no_upright_copy', 0)} dropped, "
-                     f"{r.get('train_frames_held_out', 0)} in held-out videos); {r['videos']} videos"
+                     f"{r.get('train_frames_held_out', 0)} in held-out videos"
+                     + (f", {r.get('train_val_frames', 0)} split off to train-val/" if split_off else "")
+                     + f"); {r['videos']} videos"
                      + (f"; validation: {r['valid_shared']} frames share a video with training, {r['valid_heldout']} do not"
                         if args.valid else ""))
     return 0
@@ -231,6 +234,8 @@ def add_commands(subparsers) -> None:
     pp.add_argument("--drop-rotated", action="store_true", help="leave out frames with no upright copy (default: turn one back)")
     pp.add_argument("--holdout", metavar="RANGES", help="videos kept out of training, by frame-number ranges: FAMILY:FIRST-LAST,... "
                                                        "(e.g. frame:1000-1499); a video touching a range is held out whole")
+    pp.add_argument("--split-off", metavar="RANGES", help="videos whose training frames go to train-val/ instead of train/ "
+                                                         "(a validation set of whole videos for choosing thresholds; same form)")
     pp.add_argument("--upright-classes", metavar="NAMES", help="classes of people standing or sitting, comma-separated "
                                                               "(their boxes are taller than wide in an upright image; default: standing)")
     pp.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
@@ -243,7 +248,7 @@ def add_commands(subparsers) -> None:
     d.add_argument("--cascade", help="lying-body (head-left) cascade XML (default: config, else the shipped one)")
     d.add_argument("--no-upper-body", action="store_true", help="without OpenCV's stock upper-body cascade")
     d.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
-    d.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
+    d.add_argument("--no-verify", action="store_true", help="without the verifiers: every window of the cascades' stages")
     _network_args(d)
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_detect)
@@ -251,7 +256,10 @@ def add_commands(subparsers) -> None:
     v.add_argument("dataset", nargs="+", help="YOLO datasets (sim exports) to train on")
     v.add_argument("--validation", nargs="+", required=True, help="datasets the threshold is chosen on (not trained on)")
     v.add_argument("--out", required=True, help="model to write (OpenCV FileStorage XML)")
-    v.add_argument("--cascade", help="lying-body cascade whose windows are verified (default: config, else the shipped one)")
+    v.add_argument("--cascade", help="lying-body cascade whose windows are verified (default: config, else the shipped one; "
+                                     "with --person the person cascade's)")
+    v.add_argument("--person", action="store_true",
+                   help="verify the person cascade's windows (victims.person_cascade: searched once, square boxes)")
     v.add_argument("--network", nargs="?", const="", metavar="ONNX",
                    help="verify the centre-point network's victim boxes instead (ONNX; no value: config's, else the shipped one)")
     v.add_argument("--candidate-threshold", type=float,
@@ -334,19 +342,22 @@ def add_commands(subparsers) -> None:
 
 def detector_config(args, cfg, tracking: bool = False):
     """(config, stage chain) of a ``VictimsConfig`` with the detector flags applied: ``--cascade``,
-    ``--verifier``, ``--no-verify``, ``--network [ONNX]`` (adds the network first), ``--no-network``,
-    ``--no-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
+    ``--verifier``, ``--person-cascade``, ``--person-verifier``, ``--no-verify`` (both cascades),
+    ``--network [ONNX]`` (adds the network first), ``--no-network``, ``--no-cascade`` (both),
+    ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
     from sarbot.config import VictimsVerifierConfig
 
     stages = list(cfg.tracking_stages() if tracking else cfg.stages)
-    lc = cfg.lying_cascade
-    if getattr(args, "cascade", None):
-        lc = lc.model_copy(update={"model": args.cascade})
-    if getattr(args, "verifier", None):
-        lc = lc.model_copy(update={"verifier": (lc.verifier or VictimsVerifierConfig()).model_copy(update={"model": args.verifier})})
-    if getattr(args, "no_verify", False):
-        lc = lc.model_copy(update={"verifier": None})
-    update = {"lying_cascade": lc}
+    update = {}
+    for key, model, verifier in (("lying_cascade", "cascade", "verifier"), ("person_cascade", "person_cascade", "person_verifier")):
+        c = getattr(cfg, key)
+        if getattr(args, model, None):
+            c = c.model_copy(update={"model": getattr(args, model)})
+        if getattr(args, verifier, None):
+            c = c.model_copy(update={"verifier": (c.verifier or VictimsVerifierConfig()).model_copy(update={"model": getattr(args, verifier)})})
+        if getattr(args, "no_verify", False):
+            c = c.model_copy(update={"verifier": None})
+        update[key] = c
     if getattr(args, "network", None) is not None:  # --network [FILE]: with the network (FILE, else the config's or the shipped one)
         update["network"] = cfg.network.model_copy(update={"model": args.network or cfg.network.model})
         if "network" not in stages:
@@ -355,7 +366,9 @@ def detector_config(args, cfg, tracking: bool = False):
     if getattr(args, "no_network", False) or getattr(args, "no_lying", False):
         drop |= {"network", "box_head", "network_verifier"}
     if getattr(args, "no_lying", False) or getattr(args, "no_cascade", False):
-        drop.add("lying_cascade")
+        drop |= {"lying_cascade", "person_cascade"}
+    if getattr(args, "no_person_cascade", False):
+        drop.add("person_cascade")
     if getattr(args, "no_upper_body", False):
         drop.add("upper_body")
     return cfg.model_copy(update=update), [s for s in stages if s not in drop]
@@ -372,7 +385,10 @@ def _network_args(p) -> None:
     p.add_argument("--network", nargs="?", const="", metavar="ONNX",
                    help="with the centre-point network first (ONNX; no value: config's, else the shipped one)")
     p.add_argument("--no-network", action="store_true", help="without the network (cascades only)")
-    p.add_argument("--no-cascade", action="store_true", help="without the lying-body cascade and its verifier")
+    p.add_argument("--no-cascade", action="store_true", help="without both cascades (lying-body and person) and their verifiers")
+    p.add_argument("--person-cascade", metavar="XML", help="person cascade XML (default: config, else the shipped one)")
+    p.add_argument("--person-verifier", metavar="XML", help="its verifier model (default: config, else the shipped one)")
+    p.add_argument("--no-person-cascade", action="store_true", help="without the person cascade and its verifier")
 
 
 def _detect(args: argparse.Namespace) -> int:
@@ -428,10 +444,11 @@ def _eval(args: argparse.Namespace) -> int:
         priors = dataset_priors(Path(args.dataset), full, det, images) if args.stereo else None
         r = evaluate(det, ds, priors_fn=priors, limit=args.limit, min_width=cfg.train.min_box_width_px,
                      min_height=cfg.train.min_box_height_px, log=sys.stderr)
-        lying = det.stage("lying_cascade")
+        lying, person = det.stage("lying_cascade"), det.stage("person_cascade")
         r["stereo_guided"] = bool(args.stereo)
         r["upper_body"] = det.stage("upper_body") is not None
         r["lying_cascade"] = str(lying.path) if lying else None
+        r["person_cascade"] = str(person.path) if person else None
         r["class_map"] = str(source.class_map) if source.class_map else None
     pr = r.pop("_curve")
     if pr_out is not None:
@@ -592,7 +609,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
             raise ValueError(f"{name} {t}: only with --network (the heat the network's boxes start at); "
                              f"expected no {name} for cascade windows")
     if args.network is not None:
-        for name, v in (("--cascade", args.cascade), ("--stages", args.stages), ("--min-neighbors", args.min_neighbors)):
+        for name, v in (("--cascade", args.cascade), ("--stages", args.stages), ("--min-neighbors", args.min_neighbors),
+                        ("--person", args.person or None)):
             if v is not None:
                 raise ValueError(f"{name} {v}: only for the cascade's windows; expected no {name} with --network "
                                  "(its boxes are verified, not a cascade's)")
@@ -612,7 +630,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
     ck.whole("--jobs", args.jobs, 1, MAX_JOBS)
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context)
-    lc = cfg.lying_cascade
+    lc = cfg.person_cascade if args.person else cfg.lying_cascade
     mn = args.min_neighbors if args.min_neighbors is not None else (lc.min_neighbors if lc.min_neighbors is not None else 3)
     args.dataset, args.validation = _train_and_validation(args)
     layouts = _check_datasets(args.dataset + args.validation)
@@ -640,16 +658,16 @@ def _train_verifier(args: argparse.Namespace) -> int:
     else:
         from sarbot.victims.cascade.search import load_cascade
         from sarbot.victims.cascade.xml import read_cascade
-        from sarbot.victims.shipped import default_lying_cascade
+        from sarbot.victims.shipped import default_lying_cascade, default_person_cascade
 
-        cascade = args.cascade or lc.model or default_lying_cascade()
+        cascade = args.cascade or lc.model or (default_person_cascade() if args.person else default_lying_cascade())
         load_cascade(cascade)
         n = len(read_cascade(cascade).stages)
         if args.stages is not None and args.stages > n:
             raise ValueError(f"--stages must be 1..{n} (the stages of {cascade}), got {args.stages}")
     sample_threshold = candidate_threshold if args.sample_threshold is None else args.sample_threshold
     jobs = [(d, args.config, args.cascade, args.stages, mn, args.stereo, spec.patch, spec.context, args.classes, network,
-             sample_threshold) for d in args.dataset + args.validation]
+             sample_threshold, args.person) for d in args.dataset + args.validation]
     check_verifier_cache(Path(args.samples) if args.samples else None, jobs)  # the inputs first, then the outputs
     out = ck.output_file(args.out, "--out", args.overwrite, VERIFIER_SUFFIXES, "a verifier model file name")
     cache = _samples_path(args.samples)
@@ -681,7 +699,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
                            "not_bodies_used": int(np.sum(y[use] == 0))},
               "train_seconds": round(seconds, 1), "target": v.target, "network": network, "candidate_threshold": v.candidate_threshold,
               "sample_threshold": sample_threshold if network else None,
-              "cascade": None if network else (args.cascade or lc.model or "shipped"),
+              "cascade": None if network else (args.cascade or lc.model or "shipped"), "person": bool(args.person),
               "cascade_stages": None if network else args.stages, "min_neighbors": None if network else mn,
               "stereo_guided": bool(args.stereo), "weak": args.weak, "depth": args.depth,
               "patch": list(spec.patch), "context": spec.context, "classes": args.classes}
@@ -863,7 +881,7 @@ def add_eval(esub) -> None:
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     e.add_argument("--no-upper-body", action="store_true")
     e.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
-    e.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
+    e.add_argument("--no-verify", action="store_true", help="without the verifiers: every window of the cascades' stages")
     e.add_argument("--no-lying", action="store_true", help="OpenCV's upper-body cascade alone (the baseline)")
     e.add_argument("--stereo", action="store_true", help="stereo-guided search (needs right/ and calib.yaml)")
     e.add_argument("--limit", type=int, help="first N images only")
@@ -878,7 +896,7 @@ def add_eval(esub) -> None:
     e.add_argument("--cascade", help="lying-body (head-left) cascade XML")
     e.add_argument("--no-upper-body", action="store_true")
     e.add_argument("--verifier", help="verifier model (default: config, else the shipped one)")
-    e.add_argument("--no-verify", action="store_true", help="without the verifier: every window of the cascade's stages")
+    e.add_argument("--no-verify", action="store_true", help="without the verifiers: every window of the cascades' stages")
     e.add_argument("--match-m", type=float, default=2.0, help="a report within this of a person finds them (m)")
     e.add_argument("--limit", type=int, help="first N frames of each drive")
     e.add_argument("--pose", nargs="+", choices=["fused", "gps", "truth"], default=["fused"],

@@ -23,7 +23,8 @@ no frame of the :data:`BRIDGE` before looks like one of the :data:`BRIDGE` after
 zoomed in, so neighbours alone would cut a video into pieces) or the numbers jump by more than
 :data:`MAX_GAP`. Whole videos can be held out of training
 (``holdout``: number ranges per family); the validation frames whose video has no training
-frame make the held-out-by-video validation subset.
+frame make the held-out-by-video validation subset. Other whole videos can be split off
+(``split_off``) into a training-side validation set of their own (``train-val``).
 """
 
 from __future__ import annotations
@@ -255,19 +256,20 @@ def _bridged(fs: list[Frame], th: np.ndarray, i: int) -> bool:
 
 def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes: set[int] = frozenset(),
             drop_rotated: bool = False, holdout: dict[str, list[tuple[int, int]]] | None = None,
-            overwrite: bool = False, log=None) -> dict:
+            overwrite: bool = False, log=None, split_off: dict[str, list[tuple[int, int]]] | None = None) -> dict:
     """Write ``out``/``train`` (one upright copy per frame of ``dataset``, YOLO), with ``valid`` also
     ``out``/``valid-shared`` and ``out``/``valid-heldout`` (its frames whose video has / has no
     frame in ``out``/``train``), and ``out``/``split.json`` (the videos, which frames went where,
     how each frame's way up was found). ``upright_classes``: class ids of people standing or sitting
     (their boxes are taller than wide in an upright image: a clue). Frames of ``holdout`` videos are
-    left out of training. The whole of ``out`` is written under a temporary name beside it, then
-    renamed. Returns the summary."""
+    left out of training; the training frames of ``split_off`` videos (same form; not held out) go to
+    ``out``/``train-val`` instead of ``train``, a set of whole videos for choosing thresholds on. The
+    whole of ``out`` is written under a temporary name beside it, then renamed. Returns the summary."""
     from sarbot.victims.data import check_yolo_dataset
 
     layout = check_yolo_dataset(dataset, headers=False)
     vlayout = check_yolo_dataset(valid, headers=False) if valid is not None else None
-    holdout = holdout or {}
+    holdout, split_off = holdout or {}, split_off or {}
     ref = ref_names = None
     if vlayout is not None:
         ref_names = [p for p in vlayout.images]
@@ -277,10 +279,11 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
     for p in layout.images:
         groups[base_name(p.name)].append(p)
     families = {k[0] for k in map(frame_key, groups) if k}
-    unknown = [f for f in holdout if f not in families]
-    if unknown:
-        raise ValueError(f"--holdout: no video family {unknown[0]!r} in {dataset}; its families: "
-                         f"{', '.join(sorted(families)) or '(none: no names with frame numbers)'}")
+    for flag, ranges in (("--holdout", holdout), ("--split-off", split_off)):
+        unknown = [f for f in ranges if f not in families]
+        if unknown:
+            raise ValueError(f"{flag}: no video family {unknown[0]!r} in {dataset}; its families: "
+                             f"{', '.join(sorted(families)) or '(none: no names with frame numbers)'}")
     out = Path(out)
     if out.exists() and not overwrite:
         raise ValueError(f"--out {out}: already exists; expected a new folder, or --overwrite to replace it")
@@ -312,30 +315,40 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
     if vlayout is not None:
         vframes = [Frame(base_name(p.name), "valid", frame_key(base_name(p.name)), ref[i]) for i, p in enumerate(ref_names)]
     videos = segments(frames + vframes)
-    held = {v["video"] for v in videos if v["first"] is not None and any(
-        lo <= v["last"] and v["first"] <= hi for lo, hi in holdout.get(v["family"], []))}
-    train_videos = {f.video for f in frames if f.video not in held}
+    def touching(ranges):
+        return {v["video"] for v in videos if v["first"] is not None and any(
+            lo <= v["last"] and v["first"] <= hi for lo, hi in ranges.get(v["family"], []))}
+
+    held = touching(holdout)
+    apart = touching(split_off) - held
+    train_videos = {f.video for f in frames if f.video not in held and f.video not in apart}
     for v in videos:
         v["held_out"] = v["video"] in held
+        v["split_off"] = v["video"] in apart
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
     try:
         names = (dataset / "classes.txt").read_text() if (dataset / "classes.txt").exists() else ""
         tr = _yolo_dir(tmp / "train", names)
+        tv = _yolo_dir(tmp / "train-val", names) if split_off else None
         n_train = 0
         for f in frames:
             if f.video in held:
                 stats["train_frames_held_out"] += 1
                 continue
+            to = tv if f.video in apart else tr
             path, o, rows, _ = chosen[f.base]
             if o.k == 0:
-                shutil.copyfile(path, tr / "images" / path.name)
+                shutil.copyfile(path, to / "images" / path.name)
             else:
                 ok, data = cv2.imencode(path.suffix.lower() if path.suffix.lower() in (".png", ".jpg", ".jpeg") else ".png",
                                         np.ascontiguousarray(np.rot90(_read(path), o.k)), [cv2.IMWRITE_JPEG_QUALITY, 95])
-                (tr / "images" / path.name).write_bytes(data.tobytes())
-            _write_rows(tr / "labels" / f"{path.stem}.txt", turn_labels(rows, o.k))
-            n_train += 1
+                (to / "images" / path.name).write_bytes(data.tobytes())
+            _write_rows(to / "labels" / f"{path.stem}.txt", turn_labels(rows, o.k))
+            if to is tv:
+                stats["train_val_frames"] += 1
+            else:
+                n_train += 1
         shared, heldout = [], []
         if vlayout is not None:
             vnames = (valid / "classes.txt").read_text() if (valid / "classes.txt").exists() else names
@@ -352,6 +365,7 @@ def prepare(dataset: Path, out: Path, valid: Path | None = None, upright_classes
         summary = {"dataset": str(dataset), "valid": str(valid) if valid else None, "images": len(layout.images),
                    "frames": len(groups), "train_frames": n_train, **{k: int(v) for k, v in stats.items()},
                    "way_up_found_by": dict(hows), "videos": len(videos), "held_out_videos": sorted(held),
+                   "split_off_videos": sorted(apart),
                    "valid_shared": len(shared), "valid_heldout": len(heldout)}
         split = {**summary, "rules": {"near": NEAR, "same_video": SAME_VIDEO, "max_gap": MAX_GAP},
                  "video_list": videos,

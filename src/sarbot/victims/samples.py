@@ -23,23 +23,24 @@ def verifier_samples(job):
 
     ``job``: (dataset root, config path, cascade XML or None, cascade stages, min neighbours,
     stereo-guided, HOG patch (w, h), context, classes (comma-separated or None), network ONNX or
-    None, the heat network boxes start at). Returns (root, features, labels, box targets, counts)."""
+    None, the heat network boxes start at, whether the cascade is the person cascade). Returns
+    (root, features, labels, box targets, counts)."""
     from sarbot.config import load_config
     from sarbot.victims.formats import load_dataset
     from sarbot.victims.detect import VictimDetector
     from sarbot.victims.detect.priors import dataset_priors
-    from sarbot.victims.detect.stages import LyingCascade, Network
+    from sarbot.victims.detect.stages import LyingCascade, Network, PersonCascade
     from sarbot.victims.learned.verify import VerifierSpec, candidate_samples
 
-    root, config, cascade, stages, min_neighbors, stereo, patch, context, classes, network, sample_threshold = job
+    root, config, cascade, stages, min_neighbors, stereo, patch, context, classes, network, sample_threshold, person = job
     full = load_config(config)
     cfg = full.victims
     if network:  # the network's boxes, unverified
         source = Network(cfg.network.model_copy(update={"model": network}))
     else:
-        lc = cfg.lying_cascade.model_copy(update={"model": cascade or cfg.lying_cascade.model, "stages": stages,
-                                                  "min_neighbors": min_neighbors})
-        source = LyingCascade(lc, cfg.search)
+        kind, section = (PersonCascade, cfg.person_cascade) if person else (LyingCascade, cfg.lying_cascade)
+        lc = section.model_copy(update={"model": cascade or section.model, "stages": stages, "min_neighbors": min_neighbors})
+        source = kind(lc, cfg.search)
     ds = load_dataset(root)
     priors = dataset_priors(Path(root), full, VictimDetector([source], cfg.stereo), ds.images) if stereo else None
     t0 = time.perf_counter()

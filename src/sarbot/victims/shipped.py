@@ -1,7 +1,7 @@
 """The models shipped in ``victims/models`` (see its README) and OpenCV's stock upper-body cascade.
 
 Each shipped second look belongs to the shipped model whose windows or boxes it was trained on:
-the verifier to the shipped cascade, the box head and the network verifier to the shipped network.
+each verifier to the shipped cascade it follows, the box head and the network verifier to the shipped network.
 """
 
 from __future__ import annotations
@@ -55,6 +55,18 @@ def default_verifier() -> Path:
 def default_lying_cascade() -> Path:
     """The shipped head-left lying-body cascade."""
     return _shipped("lying_head_left.xml", "cascade", "train one with 'sarbot victims train'")
+
+
+def default_person_cascade() -> Path:
+    """The shipped cascade for fallen people of any pose (real photos and simulated people)."""
+    return _shipped("person_cascade.xml", "person cascade",
+                    "train one with 'sarbot victims train' or leave person_cascade out of victims.stages")
+
+
+def default_person_verifier() -> Path:
+    """The shipped verifier of the shipped person cascade's windows."""
+    return _shipped("person_verifier.xml", "person verifier",
+                    "train one with 'sarbot victims train-verifier --person' or set victims.person_cascade.verifier: null")
 
 
 def stock_upper_body_path() -> Path:

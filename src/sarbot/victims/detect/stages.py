@@ -8,8 +8,10 @@ Stages by name (:data:`STAGES`, the names ``victims.stages`` lists):
 - ``network_verifier``: a second look (boosted trees on HOG + colour) at the network's victim boxes;
 - ``lying_cascade``: the chapter's lying-body cascade, head-left and (on the mirror) head-right,
   stereo-guided and gated, with its verifier; one box per body;
+- ``person_cascade``: a second cascade, for fallen people of any pose seen nearer and from higher
+  (real photos), with its own verifier; its boxes are ``other-pose``;
 - ``box_head``: the network's second stage (:mod:`sarbot.victims.learned.roi`) at the network's
-  and the cascade's victim boxes: keeps the victims and places their boxes;
+  and the cascades' victim boxes: keeps the victims and places their boxes;
 - ``upper_body``: OpenCV's stock upper-body cascade (independent of the others: it runs in the
   detector's second thread from the start of the chain).
 
@@ -193,6 +195,8 @@ class LyingCascade(Stage):
 
     name = "lying_cascade"
     prior = "lying"
+    mirror = True  # head-right bodies are found on the mirrored image
+    kind: str | None = None  # None: head-left, or head-right from the mirror
 
     @classmethod
     def from_config(cls, cfg, network, tracking):
@@ -219,18 +223,22 @@ class LyingCascade(Stage):
                 self.min_neighbors = self.verifier.min_neighbors
         if self.min_neighbors is None:
             self.min_neighbors = 3
-        self.path = cfg.model or shipped.default_lying_cascade()
+        self.path = cfg.model or self._default_model()
         self.stages = stages
         self.verify_threshold = verify_threshold
         self.box_aspect = cfg.box_aspect
         try:
-            loaded = [load_cascade(self.path, stages) for _ in range(2)]
+            loaded = [load_cascade(self.path, stages) for _ in range(2 if self.mirror else 1)]
         except ValueError as err:
             if self.verifier is None or cfg.stages is not None or "stages must be" not in str(err):
                 raise
             raise ValueError(f"{err} (the verifier {verifier} was trained on the first {stages} stages of its cascade; "
                              "name a verifier trained on this cascade, or --no-verify)") from None
-        self.left, self.right = (CascadeSearch(c, search.scale_factor, search.octave_pyramid, search.min_width_px) for c in loaded)
+        self.left, *right = (CascadeSearch(c, search.scale_factor, search.octave_pyramid, search.min_width_px) for c in loaded)
+        self.right = right[0] if right else None
+
+    def _default_model(self) -> Path:
+        return shipped.default_lying_cascade()
 
     @property
     def window(self) -> tuple[int, int]:
@@ -240,12 +248,13 @@ class LyingCascade(Stage):
                 submit=run_now) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Merged windows of both orientations on a grey image: boxes (n, 4: x, y, w, h px, the
         window's shape), neighbour counts (n,) and ``mirrored`` (n,) bool (True = head-right); with
-        ``prior`` only those whose disparity fits a body; with ``gate`` only where the network sees a victim."""
-        right = submit(self.right.windows, grey, prior, mirror=True, gate=gate)
+        ``prior`` only those whose disparity fits a body; with ``gate`` only where the network sees a victim.
+        Without :attr:`mirror` only the image itself is searched (every ``mirrored`` False)."""
+        right = submit(self.right.windows, grey, prior, mirror=True, gate=gate) if self.mirror else None
         left = self.left.windows(grey, prior, gate=gate)
-        right = right.result()
+        searched = [(False, left)] + ([(True, right.result())] if right is not None else [])
         out = []
-        for mirrored, raw in ((False, left), (True, right)):
+        for mirrored, raw in searched:
             boxes, score = merge_same_kind(raw, self.min_neighbors)
             if prior is not None:
                 ok = prior.disparity_agrees(boxes)
@@ -273,9 +282,33 @@ class LyingCascade(Stage):
             body = np.array([self.body_box(b) for b in boxes], np.float64).reshape(-1, 4)
         if ok is not None:
             body, score, mirrored = body[ok], score[ok], mirrored[ok]
-        lying = [Detection("head-right" if m else "head-left", *(int(round(v)) for v in b), float(sc))
+        lying = [Detection(self.kind or ("head-right" if m else "head-left"), *(int(round(v)) for v in b), float(sc))
                  for b, sc, m in zip(body, score, mirrored)]
         return one_per_body(lying, window_aspect=self.window[1] / self.window[0])
+
+
+class PersonCascade(LyingCascade):
+    """A second Viola–Jones cascade, for fallen people of any pose seen nearer and from higher than
+    the robot's low view (trained on real photos and simulated people; its positives mirrored, so
+    the image is searched once), with its own verifier; every detection is ``other-pose`` (the head's
+    side is not known). ``cfg``: a ``VictimsPersonCascadeConfig``; otherwise as :class:`LyingCascade`."""
+
+    name = "person_cascade"
+    mirror = False
+    kind = "other-pose"
+
+    @classmethod
+    def from_config(cls, cfg, network, tracking):
+        """Without a model of its own the verifier is the shipped one only for the shipped cascade."""
+        pc, v = cfg.person_cascade, cfg.person_cascade.verifier
+        if v is None:
+            return cls(pc, cfg.search)
+        model = v.model or (shipped.default_person_verifier() if pc.model is None else None)
+        threshold = v.threshold_with_network if network is not None and v.threshold_with_network is not None else v.threshold
+        return cls(pc, cfg.search, model, threshold)
+
+    def _default_model(self) -> Path:
+        return shipped.default_person_cascade()
 
 
 class BoxHead(Stage):
@@ -304,10 +337,11 @@ class BoxHead(Stage):
         net = frame.found["network"]
         standing = [d for d in net if d.kind == "standing"]
         cands = [d for d in net if d.kind != "standing" and d.score >= self.candidate_threshold]
-        victims = self.model.refine(frame.bgr, cands + frame.found.get("lying_cascade", []))
+        cascades = [n for n in CASCADE_STAGES if n in frame.found]
+        victims = self.model.refine(frame.bgr, cands + [d for n in cascades for d in frame.found[n]])
         frame.found["network"] = sorted(standing + disparity_checked(victims, frame.priors.lying), key=lambda d: -d.score)
-        if "lying_cascade" in frame.found:
-            frame.found["lying_cascade"] = []
+        for n in cascades:
+            frame.found[n] = []
         return []
 
 
@@ -338,4 +372,5 @@ class UpperBody(Stage):
         return [Detection("upper-body", *map(int, b), float(s)) for b, s in zip(boxes, score)]
 
 
-STAGES: dict[str, type[Stage]] = {s.name: s for s in (Network, NetworkVerifier, LyingCascade, BoxHead, UpperBody)}
+STAGES: dict[str, type[Stage]] = {s.name: s for s in (Network, NetworkVerifier, LyingCascade, PersonCascade, BoxHead, UpperBody)}
+CASCADE_STAGES = (LyingCascade.name, PersonCascade.name)  # whose boxes the box head looks at
