@@ -66,6 +66,20 @@ def test_a_victim_is_found_by_any_lying_kind_and_not_by_a_standing_box(real):
     assert r["precision"] == pytest.approx(3 / 4, abs=1e-4)  # the standing box on the fallen person overlaps a person: not false
 
 
+def test_only_the_bodies_across_the_view_can_count(real):
+    """With ``only_across`` the fallen person taller than wide and the standing one are "don't care": a detection
+    on them is neither found nor false; a box on nobody stays false."""
+    dets = [[Detection("head-right", 100, 200, 200, 60, 0.9)],
+            [Detection("other-pose", 100, 100, 90, 100, 0.7), Detection("standing", 400, 100, 60, 200, 0.6)],
+            [Detection("other-pose", 10, 10, 100, 40, 0.5)]]
+    r = evaluate(Scripted(dets), real, only_across=True)
+    assert r["ground_truth"] == 1 and r["per_class"]["victim"]["recall"] == 1.0
+    assert r["per_class"].get("standing", {"ground_truth": 0})["ground_truth"] == 0
+    assert r["fp_per_image"] == pytest.approx(1 / 3, abs=1e-4) and r["precision"] == pytest.approx(1 / 2, abs=1e-4)
+    r = evaluate(Scripted([[]] + dets[1:]), real, only_across=True)
+    assert r["per_class"]["victim"]["recall"] == 0.0  # the body across the view is missed; the other fallen one does not count
+
+
 def test_the_curve_ends_at_the_figures_as_configured(real):
     dets = [[Detection("head-left", 100, 200, 200, 60, 0.2)],
             [Detection("other-pose", 100, 100, 90, 100, 0.9), Detection("standing", 400, 100, 60, 200, 0.6)],

@@ -443,7 +443,7 @@ def _eval(args: argparse.Namespace) -> int:
     with _detector(args, cfg) as det:
         priors = dataset_priors(Path(args.dataset), full, det, images) if args.stereo else None
         r = evaluate(det, ds, priors_fn=priors, limit=args.limit, min_width=cfg.train.min_box_width_px,
-                     min_height=cfg.train.min_box_height_px, log=sys.stderr)
+                     min_height=cfg.train.min_box_height_px, log=sys.stderr, only_across=args.across_only)
         lying, person = det.stage("lying_cascade"), det.stage("person_cascade")
         r["stereo_guided"] = bool(args.stereo)
         r["upper_body"] = det.stage("upper_body") is not None
@@ -452,7 +452,8 @@ def _eval(args: argparse.Namespace) -> int:
         r["class_map"] = str(source.class_map) if source.class_map else None
     pr = r.pop("_curve")
     if pr_out is not None:
-        title = (f"{Path(args.dataset).name}: {r['ground_truth']} boxes, {r['images']} images, IoU >= 0.5"
+        title = (f"{Path(args.dataset).name}: {r['ground_truth']} boxes{' across the view' if args.across_only else ''}, "
+                 f"{r['images']} images, IoU >= 0.5"
                  + (f" ({r['class_map']})" if r["class_map"] else ""))
         draw_curve(pr, pr_out, title, {"recall": r["recall"], "fp_per_image": r["fp_per_image"], "precision": r["precision"]})
         r["pr_curve"] = str(pr_out)
@@ -887,6 +888,8 @@ def add_eval(esub) -> None:
     e.add_argument("--limit", type=int, help="first N images only")
     e.add_argument("--pr-curve", metavar="FILE.png", help="draw precision against recall and recall against FP per image (IoU >= 0.5)")
     e.add_argument("--overwrite", action="store_true", help="replace an existing --pr-curve picture")
+    e.add_argument("--across-only", action="store_true",
+                   help="count only the boxes lying across the view (at least 1.3 times as wide as tall); the others don't care")
     _dataset_args(e, "the dataset")
     _network_args(e)
     e.add_argument("--json", action="store_true")

@@ -49,8 +49,10 @@ class _Counts:
 
 
 def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = (640, 480), min_width: float = 30.0,
-             min_height: float = 8.0, priors_fn=None, limit: int | None = None, log=None, every: int = 100) -> dict:
+             min_height: float = 8.0, priors_fn=None, limit: int | None = None, log=None, every: int = 100,
+             only_across: bool = False) -> dict:
     """Figures at IoU ≥ 0.5 (top level) and ≥ 0.3 (``iou30``), per class, and ``ms_per_frame`` (median).
+    ``only_across``: only the boxes lying across the view count; the others are "don't care" (as ignored boxes).
     ``priors_fn(image_record, img)`` → search priors (stereo-guided; e.g. :func:`sarbot.victims.detect.priors.dataset_priors`).
     With ``log`` (a text stream) a progress line every ``every`` images: images done, recall so far, time."""
     from sarbot.victims.checks import read_image
@@ -78,7 +80,7 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
             cut = b.x0 <= 0.5 or b.y0 <= 0.5 or b.x1 >= im.width - 0.5 or b.y1 >= im.height - 0.5
             name = ds.classes[b.cls] if ds.classes else str(b.cls)  # unnamed: by number (ids need not be 0..n-1)
             gt.append(box)
-            ignore.append(small or cut or name == IGNORE)
+            ignore.append(small or cut or name == IGNORE or (only_across and b.w < ACROSS_RATIO * b.h))
             n_ignored += int(name == IGNORE)
             cls.append(name)
             across.append(b.w >= ACROSS_RATIO * b.h)
