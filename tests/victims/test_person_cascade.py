@@ -106,3 +106,26 @@ def test_train_verifier_person_is_for_cascade_windows_only(tmp_path, capsys, syn
     err = capsys.readouterr().err
     assert "--person" in err and "with --network" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "v.xml").exists()
+
+
+def test_the_shipped_cascades_find_real_fallen_people():
+    """The shipped person cascade and its verifier on the first 80 real validation photos (../shared; 40 fallen
+    people there): the chapter's detector alone, as the model card measures it (0.70 at 0.21 FP per image when
+    written), and the simulator-trained lying cascade alone finds none of them."""
+    from sarbot.config import VictimsConfig
+    from sarbot.evaluation.detection import evaluate
+    from sarbot.victims.data import ClassMap, DatasetSource
+    from sarbot.victims.detect import build_detector
+    from sarbot.victims.formats import load_dataset
+    from tests.conftest import SHARED
+
+    root = SHARED / "data" / "victims_real" / "fall_action_valid"
+    if not root.is_dir():
+        pytest.skip(f"real photos not found at {root} (set SARBOT_SHARED)")
+    ds = load_dataset(DatasetSource(root, None, ClassMap.parse("Fall-Action=victim,Sit=ignore,Stand=standing")))
+    with build_detector(VictimsConfig(stages=["lying_cascade", "person_cascade"])) as det:
+        r = evaluate(det, ds, limit=80)
+    v = r["per_class"]["victim"]
+    assert v["ground_truth"] == 40 and v["recall"] >= 0.6 and r["fp_per_image"] <= 0.3
+    with build_detector(VictimsConfig(stages=["lying_cascade"])) as det:
+        assert evaluate(det, ds, limit=80)["per_class"]["victim"]["recall"] <= 0.05
