@@ -593,6 +593,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
         threshold_keeping,
         train_verifier,
     )
+    from sarbot.victims.detect.stages import LyingCascade, PersonCascade
     from sarbot.victims.samples import (
         box_check,
         check_verifier_cache,
@@ -631,7 +632,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
     ck.whole("--jobs", args.jobs, 1, MAX_JOBS)
     cfg = load_config(args.config).victims
     spec = VerifierSpec(tuple(args.patch), args.context)
-    lc = cfg.person_cascade if args.person else cfg.lying_cascade
+    stage = PersonCascade if args.person else LyingCascade
+    lc = getattr(cfg, stage.name)
     mn = args.min_neighbors if args.min_neighbors is not None else (lc.min_neighbors if lc.min_neighbors is not None else 3)
     args.dataset, args.validation = _train_and_validation(args)
     layouts = _check_datasets(args.dataset + args.validation)
@@ -659,9 +661,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
     else:
         from sarbot.victims.cascade.search import load_cascade
         from sarbot.victims.cascade.xml import read_cascade
-        from sarbot.victims.shipped import default_lying_cascade, default_person_cascade
-
-        cascade = args.cascade or lc.model or (default_person_cascade() if args.person else default_lying_cascade())
+        cascade = args.cascade or lc.model or stage.shipped_model()
         load_cascade(cascade)
         n = len(read_cascade(cascade).stages)
         if args.stages is not None and args.stages > n:

@@ -38,7 +38,8 @@ def verifier_samples(job):
     if network:  # the network's boxes, unverified
         source = Network(cfg.network.model_copy(update={"model": network}))
     else:
-        kind, section = (PersonCascade, cfg.person_cascade) if person else (LyingCascade, cfg.lying_cascade)
+        kind = PersonCascade if person else LyingCascade
+        section = getattr(cfg, kind.name)
         lc = section.model_copy(update={"model": cascade or section.model, "stages": stages, "min_neighbors": min_neighbors})
         source = kind(lc, cfg.search)
     ds = load_dataset(root)

@@ -200,14 +200,24 @@ class LyingCascade(Stage):
 
     @classmethod
     def from_config(cls, cfg, network, tracking):
-        """Without a model of its own, the verifier is the shipped one only for the shipped cascade;
-        with the network first it keeps windows from ``threshold_with_network``."""
-        lc, v = cfg.lying_cascade, cfg.lying_cascade.verifier
+        """From its section of ``cfg`` (the stage's name). Without a model of its own, the verifier is
+        the shipped one only for the shipped cascade; with the network first it keeps windows from
+        ``threshold_with_network``."""
+        lc = getattr(cfg, cls.name)
+        v = lc.verifier
         if v is None:
             return cls(lc, cfg.search)
-        model = v.model or (shipped.default_verifier() if lc.model is None else None)
+        model = v.model or (cls.shipped_verifier() if lc.model is None else None)
         threshold = v.threshold_with_network if network is not None and v.threshold_with_network is not None else v.threshold
         return cls(lc, cfg.search, model, threshold)
+
+    @staticmethod
+    def shipped_model() -> Path:
+        return shipped.default_lying_cascade()
+
+    @staticmethod
+    def shipped_verifier() -> Path:
+        return shipped.default_verifier()
 
     def __init__(self, cfg, search, verifier=None, verify_threshold: float | None = None):
         self.verifier = None
@@ -223,7 +233,7 @@ class LyingCascade(Stage):
                 self.min_neighbors = self.verifier.min_neighbors
         if self.min_neighbors is None:
             self.min_neighbors = 3
-        self.path = cfg.model or self._default_model()
+        self.path = cfg.model or self.shipped_model()
         self.stages = stages
         self.verify_threshold = verify_threshold
         self.box_aspect = cfg.box_aspect
@@ -236,9 +246,6 @@ class LyingCascade(Stage):
                              "name a verifier trained on this cascade, or --no-verify)") from None
         self.left, *right = (CascadeSearch(c, search.scale_factor, search.octave_pyramid, search.min_width_px) for c in loaded)
         self.right = right[0] if right else None
-
-    def _default_model(self) -> Path:
-        return shipped.default_lying_cascade()
 
     @property
     def window(self) -> tuple[int, int]:
@@ -297,23 +304,18 @@ class PersonCascade(LyingCascade):
     mirror = False
     kind = "other-pose"
 
-    @classmethod
-    def from_config(cls, cfg, network, tracking):
-        """Without a model of its own the verifier is the shipped one only for the shipped cascade."""
-        pc, v = cfg.person_cascade, cfg.person_cascade.verifier
-        if v is None:
-            return cls(pc, cfg.search)
-        model = v.model or (shipped.default_person_verifier() if pc.model is None else None)
-        threshold = v.threshold_with_network if network is not None and v.threshold_with_network is not None else v.threshold
-        return cls(pc, cfg.search, model, threshold)
-
-    def _default_model(self) -> Path:
+    @staticmethod
+    def shipped_model() -> Path:
         return shipped.default_person_cascade()
+
+    @staticmethod
+    def shipped_verifier() -> Path:
+        return shipped.default_person_verifier()
 
 
 class BoxHead(Stage):
     """The network's second stage at the network's victim boxes (from its candidate heat on) and the
-    lying cascade's: the victims it keeps, with the boxes it places (disparity-checked), replace
+    cascades': the victims it keeps, with the boxes it places (disparity-checked), replace
     both; standing people stay the network's. ``cfg``: a ``VictimsBoxHeadConfig``; ``model``: the
     head file (resolved by the builder)."""
 
