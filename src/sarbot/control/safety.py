@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from sarbot.msgs import NS_PER_S, MotorCommand, Traversability
+from sarbot.navigation.evidence import one_more_hit
 
 
 def speed_cap(distance_m: float, stop_distance_m: float, decel_mps2: float) -> float:
@@ -67,7 +68,7 @@ class ObstacleMemory:
         for x, y in pts[np.all(np.isfinite(pts), axis=1)]:
             frame[(int(x // self.cell), int(y // self.cell))] = (float(x), float(y))
         for key, (x, y) in frame.items():
-            hits = min(self._pts[key][3] + 1.0, max(self._pts[key][3], self.max_hits)) if key in self._pts else 1.0
+            hits = one_more_hit(self._pts[key][3], self.max_hits) if key in self._pts else 1.0
             self._pts[key] = (x, y, float(odometer_m), hits)
         old = [k for k, v in self._pts.items() if odometer_m - v[2] > self.keep]
         for k in old:

@@ -17,6 +17,13 @@ import numpy as np
 from sarbot import msgs
 
 
+def one_more_hit(before: float, max_hits: float) -> float:
+    """A cell's evidence after one more frame put an obstacle point in it: +1, clamped at ``max_hits``
+    (as occupancy maps clamp their log-odds, so a doorway seen shut for a while opens again after a few
+    frames that see through it); evidence already above ``max_hits`` stays as it is."""
+    return min(before + 1.0, max(before, max_hits))
+
+
 def free_cells(tr: msgs.Traversability, pose: tuple[float, float, float], cell_m: float, clear_from_m: float,
                range_m: float, camera_x_m: float = 0.0) -> set[tuple[int, int]]:
     """Cells (integer keys floor(map point / ``cell_m``)) a frame saw free.

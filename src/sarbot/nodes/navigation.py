@@ -48,7 +48,7 @@ import numpy as np
 
 from sarbot import msgs
 from sarbot.config import MissionConfig, NavigationConfig
-from sarbot.navigation.evidence import free_cells
+from sarbot.navigation.evidence import free_cells, one_more_hit
 from sarbot.navigation.geodesy import LocalFrame
 from sarbot.navigation.navigator import Navigator
 from sarbot.navigation.progress import NavigationState, Progress
@@ -279,7 +279,7 @@ class NavigationNode(Node):
                 hit_now.add(key)
                 self._map_dirty = True
                 before = self._hits[key]
-                self._hits[key] = min(before + 1.0, max(before, self.max_hits))
+                self._hits[key] = one_more_hit(before, self.max_hits)
                 if before < self.min_hits <= before + 1.0:  # (again) on the map
                     pts.append(key)
                 if before < self.confirm_hits <= before + 1.0:
