@@ -343,7 +343,8 @@ def add_commands(subparsers) -> None:
 def detector_config(args, cfg, tracking: bool = False):
     """(config, stage chain) of a ``VictimsConfig`` with the detector flags applied: ``--cascade``,
     ``--verifier``, ``--person-cascade``, ``--person-verifier``, ``--no-verify`` (both cascades),
-    ``--network [ONNX]`` (adds the network first), ``--no-network``, ``--no-cascade`` (both),
+    ``--network [ONNX]`` (adds the network first; ``--person-cascade`` adds its stage before ``box_head``),
+    ``--no-network``, ``--no-cascade`` (both),
     ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
     from sarbot.config import VictimsVerifierConfig
 
@@ -362,6 +363,8 @@ def detector_config(args, cfg, tracking: bool = False):
         update["network"] = cfg.network.model_copy(update={"model": args.network or cfg.network.model})
         if "network" not in stages:
             stages.insert(0, "network")
+    if getattr(args, "person_cascade", None) and "person_cascade" not in stages:  # named: it runs, before the box head
+        stages.insert(stages.index("box_head") if "box_head" in stages else len(stages), "person_cascade")
     drop = set()
     if getattr(args, "no_network", False) or getattr(args, "no_lying", False):
         drop |= {"network", "box_head", "network_verifier"}
@@ -386,7 +389,8 @@ def _network_args(p) -> None:
                    help="with the centre-point network first (ONNX; no value: config's, else the shipped one)")
     p.add_argument("--no-network", action="store_true", help="without the network (cascades only)")
     p.add_argument("--no-cascade", action="store_true", help="without both cascades (lying-body and person) and their verifiers")
-    p.add_argument("--person-cascade", metavar="XML", help="person cascade XML (default: config, else the shipped one)")
+    p.add_argument("--person-cascade", metavar="XML", help="person cascade XML (default: config, else the shipped one); "
+                                                          "added to the chain (before box_head) if it is not in it")
     p.add_argument("--person-verifier", metavar="XML", help="its verifier model (default: config, else the shipped one)")
     p.add_argument("--no-person-cascade", action="store_true", help="without the person cascade and its verifier")
 
