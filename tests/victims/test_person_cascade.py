@@ -110,7 +110,7 @@ def test_train_verifier_person_is_for_cascade_windows_only(tmp_path, capsys, syn
 
 def test_the_shipped_cascades_find_real_fallen_people():
     """The shipped person cascade and its verifier on the first 80 real validation photos (../shared; 40 fallen
-    people there): the chapter's detector alone, as the model card measures it (0.70 at 0.21 FP per image when
+    people there): the chapter's detector alone, as the model card measures it (0.78 at 0.16 FP per image when
     written), and the simulator-trained lying cascade alone finds none of them."""
     from sarbot.config import VictimsConfig
     from sarbot.evaluation.detection import evaluate
