@@ -175,11 +175,13 @@ class TraversabilityConfig(Section):
     # random bytes 0.13-0.49 (up to 0.49 at 160x120), a frozen right image 0.30-0.38 (docs/faults.md);
     # below it the frame is blocked
     min_valid_fraction: float = Field(0.7, ge=0.0, le=1.0)
-    # ... counting only its textured pixels (7x7 intensity std of at least trust_texture_std grey levels):
+    # ... counting only its textured pixels (intensity std over trust_texture_window_px squared of at least
+    # trust_texture_std grey levels):
     # sky and blank surfaces match in no stereo, and a robot pitched up on a bank has sky in the lower
     # half (field seed 217: 35 % sky, 0.93 of the rest matched; random bytes 0.10, a frozen right image
     # 0.32); with less than min_textured_fraction of it textured the frame is not trusted either
     trust_texture_std: float = Field(2.0, ge=0.0)
+    trust_texture_window_px: int = Field(7, ge=3, le=31)  # odd: a window centred on its pixel
     min_textured_fraction: float = Field(0.3, ge=0.0, le=1.0)
     ground: GroundLineConfig = GroundLineConfig()
 
@@ -187,6 +189,8 @@ class TraversabilityConfig(Section):
     def _check(self) -> "TraversabilityConfig":
         if self.free_distance_m <= self.stop_distance_m:
             raise ValueError("free_distance_m must be larger than stop_distance_m")
+        if self.trust_texture_window_px % 2 == 0:
+            raise ValueError(f"trust_texture_window_px must be odd (a window centred on its pixel), got {self.trust_texture_window_px}")
         return self
 
 

@@ -190,3 +190,21 @@ def test_sky_in_the_lower_half_is_not_taken_for_a_dead_camera():
     sky = left.copy()
     sky[h // 2: h - 10] = (200, 170, 120)
     assert untrusted(sky, disp, tcfg).startswith("texture in")
+
+
+def test_the_texture_window_of_the_trust_check_is_the_configured_one():
+    # Uniform sky with a dark line every 12 rows: a 7-px window sees texture within 3 rows of a line (7 of
+    # 12 rows, more than min_textured_fraction 0.3), a 3-px one within 1 row (3 of 12: less).
+    from sarbot.config import TraversabilityConfig
+    from sarbot.nodes.traversability import untrusted
+
+    h, w = CAM.height, CAM.width
+    img = np.full((h, w, 3), 200, np.uint8)
+    img[::12] = 40
+    none = np.full((h, w), np.nan, np.float32)
+    tcfg = CFG.traversability
+    assert tcfg.trust_texture_window_px == 7
+    assert untrusted(img, none, tcfg).startswith("disparity in 0%")
+    assert untrusted(img, none, tcfg.model_copy(update={"trust_texture_window_px": 3})).startswith("texture in")
+    with pytest.raises(ValueError, match="trust_texture_window_px must be odd"):
+        TraversabilityConfig(trust_texture_window_px=8)

@@ -86,7 +86,8 @@ def ground_line_fit(line) -> msgs.GroundLineFit | None:
 
 def untrusted(left: np.ndarray, disparity: np.ndarray, cfg) -> str:
     """Why a frame's disparity cannot be trusted ('' if it can): less than ``cfg.min_valid_fraction`` of
-    the textured pixels of the image's lower half (the ground ahead) matched, or less than
+    the textured pixels of the image's lower half (the ground ahead; std over ``cfg.trust_texture_window_px``
+    squared of at least ``cfg.trust_texture_std``) matched, or less than
     ``cfg.min_textured_fraction`` of it textured. ``left``: (H, W[, 3]) uint8; ``disparity``: (H, W)
     px, NaN = none; ``cfg``: a ``TraversabilityConfig``."""
     h = disparity.shape[0] // 2
@@ -94,7 +95,8 @@ def untrusted(left: np.ndarray, disparity: np.ndarray, cfg) -> str:
     if not lower.size:
         return "the image has no lower half"
     grey = left if left.ndim == 2 else cv2.cvtColor(left, cv2.COLOR_RGB2GRAY)
-    textured = ~low_texture(grey[h:], 7, cfg.trust_texture_std) if cfg.trust_texture_std > 0 else np.ones(lower.shape, bool)
+    textured = ~low_texture(grey[h:], cfg.trust_texture_window_px, cfg.trust_texture_std) if cfg.trust_texture_std > 0 \
+        else np.ones(lower.shape, bool)
     share = float(textured.mean())
     if share < cfg.min_textured_fraction:
         return f"texture in {share:.0%} of the image's lower half (a covered lens, fog or a blank wall)"
