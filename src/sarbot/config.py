@@ -644,6 +644,13 @@ class VictimsLyingCascadeConfig(Section):
     verifier: VictimsVerifierConfig | None = VictimsVerifierConfig()
 
 
+class VictimsPersonVerifierConfig(VictimsVerifierConfig):
+    """The person cascade's verifier (as :class:`VictimsVerifierConfig`); beside the network it keeps the
+    model's own threshold too (``threshold_with_network`` null: the lying verifier's 0 is on its scale)."""
+
+    threshold_with_network: float | None = None
+
+
 class VictimsPersonCascadeConfig(VictimsLyingCascadeConfig):
     """Stage ``person_cascade``: a second Haar cascade ``model`` (XML, null = the shipped one, trained
     on real photos and simulated people) for fallen people of any pose seen nearer and from higher
@@ -652,6 +659,7 @@ class VictimsPersonCascadeConfig(VictimsLyingCascadeConfig):
     one for the shipped cascade only); ``box_aspect`` is its window's, square."""
 
     box_aspect: float = Field(1.0, gt=0.0)
+    verifier: VictimsPersonVerifierConfig | None = VictimsPersonVerifierConfig()
 
 
 class VictimsUpperBodyConfig(Section):

@@ -129,3 +129,19 @@ def test_the_shipped_cascades_find_real_fallen_people():
     assert v["ground_truth"] == 40 and v["recall"] >= 0.6 and r["fp_per_image"] <= 0.3
     with build_detector(VictimsConfig(stages=["lying_cascade"])) as det:
         assert evaluate(det, ds, limit=80)["per_class"]["victim"]["recall"] <= 0.05
+
+
+def test_beside_the_network_the_person_verifier_keeps_its_own_threshold(person_models):
+    """The lying cascade's verifier keeps windows from 0 beside the network (its scale); the person
+    cascade's keeps the threshold its trainer wrote."""
+    from sarbot.config import VictimsConfig
+    from sarbot.victims.detect.stages import LyingCascade, PersonCascade
+    from sarbot.victims.learned.verify import Verifier
+
+    cascade, verifier, _ = person_models
+    cfg = VictimsConfig(person_cascade={"model": str(cascade), "verifier": {"model": str(verifier)}},
+                        lying_cascade={"model": str(cascade), "verifier": {"model": str(verifier)}})
+    network = object()  # only "is there a network before it" matters here
+    person = PersonCascade.from_config(cfg, network, False)
+    assert person.verify_threshold is None and person.verifier.threshold == Verifier.load(verifier).threshold
+    assert LyingCascade.from_config(cfg, network, False).verify_threshold == 0.0

@@ -346,16 +346,17 @@ def detector_config(args, cfg, tracking: bool = False):
     ``--network [ONNX]`` (adds the network first; ``--person-cascade`` adds its stage before ``box_head``),
     ``--no-network``, ``--no-cascade`` (both),
     ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
-    from sarbot.config import VictimsVerifierConfig
+    from sarbot.config import VictimsPersonVerifierConfig, VictimsVerifierConfig
 
     stages = list(cfg.tracking_stages() if tracking else cfg.stages)
     update = {}
-    for key, model, verifier in (("lying_cascade", "cascade", "verifier"), ("person_cascade", "person_cascade", "person_verifier")):
+    for key, model, verifier, section in (("lying_cascade", "cascade", "verifier", VictimsVerifierConfig),
+                                          ("person_cascade", "person_cascade", "person_verifier", VictimsPersonVerifierConfig)):
         c = getattr(cfg, key)
         if getattr(args, model, None):
             c = c.model_copy(update={"model": getattr(args, model)})
         if getattr(args, verifier, None):
-            c = c.model_copy(update={"verifier": (c.verifier or VictimsVerifierConfig()).model_copy(update={"model": getattr(args, verifier)})})
+            c = c.model_copy(update={"verifier": (c.verifier or section()).model_copy(update={"model": getattr(args, verifier)})})
         if getattr(args, "no_verify", False):
             c = c.model_copy(update={"verifier": None})
         update[key] = c
@@ -618,7 +619,8 @@ def _train_verifier(args: argparse.Namespace) -> int:
         for name, v in (("--cascade", args.cascade), ("--stages", args.stages), ("--min-neighbors", args.min_neighbors),
                         ("--person", args.person or None)):
             if v is not None:
-                raise ValueError(f"{name} {v}: only for the cascade's windows; expected no {name} with --network "
+                given = name if v is True else f"{name} {v}"
+                raise ValueError(f"{given}: only for the cascade's windows; expected no {name} with --network "
                                  "(its boxes are verified, not a cascade's)")
     candidate_threshold = 0.5 if args.candidate_threshold is None else args.candidate_threshold
     ck.whole("--stages", args.stages, 1)
@@ -665,6 +667,7 @@ def _train_verifier(args: argparse.Namespace) -> int:
     else:
         from sarbot.victims.cascade.search import load_cascade
         from sarbot.victims.cascade.xml import read_cascade
+
         cascade = args.cascade or lc.model or stage.shipped_model()
         load_cascade(cascade)
         n = len(read_cascade(cascade).stages)
