@@ -211,13 +211,8 @@ class LyingCascade(Stage):
         threshold = v.threshold_with_network if network is not None and v.threshold_with_network is not None else v.threshold
         return cls(lc, cfg.search, model, threshold)
 
-    @staticmethod
-    def shipped_model() -> Path:
-        return shipped.default_lying_cascade()
-
-    @staticmethod
-    def shipped_verifier() -> Path:
-        return shipped.default_verifier()
+    shipped_model = staticmethod(shipped.default_lying_cascade)  # () -> Path: the cascade a null model means
+    shipped_verifier = staticmethod(shipped.default_verifier)  # () -> Path: its verifier
 
     def __init__(self, cfg, search, verifier=None, verify_threshold: float | None = None):
         self.verifier = None
@@ -304,13 +299,8 @@ class PersonCascade(LyingCascade):
     mirror = False
     kind = "other-pose"
 
-    @staticmethod
-    def shipped_model() -> Path:
-        return shipped.default_person_cascade()
-
-    @staticmethod
-    def shipped_verifier() -> Path:
-        return shipped.default_person_verifier()
+    shipped_model = staticmethod(shipped.default_person_cascade)
+    shipped_verifier = staticmethod(shipped.default_person_verifier)
 
 
 class BoxHead(Stage):
