@@ -131,6 +131,10 @@ def test_detector_flags_edit_the_stage_chain():
     c, stages = detector_config(flags(person_cascade="p.xml"), cfg)  # named: it runs, before the box head
     assert stages == ["network", "lying_cascade", "person_cascade", "box_head", "upper_body"] and c.person_cascade.model == "p.xml"
     assert detector_config(flags(person_cascade="p.xml", no_network=True), cfg)[1] == ["lying_cascade", "person_cascade", "upper_body"]
+    c, stages = detector_config(flags(person_verifier="pv.xml"), cfg)  # its verifier named: the stage runs too
+    assert stages == ["network", "lying_cascade", "person_cascade", "box_head", "upper_body"]
+    assert c.person_cascade.verifier.model == "pv.xml" and c.person_cascade.model is None
+    assert "person_cascade" not in detector_config(flags(person_verifier="pv.xml", no_person_cascade=True), cfg)[1]
     c, stages = detector_config(flags(network="n.onnx"), VictimsConfig(stages=["upper_body"]))
     assert stages == ["network", "upper_body"] and c.network.model == "n.onnx"
     c, _ = detector_config(flags(no_verify=True, cascade="c.xml"), cfg)

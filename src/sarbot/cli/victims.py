@@ -343,7 +343,7 @@ def add_commands(subparsers) -> None:
 def detector_config(args, cfg, tracking: bool = False):
     """(config, stage chain) of a ``VictimsConfig`` with the detector flags applied: ``--cascade``,
     ``--verifier``, ``--person-cascade``, ``--person-verifier``, ``--no-verify`` (both cascades),
-    ``--network [ONNX]`` (adds the network first; ``--person-cascade`` adds its stage before ``box_head``),
+    ``--network [ONNX]`` (adds the network first; ``--person-cascade`` or ``--person-verifier`` adds its stage before ``box_head``),
     ``--no-network``, ``--no-cascade`` (both),
     ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
     from sarbot.config import VictimsPersonVerifierConfig, VictimsVerifierConfig
@@ -364,7 +364,8 @@ def detector_config(args, cfg, tracking: bool = False):
         update["network"] = cfg.network.model_copy(update={"model": args.network or cfg.network.model})
         if "network" not in stages:
             stages.insert(0, "network")
-    if getattr(args, "person_cascade", None) and "person_cascade" not in stages:  # named: it runs, before the box head
+    named = getattr(args, "person_cascade", None) or getattr(args, "person_verifier", None)
+    if named and "person_cascade" not in stages:  # named (its cascade or its verifier): it runs, before the box head
         stages.insert(stages.index("box_head") if "box_head" in stages else len(stages), "person_cascade")
     drop = set()
     if getattr(args, "no_network", False) or getattr(args, "no_lying", False):
@@ -392,7 +393,8 @@ def _network_args(p) -> None:
     p.add_argument("--no-cascade", action="store_true", help="without both cascades (lying-body and person) and their verifiers")
     p.add_argument("--person-cascade", metavar="XML", help="person cascade XML (default: config, else the shipped one); "
                                                           "added to the chain (before box_head) if it is not in it")
-    p.add_argument("--person-verifier", metavar="XML", help="its verifier model (default: config, else the shipped one)")
+    p.add_argument("--person-verifier", metavar="XML", help="its verifier model (default: config, else the shipped one); "
+                                                            "adds the person cascade to the chain as --person-cascade does")
     p.add_argument("--no-person-cascade", action="store_true", help="without the person cascade and its verifier")
 
 
