@@ -44,9 +44,15 @@ class CuttableLink:
             except OSError:
                 client.close()
                 continue
-            with self._lock:
-                self._pairs.append((client, server))
-                self.connections += 1
+            with self._lock:  # cut() may have come while connecting upstream: then this pair is cut too
+                up = self._up
+                if up:
+                    self._pairs.append((client, server))
+                    self.connections += 1
+            if not up:
+                for s in (client, server):
+                    s.close()
+                continue
             threading.Thread(target=self._relay, args=(client, server), name="link-relay", daemon=True).start()
 
     def _relay(self, a: socket.socket, b: socket.socket) -> None:
@@ -77,8 +83,8 @@ class CuttableLink:
 
     def cut(self) -> None:
         """Drop the link: every relayed connection closed, new ones refused."""
-        self._up = False
-        with self._lock:
+        with self._lock:  # under the lock: no connection accepted before it is appended after it
+            self._up = False
             pairs = list(self._pairs)
         for a, b in pairs:
             self._close_pair(a, b)

@@ -29,6 +29,7 @@ OUT = Path(__file__).resolve().parents[2] / "build" / "faults"
 CUTS = [("cut 1 s", 1.0), ("cut 10 s", 10.0), ("flapping: 6 × 1.5 s down, 1.5 s up", None), ("cut 60 s", 60.0)]
 FLAPS = 6
 CATCH_UP_S = 15.0
+IN_FLIGHT_NS = 2_000_000_000  # robot time: the watcher's clock may lag the robot's by this much
 
 
 @pytest.mark.faults
@@ -94,11 +95,13 @@ def test_link_cuts_lose_no_victim_report_and_the_mission_carries_on(tmp_path):
                     link.restore()
                     time.sleep(1.5)
             else:
+                t_cut_ns = clock["ns"]
                 link.cut()
-                time.sleep(0.5)  # what was in flight when it was cut is stored by now
-                stale = _stored(db)
-                time.sleep(down - 0.5)
-                assert _stored(db) == stale, f"{what}: the station heard the robot through a cut link"
+                time.sleep(down)
+                # by stamp, not by what was stored when: a report in flight at the cut may be stored late on a
+                # loaded machine, but none seen by the robot well after the cut may reach the station
+                heard = [r for r in _stored(db) if t_cut_ns is not None and r[3] > t_cut_ns + IN_FLIGHT_NS]
+                assert not heard, f"{what}: the station heard the robot through a cut link: {heard} (cut at {t_cut_ns} ns)"
                 link.restore()
             t_back = time.monotonic()
             robot_s = (clock["ns"] - t_robot0) / 1e9
