@@ -587,8 +587,10 @@ class VictimsNetworkConfig(Section):
     ``model``: ONNX file (MODEL.json beside it), null = the shipped one. A box is kept from peak
     heat ``threshold`` (0–1; null: the model's own, else 0.3); the tracker's detector from
     ``track_threshold`` (it confirms over frames, so it takes weaker sightings; null: the model's
-    ``track_threshold``, else 0.3). ``gate``: the lying-body cascade searches only where the victim
-    heat reaches this (two cells around); null: everywhere.
+    ``track_threshold``, else 0.3). With ``box_head`` or ``network_verifier`` after it (the default
+    chain), that stage gets the victim boxes from its own candidate heat on and keeps them by its own
+    threshold, in both detectors: the two thresholds then decide for people standing only. ``gate``:
+    the lying-body cascade searches only where the victim heat reaches this (two cells around); null: everywhere.
     """
 
     model: str | None = None
