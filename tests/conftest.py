@@ -11,6 +11,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("SARBOT_SHARED", REPO.parent / "shared"))
 STEREO_DATA = SHARED / "data" / "stereo"
+REAL_VALID = SHARED / "data" / "victims_real" / "fall_action_valid"
 
 
 @pytest.fixture
@@ -19,6 +20,14 @@ def stereo_data() -> Path:
     if not STEREO_DATA.is_dir():
         pytest.skip(f"shared stereo data not found at {STEREO_DATA} (set SARBOT_SHARED)")
     return STEREO_DATA
+
+
+@pytest.fixture
+def real_valid() -> Path:
+    """``../shared/data/victims_real/fall_action_valid`` (real photos, licensed: never copied here); skips when absent."""
+    if not REAL_VALID.is_dir():
+        pytest.skip(f"real photos not found at {REAL_VALID} (set SARBOT_SHARED)")
+    return REAL_VALID
 
 
 @pytest.fixture(scope="session")

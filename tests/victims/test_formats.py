@@ -251,14 +251,9 @@ def test_verifier_trainer_with_a_map_and_its_cache(synth_dataset, tmp_path, caps
     assert "other datasets or settings" in capsys.readouterr().err
 
 
-def test_the_real_validation_set_through_its_class_map():
+def test_the_real_validation_set_through_its_class_map(real_valid):
     """fall_action_valid (../shared, licensed: never copied here) as PROVENANCE.md counts it."""
-    from tests.conftest import SHARED
-
-    root = SHARED / "data" / "victims_real" / "fall_action_valid"
-    if not root.is_dir():
-        pytest.skip(f"real photos not found at {root} (set SARBOT_SHARED)")
-    (src,) = sources([str(root)], None, "Fall-Action=victim,Sit=ignore,Stand=standing")
+    (src,) = sources([str(real_valid)], None, "Fall-Action=victim,Sit=ignore,Stand=standing")
     ds = load_dataset(src)
     kinds = [ds.classes[b.cls] for im in ds.images for b in im.boxes]
     assert len(ds.images) == 416 and (kinds.count("victim"), kinds.count(IGNORE), kinds.count("standing")) == (101, 152, 165)

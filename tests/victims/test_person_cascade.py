@@ -108,7 +108,7 @@ def test_train_verifier_person_is_for_cascade_windows_only(tmp_path, capsys, syn
     assert not (tmp_path / "v.xml").exists()
 
 
-def test_the_shipped_cascades_find_real_fallen_people():
+def test_the_shipped_cascades_find_real_fallen_people(real_valid):
     """The shipped person cascade and its verifier on the first 80 real validation photos (../shared; 40 fallen
     people there): the chapter's detector alone, as the model card measures it (0.78 at 0.16 FP per image when
     written), and the simulator-trained lying cascade alone finds none of them."""
@@ -117,12 +117,8 @@ def test_the_shipped_cascades_find_real_fallen_people():
     from sarbot.victims.data import ClassMap, DatasetSource
     from sarbot.victims.detect import build_detector
     from sarbot.victims.formats import load_dataset
-    from tests.conftest import SHARED
 
-    root = SHARED / "data" / "victims_real" / "fall_action_valid"
-    if not root.is_dir():
-        pytest.skip(f"real photos not found at {root} (set SARBOT_SHARED)")
-    ds = load_dataset(DatasetSource(root, None, ClassMap.parse("Fall-Action=victim,Sit=ignore,Stand=standing")))
+    ds = load_dataset(DatasetSource(real_valid, None, ClassMap.parse("Fall-Action=victim,Sit=ignore,Stand=standing")))
     with build_detector(VictimsConfig(stages=["lying_cascade", "person_cascade"])) as det:
         r = evaluate(det, ds, limit=80)
     v = r["per_class"]["victim"]
