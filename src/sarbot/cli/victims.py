@@ -343,9 +343,9 @@ def add_commands(subparsers) -> None:
 def detector_config(args, cfg, tracking: bool = False):
     """(config, stage chain) of a ``VictimsConfig`` with the detector flags applied: ``--cascade``,
     ``--verifier``, ``--person-cascade``, ``--person-verifier``, ``--no-verify`` (both cascades),
-    ``--network [ONNX]`` (adds the network first; ``--person-cascade`` or ``--person-verifier`` adds its stage before ``box_head``),
-    ``--no-network``, ``--no-cascade`` (both),
-    ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``."""
+    ``--network [ONNX]`` (adds the network first), ``--no-network``, ``--no-cascade`` (both),
+    ``--no-person-cascade``, ``--no-lying`` (OpenCV's upper-body cascade alone), ``--no-upper-body``.
+    ``--person-cascade`` or ``--person-verifier`` adds the person cascade before ``box_head`` when the chain lacks it."""
     from sarbot.config import VictimsPersonVerifierConfig, VictimsVerifierConfig
 
     stages = list(cfg.tracking_stages() if tracking else cfg.stages)

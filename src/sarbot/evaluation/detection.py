@@ -79,11 +79,12 @@ def evaluate(detector: VictimDetector, ds: YoloDataset, size: tuple[int, int] = 
             small = box[2] < min_width or box[3] < min_height
             cut = b.x0 <= 0.5 or b.y0 <= 0.5 or b.x1 >= im.width - 0.5 or b.y1 >= im.height - 0.5
             name = ds.classes[b.cls] if ds.classes else str(b.cls)  # unnamed: by number (ids need not be 0..n-1)
+            lies_across = b.w >= ACROSS_RATIO * b.h
             gt.append(box)
-            ignore.append(small or cut or name == IGNORE or (only_across and b.w < ACROSS_RATIO * b.h))
+            ignore.append(small or cut or name == IGNORE or (only_across and not lies_across))
             n_ignored += int(name == IGNORE)
             cls.append(name)
-            across.append(b.w >= ACROSS_RATIO * b.h)
+            across.append(lies_across)
         priors = priors_fn(im, img) if priors_fn else None  # stereo (disparity) is the traversability pipeline's
         t0 = time.perf_counter()
         dets = detector.detect(img, priors)
