@@ -189,6 +189,19 @@ def test_train_box_head_learns_from_a_drive_and_the_detector_uses_it(sim_frames,
     assert len(rep["history"]) == 2 and (tmp_path / "c.npz").is_file() and (tmp_path / "c.val.npz").is_file()
     assert main(args[:-3] + ["--background", "5", "--epochs", "1"]) == 2  # the cache is of other settings
     assert "holds crops of" in capsys.readouterr().err
+    # bootstrapping: the crops the shipped head takes for victims are listed 2 more times (same cached crops)
+    from sarbot.victims.shipped import default_box_head
+
+    hard_out = tmp_path / "hard.onnx"
+    hard_args = [a if a != str(head) else str(hard_out) for a in args[:-3]] + ["--epochs", "1", "--json", "--hard-negatives",
+                                                                            str(default_box_head()), "--hard-threshold", "0.05",
+                                                                            "--hard-copies", "2"]
+    assert main(hard_args) == 0
+    hard = json.loads(capsys.readouterr().out)
+    n = hard["hard_negatives"]["crops"]
+    assert 0 < n <= counts["background"] and hard["hard_negatives"]["copies"] == 2
+    assert hard["class_counts"] == {**counts, "background": counts["background"] + 2 * n}
+    assert json.loads(hard_out.with_suffix(".json").read_text())["hard_negatives"]["crops"] == n
     cfg = tmp_path / "c.yaml"
     cfg.write_text(f"victims:\n  box_head:\n    model: {head}\n    threshold: 0.01\n")
     det = build_detector(load_config(cfg).victims)
@@ -279,3 +292,32 @@ def test_train_box_head_writes_the_detector_settings_it_is_given_and_the_head_re
     assert (meta["threshold"], meta["candidate_threshold"], meta["passes"]) == (0.55, 0.25, 2)
     h = RoiHead(head)
     assert (h.threshold, h.candidate_threshold, h.passes) == (0.55, 0.25, 2)
+
+
+def test_hard_negatives_are_the_background_crops_an_earlier_head_takes_for_victims():
+    rng = np.random.default_rng(0)
+    s = roi.Samples(rng.integers(0, 255, (6, roi.CROP[1], roi.CROP[0], 3), dtype=np.uint8),
+                    np.array([0, 0, 3, 0, -1, 1]), rng.random((6, 4)).astype(np.float32), np.array([0, 0, 1, 0, 1, 1], bool))
+    victim_p = np.array([0.9, 0.2, 0.95, 0.5, 0.99, 0.1])
+    out, n = roi.with_hard_negatives(s, victim_p, 0.5, 2)
+    # crops 0 and 3 are background the head took for a victim; 2 is a victim, 4 unlabelled: not hard
+    assert n == 2 and len(out) == 10
+    np.testing.assert_array_equal(out.x[6:], s.x[[0, 0, 3, 3]])
+    np.testing.assert_array_equal(out.cls, np.r_[s.cls, 0, 0, 0, 0])
+    np.testing.assert_array_equal(out.x[:6], s.x)
+    same, none = roi.with_hard_negatives(s, victim_p, 0.999, 3)
+    assert none == 0 and len(same) == 6
+    with pytest.raises(ValueError, match="one victim probability per crop"):
+        roi.with_hard_negatives(s, victim_p[:5], 0.5, 2)
+
+
+def test_crops_already_cut_are_classified_as_the_head_sees_them_in_the_image(sim_frames):
+    from sarbot.victims.shipped import default_box_head
+
+    img = cv2.imread(str(sorted((sim_frames / "images").iterdir())[4]))
+    boxes = np.concatenate([roi.random_boxes(np.random.default_rng(5), 5), [[200.0, 250, 90, 20]]])
+    head = roi.RoiHead(default_box_head())
+    p, _ = head.assess(img, boxes)
+    q = head.classify_crops(roi.crops(img, roi.crop_rects(boxes)), batch=4)
+    np.testing.assert_allclose(q, p, atol=1e-6)
+    assert head.classify_crops(np.zeros((0, roi.CROP[1], roi.CROP[0], 3), np.uint8)).shape == (0, len(roi.CLASSES))

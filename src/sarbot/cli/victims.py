@@ -321,6 +321,11 @@ def add_commands(subparsers) -> None:
     r.add_argument("--background", type=int, default=3, help="random background boxes per frame")
     r.add_argument("--every", type=int, default=1, help="take every N-th frame")
     r.add_argument("--samples", help="NPZ cache of the training crops: read if it exists, else written (validation: NAME.val.npz)")
+    r.add_argument("--hard-negatives", metavar="HEAD", help="an earlier head (ONNX): the background crops it takes for a victim "
+                                                          "are trained on more often (bootstrapping)")
+    r.add_argument("--hard-threshold", type=float, default=0.5, help="the victim probability of the earlier head that makes a "
+                                                                     "background crop a hard one")
+    r.add_argument("--hard-copies", type=int, default=3, help="how many more times each hard background crop is listed")
     # defaults: sarbot.victims.learned.roi.TrainSettings
     r.add_argument("--epochs", type=int)
     r.add_argument("--batch", type=int)
@@ -771,6 +776,10 @@ def _train_box_head(args: argparse.Namespace) -> int:
     ck.number("--sample-threshold", args.sample_threshold, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
     ck.whole("--jitter", args.jitter, 0, 100)
     ck.whole("--background", args.background, 0, 100)
+    ck.number("--hard-threshold", args.hard_threshold, 0, 1, lo_open=True, hi_open=True, expected="in (0, 1)")
+    ck.whole("--hard-copies", args.hard_copies, 1, 100)
+    earlier = roi.RoiHead(ck.input_file(args.hard_negatives, "an earlier box head", "--hard-negatives", "an ONNX box head "
+                                        "(HEAD.onnx, HEAD.json beside it)")) if args.hard_negatives else None
     detector_settings = _thresholds(args, ("threshold", "candidate_threshold", "passes"))
     settings = roi.TrainSettings(**_net_settings(args, ("epochs", "batch", "lr", "width", "seed", "threads")))
     args.dataset, args.validation = _train_and_validation(args, "sim")
@@ -793,11 +802,19 @@ def _train_box_head(args: argparse.Namespace) -> int:
 
     train = samples(args.dataset, cache)
     val = samples(args.validation, cache.with_suffix(".val.npz") if cache else None) if args.validation else None
+    hard = {}
+    if earlier is not None:
+        victim_p = earlier.classify_crops(train.x)[:, list(roi.VICTIM)].sum(axis=1)
+        train, n_hard = roi.with_hard_negatives(train, victim_p, args.hard_threshold, args.hard_copies)
+        hard = {"hard_negatives": {"head": str(args.hard_negatives), "threshold": args.hard_threshold,
+                                   "copies": args.hard_copies, "crops": n_hard}}
+        print(f"{n_hard} hard background crops (victim probability >= {args.hard_threshold:g} to {args.hard_negatives}), "
+              f"each listed {args.hard_copies} more times", file=sys.stderr, flush=True)
     counts = {n: int((train.cls == i).sum()) for i, n in enumerate(roi.CLASSES)}
     print(f"{len(train)} training crops {counts}" + (f"; {len(val)} validation crops" if val else ""), file=sys.stderr, flush=True)
     info = {"network": str(network), "sample_threshold": args.sample_threshold, "datasets": [str(d) for d in args.dataset],
             "validation": [str(d) for d in args.validation], "every": args.every, "jitter": args.jitter,
-            "background": args.background, "class_counts": counts, **detector_settings}
+            "background": args.background, "class_counts": counts, **hard, **detector_settings}
     report = {**roi.train(train, out, settings, val, info=info), **info}
     _report(args, report, f"wrote {args.out}: {settings.epochs} epochs, {report['seconds']:.0f} s")
     return 0

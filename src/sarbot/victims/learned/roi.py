@@ -155,6 +155,21 @@ def label(cands: np.ndarray, gt: np.ndarray, gt_cls: np.ndarray, positive_iou: f
     return cls.astype(np.int64), np.where(best >= background_iou, j, -1).astype(np.int64)
 
 
+def with_hard_negatives(s: Samples, victim_p: np.ndarray, threshold: float, copies: int) -> tuple[Samples, int]:
+    """Bootstrapping, as each stage of a Viola–Jones cascade trains on the false positives of the ones
+    before: the background crops an earlier head takes for a victim (``victim_p`` (N,), its victim
+    probability of each crop, ≥ ``threshold``) listed ``copies`` more times, after the others.
+    Returns (samples, the number of such crops)."""
+    victim_p = np.asarray(victim_p, np.float64).reshape(-1)
+    if len(victim_p) != len(s):
+        raise ValueError(f"need one victim probability per crop ({len(s)}), got {len(victim_p)}")
+    if copies < 0:
+        raise ValueError(f"copies must be >= 0, got {copies}")
+    hard = np.flatnonzero((s.cls == 0) & (victim_p >= threshold))
+    idx = np.concatenate([np.arange(len(s)), np.repeat(hard, copies)])
+    return Samples(s.x[idx], s.cls[idx], s.target[idx], s.has_box[idx]), len(hard)
+
+
 def jittered(gt: np.ndarray, rng: np.random.Generator, n: int, shift: float = 0.15, log_scale: float = 0.3) -> np.ndarray:
     """``n`` loosely placed copies (n·M, 4) of each box (M, 4) (x, y, w, h): the centre moved by
     ``shift`` × the box's size and each side scaled by exp(N(0, ``log_scale``)) — as the network places them."""
@@ -368,6 +383,11 @@ def export_onnx(net, out: Path, info: dict) -> None:
 # ---------------------------------------------------------------- running it (ONNX Runtime, no PyTorch)
 
 
+def _softmax(logits: np.ndarray) -> np.ndarray:
+    z = np.exp(logits - logits.max(axis=1, keepdims=True))
+    return z / z.sum(axis=1, keepdims=True)
+
+
 @dataclass
 class RoiHead:
     """The exported head, run with ONNX Runtime. ``threshold``: the victim probability a refined
@@ -417,9 +437,16 @@ class RoiHead:
         rects = crop_rects(b)
         blob = cv2.dnn.blobFromImages(list(crops(image, rects)), 1 / 255.0, CROP, swapRB=True, crop=False)
         logits, corners = self._net.run(["logits", "corners"], blob)
-        z = logits - logits.max(axis=1, keepdims=True)
-        p = np.exp(z)
-        return p / p.sum(axis=1, keepdims=True), decode(corners, rects)
+        return _softmax(logits), decode(corners, rects)
+
+    def classify_crops(self, x: np.ndarray, batch: int = 4096) -> np.ndarray:
+        """Class probabilities (N, len(CLASSES)) of crops already cut (N, CROP h, CROP w, 3) uint8 BGR
+        (:attr:`Samples.x`), one look each."""
+        out = [np.zeros((0, len(CLASSES)))]
+        for i in range(0, len(x), batch):
+            blob = cv2.dnn.blobFromImages(list(x[i:i + batch]), 1 / 255.0, CROP, swapRB=True, crop=False)
+            out.append(_softmax(self._net.run(["logits", "corners"], blob)[0]))
+        return np.concatenate(out)
 
     def looks(self, image: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`assess` :attr:`passes` times, each at the boxes the look before placed: class
