@@ -15,11 +15,12 @@ from sarbot.mission import runner
 def mission_log(tmp_path_factory):
     from sarbot.config import Config
 
-    spec = runner.MissionSpec(scenario="field", seed=0, time_limit_s=2.0, resolution=(160, 120))
+    # a seed whose first 2 s already hold victim reports (seed 0's come later with the box head of 2026-12-25)
+    spec = runner.MissionSpec(scenario="field", seed=2, time_limit_s=2.0, resolution=(160, 120))
     cfg = runner.mission_config(Config(), spec)
-    path = tmp_path_factory.mktemp("mission") / "field-0.mcap"
+    path = tmp_path_factory.mktemp("mission") / "field-2.mcap"
     with Recorder(path) as rec:
-        rec.describe_run(cfg, tick_ns=int(round(cfg.sim.control_period_s * msgs.NS_PER_S)), scenario="field", seed=0)
+        rec.describe_run(cfg, tick_ns=int(round(cfg.sim.control_period_s * msgs.NS_PER_S)), scenario="field", seed=2)
         result = runner.run_mission(spec, cfg, taps=[rec], log=False)
     return path, result
 
