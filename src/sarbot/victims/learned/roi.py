@@ -383,11 +383,6 @@ def export_onnx(net, out: Path, info: dict) -> None:
 # ---------------------------------------------------------------- running it (ONNX Runtime, no PyTorch)
 
 
-def _softmax(logits: np.ndarray) -> np.ndarray:
-    z = np.exp(logits - logits.max(axis=1, keepdims=True))
-    return z / z.sum(axis=1, keepdims=True)
-
-
 @dataclass
 class RoiHead:
     """The exported head, run with ONNX Runtime. ``threshold``: the victim probability a refined
@@ -435,17 +430,20 @@ class RoiHead:
         if len(b) == 0:
             return np.zeros((0, len(CLASSES))), np.zeros((0, 4))
         rects = crop_rects(b)
-        blob = cv2.dnn.blobFromImages(list(crops(image, rects)), 1 / 255.0, CROP, swapRB=True, crop=False)
+        p, corners = self._run(crops(image, rects))
+        return p, decode(corners, rects)
+
+    def _run(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Class probabilities (N, len(CLASSES)) and crop-normalised corners (N, 4) of cut crops (N, CROP h, CROP w, 3)."""
+        blob = cv2.dnn.blobFromImages(list(x), 1 / 255.0, CROP, swapRB=True, crop=False)
         logits, corners = self._net.run(["logits", "corners"], blob)
-        return _softmax(logits), decode(corners, rects)
+        z = np.exp(logits - logits.max(axis=1, keepdims=True))
+        return z / z.sum(axis=1, keepdims=True), corners
 
     def classify_crops(self, x: np.ndarray, batch: int = 4096) -> np.ndarray:
         """Class probabilities (N, len(CLASSES)) of crops already cut (N, CROP h, CROP w, 3) uint8 BGR
-        (:attr:`Samples.x`), one look each."""
-        out = [np.zeros((0, len(CLASSES)))]
-        for i in range(0, len(x), batch):
-            blob = cv2.dnn.blobFromImages(list(x[i:i + batch]), 1 / 255.0, CROP, swapRB=True, crop=False)
-            out.append(_softmax(self._net.run(["logits", "corners"], blob)[0]))
+        (:attr:`Samples.x`), one look each, ``batch`` at a time."""
+        out = [np.zeros((0, len(CLASSES)))] + [self._run(x[i:i + batch])[0] for i in range(0, len(x), batch)]
         return np.concatenate(out)
 
     def looks(self, image: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
